@@ -1,0 +1,3 @@
+//! phong-sim: the host simulator of the `phong` core.
+
+pub mod scene;
