@@ -1,8 +1,75 @@
-//! phong: Bui Tuong Phong's 1973 illumination model in integer fixed point.
+//! # phong
+//!
+//! Bui Tuong Phong's 1973 illumination model (*Illumination for Computer Generated Images*,
+//! University of Utah) in integer fixed point, `no_std`, no allocation, no `unsafe`, no
+//! floating point at run time: for microcontroller display boards with no FPU.
+//!
+//! ## The data flow
+//!
+//! 1. **Scene** ([`scene`]): caller-owned slices of positions (Q16.16), vertex normals
+//!    (Q2.30) and triangles, a [`Transform`] per object (angles through a sine table), a
+//!    [`Camera`], [`Light`]s and [`Material`]s. Vertex normals can be made in the core
+//!    ([`vertex_normals`]: average, area-weighted, or the thesis' eq. 4.3).
+//! 2. **Per-frame constants** ([`Frame`]): the view basis, the lights rotated into view
+//!    space, the projection, once per frame (chapter V); the compensation tables
+//!    ([`rom::gamma::Compensation`]) once per gamma; the material's power table once per
+//!    material.
+//! 3. **Per vertex**: object to view space, normals by the inverse transpose (cofactors, no
+//!    division) and renormalised; projected to a 1/256-pixel grid.
+//! 4. **Per triangle**: clipped in view space (near plane; a guard band that keeps every
+//!    coordinate inside the range where the set-up is proven not to overflow), back faces
+//!    culled, off-screen triangles skipped before any per-pixel work, plane equations set
+//!    up with 24 extra fraction bits.
+//! 5. **Scan conversion** (`raster`): exact integer edge walking with the top-left
+//!    rule, so triangles sharing an edge cover each pixel on it exactly once.
+//! 6. **Spans**: optional 16-bit depth test, then the shading model's span loop, chosen per
+//!    draw and monomorphised ([`Shading`], tier [`Exact`] or [`Fast`]): the normal's dot
+//!    products stepped linearly and `N.N` by forward differences, renormalised per pixel with
+//!    the reciprocal-square-root ROM table, `R.V` from the light-frame identity
+//!    `R.V = 2 (N.L)(N.V) - L.V` (section IV.3), `cos^n s` from the power table.
+//! 7. **Pixels**: each channel clamped and passed through the compensation table (exact:
+//!    `round(c^(1/gamma) M)` for every internal intensity), packed as Rgb565 (either byte
+//!    order), Rgb888 or Gray8, and written a span at a time into the crate's [`Framebuffer`]
+//!    (direct row writes) or any `embedded-graphics` `DrawTarget` ([`DisplayTarget`], one
+//!    `fill_contiguous` per span).
+//!
+//! ## Choices and their reasons
+//!
+//! - Normals and cosines in Q2.30 and dot products in 64 bits: length errors are multiplied
+//!   by the exponent (`docs/numerics`: `e = 256` needs relative errors below 2^-19).
+//! - Deferred normalisation: `N.L` and `N.V` are scaled by `1/|N|` instead of forming the unit
+//!   normal, which saves the products and a rounding.
+//! - The fast tier keeps every per-pixel product inside 32 bits for Cortex-M0's single-cycle
+//!   `muls`; a 32x32->64 product is a library call there.
+
 #![no_std]
 #![forbid(unsafe_code)]
 #![deny(clippy::float_arithmetic)]
+#![warn(missing_docs)]
 
+mod depth;
 pub mod format;
+mod frame;
+mod math;
+mod normals;
+mod raster;
+mod render;
 pub mod rom;
+pub mod scene;
+mod shade;
+mod stats;
+pub mod target;
 pub mod trace;
+mod vertex;
+
+pub use depth::DepthBuffer;
+pub use format::{Angle, Coord, Depth, Gamma, Point, Ratio, ScreenCoord, Unit, UnitVec};
+pub use frame::{Frame, FrameSettings, SetupError, MAX_LIGHTS};
+pub use math::normalize;
+pub use normals::{vertex_normals, NormalMethod, NormalsError};
+pub use render::{Canvas, DrawError, Exact, Fast, Tier};
+pub use rom::gamma::Compensation;
+pub use scene::{Camera, Light, Material, Mesh, Object, Projection, Reflectance, Transform};
+pub use shade::{Compensations, Shading};
+pub use stats::Stats;
+pub use target::{DisplayTarget, Framebuffer, Gray8, PixelFormat, Rgb565Be, Rgb565Le, Rgb888, SpanTarget};

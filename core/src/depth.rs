@@ -1,0 +1,42 @@
+//! The optional depth buffer, supplied by the caller.
+
+/// A 16-bit depth buffer, one value per pixel, row-major; 0 is nearest.
+///
+/// Orthographic cameras store view-space depth scaled over the frame's depth range;
+/// perspective cameras store `1/z` (65535 at infinity, 0 at the near plane), both
+/// interpolated in screen space as the contract says. A pixel changes only for a strictly
+/// nearer surface, so on a tie the triangle drawn first keeps it.
+pub struct DepthBuffer<'a> {
+    data: &'a mut [u16],
+    width: u16,
+    height: u16,
+}
+
+impl<'a> DepthBuffer<'a> {
+    /// Wraps `data` (at least `width * height` values); `None` when it is too small.
+    pub fn new(data: &'a mut [u16], width: u16, height: u16) -> Option<Self> {
+        let n = width as usize * height as usize;
+        if data.len() < n {
+            return None;
+        }
+        Some(DepthBuffer { data: &mut data[..n], width, height })
+    }
+
+    /// Sets every value to the farthest, before a frame.
+    pub fn clear(&mut self) {
+        self.data.fill(u16::MAX);
+    }
+
+    /// Width and height.
+    pub fn size(&self) -> (u16, u16) {
+        (self.width, self.height)
+    }
+
+    /// The row `y`.
+    #[inline]
+    pub(crate) fn row(&mut self, y: i32) -> &mut [u16] {
+        let w = self.width as usize;
+        let start = y as usize * w;
+        &mut self.data[start..start + w]
+    }
+}

@@ -1,0 +1,60 @@
+//! Triangle set-up and scan conversion: which pixels a snapped screen triangle covers.
+
+pub(crate) mod clip;
+pub(crate) mod edge;
+pub(crate) mod plane;
+pub(crate) mod span;
+
+use edge::{first_centre_at_or_after, Edge};
+use plane::Basis;
+
+/// Receives the spans of a triangle, top to bottom: pixels `x0..x1` of line `y`, all inside
+/// the image.
+pub(crate) trait SpanSink {
+    fn span(&mut self, y: i32, x0: i32, x1: i32);
+}
+
+/// Walks the covered pixels of a triangle with non-zero area (either winding) inside a
+/// `width` x `height` image. Lines and pixels outside the image are never visited: a
+/// triangle far off screen costs its set-up only.
+pub(crate) fn scan(b: &Basis, width: i32, height: i32, sink: &mut impl SpanSink) {
+    let mut v = [(b.x[0], b.y[0]), (b.x[1], b.y[1]), (b.x[2], b.y[2])];
+    v.sort_unstable_by_key(|p| p.1);
+    let [t, m, bot] = v;
+    // Mid vertex left of the long edge t -> bot?
+    let s = (bot.0 - t.0) as i128 * (m.1 - t.1) as i128 - (m.0 - t.0) as i128 * (bot.1 - t.1) as i128;
+    if s == 0 {
+        return;
+    }
+    let mid_left = s > 0;
+    let h = height as i64;
+    let j0 = first_centre_at_or_after(t.1).max(0);
+    let j_mid = first_centre_at_or_after(m.1).clamp(0, h);
+    let j_end = first_centre_at_or_after(bot.1).min(h);
+    if j0 >= j_end {
+        return;
+    }
+    let mut long = Edge::new(t, bot, j0);
+    let w = width as i64;
+    let mut run = |short: &mut Edge, long: &mut Edge, from: i64, to: i64| {
+        for j in from..to {
+            let (l, r) = if mid_left { (short.x, long.x) } else { (long.x, short.x) };
+            let (l, r) = (l.max(0), r.min(w));
+            if l < r {
+                sink.span(j as i32, l as i32, r as i32);
+            }
+            short.step();
+            long.step();
+        }
+    };
+    if j0 < j_mid {
+        // Lines with centres in [t.y, m.y): t.y < m.y here.
+        let mut short = Edge::new(t, m, j0);
+        run(&mut short, &mut long, j0, j_mid.min(j_end));
+    }
+    let from = j_mid.max(j0);
+    if from < j_end {
+        let mut short = Edge::new(m, bot, from);
+        run(&mut short, &mut long, from, j_end);
+    }
+}

@@ -1,0 +1,69 @@
+//! Plane equations: an attribute that is linear in screen space over a triangle.
+//!
+//! The gradients carry [`G`] extra fraction bits, so a span's start value is the plane's
+//! exact value at its first pixel centre (rounded once) and a 4096-pixel span stepped with
+//! them drifts by less than 2^-12 of the attribute's LSB.
+
+/// Extra fraction bits of a gradient.
+pub(crate) const G: u32 = 24;
+
+/// `a(X, Y) = a0 + gx (X - x0) + gy (Y - y0)`, `X`, `Y` in 1/256 px.
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct Plane {
+    a0: i64,
+    x0: i64,
+    y0: i64,
+    /// Change per pixel, with `G` extra fraction bits (saturated: see [`Plane::new`]).
+    pub gx: i64,
+    pub gy: i64,
+}
+
+/// The drawn triangle's screen geometry, shared by all its planes.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Basis {
+    pub x: [i64; 3],
+    pub y: [i64; 3],
+    /// Twice the signed area, in (1/256 px)^2; non-zero.
+    pub area2: i64,
+}
+
+impl Basis {
+    pub fn new(x: [i64; 3], y: [i64; 3]) -> Basis {
+        let area2 = (x[1] - x[0]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[1] - y[0]);
+        Basis { x, y, area2 }
+    }
+}
+
+impl Plane {
+    /// The plane through the attribute values `a` at the basis' vertices.
+    ///
+    /// Values are raw fixed-point bits below 2^32 in magnitude. A gradient past 2^63 / 2^G
+    /// per pixel (a sliver triangle narrower than the attribute's change allows) saturates:
+    /// such a triangle has spans of one pixel, where the gradient is never stepped, and its
+    /// start values stay within the vertex values' range by the clamp in [`Plane::at`].
+    pub fn new(b: &Basis, a: [i64; 3]) -> Plane {
+        let (da1, da2) = ((a[1] - a[0]) as i128, (a[2] - a[0]) as i128);
+        let (dx1, dx2) = ((b.x[1] - b.x[0]) as i128, (b.x[2] - b.x[0]) as i128);
+        let (dy1, dy2) = ((b.y[1] - b.y[0]) as i128, (b.y[2] - b.y[0]) as i128);
+        let area = b.area2 as i128;
+        // Products below 2^33 * 2^25; shifted by 8 + G = 32 they stay below 2^91.
+        let gx = ((da1 * dy2 - da2 * dy1) << (8 + G)) / area;
+        let gy = ((da2 * dx1 - da1 * dx2) << (8 + G)) / area;
+        let sat = |g: i128| g.clamp(i64::MIN as i128, i64::MAX as i128) as i64;
+        Plane { a0: a[0], x0: b.x[0], y0: b.y[0], gx: sat(gx), gy: sat(gy) }
+    }
+
+    /// The value at `(X, Y)` with `G` extra fraction bits.
+    #[inline]
+    pub fn at_fine(&self, x: i64, y: i64) -> i128 {
+        ((self.a0 as i128) << G)
+            + ((self.gx as i128 * (x - self.x0) as i128 + self.gy as i128 * (y - self.y0) as i128) >> 8)
+    }
+
+    /// The value at `(X, Y)`, rounded to the attribute's own bits and clamped to `[lo, hi]`.
+    #[inline]
+    pub fn at(&self, x: i64, y: i64, lo: i64, hi: i64) -> i64 {
+        let v = (self.at_fine(x, y) + (1 << (G - 1))) >> G;
+        v.clamp(lo as i128, hi as i128) as i64
+    }
+}

@@ -1,0 +1,95 @@
+//! The span interpolator: one stepper, generic over what it carries.
+//!
+//! A span starts from the exact plane-equation value at its first pixel centre (see
+//! [`super::plane`]); [`Linear`] then adds a constant per pixel, and [`Quadratic`] carries a
+//! second-order forward difference, for quantities such as `N.N` that are exactly quadratic
+//! along a scan line (two adds a pixel instead of three squares).
+
+/// Something a stepper can carry: fixed-point bits. Steps saturate: the values the shaders
+/// read are bounded by construction (points inside the triangle), and the one step taken
+/// past a span's last pixel must not overflow either.
+pub(crate) trait Accum: Copy {
+    fn sat_add(self, other: Self) -> Self;
+}
+impl Accum for i32 {
+    #[inline(always)]
+    fn sat_add(self, o: i32) -> i32 {
+        self.saturating_add(o)
+    }
+}
+impl Accum for i64 {
+    #[inline(always)]
+    fn sat_add(self, o: i64) -> i64 {
+        self.saturating_add(o)
+    }
+}
+
+/// `v, v + d, v + 2d, ...`
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct Linear<T> {
+    pub v: T,
+    pub d: T,
+}
+
+impl<T: Accum> Linear<T> {
+    /// Starts at `v`, steps by `d`.
+    #[inline(always)]
+    pub fn new(v: T, d: T) -> Self {
+        Linear { v, d }
+    }
+    /// Moves one pixel right.
+    #[inline(always)]
+    pub fn step(&mut self) {
+        self.v = self.v.sat_add(self.d);
+    }
+}
+
+/// A quadratic `q(k)` by forward differences: `q`, `d1 = q(k+1) - q(k)`, `d2` constant.
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct Quadratic<T> {
+    pub v: T,
+    pub d1: T,
+    pub d2: T,
+}
+
+impl<T: Accum> Quadratic<T> {
+    /// `q(0) = v`, `q(1) - q(0) = d1`, second difference `d2`.
+    #[inline(always)]
+    pub fn new(v: T, d1: T, d2: T) -> Self {
+        Quadratic { v, d1, d2 }
+    }
+    /// Moves one pixel right.
+    #[inline(always)]
+    pub fn step(&mut self) {
+        self.v = self.v.sat_add(self.d1);
+        self.d1 = self.d1.sat_add(self.d2);
+    }
+}
+
+/// The forward differences of `a(k) . b(k)` where `a(k) = a0 + k da` and `b(k) = b0 + k db`
+/// are linear 3-vectors: `q(0) = a0.b0`, `d1 = a0.db + da.b0 + da.db`, `d2 = 2 da.db`.
+///
+/// `a0`, `b0` are raw bits with `fa`, `fb` fraction bits, `da`, `db` the same with `G` more;
+/// the result has `fa + fb - shift` fraction bits. Products are formed in `i128`, once per span.
+pub(crate) fn dot_differences(
+    a0: &[i64; 3],
+    da: &[i64; 3],
+    b0: &[i64; 3],
+    db: &[i64; 3],
+    shift: u32,
+) -> Quadratic<i64> {
+    use super::plane::G;
+    let dot = |x: &[i64; 3], y: &[i64; 3]| -> i128 {
+        (0..3).map(|i| x[i] as i128 * y[i] as i128).sum()
+    };
+    let round = |v: i128, s: u32| -> i64 {
+        let r = if s == 0 { v } else { (v + (1i128 << (s - 1))) >> s };
+        r.clamp(i64::MIN as i128, i64::MAX as i128) as i64
+    };
+    let q0 = round(dot(a0, b0), shift);
+    // Cross terms carry G extra bits, the square term 2G.
+    let cross = ((dot(a0, db) + dot(da, b0)) << G) + dot(da, db);
+    let d1 = round(cross, shift + 2 * G);
+    let d2 = round(2 * dot(da, db), shift + 2 * G);
+    Quadratic::new(q0, d1, d2)
+}

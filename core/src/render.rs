@@ -1,0 +1,320 @@
+//! The draw call: per-object constants, then per triangle transform, clip, cull, project,
+//! set up, and scan into spans that are depth-tested, shaded and written.
+
+use crate::depth::DepthBuffer;
+use crate::frame::Frame;
+use crate::math::{cross, normalize, raw, Raw3};
+use crate::raster::clip::{clip, inside, Polygon};
+use crate::raster::plane::{Basis, Plane, G};
+use crate::raster::span::Linear;
+use crate::raster::{scan, SpanSink};
+use crate::scene::Object;
+use crate::shade::{
+    Compensations, ConstantShader, Drawn, GouraudShader, Lighting, PhongExact, PhongFast, Shader,
+    Shading, Source,
+};
+use crate::stats::Stats;
+use crate::target::{PixelFormat, SpanTarget};
+use crate::trace::{NoTrace, Trace, TriangleTrace};
+use crate::vertex::{clip_planes, project, ObjectConsts};
+
+mod sealed {
+    pub trait Sealed {}
+}
+
+/// An accuracy tier, chosen at compile time: [`Exact`] or [`Fast`].
+pub trait Tier: sealed::Sealed {
+    /// True for the exact tier.
+    const EXACT: bool;
+}
+
+/// Within 1 LSB of f64 at 8 bits for every exponent up to 256; 64-bit products.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Exact;
+/// Every per-pixel product fits 32 bits (orthographic Phong); within 1 LSB up to exponent 16.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Fast;
+impl sealed::Sealed for Exact {}
+impl sealed::Sealed for Fast {}
+impl Tier for Exact {
+    const EXACT: bool = true;
+}
+impl Tier for Fast {
+    const EXACT: bool = false;
+}
+
+/// Why a draw was refused (nothing is drawn).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum DrawError {
+    /// This triangle names a vertex past the end of `positions`.
+    IndexOutOfRange {
+        /// The triangle's index.
+        triangle: usize,
+    },
+    /// Gouraud and Phong need one normal per position.
+    MissingNormals,
+    /// The target or the depth buffer is not the frame's size.
+    SizeMismatch,
+    /// The compensation tables' code depths are not the pixel format's.
+    CompensationMismatch,
+}
+
+/// A target, its optional depth buffer and compensation tables, and the draw statistics.
+pub struct Canvas<'a, F: PixelFormat, T: SpanTarget<F>> {
+    /// Where pixels go.
+    pub target: T,
+    /// The depth buffer; `None` skips all depth work (fine for one convex object).
+    pub depth: Option<DepthBuffer<'a>>,
+    /// Counters of what was drawn and skipped.
+    pub stats: Stats,
+    codes: Compensations<'a>,
+    _f: core::marker::PhantomData<F>,
+}
+
+impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
+    /// A canvas; the compensation tables must match `F`'s code depths.
+    pub fn new(target: T, codes: Compensations<'a>, depth: Option<DepthBuffer<'a>>) -> Result<Self, DrawError> {
+        if !codes.fits::<F>() {
+            return Err(DrawError::CompensationMismatch);
+        }
+        if let Some(d) = &depth {
+            if d.size() != target.size() {
+                return Err(DrawError::SizeMismatch);
+            }
+        }
+        Ok(Canvas { target, depth, stats: Stats::default(), codes, _f: core::marker::PhantomData })
+    }
+
+    /// Draws `object` with `shading` in tier `Ti`.
+    pub fn draw<Ti: Tier>(&mut self, frame: &Frame, object: &Object<'_>, shading: Shading) -> Result<(), DrawError> {
+        self.draw_traced::<Ti, NoTrace>(frame, object, shading, &mut NoTrace)
+    }
+
+    /// [`Canvas::draw`], reporting each drawn triangle and written pixel to `trace`.
+    pub fn draw_traced<Ti: Tier, Tr: Trace>(
+        &mut self,
+        frame: &Frame,
+        object: &Object<'_>,
+        shading: Shading,
+        trace: &mut Tr,
+    ) -> Result<(), DrawError> {
+        if self.target.size() != frame.size() {
+            return Err(DrawError::SizeMismatch);
+        }
+        let mesh = &object.mesh;
+        let n = mesh.positions.len();
+        if let Some(t) = mesh.triangles.iter().position(|t| t.iter().any(|&i| i as usize >= n)) {
+            return Err(DrawError::IndexOutOfRange { triangle: t });
+        }
+        let smooth = matches!(shading, Shading::Gouraud | Shading::Phong);
+        if smooth && mesh.normals.len() < n {
+            return Err(DrawError::MissingNormals);
+        }
+        let codes = self.codes;
+        let lighting = Lighting::new::<F>(frame, object.material, shading == Shading::Warnock);
+        let persp = frame.is_perspective();
+        use crate::shade::lighting_spec as spec;
+        let ctx = Ctx { frame, object, smooth, trace };
+        match shading {
+            Shading::Faceted | Shading::Warnock => {
+                let warnock = shading == Shading::Warnock;
+                self.run(ctx, ConstantShader::<F>::new(frame, lighting, codes, warnock))
+            }
+            Shading::Gouraud => self.run(ctx, GouraudShader::<F>::new(frame, lighting, codes)),
+            Shading::Phong => {
+                let s = spec(&lighting);
+                if Ti::EXACT || persp {
+                    match (persp, s) {
+                        (false, 0) => self.run(ctx, PhongExact::<F, false, 0>::new(lighting, codes)),
+                        (false, 1) => self.run(ctx, PhongExact::<F, false, 1>::new(lighting, codes)),
+                        (false, _) => self.run(ctx, PhongExact::<F, false, 2>::new(lighting, codes)),
+                        (true, 0) => self.run(ctx, PhongExact::<F, true, 0>::new(lighting, codes)),
+                        (true, 1) => self.run(ctx, PhongExact::<F, true, 1>::new(lighting, codes)),
+                        (true, _) => self.run(ctx, PhongExact::<F, true, 2>::new(lighting, codes)),
+                    }
+                } else {
+                    let pow = &object.material.pow;
+                    match s {
+                        0 => self.run(ctx, PhongFast::<F, 0>::new(&lighting, pow, codes)),
+                        1 => self.run(ctx, PhongFast::<F, 1>::new(&lighting, pow, codes)),
+                        _ => self.run(ctx, PhongFast::<F, 2>::new(&lighting, pow, codes)),
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+
+    fn run<Sh: Shader<F>, Tr: Trace>(&mut self, ctx: Ctx<'_, '_, Tr>, mut shader: Sh) {
+        let Ctx { frame, object, smooth, trace } = ctx;
+        let consts = ObjectConsts::new(frame, &object.transform);
+        let (planes, n_planes) = clip_planes(frame);
+        let mesh = &object.mesh;
+        let (w, h) = (frame.width, frame.height);
+        for (t, tri) in mesh.triangles.iter().enumerate() {
+            self.stats.triangles += 1;
+            let pos = tri.map(|i| consts.position(&mesh.positions[i as usize]));
+            let mut poly = Polygon::triangle(pos);
+            let mut was_clipped = false;
+            for pl in &planes[..n_planes] {
+                if !inside(&poly, pl) {
+                    poly = clip(&poly, pl);
+                    was_clipped = true;
+                    if poly.n < 3 {
+                        break;
+                    }
+                }
+            }
+            if poly.n < 3 {
+                self.stats.culled_offscreen += 1;
+                continue;
+            }
+            self.stats.clipped += was_clipped as u32;
+            let mut sx = [0i64; 8];
+            let mut sy = [0i64; 8];
+            let mut sd = [0i64; 8];
+            for i in 0..poly.n {
+                let p = project(frame, &poly.v[i].pos);
+                (sx[i], sy[i], sd[i]) = (p.x, p.y, p.depth);
+            }
+            let (minx, maxx) = (sx[..poly.n].iter().min(), sx[..poly.n].iter().max());
+            let (miny, maxy) = (sy[..poly.n].iter().min(), sy[..poly.n].iter().max());
+            if let (Some(&x0), Some(&x1), Some(&y0), Some(&y1)) = (minx, maxx, miny, maxy) {
+                if x1 < 0 || y1 < 0 || x0 >= (w as i64) << 8 || y0 >= (h as i64) << 8 {
+                    self.stats.culled_offscreen += 1;
+                    continue;
+                }
+            }
+            // Orientation of the whole polygon (its pieces share it): clockwise on screen
+            // (positive area with y down) is front-facing.
+            let area: i128 = (1..poly.n - 1)
+                .map(|i| Basis::new([sx[0], sx[i], sx[i + 1]], [sy[0], sy[i], sy[i + 1]]).area2 as i128)
+                .sum();
+            if area == 0 {
+                self.stats.degenerate += 1;
+                continue;
+            }
+            let back = area < 0;
+            if back && !object.two_sided {
+                self.stats.culled_back += 1;
+                continue;
+            }
+            let flip = |v: Raw3| if back { v.map(|c| -c) } else { v };
+            let normals = if smooth {
+                tri.map(|i| flip(consts.normal(&mesh.normals[i as usize])))
+            } else {
+                [[0; 3]; 3]
+            };
+            let e1 = core::array::from_fn(|i| pos[1][i] - pos[0][i]);
+            let e2 = core::array::from_fn(|i| pos[2][i] - pos[0][i]);
+            let face = if smooth { [0; 3] } else { flip(raw(&normalize(cross_wide(e1, e2)))) };
+            shader.source(&Source { pos, normals, face });
+            for i in 1..poly.n - 1 {
+                let k = [0, i, i + 1];
+                let basis = Basis::new(k.map(|j| sx[j]), k.map(|j| sy[j]));
+                if basis.area2 == 0 {
+                    continue;
+                }
+                let d = Drawn { basis, w: k.map(|j| poly.v[j].w), pos: k.map(|j| poly.v[j].pos) };
+                shader.setup(&d);
+                trace.triangle(&TriangleTrace {
+                    triangle: t as u32,
+                    corners: *tri,
+                    screen: k.map(|j| [sx[j] as i32, sy[j] as i32]),
+                    weights: d.w,
+                    back_facing: back,
+                });
+                self.stats.drawn += 1;
+                let depth = Plane::new(&basis, k.map(|j| sd[j]));
+                let mut fill = Fill {
+                    shader: &mut shader,
+                    target: &mut self.target,
+                    depth: self.depth.as_mut(),
+                    depth_plane: depth,
+                    stats: &mut self.stats,
+                    trace,
+                    _f: core::marker::PhantomData,
+                };
+                scan(&basis, w, h, &mut fill);
+            }
+        }
+    }
+}
+
+/// The cross product of two view-space edge vectors (Q.16, below 2^40 after clipping).
+fn cross_wide(a: [i64; 3], b: [i64; 3]) -> [i128; 3] {
+    // Bring both below 2^31 first, as `cross` needs; the direction is unchanged.
+    let big = a.iter().chain(b.iter()).map(|c| c.unsigned_abs()).max().unwrap_or(0);
+    let s = (64 - big.leading_zeros()).saturating_sub(31);
+    cross(a.map(|c| c >> s), b.map(|c| c >> s))
+}
+
+struct Ctx<'f, 't, Tr> {
+    frame: &'f Frame,
+    object: &'f Object<'f>,
+    smooth: bool,
+    trace: &'t mut Tr,
+}
+
+/// The span consumer: depth test, shading, writing.
+struct Fill<'x, 'a, F: PixelFormat, T, Sh, Tr> {
+    shader: &'x mut Sh,
+    target: &'x mut T,
+    depth: Option<&'x mut DepthBuffer<'a>>,
+    depth_plane: Plane,
+    stats: &'x mut Stats,
+    trace: &'x mut Tr,
+    _f: core::marker::PhantomData<F>,
+}
+
+impl<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, Tr: Trace> Fill<'_, '_, F, T, Sh, Tr> {
+    #[inline]
+    fn emit(&mut self, y: i32, x0: i32, x1: i32) {
+        self.stats.spans += 1;
+        self.stats.pixels += (x1 - x0) as u32;
+        self.shader.begin(x0, y);
+        let shader = &mut *self.shader;
+        self.target.fill_span(x0 as u16, y as u16, (x1 - x0) as u16, || shader.next());
+        for x in x0..x1 {
+            self.trace.pixel(x as u16, y as u16);
+        }
+    }
+}
+
+impl<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, Tr: Trace> SpanSink for Fill<'_, '_, F, T, Sh, Tr> {
+    fn span(&mut self, y: i32, x0: i32, x1: i32) {
+        let Some(depth) = self.depth.take() else {
+            self.emit(y, x0, x1);
+            return;
+        };
+        // Depth first, a whole span at a time: each visible run is then shaded from its
+        // own exact start, so hidden pixels cost a compare and no shading.
+        let p = &self.depth_plane;
+        let (px, py) = ((x0 as i64) * 256 + 128, (y as i64) * 256 + 128);
+        let start = p.at_fine(px, py).clamp(0, (u16::MAX as i128) << (16 + G)) as i64;
+        let mut z = Linear::new(start, p.gx);
+        let row = depth.row(y);
+        let mut x = x0;
+        while x < x1 {
+            while x < x1 && (z.v >> (16 + G)).clamp(0, 65535) as u16 >= row[x as usize] {
+                z.step();
+                x += 1;
+                self.stats.hidden += 1;
+            }
+            let run = x;
+            while x < x1 {
+                let d = (z.v >> (16 + G)).clamp(0, 65535) as u16;
+                if d >= row[x as usize] {
+                    break;
+                }
+                row[x as usize] = d;
+                z.step();
+                x += 1;
+            }
+            if x > run {
+                self.emit(y, run, x);
+            }
+        }
+        self.depth = Some(depth);
+    }
+}

@@ -1,0 +1,104 @@
+//! Materials: Phong's `Cp`, `W(i)` and `n`, with the thesis' values as presets.
+
+use crate::format::Ratio;
+use crate::rom::pow::PowTable;
+
+/// The reflection curve `W(i)`, the ratio of specular to incident light as a function of the
+/// incident angle `i` (thesis section IV.3 and appendix II).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum Reflectance {
+    /// `W(i) = W`.
+    #[default]
+    Constant,
+    /// `W(i) = W + (1 - W)(1 - cos i)^5` (Schlick's approximation of Fresnel's curve, which
+    /// rises toward grazing incidence as the thesis' chapter III describes).
+    Fresnel,
+}
+
+/// A material: `S = Cp (cos i + d) + W(i) cos^n s` per channel.
+///
+/// Build it with [`Material::new`] (or a preset), which also builds the fast tier's power
+/// table once, as the thesis computes its per-frame constants once.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Material {
+    /// `Cp` per channel, 0..=1.
+    pub color: [Ratio; 3],
+    /// `W`, 0..=1.
+    pub specular: Ratio,
+    /// `n`, 1..=1024.
+    pub exponent: u16,
+    /// The reflection curve.
+    pub reflectance: Reflectance,
+    /// `x^n` over the highlight's range, for the fast tier (built from `exponent`).
+    pub(crate) pow: PowTable,
+}
+
+impl Material {
+    /// A material; `exponent` is clamped to 1..=1024, `color` and `specular` to 0..=1.
+    pub fn new(color: [Ratio; 3], specular: Ratio, exponent: u16, reflectance: Reflectance) -> Self {
+        let exponent = exponent.clamp(1, 1024);
+        Material {
+            color: color.map(|c| c.min(Ratio::ONE)),
+            specular: specular.min(Ratio::ONE),
+            exponent,
+            reflectance,
+            pow: PowTable::new(exponent as u32),
+        }
+    }
+
+    /// A gray material of reflectance `cp`.
+    pub fn gray(cp: Ratio, specular: Ratio, exponent: u16) -> Self {
+        Material::new([cp; 3], specular, exponent, Reflectance::Constant)
+    }
+
+    /// Flat white paint (section IV.4): `Cp` 0.8 (Luckiesh's white), `W` 0.1, `n` 2.
+    pub fn flat_white_paint() -> Self {
+        Material::gray(LUCKIESH_WHITE, Ratio::lit("0.1"), 2)
+    }
+
+    /// The diffuse material of the thesis' illustrations (appendix II): `W` 0.2, `n` 2.
+    pub fn diffuse(cp: Ratio) -> Self {
+        Material::gray(cp, Ratio::lit("0.2"), 2)
+    }
+
+    /// Aluminium (section IV.4): `W` 0.6, `n` 4.
+    pub fn aluminium() -> Self {
+        Material::gray(Ratio::lit("0.6"), Ratio::lit("0.6"), 4)
+    }
+
+    /// Polished metal (appendix II): `W` 0.6 to 0.8 and `n` 5 or 6; this preset takes 0.7, 6.
+    pub fn polished_metal() -> Self {
+        Material::gray(Ratio::lit("0.5"), Ratio::lit("0.7"), 6)
+    }
+
+    /// True when the specular term is zero everywhere, so shading can skip it.
+    pub fn is_matte(&self) -> bool {
+        self.specular == Ratio::ZERO && self.reflectance == Reflectance::Constant
+    }
+}
+
+impl Default for Material {
+    /// The contract's default: `Cp` 0.8 gray, `W` 0, `n` 1.
+    fn default() -> Self {
+        Material::gray(Ratio::lit("0.8"), Ratio::ZERO, 1)
+    }
+}
+
+/// Luckiesh's diffuse reflectances (thesis appendix II, after Luckiesh 1916): white.
+pub const LUCKIESH_WHITE: Ratio = Ratio::lit("0.80");
+/// Luckiesh: red-purple.
+pub const LUCKIESH_RED_PURPLE: Ratio = Ratio::lit("0.16");
+/// Luckiesh: red.
+pub const LUCKIESH_RED: Ratio = Ratio::lit("0.2");
+/// Luckiesh: orange.
+pub const LUCKIESH_ORANGE: Ratio = Ratio::lit("0.38");
+/// Luckiesh: yellow.
+pub const LUCKIESH_YELLOW: Ratio = Ratio::lit("0.60");
+/// Luckiesh: yellow-green.
+pub const LUCKIESH_YELLOW_GREEN: Ratio = Ratio::lit("0.46");
+/// Luckiesh: saturated green.
+pub const LUCKIESH_GREEN: Ratio = Ratio::lit("0.32");
+/// Luckiesh: blue.
+pub const LUCKIESH_BLUE: Ratio = Ratio::lit("0.23");
+/// Luckiesh: violet.
+pub const LUCKIESH_VIOLET: Ratio = Ratio::lit("0.14");

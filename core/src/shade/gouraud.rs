@@ -1,0 +1,76 @@
+//! Gouraud shading: the contract's shade at each vertex, clamped to 0..=1, interpolated
+//! linearly in screen space. The span loop steps one Q2.30 value per channel (2^-31 a step:
+//! a 4096-pixel span drifts by under 2^-19, far below an 8-bit code).
+
+use super::{encode, toward_eye, weigh, Compensations, Drawn, Lighting, Shader, Source};
+use crate::frame::{Frame, V_ORTHO};
+use crate::raster::plane::{Plane, G};
+use crate::raster::span::Linear;
+use crate::target::PixelFormat;
+
+pub(crate) struct GouraudShader<'a, F: PixelFormat> {
+    lighting: Lighting,
+    codes: Compensations<'a>,
+    perspective: bool,
+    /// Clamped vertex shades of the source triangle, Q2.30, per channel.
+    corner: [[i64; 3]; 3],
+    planes: [Plane; 3],
+    ch: [Linear<i32>; 3],
+    _f: core::marker::PhantomData<F>,
+}
+
+impl<'a, F: PixelFormat> GouraudShader<'a, F> {
+    pub fn new(frame: &Frame, lighting: Lighting, codes: Compensations<'a>) -> Self {
+        GouraudShader {
+            lighting,
+            codes,
+            perspective: frame.is_perspective(),
+            corner: [[0; 3]; 3],
+            planes: [Plane::default(); 3],
+            ch: [Linear::default(); 3],
+            _f: core::marker::PhantomData,
+        }
+    }
+}
+
+impl<F: PixelFormat> Shader<F> for GouraudShader<'_, F> {
+    fn source(&mut self, src: &Source) {
+        for k in 0..3 {
+            let v = if self.perspective { toward_eye(&src.pos[k]) } else { V_ORTHO };
+            let s = self.lighting.point(F::CHANNELS, &src.normals[k], &v);
+            for c in 0..3 {
+                // Clamp to 0..=1 (Q8.24), then widen to Q2.30 for stepping.
+                self.corner[c][k] = (s[c].min(1 << 24) as i64) << 6;
+            }
+        }
+    }
+
+    fn setup(&mut self, d: &Drawn) {
+        for c in 0..F::CHANNELS {
+            let a = core::array::from_fn(|j| weigh(&d.w[j], self.corner[c]));
+            self.planes[c] = Plane::new(&d.basis, a);
+        }
+    }
+
+    #[inline(always)]
+    fn begin(&mut self, x: i32, y: i32) {
+        let (px, py) = ((x as i64) * 256 + 128, (y as i64) * 256 + 128);
+        for c in 0..F::CHANNELS {
+            let p = &self.planes[c];
+            let v = p.at(px, py, 0, 1 << 30) as i32;
+            // A span of two or more pixels inside the triangle changes by at most 1.0 a pixel.
+            let d = (p.gx >> G).clamp(-(1 << 30), 1 << 30) as i32;
+            self.ch[c] = Linear::new(v, d);
+        }
+    }
+
+    #[inline(always)]
+    fn next(&mut self) -> F::Raw {
+        let mut s = [0u64; 3];
+        for c in 0..F::CHANNELS {
+            s[c] = (self.ch[c].v.max(0) >> 6) as u64;
+            self.ch[c].step();
+        }
+        encode::<F>(&self.codes, &s)
+    }
+}

@@ -1,0 +1,147 @@
+//! The shading models. One is chosen per draw ([`Shading`]); the per-pixel loops of each are
+//! monomorphised for the pixel format, the accuracy tier, the camera and the specular kind,
+//! so they hold no mode branches.
+//!
+//! The shading equation of the contract (thesis eq. 4.5):
+//! `S_c = Cp_c d + sum_l I_l (Cp_c max(0, N.L) + W(i) max(0, R.V)^n)`, specular only where
+//! `N.L > 0`. The reflected vector is never formed or interpolated: with `N` unit,
+//! `R.V = 2 (N.L)(N.V) - L.V`, which is Phong's light-frame construction of section IV.3
+//! (`Rz = 2 Zn^2 - 1`, `Rx = 2 Zn Xn`, `Ry = 2 Zn Yn`, then one dot product with the eye
+//! direction) written with `Zn = N.L` and `V` expressed in the light's frame.
+
+mod constant;
+mod gouraud;
+mod lighting;
+mod phong_exact;
+mod phong_fast;
+
+pub(crate) use constant::ConstantShader;
+pub(crate) use gouraud::GouraudShader;
+pub(crate) use lighting::Lighting;
+pub(crate) use phong_exact::PhongExact;
+pub(crate) use phong_fast::PhongFast;
+
+use crate::math::Raw3;
+use crate::raster::plane::Basis;
+use crate::rom::gamma::Compensation;
+use crate::target::PixelFormat;
+use crate::vertex::ViewPos;
+
+/// The four shading models of the contract.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum Shading {
+    /// One shade per triangle: its own normal, shaded at its centroid.
+    Faceted,
+    /// Warnock's model: the light at the eye, faceted normals, and a depth cue.
+    ///
+    /// `S_c = cue (Cp_c d + I (Cp_c max(0, N.V) + W(i) max(0, 2 (N.V)^2 - 1)^n))` with one
+    /// light of intensity `I` = the sum of the frame's light intensities (0 without lights),
+    /// `cos i = N.V`, and `cue = 1 - t / 2`, `t = clamp((dist - near) / (far - near), 0, 1)`,
+    /// `dist` the centroid's distance along the view axis and `[near, far]` the frame's
+    /// depth range: the nearest point of the scene at full intensity, the farthest at half.
+    Warnock,
+    /// Gouraud: the shade at each vertex, clamped, interpolated linearly in screen space.
+    Gouraud,
+    /// Phong: the vertex normals interpolated in screen space and renormalised per pixel.
+    #[default]
+    Phong,
+}
+
+/// The compensation tables for each channel of a pixel format (gray uses `r`).
+#[derive(Clone, Copy, Debug)]
+pub struct Compensations<'a> {
+    /// Red (or gray).
+    pub r: &'a Compensation,
+    /// Green.
+    pub g: &'a Compensation,
+    /// Blue.
+    pub b: &'a Compensation,
+}
+
+impl<'a> Compensations<'a> {
+    /// One table for every channel (rgb888, gray8).
+    pub fn uniform(c: &'a Compensation) -> Self {
+        Compensations { r: c, g: c, b: c }
+    }
+    /// Rgb565: 5-bit red and blue, 6-bit green.
+    pub fn rgb565(c5: &'a Compensation, c6: &'a Compensation) -> Self {
+        Compensations { r: c5, g: c6, b: c5 }
+    }
+    /// True when the tables' code depths are the format's.
+    pub fn fits<F: PixelFormat>(&self) -> bool {
+        let m = F::MAX_CODES;
+        self.r.max_code() == m[0]
+            && (F::CHANNELS == 1 || (self.g.max_code() == m[1] && self.b.max_code() == m[2]))
+    }
+    #[inline(always)]
+    pub(crate) fn get(&self, c: usize) -> &'a Compensation {
+        match c {
+            0 => self.r,
+            1 => self.g,
+            _ => self.b,
+        }
+    }
+}
+
+/// A source triangle, in view space, before clipping.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Source {
+    pub pos: [ViewPos; 3],
+    /// Unit vertex normals (negated for a back face drawn two-sided), Q2.30.
+    pub normals: [Raw3; 3],
+    /// The unit face normal (negated likewise), Q2.30.
+    pub face: Raw3,
+}
+
+/// A drawn (clipped, snapped) piece of a source triangle.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Drawn {
+    pub basis: Basis,
+    /// Each vertex's weights on the source corners, Q2.30.
+    pub w: [[i32; 3]; 3],
+    pub pos: [ViewPos; 3],
+}
+
+/// What every shading model provides to the span loop.
+pub(crate) trait Shader<F: PixelFormat> {
+    /// Once per source triangle.
+    fn source(&mut self, src: &Source);
+    /// Once per drawn piece.
+    fn setup(&mut self, d: &Drawn);
+    /// Positions at the centre of pixel `(x, y)`, from the exact plane values.
+    fn begin(&mut self, x: i32, y: i32);
+    /// The current pixel, then one pixel right.
+    fn next(&mut self) -> F::Raw;
+}
+
+/// Interpolates per-corner values with Q2.30 weights.
+#[inline]
+pub(crate) fn weigh(w: &[i32; 3], v: [i64; 3]) -> i64 {
+    let s: i128 = (0..3).map(|k| w[k] as i128 * v[k] as i128).sum();
+    ((s + (1 << 29)) >> 30) as i64
+}
+
+/// Luminance weights in Q.24 (0.2126, 0.7152, 0.0722), summing to exactly 2^24 so the
+/// specular term, which is the same in every channel, passes through unchanged.
+pub(crate) const LUMA: [u64; 3] = [3_566_836, 11_999_065, 1_211_315];
+
+/// Display codes of a shade `s` (Q8.24 per channel, unclamped): clamp, then the
+/// compensation table of each channel.
+#[inline(always)]
+pub(crate) fn encode<F: PixelFormat>(codes: &Compensations<'_>, s: &[u64; 3]) -> F::Raw {
+    let mut out = [0u8; 3];
+    for c in 0..F::CHANNELS {
+        out[c] = codes.get(c).code(s[c].min(u32::MAX as u64) as u32);
+    }
+    F::pack(out)
+}
+
+/// The unit vector toward the eye from view-space point `p` (perspective), Q2.30.
+pub(crate) fn toward_eye(p: &ViewPos) -> Raw3 {
+    crate::math::raw(&crate::math::normalize(p.map(|c| -(c as i128))))
+}
+
+/// The draw's specular kind as the `u8` the shaders' const parameter takes.
+pub(crate) fn lighting_spec(l: &Lighting) -> u8 {
+    l.spec as u8
+}

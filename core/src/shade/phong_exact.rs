@@ -1,0 +1,163 @@
+//! Phong shading, exact tier: 64-bit products where the error analysis needs them, so the
+//! result is within 1 LSB of f64 at 8 bits for every exponent up to 256.
+//!
+//! Per span, from the plane equations of the interpolated normal `N` (and for perspective
+//! the view-space position `P`), the scalars the shading needs are set up as steppers:
+//! `N.L` per light and `N.V` are linear along the span; `N.N` (and for perspective `N.P`,
+//! `P.P`) are exactly quadratic, stepped by forward differences. Per pixel: one even shift
+//! and the reciprocal-square-root table give `1/|N|`, which scales `N.L` and `N.V` (deferred
+//! normalisation: the unit normal is never formed), then `R.V = 2 (N.L)(N.V) - L.V`.
+
+use super::lighting::Lighting;
+use super::{encode, weigh, Compensations, Drawn, Shader, Source};
+use crate::frame::MAX_LIGHTS;
+use crate::math::normalise_shift;
+use crate::raster::plane::{Plane, G};
+use crate::raster::span::{dot_differences, Linear, Quadratic};
+use crate::rom::rsqrt::rsqrt;
+use crate::target::PixelFormat;
+
+/// Largest per-pixel step a span of two or more pixels can need: a unit-vector component
+/// changes by at most 2 across the triangle. Steps are clamped to it (with `G` extra bits).
+pub(crate) const NORMAL_STEP_LIMIT: i64 = 1 << (32 + G);
+/// The same for view-space positions (Q.16, up to 2^31 units apart after clipping).
+pub(crate) const POSITION_STEP_LIMIT: i64 = 1 << (38 + G);
+
+pub(crate) struct PhongExact<'a, F: PixelFormat, const PERSP: bool, const S: u8> {
+    pub(crate) lighting: Lighting,
+    codes: Compensations<'a>,
+    corner_n: [[i64; 3]; 3],
+    corner_p: [[i64; 3]; 3],
+    n_planes: [Plane; 3],
+    p_planes: [Plane; 3],
+    nn: Quadratic<i64>,
+    nl: [Linear<i64>; MAX_LIGHTS],
+    /// Orthographic: `N.V = Nz`, Q.60.
+    nv: Linear<i64>,
+    /// Perspective: `N.P` (Q.46), `P.P` (Q.32), `L.P` per light (Q.46).
+    np: Quadratic<i64>,
+    pp: Quadratic<i64>,
+    lp: [Linear<i64>; MAX_LIGHTS],
+    _f: core::marker::PhantomData<F>,
+}
+
+impl<'a, F: PixelFormat, const PERSP: bool, const S: u8> PhongExact<'a, F, PERSP, S> {
+    pub fn new(lighting: Lighting, codes: Compensations<'a>) -> Self {
+        PhongExact {
+            lighting,
+            codes,
+            corner_n: [[0; 3]; 3],
+            corner_p: [[0; 3]; 3],
+            n_planes: [Plane::default(); 3],
+            p_planes: [Plane::default(); 3],
+            nn: Quadratic::default(),
+            nl: [Linear::default(); MAX_LIGHTS],
+            nv: Linear::default(),
+            np: Quadratic::default(),
+            pp: Quadratic::default(),
+            lp: [Linear::default(); MAX_LIGHTS],
+            _f: core::marker::PhantomData,
+        }
+    }
+}
+
+/// Plane values and steps of three planes at a pixel centre.
+#[inline(always)]
+fn start(planes: &[Plane; 3], px: i64, py: i64, lim: i64, step_lim: i64) -> ([i64; 3], [i64; 3]) {
+    let v = core::array::from_fn(|i| planes[i].at(px, py, -lim, lim));
+    let d = core::array::from_fn(|i| planes[i].gx.clamp(-step_lim, step_lim));
+    (v, d)
+}
+
+/// `a . l` for a Q(f) vector and a Q2.30 direction, and the same for its step (G extra bits).
+#[inline(always)]
+fn dot_linear(v: &[i64; 3], d: &[i64; 3], l: &[i32; 3]) -> Linear<i64> {
+    let dot = |x: &[i64; 3]| -> i128 { (0..3).map(|i| x[i] as i128 * l[i] as i128).sum() };
+    let sat = |x: i128| x.clamp(i64::MIN as i128, i64::MAX as i128) as i64;
+    Linear::new(sat(dot(v)), sat(dot(d) >> G))
+}
+
+impl<F: PixelFormat, const PERSP: bool, const S: u8> Shader<F> for PhongExact<'_, F, PERSP, S> {
+    fn source(&mut self, src: &Source) {
+        for c in 0..3 {
+            self.corner_n[c] = core::array::from_fn(|k| src.normals[k][c] as i64);
+            self.corner_p[c] = core::array::from_fn(|k| src.pos[k][c]);
+        }
+    }
+
+    fn setup(&mut self, d: &Drawn) {
+        for c in 0..3 {
+            let n = core::array::from_fn(|j| weigh(&d.w[j], self.corner_n[c]));
+            self.n_planes[c] = Plane::new(&d.basis, n);
+            if PERSP {
+                let p = core::array::from_fn(|j| d.pos[j][c]);
+                self.p_planes[c] = Plane::new(&d.basis, p);
+            }
+        }
+    }
+
+    #[inline]
+    fn begin(&mut self, x: i32, y: i32) {
+        let (px, py) = ((x as i64) * 256 + 128, (y as i64) * 256 + 128);
+        let (n0, dn) = start(&self.n_planes, px, py, 1 << 31, NORMAL_STEP_LIMIT);
+        self.nn = dot_differences(&n0, &dn, &n0, &dn, 0);
+        for k in 0..self.lighting.n {
+            self.nl[k] = dot_linear(&n0, &dn, &self.lighting.dir[k]);
+        }
+        if PERSP {
+            let (p0, dp) = start(&self.p_planes, px, py, 1 << 46, POSITION_STEP_LIMIT);
+            self.np = dot_differences(&n0, &dn, &p0, &dp, 0);
+            self.pp = dot_differences(&p0, &dp, &p0, &dp, 0);
+            for k in 0..self.lighting.n {
+                self.lp[k] = dot_linear(&p0, &dp, &self.lighting.dir[k]);
+            }
+        } else {
+            self.nv = Linear::new(n0[2] << 30, (((dn[2] as i128) << 30) >> G) as i64);
+        }
+    }
+
+    #[inline]
+    fn next(&mut self) -> F::Raw {
+        let l = &self.lighting;
+        let mut s = l.ambient;
+        let nn = self.nn.v;
+        if nn > 0 {
+            let (m, half) = normalise_shift(nn as u64);
+            let r = rsqrt(m) as i64;
+            // x / |N| in Q2.30 = ((x >> (15 + half)) * r) >> 30 for x in Q.60 (see math.rs).
+            let sh = (half + 15) as u32;
+            let unit = |x: i64| ((x >> sh) * r) >> 30;
+            let (nv, pinv) = if PERSP {
+                let pp = self.pp.v.max(1) as u64;
+                let (mp, hp) = normalise_shift(pp);
+                let rp = rsqrt(mp) as i128;
+                let cv = -((self.np.v as i128 * r as i128 * rp) >> (60 + half + hp));
+                (cv as i64, (rp, hp))
+            } else {
+                (unit(self.nv.v), (0, 0))
+            };
+            for k in 0..l.n {
+                let lv = if PERSP {
+                    (-((self.lp[k].v as i128 * pinv.0) >> (45 + pinv.1))) as i64
+                } else {
+                    l.lv[k] as i64
+                };
+                l.add_light::<S>(F::CHANNELS, &mut s, k, unit(self.nl[k].v), nv, lv);
+            }
+        }
+        self.nn.step();
+        for k in 0..l.n {
+            self.nl[k].step();
+        }
+        if PERSP {
+            self.np.step();
+            self.pp.step();
+            for k in 0..l.n {
+                self.lp[k].step();
+            }
+        } else {
+            self.nv.step();
+        }
+        encode::<F>(&self.codes, &s)
+    }
+}

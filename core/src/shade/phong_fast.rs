@@ -1,0 +1,164 @@
+//! Phong shading, fast tier: every per-pixel product fits 32 bits (one `muls` on
+//! Cortex-M0), for the orthographic camera (the thesis' eye at infinity; a perspective draw
+//! in the fast tier uses the exact tier's loop, whose view vector needs 64-bit products).
+//!
+//! The steppers are the exact tier's (`N.N` by forward differences in 64-bit adds, which
+//! cost no multiply); the per-pixel arithmetic works in Q1.15: the table-only reciprocal
+//! square root, the material's own power table, intensities in Q.14. Within 1 LSB of f64 at
+//! 8 bits for exponents up to 16; see the error budgets for beyond.
+
+use super::lighting::{Lighting, Spec};
+use super::phong_exact::NORMAL_STEP_LIMIT;
+use super::{encode, weigh, Compensations, Drawn, Shader, Source};
+use crate::frame::MAX_LIGHTS;
+use crate::math::normalise_shift;
+use crate::raster::plane::{Plane, G};
+use crate::raster::span::{dot_differences, Linear, Quadratic};
+use crate::rom::pow::PowTable;
+use crate::rom::reflect::fresnel5_fast;
+use crate::rom::rsqrt::rsqrt_fast;
+use crate::target::PixelFormat;
+
+/// Q.14 intensities saturate below 4.0 so that a Q.14 constant times a Q1.15 cosine stays
+/// below 2^31.
+const Q14_MAX: u32 = (1 << 16) - 1;
+
+pub(crate) struct PhongFast<'a, F: PixelFormat, const S: u8> {
+    codes: Compensations<'a>,
+    pow: &'a PowTable,
+    n: usize,
+    dir: [[i32; 3]; MAX_LIGHTS],
+    di: [[u32; 3]; MAX_LIGHTS],
+    wi: [u32; MAX_LIGHTS],
+    wi1: [u32; MAX_LIGHTS],
+    lv: [i32; MAX_LIGHTS],
+    ambient: [u32; 3],
+    corner_n: [[i64; 3]; 3],
+    planes: [Plane; 3],
+    nn: Quadratic<i64>,
+    nl: [Linear<i32>; MAX_LIGHTS],
+    nv: Linear<i32>,
+    _f: core::marker::PhantomData<F>,
+}
+
+fn q14(x: u64) -> u32 {
+    (x >> 10).min(Q14_MAX as u64) as u32
+}
+
+impl<'a, F: PixelFormat, const S: u8> PhongFast<'a, F, S> {
+    pub fn new(l: &Lighting, pow: &'a PowTable, codes: Compensations<'a>) -> Self {
+        PhongFast {
+            codes,
+            pow,
+            n: l.n,
+            dir: l.dir,
+            di: l.di.map(|d| d.map(q14)),
+            wi: l.wi.map(q14),
+            wi1: l.wi1.map(q14),
+            lv: l.lv.map(|v| v >> 15),
+            ambient: l.ambient.map(|a| (a >> 10).min(1 << 20) as u32),
+            corner_n: [[0; 3]; 3],
+            planes: [Plane::default(); 3],
+            nn: Quadratic::default(),
+            nl: [Linear::default(); MAX_LIGHTS],
+            nv: Linear::default(),
+            _f: core::marker::PhantomData,
+        }
+    }
+}
+
+impl<F: PixelFormat, const S: u8> Shader<F> for PhongFast<'_, F, S> {
+    fn source(&mut self, src: &Source) {
+        for c in 0..3 {
+            self.corner_n[c] = core::array::from_fn(|k| src.normals[k][c] as i64);
+        }
+    }
+
+    fn setup(&mut self, d: &Drawn) {
+        for c in 0..3 {
+            let n = core::array::from_fn(|j| weigh(&d.w[j], self.corner_n[c]));
+            self.planes[c] = Plane::new(&d.basis, n);
+        }
+    }
+
+    #[inline]
+    fn begin(&mut self, x: i32, y: i32) {
+        let (px, py) = ((x as i64) * 256 + 128, (y as i64) * 256 + 128);
+        let n0: [i64; 3] = core::array::from_fn(|i| self.planes[i].at(px, py, -(1 << 31), 1 << 31));
+        let dn: [i64; 3] = core::array::from_fn(|i| {
+            self.planes[i].gx.clamp(-NORMAL_STEP_LIMIT, NORMAL_STEP_LIMIT)
+        });
+        self.nn = dot_differences(&n0, &dn, &n0, &dn, 0);
+        let sat = |x: i128| x.clamp(i32::MIN as i128, i32::MAX as i128) as i32;
+        for k in 0..self.n {
+            let l = &self.dir[k];
+            let v: i128 = (0..3).map(|i| n0[i] as i128 * l[i] as i128).sum();
+            let d: i128 = (0..3).map(|i| dn[i] as i128 * l[i] as i128).sum();
+            self.nl[k] = Linear::new(sat(v >> 30), sat(d >> (30 + G)));
+        }
+        self.nv = Linear::new(sat(n0[2] as i128), sat((dn[2] >> G) as i128));
+    }
+
+    #[inline]
+    fn next(&mut self) -> F::Raw {
+        let mut s = self.ambient;
+        let nn = self.nn.v;
+        // |N| in [0.707, 1.41): N.N in Q.60 is in [2^59, 2^61), the table's domain after one
+        // fixed shift. Only normals interpolated across more than 90 degrees leave it.
+        let (m, up) = if (1 << 59) <= nn && nn < (1 << 61) {
+            ((nn >> 46) as u32, 0)
+        } else if nn > 0 {
+            let (m30, half) = normalise_shift(nn as u64);
+            (m30 >> 16, 15 - half)
+        } else {
+            (0, 0)
+        };
+        if m != 0 {
+            let r = rsqrt_fast(m) as i32;
+            // x / |N| in Q1.15 for x in Q.30: (x >> 15) * r >> 14, times 2^up.
+            let unit = |x: i32| -> i32 {
+                if up == 0 {
+                    ((x >> 15) * r) >> 14
+                } else {
+                    let x = x as i64;
+                    let xs = if up <= 15 { x >> (15 - up) } else { x << (up - 15).min(30) };
+                    ((xs.clamp(-(1 << 16), 1 << 16) * r as i64) >> 14) as i32
+                }
+            };
+            let cv = unit(self.nv.v).clamp(-(1 << 15), 1 << 15);
+            for k in 0..self.n {
+                let ci = unit(self.nl[k].v).min(1 << 15);
+                if ci <= 0 {
+                    continue;
+                }
+                for c in 0..F::CHANNELS {
+                    s[c] += (self.di[k][c] * ci as u32) >> 15;
+                }
+                if S == Spec::None as u8 {
+                    continue;
+                }
+                let rv = ((ci * cv) >> 14) - self.lv[k];
+                if rv <= 0 {
+                    continue;
+                }
+                let p = self.pow.eval(rv.min(1 << 15) as u32);
+                let w = if S == Spec::Fresnel as u8 {
+                    self.wi[k] + ((self.wi1[k] * fresnel5_fast(ci as u32)) >> 15)
+                } else {
+                    self.wi[k]
+                };
+                let t = (w.min(Q14_MAX) * p) >> 15;
+                for sc in s.iter_mut().take(F::CHANNELS) {
+                    *sc += t;
+                }
+            }
+        }
+        self.nn.step();
+        for k in 0..self.n {
+            self.nl[k].step();
+        }
+        self.nv.step();
+        let s64 = [(s[0] as u64) << 10, (s[1] as u64) << 10, (s[2] as u64) << 10];
+        encode::<F>(&self.codes, &s64)
+    }
+}

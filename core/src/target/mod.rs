@@ -1,0 +1,162 @@
+//! Where pixels go: the pixel formats, the crate's own framebuffer (direct row writes), and
+//! any `embedded-graphics` [`DrawTarget`](embedded_graphics_core::draw_target::DrawTarget)
+//! (one `fill_contiguous` per span, what display drivers such as `mipidsi` stream best).
+
+mod draw_target;
+mod framebuffer;
+
+pub use draw_target::DisplayTarget;
+pub use framebuffer::Framebuffer;
+
+use embedded_graphics_core::pixelcolor::{Gray8 as EgGray8, Rgb565 as EgRgb565, Rgb888 as EgRgb888};
+use embedded_graphics_core::pixelcolor::PixelColor;
+
+/// A pixel format: how many channels are shaded, their display-code depths, and how codes
+/// are packed and stored.
+pub trait PixelFormat {
+    /// A packed pixel.
+    type Raw: Copy + Default + PartialEq + core::fmt::Debug;
+    /// The embedded-graphics colour type it converts to.
+    type Color: PixelColor;
+    /// Channels shaded per pixel: 3, or 1 for gray (luminance is shaded directly).
+    const CHANNELS: usize;
+    /// Largest display code per channel (`M` of the contract); gray uses the first.
+    const MAX_CODES: [u8; 3];
+    /// Bytes per pixel in a framebuffer.
+    const BYTES: usize;
+    /// Packs display codes (gray: `codes[0]`).
+    fn pack(codes: [u8; 3]) -> Self::Raw;
+    /// Unpacks to display codes (gray: all three equal).
+    fn unpack(raw: Self::Raw) -> [u8; 3];
+    /// Stores a pixel into `BYTES` bytes.
+    fn store(raw: Self::Raw, out: &mut [u8]);
+    /// Loads a pixel from `BYTES` bytes.
+    fn load(bytes: &[u8]) -> Self::Raw;
+    /// The embedded-graphics colour.
+    fn color(raw: Self::Raw) -> Self::Color;
+    /// The packed form of a contract background (8-bit codes; rgb565 keeps the top bits).
+    fn background(rgb: [u8; 3]) -> Self::Raw;
+}
+
+/// 16-bit 5/6/5, stored big-endian: what SPI panels such as the ST7789 expect on the wire.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Rgb565Be;
+/// 16-bit 5/6/5, stored little-endian (native on Cortex-M).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Rgb565Le;
+/// 24-bit 8/8/8.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Rgb888;
+/// 8-bit luminance (`0.2126 R + 0.7152 G + 0.0722 B` of the unclamped shade).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Gray8;
+
+#[inline(always)]
+const fn pack565(c: [u8; 3]) -> u16 {
+    ((c[0] as u16) << 11) | ((c[1] as u16) << 5) | c[2] as u16
+}
+
+#[inline(always)]
+const fn unpack565(v: u16) -> [u8; 3] {
+    [(v >> 11) as u8, ((v >> 5) & 63) as u8, (v & 31) as u8]
+}
+
+macro_rules! rgb565 {
+    ($t:ty, $to:ident, $from:ident) => {
+        impl PixelFormat for $t {
+            type Raw = u16;
+            type Color = EgRgb565;
+            const CHANNELS: usize = 3;
+            const MAX_CODES: [u8; 3] = [31, 63, 31];
+            const BYTES: usize = 2;
+            #[inline(always)]
+            fn pack(codes: [u8; 3]) -> u16 {
+                pack565(codes)
+            }
+            fn unpack(raw: u16) -> [u8; 3] {
+                unpack565(raw)
+            }
+            #[inline(always)]
+            fn store(raw: u16, out: &mut [u8]) {
+                out[..2].copy_from_slice(&raw.$to());
+            }
+            fn load(b: &[u8]) -> u16 {
+                u16::$from([b[0], b[1]])
+            }
+            fn color(raw: u16) -> EgRgb565 {
+                let c = unpack565(raw);
+                EgRgb565::new(c[0], c[1], c[2])
+            }
+            fn background(rgb: [u8; 3]) -> u16 {
+                pack565([rgb[0] >> 3, rgb[1] >> 2, rgb[2] >> 3])
+            }
+        }
+    };
+}
+rgb565!(Rgb565Be, to_be_bytes, from_be_bytes);
+rgb565!(Rgb565Le, to_le_bytes, from_le_bytes);
+
+impl PixelFormat for Rgb888 {
+    type Raw = [u8; 3];
+    type Color = EgRgb888;
+    const CHANNELS: usize = 3;
+    const MAX_CODES: [u8; 3] = [255; 3];
+    const BYTES: usize = 3;
+    #[inline(always)]
+    fn pack(codes: [u8; 3]) -> [u8; 3] {
+        codes
+    }
+    fn unpack(raw: [u8; 3]) -> [u8; 3] {
+        raw
+    }
+    #[inline(always)]
+    fn store(raw: [u8; 3], out: &mut [u8]) {
+        out[..3].copy_from_slice(&raw);
+    }
+    fn load(b: &[u8]) -> [u8; 3] {
+        [b[0], b[1], b[2]]
+    }
+    fn color(raw: [u8; 3]) -> EgRgb888 {
+        EgRgb888::new(raw[0], raw[1], raw[2])
+    }
+    fn background(rgb: [u8; 3]) -> [u8; 3] {
+        rgb
+    }
+}
+
+impl PixelFormat for Gray8 {
+    type Raw = u8;
+    type Color = EgGray8;
+    const CHANNELS: usize = 1;
+    const MAX_CODES: [u8; 3] = [255; 3];
+    const BYTES: usize = 1;
+    #[inline(always)]
+    fn pack(codes: [u8; 3]) -> u8 {
+        codes[0]
+    }
+    fn unpack(raw: u8) -> [u8; 3] {
+        [raw; 3]
+    }
+    #[inline(always)]
+    fn store(raw: u8, out: &mut [u8]) {
+        out[0] = raw;
+    }
+    fn load(b: &[u8]) -> u8 {
+        b[0]
+    }
+    fn color(raw: u8) -> EgGray8 {
+        EgGray8::new(raw)
+    }
+    fn background(rgb: [u8; 3]) -> u8 {
+        rgb[0]
+    }
+}
+
+/// Something spans can be written to. One required method, like `DrawTarget`.
+pub trait SpanTarget<F: PixelFormat> {
+    /// Width and height in pixels.
+    fn size(&self) -> (u16, u16);
+    /// Writes `len` pixels of line `y` from `x` on, left to right, taking each from `shade`.
+    /// The span lies inside [`SpanTarget::size`].
+    fn fill_span<S: FnMut() -> F::Raw>(&mut self, x: u16, y: u16, len: u16, shade: S);
+}

@@ -1,0 +1,150 @@
+//! Per-object constants and the per-vertex stage: object space to view space, vertex normals
+//! to view space by the inverse transpose, projection to the sub-pixel screen grid.
+
+use crate::format::{Point, UnitVec, SCREEN_LIMIT, SUBPIXEL_BITS};
+use crate::frame::{Frame, Proj};
+use crate::math::{mat_mul, normalize, raw, Mat3, Raw3};
+use crate::scene::Transform;
+
+/// A vertex in view space, Q.16 per component (can exceed `i32` far from the eye).
+pub(crate) type ViewPos = [i64; 3];
+
+/// A projected vertex: screen position in 1/256 px (y down) and depth in Q16.16 of the
+/// depth buffer's `u16` scale (0 nearest).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct ScreenPos {
+    pub x: i64,
+    pub y: i64,
+    pub depth: i64,
+}
+
+/// An object's constants for this frame.
+pub(crate) struct ObjectConsts {
+    /// View rotation times object rotation, Q2.30.
+    a: Mat3,
+    /// Per-axis scale, Q16.16 bits.
+    scale: [i64; 3],
+    /// `view * (translate - eye)`, Q.16.
+    b: [i64; 3],
+    /// The inverse transpose of the linear part, up to a positive factor, Q2.30.
+    nm: Mat3,
+}
+
+impl ObjectConsts {
+    pub fn new(frame: &Frame, t: &Transform) -> ObjectConsts {
+        let a = mat_mul(&frame.view, &t.rotation());
+        let scale = t.scale.map(|s| s.to_bits() as i64);
+        let d: [i128; 3] =
+            core::array::from_fn(|i| t.translate[i].to_bits() as i128 - frame.eye[i] as i128);
+        let b = core::array::from_fn(|i| {
+            let s: i128 = (0..3).map(|j| frame.view[i][j] as i128 * d[j]).sum();
+            (s >> 30) as i64
+        });
+        // (A diag(s))^-T = A diag(1/s) = A diag(sy sz, sx sz, sx sy) / det: the cofactors,
+        // with the sign of the determinant, scaled so the largest is 1.0 (direction is all
+        // that matters: the result is renormalised).
+        let cof = [scale[1] * scale[2], scale[0] * scale[2], scale[0] * scale[1]];
+        let det_negative = (scale[0] < 0) ^ (scale[1] < 0) ^ (scale[2] < 0);
+        let cmax = cof.iter().map(|c| c.unsigned_abs()).max().unwrap_or(1).max(1) as i128;
+        let nm = core::array::from_fn(|i| {
+            core::array::from_fn(|j| {
+                let v = (a[i][j] as i128 * cof[j] as i128) / cmax;
+                (if det_negative { -v } else { v }) as i32
+            })
+        });
+        ObjectConsts { a, scale, b, nm }
+    }
+
+    /// Object space to view space. Scaled coordinates saturate at +-32768 units (the range
+    /// of [`crate::format::Coord`]), so the rotation's sum stays inside an `i64`.
+    #[inline]
+    pub fn position(&self, p: &Point) -> ViewPos {
+        let q: [i64; 3] = core::array::from_fn(|j| {
+            let s = (self.scale[j] * p[j].to_bits() as i64) >> 16;
+            s.clamp(i32::MIN as i64, i32::MAX as i64)
+        });
+        core::array::from_fn(|i| {
+            let s = self.a[i][0] as i64 * q[0] + self.a[i][1] as i64 * q[1] + self.a[i][2] as i64 * q[2];
+            (s >> 30) + self.b[i]
+        })
+    }
+
+    /// An object-space vertex normal to a unit view-space normal (zero stays zero).
+    #[inline]
+    pub fn normal(&self, n: &UnitVec) -> Raw3 {
+        let n = raw(n);
+        // |nm_ij| <= 1 and |n_j| < 2: each sum is below 3 * 2^61.
+        raw(&normalize(core::array::from_fn(|i| {
+            (self.nm[i][0] as i64 * n[0] as i64
+                + self.nm[i][1] as i64 * n[1] as i64
+                + self.nm[i][2] as i64 * n[2] as i64) as i128
+        })))
+    }
+}
+
+/// Margin kept inside [`SCREEN_LIMIT`] for the image-centre offset and rounding.
+const GUARD_PX: i64 = SCREEN_LIMIT as i64 - 4096 - 64;
+/// The guard band in 1/256 px.
+const GUARD: i128 = (GUARD_PX << SUBPIXEL_BITS) as i128;
+
+/// A clip plane `a x + b y + c z + e >= 0` in view space (Q.16 coordinates).
+pub(crate) type Plane = [i128; 4];
+
+/// The planes a view-space polygon is clipped to: for perspective the near plane first, then
+/// the guard band's four sides, beyond which projected coordinates would leave the range the
+/// rasterizer's integer set-up is proven for.
+pub(crate) fn clip_planes(frame: &Frame) -> ([Plane; 5], usize) {
+    match frame.proj {
+        Proj::Ortho { k } => {
+            let k = k as i128;
+            let e = GUARD << 40;
+            ([[-k, 0, 0, e], [k, 0, 0, e], [0, -k, 0, e], [0, k, 0, e], [0; 4]], 4)
+        }
+        Proj::Persp { f, near } => {
+            let f = f as i128;
+            let c = -(GUARD << 24);
+            (
+                [
+                    [0, 0, -1, -(near as i128)],
+                    [-f, 0, c, 0],
+                    [f, 0, c, 0],
+                    [0, -f, c, 0],
+                    [0, f, c, 0],
+                ],
+                5,
+            )
+        }
+    }
+}
+
+/// `plane . (p, 1)`.
+#[inline]
+pub(crate) fn plane_side(pl: &Plane, p: &ViewPos) -> i128 {
+    pl[0] * p[0] as i128 + pl[1] * p[1] as i128 + pl[2] * p[2] as i128 + pl[3]
+}
+
+/// Projects a view-space point that is inside every clip plane.
+pub(crate) fn project(frame: &Frame, p: &ViewPos) -> ScreenPos {
+    let cx = (frame.width as i64) << (SUBPIXEL_BITS - 1);
+    let cy = (frame.height as i64) << (SUBPIXEL_BITS - 1);
+    let range = (frame.depth_far - frame.depth_near) as i128;
+    const DEPTH_MAX: i128 = 65535 << 16;
+    match frame.proj {
+        Proj::Ortho { k } => {
+            let ox = (p[0] as i128 * k as i128) >> 40;
+            let oy = (p[1] as i128 * k as i128) >> 40;
+            // Nearer is larger z; depth grows with the distance -z along the view axis.
+            let dist = -(p[2] as i128) - frame.depth_near as i128;
+            let depth = (dist * DEPTH_MAX / range).clamp(0, DEPTH_MAX);
+            ScreenPos { x: cx + ox as i64, y: cy - oy as i64, depth: depth as i64 }
+        }
+        Proj::Persp { f, near } => {
+            let dist = (-(p[2] as i128)).max(1);
+            let ox = (p[0] as i128 * f as i128 / dist) >> 24;
+            let oy = (p[1] as i128 * f as i128 / dist) >> 24;
+            // 1/z, mapped so the near plane is 0 and infinity 65535.
+            let depth = DEPTH_MAX - DEPTH_MAX * near as i128 / dist;
+            ScreenPos { x: cx + ox as i64, y: cy - oy as i64, depth: depth.clamp(0, DEPTH_MAX) as i64 }
+        }
+    }
+}
