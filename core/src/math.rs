@@ -39,12 +39,6 @@ pub(crate) const fn round_shift(x: i64, s: u32) -> i64 {
     (x + (1 << (s - 1))) >> s
 }
 
-/// `x / 2^s` for a 128-bit value, rounded to nearest, saturated to `i64`.
-#[inline]
-pub(crate) fn round_shift128(x: i128, s: u32) -> i64 {
-    let r = if s == 0 { x } else { (x + (1i128 << (s - 1))) >> s };
-    r.clamp(i64::MIN as i128, i64::MAX as i128) as i64
-}
 
 /// Cross product of two integer vectors whose components are below 2^31 in magnitude.
 pub(crate) fn cross(a: [i64; 3], b: [i64; 3]) -> [i128; 3] {
@@ -116,9 +110,4 @@ pub(crate) fn mat_mul(a: &Mat3, b: &Mat3) -> Mat3 {
 /// `m * v` for a Q2.30 matrix of unit rows and a Q2.30 vector of length at most 2.
 pub(crate) fn mat_vec(m: &Mat3, v: &Raw3) -> Raw3 {
     core::array::from_fn(|i| dot30(&m[i], v))
-}
-
-/// The transpose.
-pub(crate) fn transpose(m: &Mat3) -> Mat3 {
-    core::array::from_fn(|i| core::array::from_fn(|j| m[j][i]))
 }

@@ -53,7 +53,7 @@ pub enum DrawError {
     },
     /// Gouraud and Phong need one normal per position.
     MissingNormals,
-    /// The target or the depth buffer is not the frame's size.
+    /// The target is smaller than the frame, or the depth buffer is not the frame's size.
     SizeMismatch,
     /// The compensation tables' code depths are not the pixel format's.
     CompensationMismatch,
@@ -77,11 +77,6 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
         if !codes.fits::<F>() {
             return Err(DrawError::CompensationMismatch);
         }
-        if let Some(d) = &depth {
-            if d.size() != target.size() {
-                return Err(DrawError::SizeMismatch);
-            }
-        }
         Ok(Canvas { target, depth, stats: Stats::default(), codes, _f: core::marker::PhantomData })
     }
 
@@ -98,7 +93,11 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
         shading: Shading,
         trace: &mut Tr,
     ) -> Result<(), DrawError> {
-        if self.target.size() != frame.size() {
+        let ((tw, th), (fw, fh)) = (self.target.size(), frame.size());
+        if tw < fw || th < fh {
+            return Err(DrawError::SizeMismatch);
+        }
+        if self.depth.as_ref().is_some_and(|d| d.size() != frame.size()) {
             return Err(DrawError::SizeMismatch);
         }
         let mesh = &object.mesh;
@@ -185,8 +184,9 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
                     continue;
                 }
             }
-            // Orientation of the whole polygon (its pieces share it): clockwise on screen
-            // (positive area with y down) is front-facing.
+            // Orientation of the whole polygon (its pieces share it). Front faces are
+            // counter-clockwise seen from the front, so on screen (y down) their doubled
+            // signed area is negative; clockwise on screen (positive) faces away.
             let area: i128 = (1..poly.n - 1)
                 .map(|i| Basis::new([sx[0], sx[i], sx[i + 1]], [sy[0], sy[i], sy[i + 1]]).area2 as i128)
                 .sum();
@@ -194,7 +194,7 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
                 self.stats.degenerate += 1;
                 continue;
             }
-            let back = area < 0;
+            let back = area > 0;
             if back && !object.two_sided {
                 self.stats.culled_back += 1;
                 continue;

@@ -1,3 +1,16 @@
 //! phong-sim: the host simulator of the `phong` core.
+//!
+//! - [`scene`]: the scene contract's data model, the JSON and OBJ loaders, the primitives.
+//! - [`convert`]: the scene in the core's fixed-point formats.
+//! - [`core_render`]: the core run on a scene, with its trace.
+//! - [`reference`]: the f64 reference renderer, the ground truth.
 
+pub mod convert;
+pub mod core_render;
+pub mod reference;
 pub mod scene;
+pub mod builtin;
+pub mod check;
+pub mod png_out;
+pub mod budgets;
+pub mod stress;

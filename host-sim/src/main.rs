@@ -1,1 +1,178 @@
-fn main() {}
+//! `phong-sim`: preview, check and regenerate the pictures of the `phong` core on the host.
+#![allow(clippy::float_arithmetic, reason = "host-side reporting")]
+
+use clap::{Parser, Subcommand, ValueEnum};
+use phong_sim::core_render::{self, TierChoice};
+use phong_sim::scene::{self, Scene, Shading};
+use phong_sim::{builtin, check, convert::CoreScene, png_out, reference};
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+/// Render scenes with the fixed-point `phong` core, compare them with the f64 reference,
+/// and regenerate the figures of Phong's 1973 thesis.
+///
+/// With no command, renders the built-in demo (one sphere under the four shading models,
+/// side by side) to `phong-demo.png` in the current folder.
+#[derive(Parser)]
+#[command(name = "phong-sim", version, about, long_about)]
+struct Cli {
+    #[command(subcommand)]
+    command: Option<Command>,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Render a scene file (docs/scene-format.md) with the fixed-point core to a PNG.
+    Render {
+        /// The scene file (JSON).
+        scene: PathBuf,
+        /// Where to write the PNG.
+        #[arg(short, long)]
+        output: PathBuf,
+        /// Override the scene's shading model.
+        #[arg(long)]
+        shading: Option<Model>,
+        /// The core's accuracy tier.
+        #[arg(long, value_enum, default_value = "exact")]
+        tier: Tier,
+    },
+    /// Render a scene with the core and with the f64 reference and report the difference in
+    /// the format's own LSB (max, mean, 99.9th percentile, exact fraction, coverage).
+    Check {
+        /// The scene file (JSON).
+        scene: PathBuf,
+        /// Print one JSON object instead of a table.
+        #[arg(long)]
+        json: bool,
+        /// The core's accuracy tier.
+        #[arg(long, value_enum, default_value = "exact")]
+        tier: Tier,
+        /// Use the reference's own f64 geometry and coverage (default: shade in f64 on the
+        /// core's snapped geometry and coverage, so only arithmetic differs).
+        #[arg(long)]
+        end_to_end: bool,
+        /// Override the scene's shading model.
+        #[arg(long)]
+        shading: Option<Model>,
+        /// Write an error heat map PNG (black exact; blue, green, yellow, red for 1, 2, 3,
+        /// 4+ LSB; magenta coverage mismatch).
+        #[arg(long)]
+        heatmap: Option<PathBuf>,
+    },
+    /// Print every ROM table's size, domain and measured worst error against f64.
+    Tables,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum Tier {
+    Exact,
+    Fast,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum Model {
+    Faceted,
+    Warnock,
+    Gouraud,
+    Phong,
+}
+
+impl From<Model> for Shading {
+    fn from(m: Model) -> Shading {
+        match m {
+            Model::Faceted => Shading::Faceted,
+            Model::Warnock => Shading::Warnock,
+            Model::Gouraud => Shading::Gouraud,
+            Model::Phong => Shading::Phong,
+        }
+    }
+}
+
+impl From<Tier> for TierChoice {
+    fn from(t: Tier) -> TierChoice {
+        match t {
+            Tier::Exact => TierChoice::Exact,
+            Tier::Fast => TierChoice::Fast,
+        }
+    }
+}
+
+fn load(path: &Path, shading: Option<Model>) -> Result<Scene, String> {
+    let mut s = scene::load_scene(path).map_err(|e| e.to_string())?;
+    if let Some(m) = shading {
+        s.shading = m.into();
+    }
+    Ok(s)
+}
+
+fn core_image(s: &Scene, tier: TierChoice) -> Result<core_render::CoreImage, String> {
+    let name = s.source.as_ref().map(|p| p.display().to_string()).unwrap_or_else(|| "(built-in)".into());
+    let core = CoreScene::new(s).map_err(|e| format!("{name}: {e}"))?;
+    core_render::render(s, &core, tier).map_err(|e| format!("{name}: {e}"))
+}
+
+fn demo() -> Result<(), String> {
+    let panels: Vec<_> = builtin::MODELS
+        .iter()
+        .map(|&m| core_image(&builtin::demo(m), TierChoice::Exact))
+        .collect::<Result<_, _>>()?;
+    let (w, h) = (panels[0].width, panels[0].height);
+    let mut rgb = vec![[0u8; 3]; (w * 4 * h) as usize];
+    for (k, p) in panels.iter().enumerate() {
+        for y in 0..h {
+            for x in 0..w {
+                rgb[(y * w * 4 + k as u32 * w + x) as usize] = png_out::widen(p.format, p.codes[(y * w + x) as usize]);
+            }
+        }
+    }
+    let path = PathBuf::from("phong-demo.png");
+    png_out::write(&path, &png_out::encode_rgb8(w * 4, h, &rgb)).map_err(|e| format!("{}: {e}", path.display()))?;
+    let full = std::fs::canonicalize(&path).unwrap_or(path);
+    println!("wrote {} ({}x{}: faceted, Warnock, Gouraud, Phong)", full.display(), w * 4, h);
+    Ok(())
+}
+
+fn run(cli: Cli) -> Result<(), String> {
+    match cli.command {
+        None => demo(),
+        Some(Command::Render { scene, output, shading, tier }) => {
+            let s = load(&scene, shading)?;
+            let img = core_image(&s, tier.into())?;
+            png_out::write(&output, &png_out::encode(img.width, img.height, img.format, &img.codes))
+                .map_err(|e| format!("{}: {e}", output.display()))?;
+            println!("wrote {}", output.display());
+            Ok(())
+        }
+        Some(Command::Check { scene, json, tier, end_to_end, shading, heatmap }) => {
+            let s = load(&scene, shading)?;
+            let img = core_image(&s, tier.into())?;
+            let r = if end_to_end { reference::render(&s) } else { reference::render_on(&s, &img.coverage) };
+            let report = check::compare(&img, &r);
+            if json {
+                println!("{}", report.to_json());
+            } else {
+                print!("{}", report.to_text());
+            }
+            if let Some(path) = heatmap {
+                let map = check::heatmap(&img, &r);
+                png_out::write(&path, &png_out::encode_rgb8(img.width, img.height, &map))
+                    .map_err(|e| format!("{}: {e}", path.display()))?;
+            }
+            Ok(())
+        }
+        Some(Command::Tables) => {
+            // TABLES print!("{}", phong_sim::tables::report());
+            Ok(())
+        }
+    }
+}
+
+fn main() -> ExitCode {
+    match run(Cli::parse()) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("phong-sim: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}

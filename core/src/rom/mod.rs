@@ -3,3 +3,11 @@
 //!
 //! Each file holds one table (or one family), computed at compile time, with its domain,
 //! format, size, method and worst-case error in its docs and a test that sweeps its domain.
+
+mod exact;
+pub mod rsqrt;
+pub mod pow;
+pub mod reflect;
+pub mod recip;
+pub mod sine;
+pub mod gamma;

@@ -2,3 +2,20 @@
 
 pub mod model;
 pub use model::*;
+
+pub mod normals;
+pub use normals::{face_normal, normalize_or_zero};
+
+pub mod error;
+pub use error::LoadError;
+
+pub mod obj;
+pub use obj::{load_obj, parse_obj, MAX_VERTICES};
+
+pub mod primitives;
+pub use primitives::{BoardCells, Primitive, PrimitiveError};
+
+mod jval;
+
+pub mod json;
+pub use json::{load_scene, parse_scene};

@@ -1,0 +1,169 @@
+//! Running the fixed-point core on a scene, as a board would, with the trace the `check`
+//! command needs.
+
+use crate::convert::CoreScene;
+use crate::reference::{CoreCoverage, DrawnTriangle};
+use crate::scene::{PixelFormat, Scene, Shading};
+use phong::trace::{Trace, TriangleTrace};
+use phong::{
+    Canvas, Compensation, Compensations, DepthBuffer, Exact, Fast, Frame, Framebuffer, Mesh, Object,
+    SpanTarget, Stats, Tier,
+};
+
+/// Which accuracy tier to render with.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+pub enum TierChoice {
+    /// [`phong::Exact`].
+    #[default]
+    Exact,
+    /// [`phong::Fast`].
+    Fast,
+}
+
+/// A picture drawn by the core.
+#[derive(Clone, Debug)]
+pub struct CoreImage {
+    /// Width.
+    pub width: u32,
+    /// Height.
+    pub height: u32,
+    /// Pixel format.
+    pub format: PixelFormat,
+    /// Display codes in the format's own units (gray8: the code in all three).
+    pub codes: Vec<[u8; 3]>,
+    /// The triangles drawn and which one wrote each pixel.
+    pub coverage: CoreCoverage,
+    /// The core's counters.
+    pub stats: Stats,
+    /// Spans the core asked to write outside the image (must be 0; they are dropped).
+    pub out_of_bounds: u32,
+}
+
+/// A target that checks every span against its size before passing it on.
+struct Checked<T> {
+    inner: T,
+    out_of_bounds: u32,
+}
+
+impl<F: phong::PixelFormat, T: SpanTarget<F>> SpanTarget<F> for Checked<T> {
+    fn size(&self) -> (u16, u16) {
+        self.inner.size()
+    }
+    fn fill_span<S: FnMut() -> F::Raw>(&mut self, x: u16, y: u16, len: u16, shade: S) {
+        let (w, h) = self.inner.size();
+        if y >= h || x as u32 + len as u32 > w as u32 {
+            self.out_of_bounds += 1;
+            return;
+        }
+        self.inner.fill_span(x, y, len, shade);
+    }
+}
+
+/// Records the trace into a [`CoreCoverage`].
+struct Recorder {
+    object: usize,
+    width: usize,
+    coverage: CoreCoverage,
+}
+
+impl Trace for Recorder {
+    fn triangle(&mut self, tri: &TriangleTrace) {
+        self.coverage.triangles.push(DrawnTriangle { object: self.object, trace: *tri });
+    }
+    fn pixel(&mut self, x: u16, y: u16) {
+        let id = self.coverage.triangles.len() as u32 - 1;
+        self.coverage.owner[y as usize * self.width + x as usize] = id;
+    }
+}
+
+/// An error from the core's set-up or draw calls, named for the user.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct CoreError(pub String);
+
+impl std::fmt::Display for CoreError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+/// Renders `scene` with the core, with `shading` (the scene's unless overridden) and `tier`.
+pub fn render(scene: &Scene, core: &CoreScene, tier: TierChoice) -> Result<CoreImage, CoreError> {
+    match (scene.pixel_format, tier) {
+        (PixelFormat::Rgb888, TierChoice::Exact) => render_as::<phong::Rgb888, Exact>(scene, core),
+        (PixelFormat::Rgb888, TierChoice::Fast) => render_as::<phong::Rgb888, Fast>(scene, core),
+        (PixelFormat::Rgb565, TierChoice::Exact) => render_as::<phong::Rgb565Be, Exact>(scene, core),
+        (PixelFormat::Rgb565, TierChoice::Fast) => render_as::<phong::Rgb565Be, Fast>(scene, core),
+        (PixelFormat::Gray8, TierChoice::Exact) => render_as::<phong::Gray8, Exact>(scene, core),
+        (PixelFormat::Gray8, TierChoice::Fast) => render_as::<phong::Gray8, Fast>(scene, core),
+    }
+}
+
+/// The core's shading model for the contract's.
+pub fn shading(s: Shading) -> phong::Shading {
+    match s {
+        Shading::Faceted => phong::Shading::Faceted,
+        Shading::Warnock => phong::Shading::Warnock,
+        Shading::Gouraud => phong::Shading::Gouraud,
+        Shading::Phong => phong::Shading::Phong,
+    }
+}
+
+fn render_as<F: phong::PixelFormat, Ti: Tier>(scene: &Scene, core: &CoreScene) -> Result<CoreImage, CoreError> {
+    let (w, h) = (core.width, core.height);
+    let frame = Frame::new(&core.settings()).map_err(|e| CoreError(format!("camera or lights: {e:?}")))?;
+    let c8;
+    let c5;
+    let c6;
+    let codes = if F::MAX_CODES[1] == 63 {
+        c5 = Compensation::new(core.gamma, 31);
+        c6 = Compensation::new(core.gamma, 63);
+        Compensations::rgb565(&c5, &c6)
+    } else {
+        c8 = Compensation::new(core.gamma, 255);
+        Compensations::uniform(&c8)
+    };
+    let mut bytes = vec![0u8; Framebuffer::<F>::bytes(w, h)];
+    let mut zbuf = vec![0u16; w as usize * h as usize];
+    let mut fb = Framebuffer::<F>::new(&mut bytes, w, h).map_err(|e| CoreError(format!("{e:?}")))?;
+    fb.clear(F::background(scene.background));
+    let mut depth = DepthBuffer::new(&mut zbuf, w, h).ok_or_else(|| CoreError("depth buffer".into()))?;
+    depth.clear();
+    let mut canvas = Canvas::new(Checked { inner: fb, out_of_bounds: 0 }, codes, Some(depth)).map_err(|e| CoreError(format!("{e:?}")))?;
+    let n = w as usize * h as usize;
+    let mut rec = Recorder {
+        object: 0,
+        width: w as usize,
+        coverage: CoreCoverage { triangles: Vec::new(), owner: vec![u32::MAX; n] },
+    };
+    for (i, o) in core.objects.iter().enumerate() {
+        rec.object = i;
+        let object = Object {
+            mesh: Mesh { positions: &o.positions, normals: &o.normals, triangles: &o.triangles },
+            transform: o.transform,
+            material: &o.material,
+            two_sided: o.two_sided,
+        };
+        canvas
+            .draw_traced::<Ti, _>(&frame, &object, shading(scene.shading), &mut rec)
+            .map_err(|e| CoreError(format!("objects[{i}]: {e:?}")))?;
+    }
+    let stats = canvas.stats;
+    let out_of_bounds = canvas.target.out_of_bounds;
+    let fb = canvas.target.inner;
+    let mut codes_out = Vec::with_capacity(n);
+    for y in 0..h {
+        for x in 0..w {
+            let raw = fb.pixel(x, y).unwrap_or_default();
+            codes_out.push(F::unpack(raw));
+        }
+    }
+    Ok(CoreImage {
+        width: w as u32,
+        height: h as u32,
+        format: scene.pixel_format,
+        codes: codes_out,
+        coverage: rec.coverage,
+        stats,
+        out_of_bounds,
+    })
+}
