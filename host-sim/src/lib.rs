@@ -14,3 +14,4 @@ pub mod check;
 pub mod png_out;
 pub mod budgets;
 pub mod stress;
+pub mod figures;

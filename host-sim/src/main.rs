@@ -59,8 +59,30 @@ enum Command {
         #[arg(long)]
         heatmap: Option<PathBuf>,
     },
+    /// Regenerate a figure of the thesis (or `all`) as PNGs in DIR.
+    Figure {
+        /// The figure: see `phong-sim figure list`.
+        name: String,
+        /// The folder to write into (created if missing).
+        #[arg(short, long, default_value = "figures")]
+        output: PathBuf,
+    },
     /// Print every ROM table's size, domain and measured worst error against f64.
     Tables,
+    /// Run random stress cases (degenerate geometry, extreme normals and lighting, cameras
+    /// crossing the geometry): each must not panic, must be deterministic, must stay inside
+    /// the target, and where well conditioned must meet the error budget.
+    Stress {
+        /// How many cases.
+        #[arg(long, default_value_t = 1000)]
+        cases: u64,
+        /// The first case's seed (cases are seed, seed + 1, ...).
+        #[arg(long, default_value_t = 0)]
+        seed: u64,
+        /// The core's accuracy tier.
+        #[arg(long, value_enum, default_value = "exact")]
+        tier: Tier,
+    },
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -159,6 +181,63 @@ fn run(cli: Cli) -> Result<(), String> {
                     .map_err(|e| format!("{}: {e}", path.display()))?;
             }
             Ok(())
+        }
+        Some(Command::Figure { name, output }) => {
+            if name == "list" {
+                for n in phong_sim::figures::NAMES {
+                    println!("{n}");
+                }
+                return Ok(());
+            }
+            std::fs::create_dir_all(&output).map_err(|e| format!("{}: {e}", output.display()))?;
+            let names: Vec<&str> = if name == "all" { phong_sim::figures::NAMES.to_vec() } else { vec![name.as_str()] };
+            let bar = indicatif::ProgressBar::new(names.len() as u64);
+            if names.len() == 1 {
+                bar.set_draw_target(indicatif::ProgressDrawTarget::hidden());
+            }
+            for n in names {
+                bar.set_message(n.to_string());
+                let files = phong_sim::figures::render(n, &output)?;
+                bar.suspend(|| {
+                    for f in &files {
+                        println!("wrote {}", f.display());
+                    }
+                });
+                bar.inc(1);
+            }
+            bar.finish_and_clear();
+            Ok(())
+        }
+        Some(Command::Stress { cases, seed, tier }) => {
+            let bar = indicatif::ProgressBar::new(cases);
+            let mut compared = 0u64;
+            let mut worst = 0u32;
+            let mut failures = Vec::new();
+            for k in seed..seed.saturating_add(cases) {
+                match phong_sim::stress::run(k, tier.into()) {
+                    Ok(o) => {
+                        compared += o.compared as u64;
+                        if o.compared {
+                            worst = worst.max(o.max_error);
+                        }
+                    }
+                    Err(e) => {
+                        bar.suspend(|| eprintln!("{e}"));
+                        failures.push(k);
+                    }
+                }
+                bar.inc(1);
+            }
+            bar.finish_and_clear();
+            println!(
+                "{cases} cases from seed {seed}: {} failed; {compared} compared with the reference, worst {worst} LSB",
+                failures.len()
+            );
+            if failures.is_empty() {
+                Ok(())
+            } else {
+                Err(format!("failing seeds: {failures:?}"))
+            }
         }
         Some(Command::Tables) => {
             // TABLES print!("{}", phong_sim::tables::report());
