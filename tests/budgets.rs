@@ -6,7 +6,9 @@ use phong_sim::budgets::{self, EXACT_MIN_EXACT_FRACTION};
 use phong_sim::check::{compare, Report};
 use phong_sim::convert::CoreScene;
 use phong_sim::core_render::{render, TierChoice};
-use phong_sim::scene::{primitives, Material, NormalMethod, PixelFormat, Reflectance, Scene, Shading};
+use phong_sim::scene::{
+    primitives, Material, NormalMethod, PixelFormat, Reflectance, Scene, Shading,
+};
 use phong_sim::{builtin, reference};
 
 const FORMATS: [PixelFormat; 3] = [PixelFormat::Rgb888, PixelFormat::Rgb565, PixelFormat::Gray8];
@@ -20,7 +22,12 @@ fn measure(s: &Scene, tier: TierChoice) -> Report {
 }
 
 fn worst_exponent(s: &Scene) -> u32 {
-    s.objects.iter().filter(|o| o.material.specular > 0.0).map(|o| o.material.exponent).max().unwrap_or(1)
+    s.objects
+        .iter()
+        .filter(|o| o.material.specular > 0.0)
+        .map(|o| o.material.exponent)
+        .max()
+        .unwrap_or(1)
 }
 
 #[test]
@@ -44,14 +51,20 @@ fn every_scene_model_format_and_tier_is_within_budget() {
                     if tier == TierChoice::Exact {
                         let exact = r.exact_fraction.iter().copied().fold(1.0, f64::min);
                         if exact < EXACT_MIN_EXACT_FRACTION {
-                            failures.push(format!("{label}: exact fraction {exact:.5} < {EXACT_MIN_EXACT_FRACTION}"));
+                            failures.push(format!(
+                                "{label}: exact fraction {exact:.5} < {EXACT_MIN_EXACT_FRACTION}"
+                            ));
                         }
                     }
                 }
             }
         }
     }
-    assert!(failures.is_empty(), "budgets broken:\n{}", failures.join("\n"));
+    assert!(
+        failures.is_empty(),
+        "budgets broken:\n{}",
+        failures.join("\n")
+    );
 }
 
 /// A sphere whose highlight is large on screen, at one exponent.
@@ -60,7 +73,12 @@ fn highlight_sphere(exponent: u32, format: PixelFormat) -> Scene {
         128,
         primitives::sphere(24, 12),
         NormalMethod::Average,
-        Material { color: [0.7, 0.5, 0.3], specular: 1.0, exponent, reflectance: Reflectance::Constant },
+        Material {
+            color: [0.7, 0.5, 0.3],
+            specular: 1.0,
+            exponent,
+            reflectance: Reflectance::Constant,
+        },
         Shading::Phong,
     );
     s.pixel_format = format;
@@ -71,12 +89,17 @@ fn highlight_sphere(exponent: u32, format: PixelFormat) -> Scene {
 #[test]
 fn exact_tier_holds_one_lsb_for_every_exponent_up_to_256() {
     for format in [PixelFormat::Rgb888, PixelFormat::Rgb565] {
-        for e in [1, 2, 3, 4, 5, 6, 8, 12, 16, 24, 32, 48, 64, 96, 128, 192, 256] {
+        for e in [
+            1, 2, 3, 4, 5, 6, 8, 12, 16, 24, 32, 48, 64, 96, 128, 192, 256,
+        ] {
             let r = measure(&highlight_sphere(e, format), TierChoice::Exact);
             let max = r.max_error.iter().copied().max().unwrap();
             assert!(max <= budgets::EXACT_MAX_LSB, "{format:?} e={e}: max {max}");
             let exact = r.exact_fraction.iter().copied().fold(1.0, f64::min);
-            assert!(exact >= EXACT_MIN_EXACT_FRACTION, "{format:?} e={e}: exact {exact}");
+            assert!(
+                exact >= EXACT_MIN_EXACT_FRACTION,
+                "{format:?} e={e}: exact {exact}"
+            );
         }
     }
 }

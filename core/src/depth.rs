@@ -19,7 +19,11 @@ impl<'a> DepthBuffer<'a> {
         if data.len() < n {
             return None;
         }
-        Some(DepthBuffer { data: &mut data[..n], width, height })
+        Some(DepthBuffer {
+            data: &mut data[..n],
+            width,
+            height,
+        })
     }
 
     /// Sets every value to the farthest, before a frame.

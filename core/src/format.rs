@@ -4,7 +4,7 @@
 //! per-pixel loops the raw bits are used directly (the loops are the few places that need
 //! them); everywhere else these aliases say what a value means.
 
-use fixed::types::{I16F16, I24F8, I2F30, U16F16, U8F24};
+use fixed::types::{I16F16, I24F8, I2F30, I8F24, U16F16, U8F24};
 
 /// A unit-vector component or a cosine: Q2.30 in an `i32`.
 ///
@@ -13,12 +13,24 @@ use fixed::types::{I16F16, I24F8, I2F30, U16F16, U8F24};
 /// numbers plus a sum of three inside an `i64` (3 * 2^62 < 2^63).
 pub type Unit = I2F30;
 
-/// An object-space or world-space coordinate: Q16.16 in an `i32`.
+/// A world-space coordinate (camera, translations, scales, light directions): Q16.16 in an
+/// `i32`.
 ///
 /// Range [-32768, 32768) scene units, resolution 2^-16 (1.5e-5). Scene files describe objects
 /// of a few units seen from a few units away; 16 fraction bits put the rounding of a position
 /// far below a sub-pixel at 4096 px across a unit sphere.
 pub type Coord = I16F16;
+
+/// An object-space mesh coordinate: Q8.24 in an `i32`.
+///
+/// Range [-128, 128) units, resolution 2^-24 (6e-8). Meshes are modelled near unit size and
+/// placed by their [`crate::Transform`]; 24 fraction bits keep a faceted triangle's own normal
+/// (a cross product of two edges a few tenths of a unit long) within 2^-21 radian, which at
+/// exponent 64 keeps its shade within 0.002 of an 8-bit code. (With Q16.16 positions the
+/// normal alone moved shades by up to 0.05 code and made about 1 % of faceted triangles miss
+/// the exact code.) A larger mesh is scaled down by a power of two and its transform's scale
+/// up by the same, which is exact.
+pub type ObjCoord = I8F24;
 
 /// A screen coordinate in pixels with sub-pixel precision: Q24.8 in an `i32`.
 ///
@@ -83,8 +95,11 @@ impl Angle {
 /// A vector of three [`Unit`]s: a normal, a light or view direction.
 pub type UnitVec = [Unit; 3];
 
-/// A point of three [`Coord`]s.
-pub type Point = [Coord; 3];
+/// A mesh vertex: three [`ObjCoord`]s.
+pub type Point = [ObjCoord; 3];
+
+/// A world-space point: three [`Coord`]s.
+pub type WorldPoint = [Coord; 3];
 
 /// `1.0` in [`Unit`] raw bits.
 pub const UNIT_ONE: i32 = 1 << 30;

@@ -92,7 +92,11 @@ pub struct Frame {
 }
 
 fn coord3(p: &[Coord; 3]) -> [i64; 3] {
-    [p[0].to_bits() as i64, p[1].to_bits() as i64, p[2].to_bits() as i64]
+    [
+        p[0].to_bits() as i64,
+        p[1].to_bits() as i64,
+        p[2].to_bits() as i64,
+    ]
 }
 
 fn is_zero(v: &Raw3) -> bool {
@@ -174,7 +178,10 @@ impl Frame {
             let intensity = l.intensity.to_bits();
             light_sum = light_sum.saturating_add(intensity);
             // Capacity was checked above.
-            let _ = lights.push(FrameLight { dir: mat_vec(&view, &world), intensity });
+            let _ = lights.push(FrameLight {
+                dir: mat_vec(&view, &world),
+                intensity,
+            });
         }
         let [dn, df] = s.depth_range.map(|c| c.to_bits() as i64);
         let (depth_near, depth_far) = if df > dn { (dn, df) } else { (dn, dn + 1) };

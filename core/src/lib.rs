@@ -6,8 +6,8 @@
 //!
 //! ## The data flow
 //!
-//! 1. **Scene** ([`scene`]): caller-owned slices of positions (Q16.16), vertex normals
-//!    (Q2.30) and triangles, a [`Transform`] per object (angles through a sine table), a
+//! 1. **Scene** ([`scene`]): caller-owned slices of object-space positions (Q8.24), vertex
+//!    normals (Q2.30) and triangles, a [`Transform`] per object (angles through a sine table), a
 //!    [`Camera`], [`Light`]s and [`Material`]s. Vertex normals can be made in the core
 //!    ([`vertex_normals`]: average, area-weighted, or the thesis' eq. 4.3).
 //! 2. **Per-frame constants** ([`Frame`]): the view basis, the lights rotated into view
@@ -63,7 +63,9 @@ pub mod trace;
 mod vertex;
 
 pub use depth::DepthBuffer;
-pub use format::{Angle, Coord, Depth, Gamma, Point, Ratio, ScreenCoord, Unit, UnitVec};
+pub use format::{
+    Angle, Coord, Depth, Gamma, ObjCoord, Point, Ratio, ScreenCoord, Unit, UnitVec, WorldPoint,
+};
 pub use frame::{Frame, FrameSettings, SetupError, MAX_LIGHTS};
 pub use math::normalize;
 pub use normals::{vertex_normals, NormalMethod, NormalsError};
@@ -72,4 +74,6 @@ pub use rom::gamma::Compensation;
 pub use scene::{Camera, Light, Material, Mesh, Object, Projection, Reflectance, Transform};
 pub use shade::{Compensations, Shading};
 pub use stats::Stats;
-pub use target::{DisplayTarget, Framebuffer, Gray8, PixelFormat, Rgb565Be, Rgb565Le, Rgb888, SpanTarget};
+pub use target::{
+    DisplayTarget, Framebuffer, Gray8, PixelFormat, Rgb565Be, Rgb565Le, Rgb888, SpanTarget,
+};

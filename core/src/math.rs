@@ -17,7 +17,11 @@ pub(crate) fn raw(v: &UnitVec) -> Raw3 {
 
 /// A [`UnitVec`] from raw Q2.30 bits.
 pub(crate) fn unit(v: Raw3) -> UnitVec {
-    [Unit::from_bits(v[0]), Unit::from_bits(v[1]), Unit::from_bits(v[2])]
+    [
+        Unit::from_bits(v[0]),
+        Unit::from_bits(v[1]),
+        Unit::from_bits(v[2]),
+    ]
 }
 
 /// `a . b` of two Q2.30 vectors, in Q4.60. Each product is below 2^62 and, for vectors of
@@ -38,7 +42,6 @@ pub(crate) fn dot30(a: &Raw3, b: &Raw3) -> i32 {
 pub(crate) const fn round_shift(x: i64, s: u32) -> i64 {
     (x + (1 << (s - 1))) >> s
 }
-
 
 /// Cross product of two integer vectors whose components are below 2^31 in magnitude.
 pub(crate) fn cross(a: [i64; 3], b: [i64; 3]) -> [i128; 3] {

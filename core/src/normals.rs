@@ -29,7 +29,11 @@ pub enum NormalsError {
 }
 
 fn p64(p: &Point) -> [i64; 3] {
-    [p[0].to_bits() as i64, p[1].to_bits() as i64, p[2].to_bits() as i64]
+    [
+        p[0].to_bits() as i64,
+        p[1].to_bits() as i64,
+        p[2].to_bits() as i64,
+    ]
 }
 
 fn sub(a: &[i64; 3], b: &[i64; 3]) -> [i64; 3] {
@@ -63,10 +67,16 @@ where
     // Coordinate differences are below 2^17 units (2^33 raw); their cross products reach
     // 2^66. One shift for the whole mesh brings every difference below 2^28, so a product
     // is below 2^57 and a sum over 64 of them still fits an i64.
-    let big = positions.iter().flat_map(|p| p.iter()).map(|c| c.to_bits().unsigned_abs()).max().unwrap_or(0);
+    let big = positions
+        .iter()
+        .flat_map(|p| p.iter())
+        .map(|c| c.to_bits().unsigned_abs())
+        .max()
+        .unwrap_or(0);
     let shift = (33 - big.leading_zeros()).saturating_sub(27);
     let d = |a: &Point, b: &Point| sub(&p64(a), &p64(b)).map(|c| c >> shift);
-    let narrow = |v: [i128; 3]| v.map(|c| c.clamp(i64::MIN as i128 / 64, i64::MAX as i128 / 64) as i64);
+    let narrow =
+        |v: [i128; 3]| v.map(|c| c.clamp(i64::MIN as i128 / 64, i64::MAX as i128 / 64) as i64);
     scratch[..n].fill([0; 3]);
     let add = |acc: &mut [i64; 3], v: [i64; 3]| {
         for i in 0..3 {
@@ -80,7 +90,10 @@ where
                 let p0 = &positions[poly[0] as usize];
                 let mut area = [0i128; 3];
                 for i in 1..k - 1 {
-                    let c = cross(d(&positions[poly[i] as usize], p0), d(&positions[poly[i + 1] as usize], p0));
+                    let c = cross(
+                        d(&positions[poly[i] as usize], p0),
+                        d(&positions[poly[i + 1] as usize], p0),
+                    );
                     for j in 0..3 {
                         area[j] += c[j];
                     }
@@ -99,7 +112,10 @@ where
                     let v = &positions[poly[i] as usize];
                     let next = &positions[poly[(i + 1) % k] as usize];
                     let prev = &positions[poly[(i + k - 1) % k] as usize];
-                    add(&mut scratch[poly[i] as usize], narrow(cross(d(next, v), d(prev, v))));
+                    add(
+                        &mut scratch[poly[i] as usize],
+                        narrow(cross(d(next, v), d(prev, v))),
+                    );
                 }
             }
         }

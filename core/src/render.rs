@@ -3,7 +3,7 @@
 
 use crate::depth::DepthBuffer;
 use crate::frame::Frame;
-use crate::math::{cross, normalize, raw, Raw3};
+use crate::math::Raw3;
 use crate::raster::clip::{clip, inside, Polygon};
 use crate::raster::plane::{Basis, Plane, G};
 use crate::raster::span::Linear;
@@ -73,15 +73,30 @@ pub struct Canvas<'a, F: PixelFormat, T: SpanTarget<F>> {
 
 impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
     /// A canvas; the compensation tables must match `F`'s code depths.
-    pub fn new(target: T, codes: Compensations<'a>, depth: Option<DepthBuffer<'a>>) -> Result<Self, DrawError> {
+    pub fn new(
+        target: T,
+        codes: Compensations<'a>,
+        depth: Option<DepthBuffer<'a>>,
+    ) -> Result<Self, DrawError> {
         if !codes.fits::<F>() {
             return Err(DrawError::CompensationMismatch);
         }
-        Ok(Canvas { target, depth, stats: Stats::default(), codes, _f: core::marker::PhantomData })
+        Ok(Canvas {
+            target,
+            depth,
+            stats: Stats::default(),
+            codes,
+            _f: core::marker::PhantomData,
+        })
     }
 
     /// Draws `object` with `shading` in tier `Ti`.
-    pub fn draw<Ti: Tier>(&mut self, frame: &Frame, object: &Object<'_>, shading: Shading) -> Result<(), DrawError> {
+    pub fn draw<Ti: Tier>(
+        &mut self,
+        frame: &Frame,
+        object: &Object<'_>,
+        shading: Shading,
+    ) -> Result<(), DrawError> {
         self.draw_traced::<Ti, NoTrace>(frame, object, shading, &mut NoTrace)
     }
 
@@ -97,12 +112,20 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
         if tw < fw || th < fh {
             return Err(DrawError::SizeMismatch);
         }
-        if self.depth.as_ref().is_some_and(|d| d.size() != frame.size()) {
+        if self
+            .depth
+            .as_ref()
+            .is_some_and(|d| d.size() != frame.size())
+        {
             return Err(DrawError::SizeMismatch);
         }
         let mesh = &object.mesh;
         let n = mesh.positions.len();
-        if let Some(t) = mesh.triangles.iter().position(|t| t.iter().any(|&i| i as usize >= n)) {
+        if let Some(t) = mesh
+            .triangles
+            .iter()
+            .position(|t| t.iter().any(|&i| i as usize >= n))
+        {
             return Err(DrawError::IndexOutOfRange { triangle: t });
         }
         let smooth = matches!(shading, Shading::Gouraud | Shading::Phong);
@@ -113,20 +136,34 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
         let lighting = Lighting::new::<F>(frame, object.material, shading == Shading::Warnock);
         let persp = frame.is_perspective();
         use crate::shade::lighting_spec as spec;
-        let ctx = Ctx { frame, object, smooth, trace };
+        let ctx = Ctx {
+            frame,
+            object,
+            smooth,
+            trace,
+        };
         match shading {
             Shading::Faceted | Shading::Warnock => {
                 let warnock = shading == Shading::Warnock;
-                self.run(ctx, ConstantShader::<F>::new(frame, lighting, codes, warnock))
+                self.run(
+                    ctx,
+                    ConstantShader::<F>::new(frame, lighting, codes, warnock),
+                )
             }
             Shading::Gouraud => self.run(ctx, GouraudShader::<F>::new(frame, lighting, codes)),
             Shading::Phong => {
                 let s = spec(&lighting);
                 if Ti::EXACT || persp {
                     match (persp, s) {
-                        (false, 0) => self.run(ctx, PhongExact::<F, false, 0>::new(lighting, codes)),
-                        (false, 1) => self.run(ctx, PhongExact::<F, false, 1>::new(lighting, codes)),
-                        (false, _) => self.run(ctx, PhongExact::<F, false, 2>::new(lighting, codes)),
+                        (false, 0) => {
+                            self.run(ctx, PhongExact::<F, false, 0>::new(lighting, codes))
+                        }
+                        (false, 1) => {
+                            self.run(ctx, PhongExact::<F, false, 1>::new(lighting, codes))
+                        }
+                        (false, _) => {
+                            self.run(ctx, PhongExact::<F, false, 2>::new(lighting, codes))
+                        }
                         (true, 0) => self.run(ctx, PhongExact::<F, true, 0>::new(lighting, codes)),
                         (true, 1) => self.run(ctx, PhongExact::<F, true, 1>::new(lighting, codes)),
                         (true, _) => self.run(ctx, PhongExact::<F, true, 2>::new(lighting, codes)),
@@ -145,7 +182,12 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
     }
 
     fn run<Sh: Shader<F>, Tr: Trace>(&mut self, ctx: Ctx<'_, '_, Tr>, mut shader: Sh) {
-        let Ctx { frame, object, smooth, trace } = ctx;
+        let Ctx {
+            frame,
+            object,
+            smooth,
+            trace,
+        } = ctx;
         let consts = ObjectConsts::new(frame, &object.transform);
         let (planes, n_planes) = clip_planes(frame);
         let mesh = &object.mesh;
@@ -188,7 +230,9 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
             // counter-clockwise seen from the front, so on screen (y down) their doubled
             // signed area is negative; clockwise on screen (positive) faces away.
             let area: i128 = (1..poly.n - 1)
-                .map(|i| Basis::new([sx[0], sx[i], sx[i + 1]], [sy[0], sy[i], sy[i + 1]]).area2 as i128)
+                .map(|i| {
+                    Basis::new([sx[0], sx[i], sx[i + 1]], [sy[0], sy[i], sy[i + 1]]).area2 as i128
+                })
                 .sum();
             if area == 0 {
                 self.stats.degenerate += 1;
@@ -205,9 +249,11 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
             } else {
                 [[0; 3]; 3]
             };
-            let e1 = core::array::from_fn(|i| pos[1][i] - pos[0][i]);
-            let e2 = core::array::from_fn(|i| pos[2][i] - pos[0][i]);
-            let face = if smooth { [0; 3] } else { flip(raw(&normalize(cross_wide(e1, e2)))) };
+            let face = if smooth {
+                [0; 3]
+            } else {
+                flip(consts.face_normal(tri.map(|i| &mesh.positions[i as usize])))
+            };
             shader.source(&Source { pos, normals, face });
             for i in 1..poly.n - 1 {
                 let k = [0, i, i + 1];
@@ -215,7 +261,11 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
                 if basis.area2 == 0 {
                     continue;
                 }
-                let d = Drawn { basis, w: k.map(|j| poly.v[j].w), pos: k.map(|j| poly.v[j].pos) };
+                let d = Drawn {
+                    basis,
+                    w: k.map(|j| poly.v[j].w),
+                    pos: k.map(|j| poly.v[j].pos),
+                };
                 shader.setup(&d);
                 trace.triangle(&TriangleTrace {
                     triangle: t as u32,
@@ -239,14 +289,6 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
             }
         }
     }
-}
-
-/// The cross product of two view-space edge vectors (Q.16, below 2^40 after clipping).
-fn cross_wide(a: [i64; 3], b: [i64; 3]) -> [i128; 3] {
-    // Bring both below 2^31 first, as `cross` needs; the direction is unchanged.
-    let big = a.iter().chain(b.iter()).map(|c| c.unsigned_abs()).max().unwrap_or(0);
-    let s = (64 - big.leading_zeros()).saturating_sub(31);
-    cross(a.map(|c| c >> s), b.map(|c| c >> s))
 }
 
 struct Ctx<'f, 't, Tr> {
@@ -274,14 +316,17 @@ impl<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, Tr: Trace> Fill<'_, '_, F,
         self.stats.pixels += (x1 - x0) as u32;
         self.shader.begin(x0, y);
         let shader = &mut *self.shader;
-        self.target.fill_span(x0 as u16, y as u16, (x1 - x0) as u16, || shader.next());
+        self.target
+            .fill_span(x0 as u16, y as u16, (x1 - x0) as u16, || shader.next());
         for x in x0..x1 {
             self.trace.pixel(x as u16, y as u16);
         }
     }
 }
 
-impl<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, Tr: Trace> SpanSink for Fill<'_, '_, F, T, Sh, Tr> {
+impl<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, Tr: Trace> SpanSink
+    for Fill<'_, '_, F, T, Sh, Tr>
+{
     fn span(&mut self, y: i32, x0: i32, x1: i32) {
         let Some(depth) = self.depth.take() else {
             self.emit(y, x0, x1);

@@ -28,6 +28,8 @@ pub(crate) struct ObjectConsts {
     b: [i64; 3],
     /// The inverse transpose of the linear part, up to a positive factor, Q2.30.
     nm: Mat3,
+    /// The linear part mirrors (negative determinant).
+    mirrored: bool,
 }
 
 impl ObjectConsts {
@@ -43,16 +45,31 @@ impl ObjectConsts {
         // (A diag(s))^-T = A diag(1/s) = A diag(sy sz, sx sz, sx sy) / det: the cofactors,
         // with the sign of the determinant, scaled so the largest is 1.0 (direction is all
         // that matters: the result is renormalised).
-        let cof = [scale[1] * scale[2], scale[0] * scale[2], scale[0] * scale[1]];
+        let cof = [
+            scale[1] * scale[2],
+            scale[0] * scale[2],
+            scale[0] * scale[1],
+        ];
         let det_negative = (scale[0] < 0) ^ (scale[1] < 0) ^ (scale[2] < 0);
-        let cmax = cof.iter().map(|c| c.unsigned_abs()).max().unwrap_or(1).max(1) as i128;
+        let cmax = cof
+            .iter()
+            .map(|c| c.unsigned_abs())
+            .max()
+            .unwrap_or(1)
+            .max(1) as i128;
         let nm = core::array::from_fn(|i| {
             core::array::from_fn(|j| {
                 let v = (a[i][j] as i128 * cof[j] as i128) / cmax;
                 (if det_negative { -v } else { v }) as i32
             })
         });
-        ObjectConsts { a, scale, b, nm }
+        ObjectConsts {
+            a,
+            scale,
+            b,
+            nm,
+            mirrored: det_negative,
+        }
     }
 
     /// Object space to view space. Scaled coordinates saturate at +-32768 units (the range
@@ -60,11 +77,14 @@ impl ObjectConsts {
     #[inline]
     pub fn position(&self, p: &Point) -> ViewPos {
         let q: [i64; 3] = core::array::from_fn(|j| {
-            let s = (self.scale[j] * p[j].to_bits() as i64) >> 16;
+            // Q16.16 scale times Q8.24 position: below 2^62, back to Q.16.
+            let s = (self.scale[j] * p[j].to_bits() as i64) >> 24;
             s.clamp(i32::MIN as i64, i32::MAX as i64)
         });
         core::array::from_fn(|i| {
-            let s = self.a[i][0] as i64 * q[0] + self.a[i][1] as i64 * q[1] + self.a[i][2] as i64 * q[2];
+            let s = self.a[i][0] as i64 * q[0]
+                + self.a[i][1] as i64 * q[1]
+                + self.a[i][2] as i64 * q[2];
             (s >> 30) + self.b[i]
         })
     }
@@ -79,6 +99,26 @@ impl ObjectConsts {
                 + self.nm[i][1] as i64 * n[1] as i64
                 + self.nm[i][2] as i64 * n[2] as i64) as i128
         })))
+    }
+}
+
+impl ObjectConsts {
+    /// The unit view-space normal of the triangle `p` (object space), counter-clockwise
+    /// front. The object-space cross product is exact; moved by the inverse transpose it is
+    /// `cross(M e1, M e2) / (det M)`, so a mirroring transform turns it around.
+    pub fn face_normal(&self, p: [&Point; 3]) -> Raw3 {
+        let e = |k: usize| -> [i64; 3] {
+            core::array::from_fn(|i| p[k][i].to_bits() as i64 - p[0][i].to_bits() as i64)
+        };
+        // Differences below 2^32; shift both so `cross` gets components below 2^31.
+        let (e1, e2) = (e(1).map(|c| c >> 1), e(2).map(|c| c >> 1));
+        let n = raw(&normalize(crate::math::cross(e1, e2)));
+        let w = self.normal(&crate::math::unit(n));
+        if self.mirrored {
+            w.map(|c| -c)
+        } else {
+            w
+        }
     }
 }
 
@@ -98,7 +138,16 @@ pub(crate) fn clip_planes(frame: &Frame) -> ([Plane; 5], usize) {
         Proj::Ortho { k } => {
             let k = k as i128;
             let e = GUARD << 40;
-            ([[-k, 0, 0, e], [k, 0, 0, e], [0, -k, 0, e], [0, k, 0, e], [0; 4]], 4)
+            (
+                [
+                    [-k, 0, 0, e],
+                    [k, 0, 0, e],
+                    [0, -k, 0, e],
+                    [0, k, 0, e],
+                    [0; 4],
+                ],
+                4,
+            )
         }
         Proj::Persp { f, near } => {
             let f = f as i128;
@@ -136,7 +185,11 @@ pub(crate) fn project(frame: &Frame, p: &ViewPos) -> ScreenPos {
             // Nearer is larger z; depth grows with the distance -z along the view axis.
             let dist = -(p[2] as i128) - frame.depth_near as i128;
             let depth = (dist * DEPTH_MAX / range).clamp(0, DEPTH_MAX);
-            ScreenPos { x: cx + ox as i64, y: cy - oy as i64, depth: depth as i64 }
+            ScreenPos {
+                x: cx + ox as i64,
+                y: cy - oy as i64,
+                depth: depth as i64,
+            }
         }
         Proj::Persp { f, near } => {
             let dist = (-(p[2] as i128)).max(1);
@@ -144,7 +197,11 @@ pub(crate) fn project(frame: &Frame, p: &ViewPos) -> ScreenPos {
             let oy = (p[1] as i128 * f as i128 / dist) >> 24;
             // 1/z, mapped so the near plane is 0 and infinity 65535.
             let depth = DEPTH_MAX - DEPTH_MAX * near as i128 / dist;
-            ScreenPos { x: cx + ox as i64, y: cy - oy as i64, depth: depth.clamp(0, DEPTH_MAX) as i64 }
+            ScreenPos {
+                x: cx + ox as i64,
+                y: cy - oy as i64,
+                depth: depth.clamp(0, DEPTH_MAX) as i64,
+            }
         }
     }
 }

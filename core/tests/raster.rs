@@ -18,7 +18,9 @@ fn pixel_frame(w: u16, h: u16) -> Frame {
             eye: [Coord::ZERO, Coord::ZERO, Coord::from_num(10)],
             target: [Coord::ZERO; 3],
             up: [Coord::ZERO, Coord::ONE, Coord::ZERO],
-            projection: Projection::Orthographic { view_height: Coord::from_num(h) },
+            projection: Projection::Orthographic {
+                view_height: Coord::from_num(h),
+            },
         },
         lights: &lights,
         ambient: Ratio::lit("0.1"),
@@ -29,25 +31,58 @@ fn pixel_frame(w: u16, h: u16) -> Frame {
 
 /// A point at pixel coordinates `(px, py)` (y down) of a `w` x `h` pixel frame.
 fn at(w: u16, h: u16, px: f32, py: f32) -> Point {
-    [Coord::from_num(px - w as f32 / 2.0), Coord::from_num(h as f32 / 2.0 - py), Coord::ZERO]
+    [
+        ObjCoord::from_num(px - w as f32 / 2.0),
+        ObjCoord::from_num(h as f32 / 2.0 - py),
+        ObjCoord::ZERO,
+    ]
+}
+
+/// The same point in a mesh drawn with `scale`: object-space coordinates divided by it.
+fn at_scaled(w: u16, h: u16, px: f32, py: f32, scale: f32) -> Point {
+    let (x, y) = (px - w as f32 / 2.0, h as f32 / 2.0 - py);
+    [
+        ObjCoord::from_num(x / scale),
+        ObjCoord::from_num(y / scale),
+        ObjCoord::ZERO,
+    ]
 }
 
 fn draw_mock(w: u16, h: u16, pts: &[Point], tris: &[[u16; 3]]) -> (MockDisplay<Rgb565>, Stats) {
+    draw_mock_scaled(w, h, pts, tris, 1.0)
+}
+
+fn draw_mock_scaled(
+    w: u16,
+    h: u16,
+    pts: &[Point],
+    tris: &[[u16; 3]],
+    scale: f32,
+) -> (MockDisplay<Rgb565>, Stats) {
     let frame = pixel_frame(w, h);
     let mut display = MockDisplay::<Rgb565>::new();
     let c5 = Compensation::new(Gamma::from_num(2.2), 31);
     let c6 = Compensation::new(Gamma::from_num(2.2), 63);
     let material = Material::default();
     let object = Object {
-        mesh: Mesh { positions: pts, normals: &[], triangles: tris },
-        transform: Transform::IDENTITY,
+        mesh: Mesh {
+            positions: pts,
+            normals: &[],
+            triangles: tris,
+        },
+        transform: Transform {
+            scale: [Coord::from_num(scale); 3],
+            ..Transform::IDENTITY
+        },
         material: &material,
         two_sided: false,
     };
     let stats = {
         let target = DisplayTarget::<_, Rgb565Be>::new(&mut display);
         let mut canvas = Canvas::new(target, Compensations::rgb565(&c5, &c6), None).unwrap();
-        canvas.draw::<Exact>(&frame, &object, Shading::Faceted).unwrap();
+        canvas
+            .draw::<Exact>(&frame, &object, Shading::Faceted)
+            .unwrap();
         canvas.stats
     };
     (display, stats)
@@ -61,15 +96,17 @@ fn binary(d: &MockDisplay<Rgb565>) -> MockDisplay<BinaryColor> {
 fn square_of_two_triangles_on_pixel_corners() {
     // Corners on pixel boundaries: the centres 0.5..3.5 are strictly inside.
     let (w, h) = (8, 8);
-    let p = [at(w, h, 1.0, 1.0), at(w, h, 5.0, 1.0), at(w, h, 5.0, 5.0), at(w, h, 1.0, 5.0)];
+    let p = [
+        at(w, h, 1.0, 1.0),
+        at(w, h, 5.0, 1.0),
+        at(w, h, 5.0, 5.0),
+        at(w, h, 1.0, 5.0),
+    ];
     // Counter-clockwise seen from the front (y up in the world): front faces.
     let (d, stats) = draw_mock(w, h, &p, &[[0, 3, 2], [0, 2, 1]]);
     binary(&d).assert_pattern(&[
         "        ", //
-        " ####   ",
-        " ####   ",
-        " ####   ",
-        " ####   ",
+        " ####   ", " ####   ", " ####   ", " ####   ",
     ]);
     assert_eq!(stats.drawn, 2);
 }
@@ -79,14 +116,16 @@ fn top_left_rule_on_pixel_centres() {
     // Corners on pixel centres: centres on the top and left edges are covered, on the
     // bottom and right edges not, so a 4 x 4 square covers exactly 4 x 4 pixels.
     let (w, h) = (8, 8);
-    let p = [at(w, h, 1.5, 1.5), at(w, h, 5.5, 1.5), at(w, h, 5.5, 5.5), at(w, h, 1.5, 5.5)];
+    let p = [
+        at(w, h, 1.5, 1.5),
+        at(w, h, 5.5, 1.5),
+        at(w, h, 5.5, 5.5),
+        at(w, h, 1.5, 5.5),
+    ];
     let (d, _) = draw_mock(w, h, &p, &[[0, 3, 2], [0, 2, 1]]);
     binary(&d).assert_pattern(&[
         "        ", //
-        " ####   ",
-        " ####   ",
-        " ####   ",
-        " ####   ",
+        " ####   ", " ####   ", " ####   ", " ####   ",
     ]);
 }
 
@@ -96,15 +135,28 @@ fn fan_around_a_pixel_centre_covers_each_pixel_once() {
     // pixel written twice.
     let (w, h) = (12, 12);
     let c = (6.5f32, 6.5f32);
-    let ring: Vec<(f32, f32)> =
-        vec![(2.5, 2.5), (6.5, 1.5), (10.5, 2.5), (11.5, 6.5), (10.5, 10.5), (6.5, 11.5), (2.5, 10.5), (1.5, 6.5)];
+    let ring: Vec<(f32, f32)> = vec![
+        (2.5, 2.5),
+        (6.5, 1.5),
+        (10.5, 2.5),
+        (11.5, 6.5),
+        (10.5, 10.5),
+        (6.5, 11.5),
+        (2.5, 10.5),
+        (1.5, 6.5),
+    ];
     let mut p = vec![at(w, h, c.0, c.1)];
     p.extend(ring.iter().map(|&(x, y)| at(w, h, x, y)));
     // Ring order runs clockwise on screen; the fan triangles (centre, next, this) are
     // counter-clockwise, front-facing.
-    let tris: Vec<[u16; 3]> = (0..8).map(|i| [0, 1 + ((i + 1) % 8) as u16, 1 + i as u16]).collect();
+    let tris: Vec<[u16; 3]> = (0..8)
+        .map(|i| [0, 1 + ((i + 1) % 8) as u16, 1 + i as u16])
+        .collect();
     let (d, stats) = draw_mock(w, h, &p, &tris);
-    assert_eq!(stats.culled_back, 0, "fan triangles must all face the camera");
+    assert_eq!(
+        stats.culled_back, 0,
+        "fan triangles must all face the camera"
+    );
     // The octagon's coverage by the contract's rule, worked out separately with exact
     // rationals (edge functions on the boundary, ties kept on top and left edges).
     binary(&d).assert_pattern(&[
@@ -126,13 +178,20 @@ fn fan_around_a_pixel_centre_covers_each_pixel_once() {
 fn clipped_and_off_screen_triangles() {
     let (w, h) = (6, 4);
     // Reaches far past the right and bottom edges: MockDisplay panics on a write outside.
-    let p = [at(w, h, 2.0, 1.0), at(w, h, 2.0, 900.0), at(w, h, 4000.0, 1.0), at(w, h, -50.0, -50.0), at(w, h, -40.0, -50.0), at(w, h, -45.0, -40.0)];
-    let (d, stats) = draw_mock(w, h, &p, &[[0, 1, 2], [3, 5, 4]]);
+    let s = 64.0;
+    let p = [
+        (2.0, 1.0),
+        (2.0, 900.0),
+        (4000.0, 1.0),
+        (-50.0, -50.0),
+        (-40.0, -50.0),
+        (-45.0, -40.0),
+    ]
+    .map(|(x, y)| at_scaled(w, h, x, y, s));
+    let (d, stats) = draw_mock_scaled(w, h, &p, &[[0, 1, 2], [3, 5, 4]], s);
     binary(&d).assert_pattern(&[
         "      ", //
-        "  ####",
-        "  ####",
-        "  ####",
+        "  ####", "  ####", "  ####",
     ]);
     assert_eq!(stats.culled_offscreen, 1);
     assert_eq!(stats.drawn, 1);

@@ -7,6 +7,7 @@
 
 use crate::scene::{self, Corner, NormalMethod, Projection, Scene};
 use phong::{Angle, Coord, Gamma, Point, Ratio, UnitVec};
+
 use std::collections::HashMap;
 
 /// One object, owned, in the core's formats.
@@ -186,13 +187,30 @@ impl CoreScene {
     }
 }
 
+/// The power of two a mesh is divided by to fit the core's object space (|x| < 128), and
+/// its transform's scale multiplied by: exact in binary.
+fn mesh_shift(mesh: &scene::Mesh) -> i32 {
+    let big = mesh.positions.iter().flat_map(|p| p.iter()).fold(0.0f64, |m, c| m.max(c.abs()));
+    let mut k = 0;
+    while big / f64::powi(2.0, k) >= 127.0 && k < 60 {
+        k += 1;
+    }
+    k
+}
+
 fn convert_object(o: &scene::Object, field: &str) -> Result<CoreObject, ConvertError> {
     let tris = o.mesh.triangles();
     let mut positions = Vec::new();
     let mut normals = Vec::new();
     let mut triangles = Vec::with_capacity(tris.len());
+    let shift = mesh_shift(&o.mesh);
+    let unit_scale = f64::powi(2.0, shift);
     let pos = |v: u32| -> Result<Point, ConvertError> {
-        coord3(o.mesh.positions[v as usize], &format!("{field}.mesh: vertex {v}"))
+        let p = o.mesh.positions[v as usize];
+        if p.iter().any(|c| !c.is_finite()) {
+            return Err(err(format!("{field}.mesh: vertex {v}"), "not finite"));
+        }
+        Ok(p.map(|c| phong::ObjCoord::from_num(c / unit_scale)))
     };
     if o.normals == NormalMethod::File {
         // One core vertex per distinct (position, normal) pair.
@@ -237,7 +255,7 @@ fn convert_object(o: &scene::Object, field: &str) -> Result<CoreObject, ConvertE
         }
     }
     let tf = &o.transform;
-    let scale = coord3(tf.scale, &format!("{field}.transform.scale"))?;
+    let scale = coord3(tf.scale.map(|s| s * unit_scale), &format!("{field}.transform.scale"))?;
     if scale.iter().any(|s| *s == Coord::ZERO) {
         return Err(err(format!("{field}.transform.scale"), "rounds to zero in the core's Q16.16"));
     }

@@ -128,7 +128,11 @@ fn load(path: &Path, shading: Option<Model>) -> Result<Scene, String> {
 }
 
 fn core_image(s: &Scene, tier: TierChoice) -> Result<core_render::CoreImage, String> {
-    let name = s.source.as_ref().map(|p| p.display().to_string()).unwrap_or_else(|| "(built-in)".into());
+    let name = s
+        .source
+        .as_ref()
+        .map(|p| p.display().to_string())
+        .unwrap_or_else(|| "(built-in)".into());
     let core = CoreScene::new(s).map_err(|e| format!("{name}: {e}"))?;
     core_render::render(s, &core, tier).map_err(|e| format!("{name}: {e}"))
 }
@@ -143,32 +147,58 @@ fn demo() -> Result<(), String> {
     for (k, p) in panels.iter().enumerate() {
         for y in 0..h {
             for x in 0..w {
-                rgb[(y * w * 4 + k as u32 * w + x) as usize] = png_out::widen(p.format, p.codes[(y * w + x) as usize]);
+                rgb[(y * w * 4 + k as u32 * w + x) as usize] =
+                    png_out::widen(p.format, p.codes[(y * w + x) as usize]);
             }
         }
     }
     let path = PathBuf::from("phong-demo.png");
-    png_out::write(&path, &png_out::encode_rgb8(w * 4, h, &rgb)).map_err(|e| format!("{}: {e}", path.display()))?;
+    png_out::write(&path, &png_out::encode_rgb8(w * 4, h, &rgb))
+        .map_err(|e| format!("{}: {e}", path.display()))?;
     let full = std::fs::canonicalize(&path).unwrap_or(path);
-    println!("wrote {} ({}x{}: faceted, Warnock, Gouraud, Phong)", full.display(), w * 4, h);
+    println!(
+        "wrote {} ({}x{}: faceted, Warnock, Gouraud, Phong)",
+        full.display(),
+        w * 4,
+        h
+    );
     Ok(())
 }
 
 fn run(cli: Cli) -> Result<(), String> {
     match cli.command {
         None => demo(),
-        Some(Command::Render { scene, output, shading, tier }) => {
+        Some(Command::Render {
+            scene,
+            output,
+            shading,
+            tier,
+        }) => {
             let s = load(&scene, shading)?;
             let img = core_image(&s, tier.into())?;
-            png_out::write(&output, &png_out::encode(img.width, img.height, img.format, &img.codes))
-                .map_err(|e| format!("{}: {e}", output.display()))?;
+            png_out::write(
+                &output,
+                &png_out::encode(img.width, img.height, img.format, &img.codes),
+            )
+            .map_err(|e| format!("{}: {e}", output.display()))?;
             println!("wrote {}", output.display());
             Ok(())
         }
-        Some(Command::Check { scene, json, tier, end_to_end, shading, heatmap }) => {
+        Some(Command::Check {
+            scene,
+            json,
+            tier,
+            end_to_end,
+            shading,
+            heatmap,
+        }) => {
             let s = load(&scene, shading)?;
             let img = core_image(&s, tier.into())?;
-            let r = if end_to_end { reference::render(&s) } else { reference::render_on(&s, &img.coverage) };
+            let r = if end_to_end {
+                reference::render(&s)
+            } else {
+                reference::render_on(&s, &img.coverage)
+            };
             let report = check::compare(&img, &r);
             if json {
                 println!("{}", report.to_json());
@@ -190,7 +220,11 @@ fn run(cli: Cli) -> Result<(), String> {
                 return Ok(());
             }
             std::fs::create_dir_all(&output).map_err(|e| format!("{}: {e}", output.display()))?;
-            let names: Vec<&str> = if name == "all" { phong_sim::figures::NAMES.to_vec() } else { vec![name.as_str()] };
+            let names: Vec<&str> = if name == "all" {
+                phong_sim::figures::NAMES.to_vec()
+            } else {
+                vec![name.as_str()]
+            };
             let bar = indicatif::ProgressBar::new(names.len() as u64);
             if names.len() == 1 {
                 bar.set_draw_target(indicatif::ProgressDrawTarget::hidden());

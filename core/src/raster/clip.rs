@@ -30,7 +30,10 @@ pub(crate) struct Polygon {
 
 impl Polygon {
     pub fn triangle(pos: [ViewPos; 3]) -> Polygon {
-        let z = ClipVertex { pos: [0; 3], w: [0; 3] };
+        let z = ClipVertex {
+            pos: [0; 3],
+            w: [0; 3],
+        };
         let mut v = [z; MAX_POLY];
         for (i, p) in pos.iter().enumerate() {
             v[i].pos = *p;
@@ -85,5 +88,7 @@ pub(crate) fn clip(poly: &Polygon, plane: &Plane) -> Polygon {
 
 /// True when every corner is inside `plane`.
 pub(crate) fn inside(poly: &Polygon, plane: &Plane) -> bool {
-    poly.v[..poly.n].iter().all(|v| plane_side(plane, &v.pos) >= 0)
+    poly.v[..poly.n]
+        .iter()
+        .all(|v| plane_side(plane, &v.pos) >= 0)
 }

@@ -39,7 +39,13 @@ impl Edge {
         let (x, rem) = ceil_div(n, den);
         // One line down adds 256 dx to N.
         let (qs, rs) = ceil_div(256 * dx, den);
-        Edge { x, rem, den: den as i64, qs, rs }
+        Edge {
+            x,
+            rem,
+            den: den as i64,
+            qs,
+            rs,
+        }
     }
 
     /// Moves to the next scan line.

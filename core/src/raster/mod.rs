@@ -22,7 +22,8 @@ pub(crate) fn scan(b: &Basis, width: i32, height: i32, sink: &mut impl SpanSink)
     v.sort_unstable_by_key(|p| p.1);
     let [t, m, bot] = v;
     // Mid vertex left of the long edge t -> bot?
-    let s = (bot.0 - t.0) as i128 * (m.1 - t.1) as i128 - (m.0 - t.0) as i128 * (bot.1 - t.1) as i128;
+    let s =
+        (bot.0 - t.0) as i128 * (m.1 - t.1) as i128 - (m.0 - t.0) as i128 * (bot.1 - t.1) as i128;
     if s == 0 {
         return;
     }
@@ -38,7 +39,11 @@ pub(crate) fn scan(b: &Basis, width: i32, height: i32, sink: &mut impl SpanSink)
     let w = width as i64;
     let mut run = |short: &mut Edge, long: &mut Edge, from: i64, to: i64| {
         for j in from..to {
-            let (l, r) = if mid_left { (short.x, long.x) } else { (long.x, short.x) };
+            let (l, r) = if mid_left {
+                (short.x, long.x)
+            } else {
+                (long.x, short.x)
+            };
             let (l, r) = (l.max(0), r.min(w));
             if l < r {
                 sink.span(j as i32, l as i32, r as i32);

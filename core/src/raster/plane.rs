@@ -50,14 +50,21 @@ impl Plane {
         let gx = ((da1 * dy2 - da2 * dy1) << (8 + G)) / area;
         let gy = ((da2 * dx1 - da1 * dx2) << (8 + G)) / area;
         let sat = |g: i128| g.clamp(i64::MIN as i128, i64::MAX as i128) as i64;
-        Plane { a0: a[0], x0: b.x[0], y0: b.y[0], gx: sat(gx), gy: sat(gy) }
+        Plane {
+            a0: a[0],
+            x0: b.x[0],
+            y0: b.y[0],
+            gx: sat(gx),
+            gy: sat(gy),
+        }
     }
 
     /// The value at `(X, Y)` with `G` extra fraction bits.
     #[inline]
     pub fn at_fine(&self, x: i64, y: i64) -> i128 {
         ((self.a0 as i128) << G)
-            + ((self.gx as i128 * (x - self.x0) as i128 + self.gy as i128 * (y - self.y0) as i128) >> 8)
+            + ((self.gx as i128 * (x - self.x0) as i128 + self.gy as i128 * (y - self.y0) as i128)
+                >> 8)
     }
 
     /// The value at `(X, Y)`, rounded to the attribute's own bits and clamped to `[lo, hi]`.

@@ -79,11 +79,14 @@ pub(crate) fn dot_differences(
     shift: u32,
 ) -> Quadratic<i64> {
     use super::plane::G;
-    let dot = |x: &[i64; 3], y: &[i64; 3]| -> i128 {
-        (0..3).map(|i| x[i] as i128 * y[i] as i128).sum()
-    };
+    let dot =
+        |x: &[i64; 3], y: &[i64; 3]| -> i128 { (0..3).map(|i| x[i] as i128 * y[i] as i128).sum() };
     let round = |v: i128, s: u32| -> i64 {
-        let r = if s == 0 { v } else { (v + (1i128 << (s - 1))) >> s };
+        let r = if s == 0 {
+            v
+        } else {
+            (v + (1i128 << (s - 1))) >> s
+        };
         r.clamp(i64::MIN as i128, i64::MAX as i128) as i64
     };
     let q0 = round(dot(a0, b0), shift);

@@ -204,7 +204,11 @@ mod tests {
             let got = log2_int(n) as f64 / Q64;
             let want = (n as f64).log2();
             assert!((got - want).abs() <= 2e-15 * want.abs().max(1.0), "n = {n}");
-            n = if n < 1 << 16 { n + 1 } else { n + (n >> 12) + 1 };
+            n = if n < 1 << 16 {
+                n + 1
+            } else {
+                n + (n >> 12) + 1
+            };
         }
         // Same leading bits: exactly 1.0 apart.
         for n in [1u64, 3, 255, 63, 31, 12345] {
@@ -223,7 +227,10 @@ mod tests {
             assert!(got >= prev, "monotone");
             prev = got;
             let want = (f as f64 / Q64).exp2();
-            assert!((got as f64 / (Q64 / 2.0) / want - 1.0).abs() < 1e-15, "f = {f}");
+            assert!(
+                (got as f64 / (Q64 / 2.0) / want - 1.0).abs() < 1e-15,
+                "f = {f}"
+            );
         }
     }
 

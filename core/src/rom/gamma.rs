@@ -206,7 +206,10 @@ mod tests {
                 prev = got;
                 let (want, v) = reference(c, gf, m);
                 if got != want {
-                    assert!(allowed(got, want, v), "gamma {g} M {m} c {c}: {got} vs {want}");
+                    assert!(
+                        allowed(got, want, v),
+                        "gamma {g} M {m} c {c}: {got} vs {want}"
+                    );
                     near += 1;
                 }
             }
@@ -242,7 +245,10 @@ mod tests {
             assert!(tk >= 1 && tk <= 1 << 24 && tk >= t.threshold(k - 1));
             let (at, v) = reference(tk, gf, m);
             if at < k as u32 {
-                assert!(allowed(k as u32, at, v), "g {g_bits:#x} M {m} k {k}: t {tk}");
+                assert!(
+                    allowed(k as u32, at, v),
+                    "g {g_bits:#x} M {m} k {k}: t {tk}"
+                );
                 near += 1;
             }
             let (below, v) = reference(tk - 1, gf, m);
@@ -294,8 +300,14 @@ mod tests {
         }
         assert_eq!(t.max_code(), 255);
         // Gamma 0 behaves as 2^-16: everything below 1.0 is (almost) black.
-        assert_eq!(Compensation::new(Gamma::ZERO, 255), Compensation::new(Gamma::DELTA, 255));
-        assert_eq!(Compensation::new(Gamma::DELTA, 255).code((1 << 24) - (1 << 14)), 0);
+        assert_eq!(
+            Compensation::new(Gamma::ZERO, 255),
+            Compensation::new(Gamma::DELTA, 255)
+        );
+        assert_eq!(
+            Compensation::new(Gamma::DELTA, 255).code((1 << 24) - (1 << 14)),
+            0
+        );
         // Huge gamma: everything above 0 is (almost) white.
         let t = Compensation::new(Gamma::MAX, 255);
         assert_eq!((t.code(0), t.code(1)), (0, 255));

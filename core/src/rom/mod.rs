@@ -5,9 +5,9 @@
 //! format, size, method and worst-case error in its docs and a test that sweeps its domain.
 
 mod exact;
-pub mod rsqrt;
-pub mod pow;
-pub mod reflect;
-pub mod recip;
-pub mod sine;
 pub mod gamma;
+pub mod pow;
+pub mod recip;
+pub mod reflect;
+pub mod rsqrt;
+pub mod sine;

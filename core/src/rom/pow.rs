@@ -122,15 +122,15 @@ const fn build_exp2() -> [u32; EXP_SEGS + 1] {
 const fn neg_log2(x: u32) -> u32 {
     let lz = x.leading_zeros(); // 2..=31
     let m = x << (lz - 1); // [2^30, 2^31): the mantissa in Q1.30
-    // j < 512 since m < 2^31; the mask drops the bounds check.
+                           // j < 512 since m < 2^31; the mask drops the bounds check.
     let j = ((m >> 21) - 512) as usize & (LOG_SEGS - 1);
     let f = m & ((1 << 21) - 1);
     let a = LOG2[j];
     let b = LOG2[j + 1];
     // (b - a) < 2^23 and f < 2^21: the product is below 2^44 (a mull).
     let v = a + (((b - a) as u64 * f as u64 + (1 << 20)) >> 21) as u32; // Q1.31, < 2^31 + 2^11
-    // log2 x = log2(m) - (lz - 1); the top node's offset may make the difference dip below
-    // zero by 2^-22 just under x = 1: saturate.
+                                                                        // log2 x = log2(m) - (lz - 1); the top node's offset may make the difference dip below
+                                                                        // zero by 2^-22 just under x = 1: saturate.
     ((lz - 1) << 27).saturating_sub((v + 8) >> 4)
 }
 
@@ -226,7 +226,7 @@ impl PowTable {
         // x_lo = 2^(-CUT/n), rounded down to Q1.15 (so x_lo^n <= 2^-CUT, up to pow's error).
         let x_lo = exp2_neg(((CUT as u64) << 27) / n as u64) >> 15; // 2..32767
         let dq = (1 << 15) - x_lo; // the domain's width in Q1.15 LSB: 309..=32766
-        // The largest shift that keeps scale in 16 bits: 1 (n = 1024) to 7 (n = 1).
+                                   // The largest shift that keeps scale in 16 bits: 1 (n = 1024) to 7 (n = 1).
         let mut shift = 0;
         while shift < 8 && (1u32 << (23 + shift + 1)) / dq <= 0xFFFF {
             shift += 1;
@@ -380,7 +380,10 @@ mod tests {
                 assert!(got >= prev);
                 prev = got;
                 let want = (x as f64 / Q30).powf(n as f64);
-                assert!((got as f64 / Q30 - want).abs() * 255.0 <= bound, "n {n} x {x:#x}");
+                assert!(
+                    (got as f64 / Q30 - want).abs() * 255.0 <= bound,
+                    "n {n} x {x:#x}"
+                );
             }
         }
     }

@@ -148,7 +148,11 @@ mod tests {
             worst = worst.max(r);
             worst_lsb = worst_lsb.max(l);
         }
-        assert!(worst <= (RECIP_MAX_REL_ERR_LOG2 as f64).exp2(), "2^{}", worst.log2());
+        assert!(
+            worst <= (RECIP_MAX_REL_ERR_LOG2 as f64).exp2(),
+            "2^{}",
+            worst.log2()
+        );
         assert!(worst_lsb <= RECIP_MAX_ERR, "{worst_lsb}");
     }
 
@@ -170,7 +174,10 @@ mod tests {
         // Every seed within 2^-8 of 1/d over its rounding interval.
         for i in 0..=256u32 {
             let y0 = (256 + RECIP[i as usize] as u32) as f64 / 256.0;
-            for d in [0.5 + (i as f64 - 0.5) / 512.0, 0.5 + (i as f64 + 0.5) / 512.0] {
+            for d in [
+                0.5 + (i as f64 - 0.5) / 512.0,
+                0.5 + (i as f64 + 0.5) / 512.0,
+            ] {
                 if (0.5..1.0).contains(&d) {
                     assert!((y0 * d - 1.0).abs() <= 1.0 / 256.0, "i = {i}");
                 }

@@ -216,7 +216,11 @@ mod tests {
             }
         }
         check((1 << 31) - 1);
-        assert!(worst_rel < (-29.0f64).exp2(), "relative {}", worst_rel.log2());
+        assert!(
+            worst_rel < (-29.0f64).exp2(),
+            "relative {}",
+            worst_rel.log2()
+        );
         assert!(worst > RSQRT_MAX_ERR - 0.3, "bound is tight: {worst}");
     }
 

@@ -1,6 +1,6 @@
 //! The camera.
 
-use crate::format::{Angle, Coord, Point};
+use crate::format::{Angle, Coord, WorldPoint};
 
 /// How view space maps to the screen.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -23,9 +23,9 @@ pub enum Projection {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Camera {
     /// Eye point.
-    pub eye: Point,
+    pub eye: WorldPoint,
     /// Point looked at (distinct from `eye`).
-    pub target: Point,
+    pub target: WorldPoint,
     /// Up vector (not parallel to `target - eye`).
     pub up: [Coord; 3],
     /// Projection.

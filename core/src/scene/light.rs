@@ -14,7 +14,10 @@ pub struct Light {
 impl Light {
     /// A light of intensity 1.0 shining along `-direction`.
     pub const fn new(direction: [Coord; 3]) -> Light {
-        Light { direction, intensity: Ratio::ONE }
+        Light {
+            direction,
+            intensity: Ratio::ONE,
+        }
     }
 }
 

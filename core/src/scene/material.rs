@@ -35,7 +35,12 @@ pub struct Material {
 
 impl Material {
     /// A material; `exponent` is clamped to 1..=1024, `color` and `specular` to 0..=1.
-    pub fn new(color: [Ratio; 3], specular: Ratio, exponent: u16, reflectance: Reflectance) -> Self {
+    pub fn new(
+        color: [Ratio; 3],
+        specular: Ratio,
+        exponent: u16,
+        reflectance: Reflectance,
+    ) -> Self {
         let exponent = exponent.clamp(1, 1024);
         Material {
             color: color.map(|c| c.min(Ratio::ONE)),

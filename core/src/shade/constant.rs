@@ -31,7 +31,11 @@ impl<F: PixelFormat> Shader<F> for ConstantShader<'_, F> {
     fn source(&mut self, src: &Source) {
         let centroid: [i64; 3] =
             core::array::from_fn(|i| (src.pos[0][i] + src.pos[1][i] + src.pos[2][i]) / 3);
-        let v = if self.perspective { toward_eye(&centroid) } else { V_ORTHO };
+        let v = if self.perspective {
+            toward_eye(&centroid)
+        } else {
+            V_ORTHO
+        };
         let mut s = self.lighting.point(F::CHANNELS, &src.face, &v);
         if let Some((near, far)) = self.cue {
             // cue = 1 - t/2, t = clamp((dist - near) / (far - near), 0, 1), in Q.30.

@@ -36,7 +36,11 @@ impl<'a, F: PixelFormat> GouraudShader<'a, F> {
 impl<F: PixelFormat> Shader<F> for GouraudShader<'_, F> {
     fn source(&mut self, src: &Source) {
         for k in 0..3 {
-            let v = if self.perspective { toward_eye(&src.pos[k]) } else { V_ORTHO };
+            let v = if self.perspective {
+                toward_eye(&src.pos[k])
+            } else {
+                V_ORTHO
+            };
             let s = self.lighting.point(F::CHANNELS, &src.normals[k], &v);
             for c in 0..3 {
                 // Clamp to 0..=1 (Q8.24), then widen to Q2.30 for stepping.

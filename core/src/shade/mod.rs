@@ -65,7 +65,11 @@ impl<'a> Compensations<'a> {
     }
     /// Rgb565: 5-bit red and blue, 6-bit green.
     pub fn rgb565(c5: &'a Compensation, c6: &'a Compensation) -> Self {
-        Compensations { r: c5, g: c6, b: c5 }
+        Compensations {
+            r: c5,
+            g: c6,
+            b: c5,
+        }
     }
     /// True when the tables' code depths are the format's.
     pub fn fits<F: PixelFormat>(&self) -> bool {

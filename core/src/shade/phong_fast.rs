@@ -86,7 +86,9 @@ impl<F: PixelFormat, const S: u8> Shader<F> for PhongFast<'_, F, S> {
         let (px, py) = ((x as i64) * 256 + 128, (y as i64) * 256 + 128);
         let n0: [i64; 3] = core::array::from_fn(|i| self.planes[i].at(px, py, -(1 << 31), 1 << 31));
         let dn: [i64; 3] = core::array::from_fn(|i| {
-            self.planes[i].gx.clamp(-NORMAL_STEP_LIMIT, NORMAL_STEP_LIMIT)
+            self.planes[i]
+                .gx
+                .clamp(-NORMAL_STEP_LIMIT, NORMAL_STEP_LIMIT)
         });
         self.nn = dot_differences(&n0, &dn, &n0, &dn, 0);
         let sat = |x: i128| x.clamp(i32::MIN as i128, i32::MAX as i128) as i32;
@@ -121,7 +123,11 @@ impl<F: PixelFormat, const S: u8> Shader<F> for PhongFast<'_, F, S> {
                     ((x >> 15) * r) >> 14
                 } else {
                     let x = x as i64;
-                    let xs = if up <= 15 { x >> (15 - up) } else { x << (up - 15).min(30) };
+                    let xs = if up <= 15 {
+                        x >> (15 - up)
+                    } else {
+                        x << (up - 15).min(30)
+                    };
                     ((xs.clamp(-(1 << 16), 1 << 16) * r as i64) >> 14) as i32
                 }
             };
@@ -158,7 +164,11 @@ impl<F: PixelFormat, const S: u8> Shader<F> for PhongFast<'_, F, S> {
             self.nl[k].step();
         }
         self.nv.step();
-        let s64 = [(s[0] as u64) << 10, (s[1] as u64) << 10, (s[2] as u64) << 10];
+        let s64 = [
+            (s[0] as u64) << 10,
+            (s[1] as u64) << 10,
+            (s[2] as u64) << 10,
+        ];
         encode::<F>(&self.codes, &s64)
     }
 }

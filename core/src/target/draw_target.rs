@@ -25,8 +25,16 @@ where
     /// Wraps `display`, drawing into its bounding box's `width` x `height` from its top-left.
     pub fn new(display: &'a mut D) -> Self {
         let bb = display.bounding_box();
-        let size = (bb.size.width.min(4096) as u16, bb.size.height.min(4096) as u16);
-        DisplayTarget { display, size, error: None, _f: PhantomData }
+        let size = (
+            bb.size.width.min(4096) as u16,
+            bb.size.height.min(4096) as u16,
+        );
+        DisplayTarget {
+            display,
+            size,
+            error: None,
+            _f: PhantomData,
+        }
     }
 }
 

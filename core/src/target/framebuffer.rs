@@ -34,7 +34,12 @@ impl<'a, F: PixelFormat> Framebuffer<'a, F> {
         if buf.len() < needed {
             return Err(BufferTooSmall { needed });
         }
-        Ok(Framebuffer { buf: &mut buf[..needed], width, height, _f: PhantomData })
+        Ok(Framebuffer {
+            buf: &mut buf[..needed],
+            width,
+            height,
+            _f: PhantomData,
+        })
     }
 
     /// Fills every pixel with `raw`.

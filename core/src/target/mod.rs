@@ -8,8 +8,10 @@ mod framebuffer;
 pub use draw_target::DisplayTarget;
 pub use framebuffer::Framebuffer;
 
-use embedded_graphics_core::pixelcolor::{Gray8 as EgGray8, Rgb565 as EgRgb565, Rgb888 as EgRgb888};
 use embedded_graphics_core::pixelcolor::PixelColor;
+use embedded_graphics_core::pixelcolor::{
+    Gray8 as EgGray8, Rgb565 as EgRgb565, Rgb888 as EgRgb888,
+};
 
 /// A pixel format: how many channels are shaded, their display-code depths, and how codes
 /// are packed and stored.

@@ -1,11 +1,15 @@
 //! The benchmark meshes, built at compile time by integer `const fn` code.
 //!
 //! Angles are binary ([`phong::Angle`]: a turn is 2^32), sines come from the core's own
-//! [`phong::rom::sine`] (Q2.30), positions are Q16.16 and normals Q2.30: no float anywhere,
+//! [`phong::rom::sine`] (Q2.30), positions are the core's [`ObjCoord`] and normals Q2.30:
+//! no float anywhere,
 //! so the firmware and the host build the identical meshes.
 
 use phong::rom::sine::{cos, sin};
-use phong::{Angle, Coord, Mesh, Point, Unit, UnitVec};
+use phong::{Angle, Mesh, ObjCoord, Point, Unit, UnitVec};
+
+/// Fraction bits of a mesh coordinate.
+const FRAC: u32 = ObjCoord::FRAC_NBITS;
 
 /// Owned mesh arrays of fixed size, for `static`s.
 pub struct MeshData<const V: usize, const T: usize> {
@@ -29,13 +33,13 @@ const fn mul30(a: i32, b: i32) -> i32 {
     ((a as i64 * b as i64 + (1 << 29)) >> 30) as i32
 }
 
-/// A Q2.30 value as a Q16.16 coordinate, rounded.
-const fn coord30(v: i32) -> Coord {
-    Coord::from_bits((v + (1 << 13)) >> 14)
+/// A Q2.30 value as a mesh coordinate, rounded.
+const fn coord30(v: i32) -> ObjCoord {
+    ObjCoord::from_bits((v + (1 << (29 - FRAC))) >> (30 - FRAC))
 }
 
-const fn coord_int(v: i32) -> Coord {
-    Coord::from_bits(v << 16)
+const fn coord_int(v: i32) -> ObjCoord {
+    ObjCoord::from_bits(v << FRAC)
 }
 
 const fn unit(v: i32) -> Unit {
@@ -68,11 +72,11 @@ const fn ring_index(i: usize, j: usize) -> u16 {
 /// vertex normals are its positions (exact, not averaged).
 pub const fn sphere() -> MeshData<SPHERE_VERTS, SPHERE_TRIS> {
     let (s, r) = (SPHERE_SEGS, SPHERE_RINGS);
-    let mut positions = [[Coord::ZERO; 3]; SPHERE_VERTS];
+    let mut positions = [[ObjCoord::ZERO; 3]; SPHERE_VERTS];
     let mut normals = [[Unit::ZERO; 3]; SPHERE_VERTS];
     let one = 1 << 30;
     // Vertex 0 is the north pole, then ring i (1..r), segment j, then the south pole.
-    positions[0] = [Coord::ZERO, coord30(one), Coord::ZERO];
+    positions[0] = [ObjCoord::ZERO, coord30(one), ObjCoord::ZERO];
     normals[0] = [unit(0), unit(one), unit(0)];
     let mut i = 1;
     while i < r {
@@ -90,7 +94,7 @@ pub const fn sphere() -> MeshData<SPHERE_VERTS, SPHERE_TRIS> {
         }
         i += 1;
     }
-    positions[SPHERE_VERTS - 1] = [Coord::ZERO, coord30(-one), Coord::ZERO];
+    positions[SPHERE_VERTS - 1] = [ObjCoord::ZERO, coord30(-one), ObjCoord::ZERO];
     normals[SPHERE_VERTS - 1] = [unit(0), unit(-one), unit(0)];
 
     let mut triangles = [[0u16; 3]; SPHERE_TRIS];
@@ -134,11 +138,11 @@ pub const fn cone() -> MeshData<CONE_VERTS, CONE_TRIS> {
     // 2/sqrt(5) and 1/sqrt(5) in Q2.30, rounded.
     const TWO_R5: i32 = 960_383_884;
     const ONE_R5: i32 = 480_191_942;
-    let mut positions = [[Coord::ZERO; 3]; CONE_VERTS];
+    let mut positions = [[ObjCoord::ZERO; 3]; CONE_VERTS];
     let mut normals = [[Unit::ZERO; 3]; CONE_VERTS];
     let mut triangles = [[0u16; 3]; CONE_TRIS];
     let (apex, base, centre, cap) = (0, n, 2 * n, 2 * n + 1);
-    positions[centre] = [Coord::ZERO, coord_int(-1), Coord::ZERO];
+    positions[centre] = [ObjCoord::ZERO, coord_int(-1), ObjCoord::ZERO];
     normals[centre] = [unit(0), unit(-(1 << 30)), unit(0)];
     let mut j = 0;
     while j < n {
@@ -146,7 +150,7 @@ pub const fn cone() -> MeshData<CONE_VERTS, CONE_TRIS> {
         let mid = (((2 * j as u64 + 1) << 31) / n as u64) as u32;
         let (st, ct) = (s30(theta), c30(theta));
         let (sm, cm) = (s30(mid), c30(mid));
-        positions[apex + j] = [Coord::ZERO, coord_int(1), Coord::ZERO];
+        positions[apex + j] = [ObjCoord::ZERO, coord_int(1), ObjCoord::ZERO];
         normals[apex + j] = [unit(mul30(cm, TWO_R5)), unit(ONE_R5), unit(mul30(sm, TWO_R5))];
         let rim = [coord30(ct), coord_int(-1), coord30(st)];
         positions[base + j] = rim;
@@ -178,10 +182,10 @@ pub const fn patch(stretch: i32) -> MeshData<4, 2> {
     MeshData {
         // top-left, top-right, bottom-right, bottom-left
         positions: [
-            [coord_int(-hw), coord_int(hh), Coord::ZERO],
-            [coord_int(hw), coord_int(hh), Coord::ZERO],
-            [coord_int(hw), coord_int(-hh), Coord::ZERO],
-            [coord_int(-hw), coord_int(-hh), Coord::ZERO],
+            [coord_int(-hw), coord_int(hh), ObjCoord::ZERO],
+            [coord_int(hw), coord_int(hh), ObjCoord::ZERO],
+            [coord_int(hw), coord_int(-hh), ObjCoord::ZERO],
+            [coord_int(-hw), coord_int(-hh), ObjCoord::ZERO],
         ],
         normals: [
             [unit(-a), unit(a), unit(z)],
@@ -226,15 +230,16 @@ mod tests {
     fn meshes_face_outward() {
         outward(&SPHERE, [0; 3]);
         outward(&CONE, [0; 3]);
-        outward(&PATCH_1, [0, 0, -(1 << 16)]);
-        outward(&PATCH_2, [0, 0, -(1 << 16)]);
+        outward(&PATCH_1, [0, 0, -(1 << FRAC)]);
+        outward(&PATCH_2, [0, 0, -(1 << FRAC)]);
     }
 
     #[test]
     fn sphere_is_unit() {
         for p in SPHERE.positions.iter() {
             let r2: i64 = p.iter().map(|c| (c.to_bits() as i64).pow(2)).sum();
-            assert!((r2 - (1i64 << 32)).abs() < 1 << 20, "{r2}");
+            let one = 1i64 << (2 * FRAC);
+            assert!((r2 - one).abs() < one >> 12, "{r2}");
         }
     }
 }

@@ -119,10 +119,15 @@ pub const AMBIENT: Ratio = Ratio::lit("0.1");
 /// The material: an orange (`Cp` 0.8, 0.55, 0.3), `W` 0.5, `n` 8 (within the fast tier's
 /// 1-LSB range of exponents).
 pub fn material() -> Material {
+    material_n(8)
+}
+
+/// The same material with exponent `n`.
+pub fn material_n(n: u16) -> Material {
     Material::new(
         [Ratio::lit("0.8"), Ratio::lit("0.55"), Ratio::lit("0.3")],
         Ratio::lit("0.5"),
-        8,
+        n,
         Reflectance::Constant,
     )
 }
