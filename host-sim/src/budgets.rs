@@ -24,9 +24,11 @@ pub const EXACT_MIN_EXACT_FRACTION: f64 = 0.999;
 pub const FAST_MAX_LSB: u32 = 1;
 /// Highest exponent the fast tier's 1 LSB budget covers.
 pub const FAST_EXPONENT_LIMIT: u32 = 16;
-/// The fast tier's Phong beyond exponent 16: `(highest exponent, worst error in 8-bit LSB)`,
-/// from `phong-sim budgets` (the measured worst over the budget scenes, rounded up).
-pub const FAST_BEYOND: [(u32, u32); 5] = [(32, 2), (64, 3), (128, 5), (256, 9), (1024, 40)];
+/// The fast tier's Phong beyond exponent 16: `(up to exponent, worst error in 8-bit LSB)`,
+/// as measured by `phong-sim budgets` on the highlight sphere (rgb888, the worst format):
+/// 1 LSB holds to 96; past it the Q1.15 argument of the power table and its 64 entries
+/// limit it (x^n in [0.97, 1] at n = 256 spans only ~1000 Q1.15 steps).
+pub const FAST_BEYOND: [(u32, u32); 6] = [(96, 1), (128, 2), (192, 3), (384, 4), (512, 7), (1024, 10)];
 /// Highest exponent the exact tier's budget covers (the input's own resolution limits it
 /// beyond: see the README).
 pub const EXACT_EXPONENT_LIMIT: u32 = 256;
@@ -52,3 +54,103 @@ pub fn stress_budget(scene: &Scene, tier: TierChoice) -> Option<u32> {
         .map(|o| max_error(scene.shading, tier, if o.material.specular > 0.0 { o.material.exponent } else { 1 }))
         .try_fold(0, |acc, b| b.map(|b| acc.max(b)))
 }
+
+/// One measured comparison of the budget matrix.
+#[derive(Clone, Debug)]
+pub struct Row {
+    /// Scene name.
+    pub scene: String,
+    /// Shading model.
+    pub shading: Shading,
+    /// Pixel format.
+    pub format: crate::scene::PixelFormat,
+    /// Tier.
+    pub tier: TierChoice,
+    /// Highest specular exponent in the scene.
+    pub exponent: u32,
+    /// The comparison.
+    pub report: crate::check::Report,
+    /// The worst-error budget that applies, if any.
+    pub budget: Option<u32>,
+}
+
+impl Row {
+    /// Worst error over channels.
+    pub fn max(&self) -> u32 {
+        self.report.max_error.iter().copied().max().unwrap_or(0)
+    }
+    /// Smallest exact fraction over channels.
+    pub fn exact(&self) -> f64 {
+        self.report.exact_fraction.iter().copied().fold(1.0, f64::min)
+    }
+    /// Whether the row meets its budgets (the exact fraction applies to the exact tier).
+    pub fn passes(&self) -> bool {
+        self.budget.is_none_or(|b| self.max() <= b)
+            && (self.tier != TierChoice::Exact || self.exact() >= EXACT_MIN_EXACT_FRACTION)
+    }
+}
+
+/// Pixel formats of the contract.
+pub const FORMATS: [crate::scene::PixelFormat; 3] =
+    [crate::scene::PixelFormat::Rgb888, crate::scene::PixelFormat::Rgb565, crate::scene::PixelFormat::Gray8];
+
+fn worst_exponent(s: &Scene) -> u32 {
+    s.objects.iter().filter(|o| o.material.specular > 0.0).map(|o| o.material.exponent).max().unwrap_or(1)
+}
+
+/// Measures one scene in the shading-arithmetic comparison.
+pub fn measure(name: &str, s: &Scene, tier: TierChoice) -> Result<Row, String> {
+    let core = crate::convert::CoreScene::new(s).map_err(|e| format!("{name}: {e}"))?;
+    let img = crate::core_render::render(s, &core, tier).map_err(|e| format!("{name}: {e}"))?;
+    if img.out_of_bounds != 0 {
+        return Err(format!("{name}: {} spans outside the target", img.out_of_bounds));
+    }
+    let report = crate::check::compare(&img, &crate::reference::render_on(s, &img.coverage));
+    let exponent = worst_exponent(s);
+    Ok(Row {
+        scene: name.to_string(),
+        shading: s.shading,
+        format: s.pixel_format,
+        tier,
+        exponent,
+        report,
+        budget: max_error(s.shading, tier, exponent),
+    })
+}
+
+/// The whole matrix: every named scene (`scenes`) under every model, pixel format and tier.
+pub fn matrix(scenes: &[(String, Scene)]) -> Result<Vec<Row>, String> {
+    let mut rows = Vec::new();
+    for (name, base) in scenes {
+        for shading in crate::builtin::MODELS {
+            for format in FORMATS {
+                for tier in [TierChoice::Exact, TierChoice::Fast] {
+                    let mut s = base.clone();
+                    s.shading = shading;
+                    s.pixel_format = format;
+                    rows.push(measure(name, &s, tier)?);
+                }
+            }
+        }
+    }
+    Ok(rows)
+}
+
+/// A sphere whose highlight covers much of the screen, at one exponent: the scene of the
+/// per-exponent budgets.
+pub fn highlight_sphere(exponent: u32, format: crate::scene::PixelFormat) -> Scene {
+    use crate::scene::{primitives, Material, NormalMethod, Reflectance};
+    let mut s = crate::builtin::one_object(
+        128,
+        primitives::sphere(24, 12),
+        NormalMethod::Average,
+        Material { color: [0.7, 0.5, 0.3], specular: 1.0, exponent, reflectance: Reflectance::Constant },
+        Shading::Phong,
+    );
+    s.pixel_format = format;
+    s.lights[0].direction = [0.3, 0.4, 1.0];
+    s
+}
+
+/// Exponents the per-exponent budgets are measured at.
+pub const EXPONENTS: [u32; 20] = [1, 2, 3, 4, 5, 6, 8, 12, 16, 24, 32, 48, 64, 96, 128, 192, 256, 384, 512, 1024];

@@ -69,6 +69,9 @@ enum Command {
     },
     /// Print every ROM table's size, domain and measured worst error against f64.
     Tables,
+    /// Measure the error budgets: every built-in scene under every model, pixel format and
+    /// tier, and Phong on a highlight sphere at each exponent (the figures in the README).
+    Budgets,
     /// Run random stress cases (degenerate geometry, extreme normals and lighting, cameras
     /// crossing the geometry): each must not panic, must be deterministic, must stay inside
     /// the target, and where well conditioned must meet the error budget.
@@ -272,6 +275,46 @@ fn run(cli: Cli) -> Result<(), String> {
             } else {
                 Err(format!("failing seeds: {failures:?}"))
             }
+        }
+        Some(Command::Budgets) => {
+            use phong_sim::budgets;
+            let scenes: Vec<(String, Scene)> =
+                builtin::scenes().into_iter().map(|(n, s)| (n.to_string(), s)).collect();
+            println!("| scene | model | format | tier | n | max | p99.9 | exact | budget |");
+            println!("|---|---|---|---|---|---|---|---|---|");
+            for r in budgets::matrix(&scenes)? {
+                println!(
+                    "| {} | {:?} | {:?} | {:?} | {} | {} | {} | {:.3}% | {} {} |",
+                    r.scene,
+                    r.shading,
+                    r.format,
+                    r.tier,
+                    r.exponent,
+                    r.max(),
+                    r.report.p999_error.iter().max().unwrap_or(&0),
+                    100.0 * r.exact(),
+                    r.budget.map_or("-".into(), |b| format!("<= {b}")),
+                    if r.passes() { "ok" } else { "MISSED" }
+                );
+            }
+            println!("\n| n | exact max | exact exact% | fast max | fast exact% | rgb565 exact max | rgb565 exact% |");
+            println!("|---|---|---|---|---|---|---|");
+            for e in budgets::EXPONENTS {
+                let m = |f, t| budgets::measure("highlight", &budgets::highlight_sphere(e, f), t);
+                let a = m(scene::PixelFormat::Rgb888, TierChoice::Exact)?;
+                let b = m(scene::PixelFormat::Rgb888, TierChoice::Fast)?;
+                let c = m(scene::PixelFormat::Rgb565, TierChoice::Exact)?;
+                println!(
+                    "| {e} | {} | {:.3}% | {} | {:.3}% | {} | {:.3}% |",
+                    a.max(),
+                    100.0 * a.exact(),
+                    b.max(),
+                    100.0 * b.exact(),
+                    c.max(),
+                    100.0 * c.exact()
+                );
+            }
+            Ok(())
         }
         Some(Command::Tables) => {
             // TABLES print!("{}", phong_sim::tables::report());
