@@ -337,7 +337,8 @@ impl<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, Tr: Trace> SpanSink
         let p = &self.depth_plane;
         let (px, py) = ((x0 as i64) * 256 + 128, (y as i64) * 256 + 128);
         let start = p.at_fine(px, py).clamp(0, (u16::MAX as i128) << (16 + G)) as i64;
-        let mut z = Linear::new(start, p.gx);
+        // Depth changes by at most its whole range (2^32 in Q16.16) a stepped pixel.
+        let mut z = Linear::new(start, p.step_x(1 << (32 + G)));
         let row = depth.row(y);
         let mut x = x0;
         while x < x1 {

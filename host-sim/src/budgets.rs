@@ -28,7 +28,7 @@ pub const FAST_EXPONENT_LIMIT: u32 = 16;
 /// as measured by `phong-sim budgets` on the highlight sphere (rgb888, the worst format):
 /// 1 LSB holds to 96; past it the Q1.15 argument of the power table and its 64 entries
 /// limit it (x^n in [0.97, 1] at n = 256 spans only ~1000 Q1.15 steps).
-pub const FAST_BEYOND: [(u32, u32); 6] = [(96, 1), (128, 2), (192, 3), (384, 4), (512, 7), (1024, 10)];
+pub const FAST_BEYOND: [(u32, u32); 5] = [(96, 1), (192, 2), (384, 3), (512, 4), (1024, 5)];
 /// Highest exponent the exact tier's budget covers (the input's own resolution limits it
 /// beyond: see the README).
 pub const EXACT_EXPONENT_LIMIT: u32 = 256;
@@ -51,7 +51,7 @@ pub fn stress_budget(scene: &Scene, tier: TierChoice) -> Option<u32> {
     scene
         .objects
         .iter()
-        .map(|o| max_error(scene.shading, tier, if o.material.specular > 0.0 { o.material.exponent } else { 1 }))
+        .map(|o| max_error(scene.shading, tier, specular_exponent(o)))
         .try_fold(0, |acc, b| b.map(|b| acc.max(b)))
 }
 
@@ -94,8 +94,19 @@ impl Row {
 pub const FORMATS: [crate::scene::PixelFormat; 3] =
     [crate::scene::PixelFormat::Rgb888, crate::scene::PixelFormat::Rgb565, crate::scene::PixelFormat::Gray8];
 
+/// The exponent that matters for an object's error: its own where it has a specular term
+/// (`W > 0`, or the Fresnel curve, which is non-zero even at `W = 0`), else 1.
+pub fn specular_exponent(o: &crate::scene::Object) -> u32 {
+    let m = &o.material;
+    if m.specular > 0.0 || m.reflectance == crate::scene::Reflectance::Fresnel {
+        m.exponent
+    } else {
+        1
+    }
+}
+
 fn worst_exponent(s: &Scene) -> u32 {
-    s.objects.iter().filter(|o| o.material.specular > 0.0).map(|o| o.material.exponent).max().unwrap_or(1)
+    s.objects.iter().map(specular_exponent).max().unwrap_or(1)
 }
 
 /// Measures one scene in the shading-arithmetic comparison.

@@ -15,3 +15,4 @@ pub mod png_out;
 pub mod budgets;
 pub mod stress;
 pub mod figures;
+pub mod tables;

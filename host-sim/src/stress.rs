@@ -115,6 +115,7 @@ pub fn case(seed: u64) -> (Kind, Scene, bool) {
     let mut pts = Vec::new();
     let mut nrm = Vec::new();
     let mut well = true;
+    let mut flat_ill = false;
     let tris = 1 + r.below(12) as usize;
     for _ in 0..tris {
         let base = [r.range(-1.0, 1.0), r.range(-1.0, 1.0), r.range(-1.0, 1.0)];
@@ -124,9 +125,20 @@ pub fn case(seed: u64) -> (Kind, Scene, bool) {
         let mut ns: [[f64; 3]; 3] = core::array::from_fn(|_| r.unit());
         match kind {
             Kind::Degenerate => match r.below(5) {
-                0 => tri[2] = tri[1],                                      // coincident
-                1 => tri[2] = core::array::from_fn(|i| (tri[0][i] + tri[1][i]) / 2.0), // collinear
-                2 => tri[2] = core::array::from_fn(|i| tri[1][i] + r.range(-1e-4, 1e-4)), // needle
+                // A (nearly) zero-area triangle has no well-defined face normal: any rounding
+                // of its positions turns it, so faceted and Warnock have no budget there.
+                0 => {
+                    tri[2] = tri[1]; // coincident
+                    flat_ill = true;
+                }
+                1 => {
+                    tri[2] = core::array::from_fn(|i| (tri[0][i] + tri[1][i]) / 2.0); // collinear
+                    flat_ill = true;
+                }
+                2 => {
+                    tri[2] = core::array::from_fn(|i| tri[1][i] + r.range(-1e-4, 1e-4)); // needle
+                    flat_ill = true;
+                }
                 3 => {
                     // About one pixel.
                     let px = 2.4 / size as f64;
@@ -178,6 +190,9 @@ pub fn case(seed: u64) -> (Kind, Scene, bool) {
         };
         s.objects[0].material.specular = r.pick(&[0.0, 1.0, 0.5]);
         s.objects[0].material.exponent = r.pick(&[1, 1024, 8]);
+    }
+    if flat_ill && matches!(s.shading, Shading::Faceted | Shading::Warnock) {
+        well = false;
     }
     s.objects[0].mesh = tri_mesh(pts, nrm);
     s.objects[0].transform = Transform { rotate_deg: [r.range(0.0, 360.0), r.range(0.0, 360.0), 0.0], ..s.objects[0].transform };

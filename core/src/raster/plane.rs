@@ -4,7 +4,8 @@
 //! exact value at its first pixel centre (rounded once) and a 4096-pixel span stepped with
 //! them drifts by less than 2^-12 of the attribute's LSB.
 
-/// Extra fraction bits of a gradient.
+/// Extra fraction bits of a gradient: a 4096-pixel span stepped with them drifts by under
+/// 2^-(G - 13) of the attribute's LSB.
 pub(crate) const G: u32 = 24;
 
 /// `a(X, Y) = a0 + gx (X - x0) + gy (Y - y0)`, `X`, `Y` in 1/256 px.
@@ -13,9 +14,10 @@ pub(crate) struct Plane {
     a0: i64,
     x0: i64,
     y0: i64,
-    /// Change per pixel, with `G` extra fraction bits (saturated: see [`Plane::new`]).
-    pub gx: i64,
-    pub gy: i64,
+    /// Change per pixel, with `G` extra fraction bits. Held in 128 bits so no triangle, not
+    /// even a needle one sub-pixel wide, saturates them; steppers take [`Plane::step_x`].
+    gx: i128,
+    gy: i128,
 }
 
 /// The drawn triangle's screen geometry, shared by all its planes.
@@ -37,34 +39,34 @@ impl Basis {
 impl Plane {
     /// The plane through the attribute values `a` at the basis' vertices.
     ///
-    /// Values are raw fixed-point bits below 2^32 in magnitude. A gradient past 2^63 / 2^G
-    /// per pixel (a sliver triangle narrower than the attribute's change allows) saturates:
-    /// such a triangle has spans of one pixel, where the gradient is never stepped, and its
-    /// start values stay within the vertex values' range by the clamp in [`Plane::at`].
+    /// Values are raw fixed-point bits below 2^33 in magnitude, coordinate differences below
+    /// 2^25 (the guard band), so each product is below 2^58 and, shifted by `8 + G`, below
+    /// 2^98: the division by the (non-zero) doubled area keeps the gradient inside an i128.
     pub fn new(b: &Basis, a: [i64; 3]) -> Plane {
         let (da1, da2) = ((a[1] - a[0]) as i128, (a[2] - a[0]) as i128);
         let (dx1, dx2) = ((b.x[1] - b.x[0]) as i128, (b.x[2] - b.x[0]) as i128);
         let (dy1, dy2) = ((b.y[1] - b.y[0]) as i128, (b.y[2] - b.y[0]) as i128);
         let area = b.area2 as i128;
-        // Products below 2^33 * 2^25; shifted by 8 + G = 32 they stay below 2^91.
         let gx = ((da1 * dy2 - da2 * dy1) << (8 + G)) / area;
         let gy = ((da2 * dx1 - da1 * dx2) << (8 + G)) / area;
-        let sat = |g: i128| g.clamp(i64::MIN as i128, i64::MAX as i128) as i64;
-        Plane {
-            a0: a[0],
-            x0: b.x[0],
-            y0: b.y[0],
-            gx: sat(gx),
-            gy: sat(gy),
-        }
+        Plane { a0: a[0], x0: b.x[0], y0: b.y[0], gx, gy }
     }
 
-    /// The value at `(X, Y)` with `G` extra fraction bits.
+    /// The step per pixel to the right, with `G` extra fraction bits, clamped to `limit`.
+    ///
+    /// Within a span of two or more pixels the attribute changes by at most its range per
+    /// pixel, so a `limit` of that range changes nothing that is stepped; a needle triangle
+    /// whose true gradient is larger has one-pixel spans, which are never stepped.
+    #[inline]
+    pub fn step_x(&self, limit: i64) -> i64 {
+        self.gx.clamp(-(limit as i128), limit as i128) as i64
+    }
+
+    /// The value at `(X, Y)` with `G` extra fraction bits: below 2^91 * 2^25 + 2^(33 + G).
     #[inline]
     pub fn at_fine(&self, x: i64, y: i64) -> i128 {
         ((self.a0 as i128) << G)
-            + ((self.gx as i128 * (x - self.x0) as i128 + self.gy as i128 * (y - self.y0) as i128)
-                >> 8)
+            + ((self.gx * (x - self.x0) as i128 + self.gy * (y - self.y0) as i128) >> 8)
     }
 
     /// The value at `(X, Y)`, rounded to the attribute's own bits and clamped to `[lo, hi]`.

@@ -15,7 +15,8 @@
 /// finished with one product (its square, below `2^-64`, is dropped).
 pub(crate) const STEPS: usize = 32;
 
-/// `floor(a * 2^bits / b)` for `a < 2 b`, `b < 2^126`, `bits <= 125`: long division, one bit a step.
+/// `floor(a * 2^bits / b)` for `a < 2 b`, `b < 2^126`, `bits <= 125`: long division, one
+/// bit a step.
 const fn div_frac(a: u128, b: u128, bits: u32) -> u128 {
     let mut q = a / b;
     let mut r = a % b;
@@ -41,7 +42,7 @@ const fn ln1p_pow2(i: u32) -> u128 {
     // Term k is 2^(124 - i k) / k; stop when it underflows.
     while i * k <= 124 {
         let t = (1u128 << (124 - i * k)) / k as u128;
-        if k % 2 == 1 {
+        if k & 1 == 1 {
             sum += t;
         } else {
             sum -= t;
@@ -86,12 +87,15 @@ pub(crate) static LOG1P: [u64; STEPS] = {
 /// Bytes of this module's static tables.
 pub(crate) const ROM_BYTES: usize = core::mem::size_of::<[u64; STEPS]>();
 
-/// log2(n) for n >= 1, in Q.64 (signed, `log2(n) * 2^64`).
+/// log2(n) for n >= 1, in Q.64 (signed, `log2(n) * 2^64`); `i128::MIN` for 0.
 ///
 /// Error below 2^-57 (32 truncations of 2^-63 relative each, times 1/ln 2, plus the rounding
 /// of [`LOG1P`]). Two integers with the same leading bits (`n` and `2n`) get results that
 /// differ by exactly `2^64`: the compensation table relies on it for exact ties.
 pub(crate) const fn log2_int(n: u64) -> i128 {
+    if n == 0 {
+        return i128::MIN; // log2(0) = -infinity; no caller passes 0
+    }
     let e = 63 - n.leading_zeros();
     // x in [1, 2) as Q1.63, so x < 2^64.
     let mut x = n << (63 - e);
@@ -141,7 +145,7 @@ pub(crate) const PI_Q62: u128 = {
         let mut k: u128 = 0;
         while p > 0 {
             let t = p / (2 * k + 1);
-            if k % 2 == 0 {
+            if k & 1 == 0 {
                 sum += t;
             } else {
                 sum -= t;
@@ -163,13 +167,13 @@ pub(crate) const fn sin_q62(x: u128) -> u128 {
     let mut sum: i128 = 0;
     let mut k: u128 = 0;
     while term > 0 {
-        if k % 2 == 0 {
+        if k & 1 == 0 {
             sum += term as i128;
         } else {
             sum -= term as i128;
         }
         // term < 2^63 and x2 < 2^63.4: product below 2^127.
-        term = (term * x2 >> 62) / ((2 * k + 2) * (2 * k + 3));
+        term = ((term * x2) >> 62) / ((2 * k + 2) * (2 * k + 3));
         k += 1;
     }
     sum as u128

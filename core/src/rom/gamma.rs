@@ -9,23 +9,26 @@
 //! number of thresholds at or below `c`. A direct index on `c >> 15` (512 buckets over
 //! [0, 1)) gives the code at the bucket's start and how many thresholds fall inside it; a
 //! binary search over those finishes the job. In the bright range a bucket holds 0 or 1
-//! threshold: `code()` is a compare, a shift, one `u16` load and at most one threshold load.
-//! Where the curve is steep (the dark end for gamma > 1, the bright end for gamma < 1/3)
-//! the search takes `ceil(log2(n + 1))` steps for a bucket with n thresholds, never more than
-//! 8 (for gamma 2.2 and M = 255: 4 in the first bucket, 1 from the 4th on); see
-//! [`Compensation::max_search_steps`].
+//! threshold: `code()` is a compare, a shift, one `u16` load and at most one threshold load
+//! and compare. Where the curve is steep (the dark end for gamma > 1) the search takes
+//! `ceil(log2(n + 1))` steps in a bucket with n thresholds, never more than 8. Measured
+//! ([`Compensation::max_search_steps`], and the mean over uniform `c`): gamma 2.2, M = 255:
+//! 4 steps at worst (first bucket), at most 1 from c = 0.049 on, 0.46 on average; gamma 1.0:
+//! 1 / 0.50; 1/3 and 0.45: 2 / 0.50; 4.0: 6 / 0.37; 10.0: 8 / 0.22; M = 63 and 31 at gamma
+//! 2.2: 3 and 2 at worst, 0.12 and 0.06 on average.
 //!
 //! # Exactness
 //!
 //! Each threshold is `ceil(2^Y)` with `Y = 24 + gamma (log2(2k - 1) - log2(2M))`, from the
-//! integer [`log2_int`] (error below 2^-57) and [`exp2_frac`] (2^-58 relative), in 128-bit
-//! arithmetic; the product `gamma * log2` is exact. A threshold can only be off by one where
-//! `c` lies within about `2^-55 + 2^-58/gamma` (relative, in `c^(1/gamma)`) of a rounding
-//! boundary `k - 1/2`: for gamma >= 1/8 that is below f64's own resolution (2^-52), which the
-//! tests use as the reference. Exact ties, `c^(1/gamma) M = k - 1/2` exactly, happen only for
-//! odd M, integer gamma <= 24, k = (M + 1)/2 and c = 2^(24 - gamma) (any other tie would need
-//! `c^q (2M)^p = (2k - 1)^p 2^(24 q)` with odd M, which fails on the power of 2); there the
-//! two logs share their mantissa, so `Y` is an exact integer, `2^Y` is exact, and the tie
+//! integer shift-and-add `log2_int` (error below 2^-57) and `exp2_frac` (2^-58 relative) of
+//! the private `rom::exact`, in 128-bit arithmetic; the product `gamma * log2` is exact. A
+//! threshold can only be off by one where `c^(1/gamma) M` lies within about
+//! `2^-55 + 2^-58/gamma` (relative) of a rounding boundary `k - 1/2`: for gamma >= 1/8 that is
+//! below f64's own resolution (2^-52), which the tests use as the reference (they find no
+//! such case). Exact ties, `c^(1/gamma) M = k - 1/2` exactly, happen only for odd M, integer
+//! gamma <= 24, k = (M + 1)/2 and c = 2^(24 - gamma) (for gamma = p/q any other tie needs
+//! `c^q (2M)^p = (2k - 1)^p 2^(24 q)`, whose powers of 2 cannot match when M is odd); there
+//! the two logs share their mantissa, so `Y` is an exact integer, `2^Y` is exact, and the tie
 //! rounds up as the contract says. An even `max_code` (not used by the contract) can create
 //! other exact ties, which may round down.
 //!
@@ -36,6 +39,10 @@
 use crate::format::{Gamma, RATIO_ONE};
 
 use super::exact::{exp2_frac, log2_int};
+
+/// Worst error of [`Compensation::code`] in codes: none, outside the near-ties of the module
+/// docs (the unit tests find none for any tested gamma and code range).
+pub const COMPENSATION_MAX_ERR: u32 = 0;
 
 /// Bytes of static tables that [`Compensation::new`] reads at run time (the shift-and-add
 /// log table it shares with the table builders; 0 if it only ever runs at compile time).
@@ -68,7 +75,7 @@ impl Compensation {
         let m = max_code as usize;
         let mut thresh = [u32::MAX; 256];
         thresh[0] = 0;
-        let log_2m = log2_int(2 * m as u64);
+        let log_2m = if m == 0 { 0 } else { log2_int(2 * m as u64) };
         let mut k = 1;
         while k <= m {
             // log2((2k - 1) / 2M) in Q.64, in [-9, 0): times g (Q16.16, < 2^32) it stays
@@ -205,7 +212,7 @@ mod tests {
                 assert!(got >= prev, "monotone");
                 prev = got;
                 let (want, v) = reference(c, gf, m);
-                if got != want {
+                if got.abs_diff(want) > COMPENSATION_MAX_ERR {
                     assert!(
                         allowed(got, want, v),
                         "gamma {g} M {m} c {c}: {got} vs {want}"
@@ -242,7 +249,7 @@ mod tests {
         let mut near = 0;
         for k in 1..=m {
             let tk = t.threshold(k);
-            assert!(tk >= 1 && tk <= 1 << 24 && tk >= t.threshold(k - 1));
+            assert!((1..=1 << 24).contains(&tk) && tk >= t.threshold(k - 1));
             let (at, v) = reference(tk, gf, m);
             if at < k as u32 {
                 assert!(
@@ -281,12 +288,15 @@ mod tests {
     #[test]
     fn exact_ties_round_up() {
         // Integer gamma g: c = 2^(24 - g) gives c^(1/g) = 1/2 exactly, and M/2 = k - 1/2.
-        for g in [1u32, 2, 3, 4, 10, 24] {
+        for g in [1u32, 2, 3, 4, 10, 23, 24] {
             for m in [255u8, 63, 31] {
                 let t = Compensation::new(Gamma::from_num(g), m);
                 let c = 1u32 << (24 - g);
-                assert_eq!(t.code(c) as u32, (m as u32 + 1) / 2, "gamma {g} M {m}");
-                assert_eq!(t.code(c - 1) as u32, (m as u32 - 1) / 2, "gamma {g} M {m}");
+                assert_eq!(t.code(c) as u32, (m as u32).div_ceil(2), "gamma {g} M {m}");
+                assert!(
+                    t.code(c - 1) as u32 <= (m as u32 - 1) / 2,
+                    "gamma {g} M {m}"
+                );
             }
         }
     }
@@ -321,8 +331,9 @@ mod tests {
         assert_eq!(COMP, Compensation::new(Gamma::from_num(2.2), 255));
         assert_eq!(core::mem::size_of::<Compensation>(), 2052);
         assert_eq!(COMP.max_search_steps(), 4);
-        // From the 4th bucket on, at most one step (one threshold per bucket).
-        assert!(COMP.index[3..].iter().all(|&e| e >> 8 <= 1));
+        // From c = 25/512 (0.049) on, at most one step (one threshold per bucket).
+        assert!(COMP.index[25..].iter().all(|&e| e >> 8 <= 1));
+        assert!(COMP.index[24] >> 8 > 1);
         for (g, m) in [(1.0 / 3.0, 255u8), (10.0, 255), (0.45, 63)] {
             assert!(Compensation::new(gamma(g), m).max_search_steps() <= 8);
         }

@@ -19,10 +19,11 @@
 //! | 17..=256 | [`POW_MAX_ERR_8BIT_N256`] | |
 //! | 257..=1024 | [`POW_MAX_ERR_8BIT_N1024`] | |
 //!
-//! `pow_unit`'s error is `n` times the absolute error of its log2 (`2^-24` at the top of the
-//! octave, where `x^n` is large) plus the exp2 table's `2^-17` relative: it grows linearly
-//! with `n` beyond about 64. numerics.md's 512/64-entry design (chord nodes, 24-bit entries)
-//! reaches 0.012 at n = 256; minimax nodes of 31 bits reach a third of that. Within the
+//! `pow_unit`'s error is `n ln 2` times the absolute error of its log2 (`2^-23.5` at the top
+//! of the octave, where `x^n` is large) plus the exp2 table's `2^-19` relative: it grows
+//! linearly with `n` beyond about 32. numerics.md's 512/64-entry design (chord nodes, 24-bit
+//! entries) reaches 0.012 at n = 256; minimax nodes of 31 bits and 128 exp2 segments reach a
+//! third of that. Within the
 //! pipeline, the input's own resolution takes over: a rounding of `x` by `eps` moves `x^n` by
 //! `n eps`, so beyond n = 256 an `x` rounded to Q1.15 (`eps = 2^-16`) costs 1 LSB or more by
 //! itself, whatever the table; Q2.30 inputs keep that at `2^-21` even for n = 1024.
@@ -62,6 +63,8 @@ pub const POW_MAX_ERR_8BIT_N1024: f64 = 0.0165;
 pub const POW_MAX_ERR: f64 = 69_500.0;
 /// Worst error of [`PowTable::eval`] for any n in 1..=1024, in 8-bit LSB.
 pub const POW_TABLE_MAX_ERR_8BIT: f64 = 0.095;
+/// The same in its own Q1.15 LSB (measured 12.17, at n = 668).
+pub const POW_TABLE_MAX_ERR: f64 = 12.2;
 
 const fn build_log2() -> [u32; LOG_SEGS + 1] {
     // log2((512 + j) / 512) in Q.64, and at the midpoints (1024 + 2j + 1) / 1024.
@@ -128,9 +131,10 @@ const fn neg_log2(x: u32) -> u32 {
     let a = LOG2[j];
     let b = LOG2[j + 1];
     // (b - a) < 2^23 and f < 2^21: the product is below 2^44 (a mull).
-    let v = a + (((b - a) as u64 * f as u64 + (1 << 20)) >> 21) as u32; // Q1.31, < 2^31 + 2^11
-                                                                        // log2 x = log2(m) - (lz - 1); the top node's offset may make the difference dip below
-                                                                        // zero by 2^-22 just under x = 1: saturate.
+    // v is log2(m) in Q1.31, below 2^31 + 2^11.
+    let v = a + (((b - a) as u64 * f as u64 + (1 << 20)) >> 21) as u32;
+    // log2 x = log2(m) - (lz - 1); the top node's offset may make the difference dip below
+    // zero by 2^-22 just under x = 1: saturate.
     ((lz - 1) << 27).saturating_sub((v + 8) >> 4)
 }
 
@@ -223,10 +227,11 @@ impl PowTable {
         } else {
             n
         };
-        // x_lo = 2^(-CUT/n), rounded down to Q1.15 (so x_lo^n <= 2^-CUT, up to pow's error).
-        let x_lo = exp2_neg(((CUT as u64) << 27) / n as u64) >> 15; // 2..32767
-        let dq = (1 << 15) - x_lo; // the domain's width in Q1.15 LSB: 309..=32766
-                                   // The largest shift that keeps scale in 16 bits: 1 (n = 1024) to 7 (n = 1).
+        // x_lo = 2^(-CUT/n) rounded down to Q1.15, 2..32459 (so x_lo^n <= 2^-CUT, up to
+        // pow's error); dq is the domain's width in Q1.15 LSB, 309..=32766.
+        let x_lo = exp2_neg(((CUT as u64) << 27) / n as u64) >> 15;
+        let dq = (1 << 15) - x_lo;
+        // The largest shift that keeps scale in 16 bits: 1 (n = 1024) to 7 (n = 1).
         let mut shift = 0;
         while shift < 8 && (1u32 << (23 + shift + 1)) / dq <= 0xFFFF {
             shift += 1;
@@ -419,6 +424,7 @@ mod tests {
             assert_eq!(t.eval(u32::MAX), 1 << 15);
         }
         assert!(worst <= POW_TABLE_MAX_ERR_8BIT, "{worst}");
+        assert!(worst * 32768.0 / 255.0 <= POW_TABLE_MAX_ERR);
         assert_eq!(core::mem::size_of::<PowTable>(), 272);
     }
 

@@ -34,8 +34,8 @@ const fn mul_shr(a: u64, b: u64, s: u32) -> u64 {
 /// `(1 - c)^5` for c = cos i in Q2.30 [0, 2^30] (above 2^30 is taken as 1.0, giving 0), in
 /// Q2.30. Error at most [`FRESNEL5_MAX_ERR`] LSB; monotone non-increasing. 3 mull.
 pub const fn fresnel5(c: u32) -> u32 {
-    let u = (1u64 << 30).saturating_sub(c as u64); // 1 - c in [0, 2^30]
-                                                   // Every factor is at most 2^30: every product is at most 2^60.
+    // u = 1 - c in [0, 2^30]. Every factor is at most 2^30: every product is at most 2^60.
+    let u = (1u64 << 30).saturating_sub(c as u64);
     let u2 = mul_shr(u, u, 30);
     let u4 = mul_shr(u2, u2, 30);
     mul_shr(u4, u, 30) as u32
@@ -48,9 +48,9 @@ pub const fn fresnel5_fast(c: u32) -> u32 {
     if c == 0 {
         return 1 << 15;
     }
-    let u = (1u32 << 15).saturating_sub(c); // < 2^15 from here on
-                                            // u^2 and u^4 keep 16 fraction bits (they stay below 2^16 since u < 1): half the
-                                            // rounding of Q1.15 intermediates, 1.24 LSB worst instead of 1.74.
+    // u < 2^15 from here on. u^2 and u^4 keep 16 fraction bits (they stay below 2^16 since
+    // u < 1): half the rounding of Q1.15 intermediates, 1.1 LSB worst instead of 1.74.
+    let u = (1u32 << 15).saturating_sub(c);
     let u2 = (u * u + (1 << 13)) >> 14; // u^2 < 2^30
     let u4 = (u2 * u2 + (1 << 15)) >> 16; // u2 < 2^16: the square is below 2^32
     (u4 * u + (1 << 15)) >> 16 // below 2^16 * 2^15

@@ -63,7 +63,7 @@ impl<F: PixelFormat> Shader<F> for GouraudShader<'_, F> {
             let p = &self.planes[c];
             let v = p.at(px, py, 0, 1 << 30) as i32;
             // A span of two or more pixels inside the triangle changes by at most 1.0 a pixel.
-            let d = (p.gx >> G).clamp(-(1 << 30), 1 << 30) as i32;
+            let d = (p.step_x(1 << (30 + G)) >> G) as i32;
             self.ch[c] = Linear::new(v, d);
         }
     }

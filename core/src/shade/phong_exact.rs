@@ -65,7 +65,7 @@ impl<'a, F: PixelFormat, const PERSP: bool, const S: u8> PhongExact<'a, F, PERSP
 #[inline(always)]
 fn start(planes: &[Plane; 3], px: i64, py: i64, lim: i64, step_lim: i64) -> ([i64; 3], [i64; 3]) {
     let v = core::array::from_fn(|i| planes[i].at(px, py, -lim, lim));
-    let d = core::array::from_fn(|i| planes[i].gx.clamp(-step_lim, step_lim));
+    let d = core::array::from_fn(|i| planes[i].step_x(step_lim));
     (v, d)
 }
 

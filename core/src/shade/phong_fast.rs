@@ -19,9 +19,11 @@ use crate::rom::reflect::fresnel5_fast;
 use crate::rom::rsqrt::rsqrt_fast;
 use crate::target::PixelFormat;
 
-/// Q.14 intensities saturate below 4.0 so that a Q.14 constant times a Q1.15 cosine stays
-/// below 2^31.
+/// Q.14 intensities saturate below 4.0 so that a Q.14 constant times a Q.16 cosine (at most
+/// 2^16) stays below 2^32.
 const Q14_MAX: u32 = (1 << 16) - 1;
+/// `|N.V|` in Q.16 is kept below 1.0 so that `(ci / 2) * cv` stays below 2^31.
+const Q16_MAX: i32 = (1 << 16) - 1;
 
 pub(crate) struct PhongFast<'a, F: PixelFormat, const S: u8> {
     codes: Compensations<'a>,
@@ -32,7 +34,8 @@ pub(crate) struct PhongFast<'a, F: PixelFormat, const S: u8> {
     wi: [u32; MAX_LIGHTS],
     wi1: [u32; MAX_LIGHTS],
     lv: [i32; MAX_LIGHTS],
-    ambient: [u32; 3],
+    /// `Cp_c d` in Q.30.
+    ambient: [u64; 3],
     corner_n: [[i64; 3]; 3],
     planes: [Plane; 3],
     nn: Quadratic<i64>,
@@ -56,7 +59,7 @@ impl<'a, F: PixelFormat, const S: u8> PhongFast<'a, F, S> {
             wi: l.wi.map(q14),
             wi1: l.wi1.map(q14),
             lv: l.lv.map(|v| v >> 15),
-            ambient: l.ambient.map(|a| (a >> 10).min(1 << 20) as u32),
+            ambient: l.ambient.map(|a| a << 6),
             corner_n: [[0; 3]; 3],
             planes: [Plane::default(); 3],
             nn: Quadratic::default(),
@@ -86,9 +89,7 @@ impl<F: PixelFormat, const S: u8> Shader<F> for PhongFast<'_, F, S> {
         let (px, py) = ((x as i64) * 256 + 128, (y as i64) * 256 + 128);
         let n0: [i64; 3] = core::array::from_fn(|i| self.planes[i].at(px, py, -(1 << 31), 1 << 31));
         let dn: [i64; 3] = core::array::from_fn(|i| {
-            self.planes[i]
-                .gx
-                .clamp(-NORMAL_STEP_LIMIT, NORMAL_STEP_LIMIT)
+            self.planes[i].step_x(NORMAL_STEP_LIMIT)
         });
         self.nn = dot_differences(&n0, &dn, &n0, &dn, 0);
         let sat = |x: i128| x.clamp(i32::MIN as i128, i32::MAX as i128) as i32;
@@ -103,6 +104,9 @@ impl<F: PixelFormat, const S: u8> Shader<F> for PhongFast<'_, F, S> {
 
     #[inline]
     fn next(&mut self) -> F::Raw {
+        // The shade accumulates in Q.30 (64-bit adds, no 64-bit products): a Q.14 constant
+        // times a Q.16 cosine is below 2^32, so no term is rounded before the final shift.
+        // (Accumulating in Q.14 lost up to 4 codes near black at gamma 2.2.)
         let mut s = self.ambient;
         let nn = self.nn.v;
         // |N| in [0.707, 1.41): N.N in Q.60 is in [2^59, 2^61), the table's domain after one
@@ -117,43 +121,43 @@ impl<F: PixelFormat, const S: u8> Shader<F> for PhongFast<'_, F, S> {
         };
         if m != 0 {
             let r = rsqrt_fast(m) as i32;
-            // x / |N| in Q1.15 for x in Q.30: (x >> 15) * r >> 14, times 2^up.
+            // x / |N| in Q.16 for x in Q.30: (x >> 14) * r >> 14 (below 2^16 * 2^14.5), with
+            // the slow path's extra factor 2^up folded into the first shift.
             let unit = |x: i32| -> i32 {
-                if up == 0 {
-                    ((x >> 15) * r) >> 14
+                let xs = if up == 0 {
+                    x >> 14
+                } else if up <= 14 {
+                    (x >> (14 - up)).clamp(-(1 << 17), 1 << 17)
                 } else {
-                    let x = x as i64;
-                    let xs = if up <= 15 {
-                        x >> (15 - up)
-                    } else {
-                        x << (up - 15).min(30)
-                    };
-                    ((xs.clamp(-(1 << 16), 1 << 16) * r as i64) >> 14) as i32
-                }
+                    // |x| < 2^(30 - up) here (|N| < 2^-up), so the shift cannot overflow.
+                    (x << (up - 14).min(16)).clamp(-(1 << 17), 1 << 17)
+                };
+                (xs * r) >> 14
             };
-            let cv = unit(self.nv.v).clamp(-(1 << 15), 1 << 15);
+            let cv = unit(self.nv.v).clamp(-Q16_MAX, Q16_MAX);
             for k in 0..self.n {
-                let ci = unit(self.nl[k].v).min(1 << 15);
+                let ci = unit(self.nl[k].v).min(1 << 16);
                 if ci <= 0 {
                     continue;
                 }
                 for c in 0..F::CHANNELS {
-                    s[c] += (self.di[k][c] * ci as u32) >> 15;
+                    s[c] += (self.di[k][c] * ci as u32) as u64;
                 }
                 if S == Spec::None as u8 {
                     continue;
                 }
-                let rv = ((ci * cv) >> 14) - self.lv[k];
+                // R.V = 2 ci cv - L.V in Q1.15; (ci / 2) * cv is below 2^31.
+                let rv = (((ci >> 1) * cv) >> 15) - self.lv[k];
                 if rv <= 0 {
                     continue;
                 }
                 let p = self.pow.eval(rv.min(1 << 15) as u32);
                 let w = if S == Spec::Fresnel as u8 {
-                    self.wi[k] + ((self.wi1[k] * fresnel5_fast(ci as u32)) >> 15)
+                    self.wi[k] + ((self.wi1[k] * fresnel5_fast((ci >> 1) as u32)) >> 15)
                 } else {
                     self.wi[k]
                 };
-                let t = (w.min(Q14_MAX) * p) >> 15;
+                let t = ((w.min(Q14_MAX) * p) as u64) << 1;
                 for sc in s.iter_mut().take(F::CHANNELS) {
                     *sc += t;
                 }
@@ -164,11 +168,6 @@ impl<F: PixelFormat, const S: u8> Shader<F> for PhongFast<'_, F, S> {
             self.nl[k].step();
         }
         self.nv.step();
-        let s64 = [
-            (s[0] as u64) << 10,
-            (s[1] as u64) << 10,
-            (s[2] as u64) << 10,
-        ];
-        encode::<F>(&self.codes, &s64)
+        encode::<F>(&self.codes, &s.map(|c| (c + (1 << 5)) >> 6))
     }
 }

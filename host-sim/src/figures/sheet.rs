@@ -17,8 +17,10 @@ pub const PAPER: [u8; 3] = [48, 48, 48];
 pub const INK: [u8; 3] = [228, 228, 228];
 /// Plot axes.
 const AXIS: [u8; 3] = [150, 150, 150];
-/// Plot grid lines and marks.
-const GRID: [u8; 3] = [56, 56, 56];
+/// Plot grid lines.
+const GRID: [u8; 3] = [44, 44, 44];
+/// Plot marks (polygon edges).
+const MARK: [u8; 3] = [120, 120, 120];
 /// Outside margin of a sheet.
 const MARGIN: u32 = 8;
 /// Space between panels.
@@ -201,7 +203,7 @@ pub fn plot(width: u32, height: u32, curves: &[Curve], marks: &[f64]) -> Image {
     for &m in marks {
         let x = m.floor() as i32;
         for y in (top..bottom).step_by(3) {
-            img.set(x, y, [90, 90, 90]);
+            img.set(x, y, MARK);
         }
     }
     img.line((0, 0), (0, bottom + 1), AXIS);
