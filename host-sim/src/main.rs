@@ -317,7 +317,7 @@ fn run(cli: Cli) -> Result<(), String> {
             Ok(())
         }
         Some(Command::Tables) => {
-            // TABLES print!("{}", phong_sim::tables::report());
+            print!("{}", phong_sim::tables::report());
             Ok(())
         }
     }

@@ -12,7 +12,7 @@
 //! line instead of the chord: half the error). 512 bytes of flash, built at compile time from
 //! an integer square root.
 //!
-//! Interpolation alone reaches 2^-16.4 relative (0.27 Q2.14 LSB). numerics.md's 32-entry
+//! Interpolation alone reaches 2^-16.4 relative (0.24 Q2.14 LSB). numerics.md's 32-entry
 //! design reaches 2^-12.3 and 2^-24.0 after Newton; with 4 times the entries the full path is
 //! limited by its own roundings (2^-29.4 measured), and the fast path needs no Newton step.
 //!
@@ -25,8 +25,9 @@
 //!
 //! A mull is one instruction on Cortex-M3/M4/M7 and a library call (about 4 `muls`) on
 //! Cortex-M0/M0+. A Newton step in 32-bit products (16-bit operands) for the fast path was
-//! considered and dropped: it needs 3 more `muls` and its own 2^-15 roundings would keep the
-//! result near 0.6 LSB, against 0.74 without it (0.5 is the floor of any rounded result).
+//! considered and dropped: it needs 3 more `muls`, and with 16-bit operands its own 2^-15
+//! roundings would leave (by estimate, not built) about 0.6 LSB, against 0.74 without it;
+//! 0.5 is the floor of any rounded result.
 
 /// Segments over [1/2, 1) (and again over [1, 2)).
 const HALF: usize = 64;
