@@ -256,7 +256,7 @@ fn convert_object(o: &scene::Object, field: &str) -> Result<CoreObject, ConvertE
     }
     let tf = &o.transform;
     let scale = coord3(tf.scale.map(|s| s * unit_scale), &format!("{field}.transform.scale"))?;
-    if scale.iter().any(|s| *s == Coord::ZERO) {
+    if scale.contains(&Coord::ZERO) {
         return Err(err(format!("{field}.transform.scale"), "rounds to zero in the core's Q16.16"));
     }
     let m = &o.material;

@@ -12,8 +12,8 @@ use crate::convert::CoreScene;
 use crate::core_render::{self, TierChoice};
 use crate::reference;
 use crate::scene::{
-    Camera, Corner, Light, Material, Mesh, NormalMethod, Object, PixelFormat, Projection,
-    Reflectance, Scene, Shading, Transform,
+    Corner, Light, Material, Mesh, NormalMethod, PixelFormat, Projection, Reflectance, Scene,
+    Shading, Transform,
 };
 
 /// A small deterministic generator (SplitMix64): the same seed gives the same case anywhere.
@@ -26,7 +26,7 @@ impl Rng {
         Rng(seed)
     }
     /// The next 64 random bits.
-    pub fn next(&mut self) -> u64 {
+    pub fn next_u64(&mut self) -> u64 {
         self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
         let mut z = self.0;
         z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
@@ -35,11 +35,11 @@ impl Rng {
     }
     /// Uniform in [lo, hi).
     pub fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * ((self.next() >> 11) as f64 / (1u64 << 53) as f64)
+        lo + (hi - lo) * ((self.next_u64() >> 11) as f64 / (1u64 << 53) as f64)
     }
     /// Uniform in 0..n.
     pub fn below(&mut self, n: u64) -> u64 {
-        self.next() % n.max(1)
+        self.next_u64() % n.max(1)
     }
     /// One of `items`.
     pub fn pick<T: Copy>(&mut self, items: &[T]) -> T {
@@ -196,8 +196,6 @@ pub fn case(seed: u64) -> (Kind, Scene, bool) {
     }
     s.objects[0].mesh = tri_mesh(pts, nrm);
     s.objects[0].transform = Transform { rotate_deg: [r.range(0.0, 360.0), r.range(0.0, 360.0), 0.0], ..s.objects[0].transform };
-    let _ = Object::clone;
-    let _ = Camera::clone;
     (kind, s, well)
 }
 

@@ -42,9 +42,9 @@ impl<F: PixelFormat> Shader<F> for GouraudShader<'_, F> {
                 V_ORTHO
             };
             let s = self.lighting.point(F::CHANNELS, &src.normals[k], &v);
-            for c in 0..3 {
+            for (corner, sc) in self.corner.iter_mut().zip(s) {
                 // Clamp to 0..=1 (Q8.24), then widen to Q2.30 for stepping.
-                self.corner[c][k] = (s[c].min(1 << 24) as i64) << 6;
+                corner[k] = (sc.min(1 << 24) as i64) << 6;
             }
         }
     }
@@ -71,9 +71,9 @@ impl<F: PixelFormat> Shader<F> for GouraudShader<'_, F> {
     #[inline(always)]
     fn next(&mut self) -> F::Raw {
         let mut s = [0u64; 3];
-        for c in 0..F::CHANNELS {
-            s[c] = (self.ch[c].v.max(0) >> 6) as u64;
-            self.ch[c].step();
+        for (sc, ch) in s.iter_mut().zip(self.ch.iter_mut()).take(F::CHANNELS) {
+            *sc = (ch.v.max(0) >> 6) as u64;
+            ch.step();
         }
         encode::<F>(&self.codes, &s)
     }

@@ -139,8 +139,8 @@ impl Lighting {
             return;
         }
         let ci = ci.min(UNIT_ONE as i64);
-        for c in 0..ch {
-            s[c] += (self.di[k][c] * ci as u64) >> 30;
+        for (sc, di) in s.iter_mut().zip(self.di[k]).take(ch) {
+            *sc += (di * ci as u64) >> 30;
         }
         if S == Spec::None as u8 {
             return;

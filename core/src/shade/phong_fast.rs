@@ -111,7 +111,7 @@ impl<F: PixelFormat, const S: u8> Shader<F> for PhongFast<'_, F, S> {
         let nn = self.nn.v;
         // |N| in [0.707, 1.41): N.N in Q.60 is in [2^59, 2^61), the table's domain after one
         // fixed shift. Only normals interpolated across more than 90 degrees leave it.
-        let (m, up) = if (1 << 59) <= nn && nn < (1 << 61) {
+        let (m, up) = if ((1 << 59)..(1 << 61)).contains(&nn) {
             ((nn >> 46) as u32, 0)
         } else if nn > 0 {
             let (m30, half) = normalise_shift(nn as u64);
@@ -140,8 +140,8 @@ impl<F: PixelFormat, const S: u8> Shader<F> for PhongFast<'_, F, S> {
                 if ci <= 0 {
                     continue;
                 }
-                for c in 0..F::CHANNELS {
-                    s[c] += (self.di[k][c] * ci as u32) as u64;
+                for (sc, di) in s.iter_mut().zip(self.di[k]).take(F::CHANNELS) {
+                    *sc += (di * ci as u32) as u64;
                 }
                 if S == Spec::None as u8 {
                     continue;
