@@ -21,7 +21,11 @@ const PLOT_HEIGHT: u32 = 70;
 fn cylinder_scene(sides: u32, shading: Shading) -> Scene {
     let mut s = stage(PANEL.0, PANEL.1, VIEW, ELEVATION, shading);
     s.lights = vec![light(UPPER_LEFT)];
-    s.objects.push(solid(primitives::cylinder(sides, true), material(0.7, FLAT_WHITE), [0.0, TURN, 0.0]));
+    s.objects.push(solid(
+        primitives::cylinder(sides, true),
+        material(0.7, FLAT_WHITE),
+        [0.0, TURN, 0.0],
+    ));
     s
 }
 
@@ -41,21 +45,43 @@ fn edge_columns(scene: &Scene, sides: u32, turn_deg: f64, view: f64) -> Vec<f64>
 fn with_plot(scene: &Scene, marks: &[f64]) -> Result<Image, String> {
     let shot = shoot(scene)?;
     let row = scene.height / 2;
-    let chart = plot(scene.width, PLOT_HEIGHT, &[Curve { values: shot.scan_line(row), color: [255, 210, 90] }], marks);
-    Ok(stack(&[&shot.with_row_ticks(row, [255, 210, 90]), &chart], 3))
+    let chart = plot(
+        scene.width,
+        PLOT_HEIGHT,
+        &[Curve {
+            values: shot.scan_line(row),
+            color: [255, 210, 90],
+        }],
+        marks,
+    );
+    Ok(stack(
+        &[&shot.with_row_ticks(row, [255, 210, 90]), &chart],
+        3,
+    ))
 }
 
 /// Figure 1.7: cylinders of 3, 4, 8 and 12 sides, faceted (top) and Gouraud (bottom).
 pub fn fig_1_7() -> Result<Image, String> {
     let mut rows = Vec::new();
-    for (model, name) in [(Shading::Faceted, "faceted"), (Shading::Gouraud, "Gouraud (smooth) shading")] {
+    for (model, name) in [
+        (Shading::Faceted, "faceted"),
+        (Shading::Gouraud, "Gouraud (smooth) shading"),
+    ] {
         let cells = [3u32, 4, 8, 12]
             .iter()
-            .map(|&n| Ok(Cell::new(shoot(&cylinder_scene(n, model))?.image, format!("{n}-sided model"))))
+            .map(|&n| {
+                Ok(Cell::new(
+                    shoot(&cylinder_scene(n, model))?.image,
+                    format!("{n}-sided model"),
+                ))
+            })
             .collect::<Result<Vec<_>, String>>()?;
         rows.push(Row::new(name, cells));
     }
-    Ok(grid("Figure 1.7: different cylinder models (flat white paint, W 0.2, n 2)", &rows))
+    Ok(grid(
+        "Figure 1.7: different cylinder models (flat white paint, W 0.2, n 2)",
+        &rows,
+    ))
 }
 
 /// Figure 2.4: Gouraud-shaded cylinders of 8, 16, 32 and 64 sides, each with the display code
@@ -65,17 +91,29 @@ pub fn fig_2_4() -> Result<Image, String> {
         .iter()
         .map(|&n| {
             let s = cylinder_scene(n, Shading::Gouraud);
-            Ok(Cell::new(with_plot(&s, &edge_columns(&s, n, TURN, VIEW))?, format!("{n}-sided model")))
+            Ok(Cell::new(
+                with_plot(&s, &edge_columns(&s, n, TURN, VIEW))?,
+                format!("{n}-sided model"),
+            ))
         })
         .collect::<Result<Vec<_>, String>>()?;
     let title = "Figure 2.4: Mach band effect decreases with the number of facets (Gouraud)";
-    Ok(grid(title, &[Row::new("display code along the middle scan line, polygon edges dotted", cells)]))
+    Ok(grid(
+        title,
+        &[Row::new(
+            "display code along the middle scan line, polygon edges dotted",
+            cells,
+        )],
+    ))
 }
 
 /// Figure A2.1: smooth (64-sided, Phong) cylinders of the two finishes under two lights,
 /// each with its display code along the middle scan line.
 pub fn fig_a2_1() -> Result<Image, String> {
-    let lights = [([-1.0, 0.4, 1.0], "light left"), ([0.3, 0.4, 1.0], "light in front")];
+    let lights = [
+        ([-1.0, 0.4, 1.0], "light left"),
+        ([0.3, 0.4, 1.0], "light in front"),
+    ];
     let finishes = [(FLAT_WHITE, "flat white"), (POLISHED_METAL, "metal")];
     let mut cells = Vec::new();
     for (finish, fname) in finishes {
@@ -83,11 +121,24 @@ pub fn fig_a2_1() -> Result<Image, String> {
             let mut s = stage(120, 150, 2.8, 10.0, Shading::Phong);
             s.lights = vec![light(dir)];
             s.ambient = 0.03;
-            s.objects.push(solid(primitives::cylinder(64, true), material(0.5, finish), [0.0; 3]));
+            s.objects.push(solid(
+                primitives::cylinder(64, true),
+                material(0.5, finish),
+                [0.0; 3],
+            ));
             let tag = (b'a' + cells.len() as u8) as char;
-            cells.push(Cell::new(with_plot(&s, &[])?, format!("({tag}) {fname},\n{lname}")));
+            cells.push(Cell::new(
+                with_plot(&s, &[])?,
+                format!("({tag}) {fname},\n{lname}"),
+            ));
         }
     }
     let title = "Figure A2.1: rendered cylinders and their intensity curves";
-    Ok(grid(title, &[Row::new("display code (0..255) along the middle scan line", cells)]))
+    Ok(grid(
+        title,
+        &[Row::new(
+            "display code (0..255) along the middle scan line",
+            cells,
+        )],
+    ))
 }

@@ -8,10 +8,16 @@ use crate::scene::{primitives, Mesh, Shading};
 /// Two light orientations (toward the light) and their captions.
 type Lights = [([f64; 3], &'static str); 2];
 /// From the upper left in front, and from the right, near grazing.
-const RAISED: Lights = [([-1.0, 0.5, 1.0], "light upper left"), ([1.0, 0.3, 0.35], "light from the right")];
+const RAISED: Lights = [
+    ([-1.0, 0.5, 1.0], "light upper left"),
+    ([1.0, 0.3, 0.35], "light from the right"),
+];
 /// Level with the cylinders' axis-normal plane: a vertical side mirrors a raised light
 /// downward, away from an eye above it, so a cylinder's highlight needs a level light.
-const LEVEL: Lights = [([-1.0, 0.0, 1.0], "light left"), ([1.0, 0.0, 0.35], "light from the right")];
+const LEVEL: Lights = [
+    ([-1.0, 0.0, 1.0], "light left"),
+    ([1.0, 0.0, 0.35], "light from the right"),
+];
 /// `Cp` of every object: mid gray, so the highlight stands out of the diffuse shade.
 const CP: f64 = 0.5;
 /// A finish: `(W, n)` and its name.
@@ -37,10 +43,14 @@ fn finishes(
             let mut s = stage(150, 150, view, elevation, Shading::Phong);
             s.lights = vec![light(dir)];
             s.ambient = 0.03;
-            s.objects.push(solid(mesh.clone(), material(CP, *finish), [0.0; 3]));
+            s.objects
+                .push(solid(mesh.clone(), material(CP, *finish), [0.0; 3]));
             cells.push(Cell::new(shoot(&s)?.image, lname));
         }
-        rows.push(Row::new(format!("({}) {name}", (b'a' + k as u8) as char), cells));
+        rows.push(Row::new(
+            format!("({}) {name}", (b'a' + k as u8) as char),
+            cells,
+        ));
     }
     Ok(grid(title, &rows))
 }
@@ -48,17 +58,35 @@ fn finishes(
 /// Figure 4.16: cones (64 sides), (a) high then (b) low specular reflection.
 pub fn fig_4_16() -> Result<Image, String> {
     let title = "Figure 4.16: cones rendered with improved shading";
-    finishes(title, &primitives::cone(64, true), [HIGH, LOW], RAISED, (2.9, 20.0))
+    finishes(
+        title,
+        &primitives::cone(64, true),
+        [HIGH, LOW],
+        RAISED,
+        (2.9, 20.0),
+    )
 }
 
 /// Figure 4.18: cylinders (64 sides), (a) low then (b) high specular reflection.
 pub fn fig_4_18() -> Result<Image, String> {
     let title = "Figure 4.18: cylinders rendered with improved shading";
-    finishes(title, &primitives::cylinder(64, true), [LOW, HIGH], LEVEL, (2.8, 10.0))
+    finishes(
+        title,
+        &primitives::cylinder(64, true),
+        [LOW, HIGH],
+        LEVEL,
+        (2.8, 10.0),
+    )
 }
 
 /// Figure 4.20: spheres (48 x 24), (a) low then (b) high specular reflection.
 pub fn fig_4_20() -> Result<Image, String> {
     let title = "Figure 4.20: spheres rendered with improved shading";
-    finishes(title, &primitives::sphere(48, 24), [LOW, HIGH], RAISED, (2.3, 0.0))
+    finishes(
+        title,
+        &primitives::sphere(48, 24),
+        [LOW, HIGH],
+        RAISED,
+        (2.3, 0.0),
+    )
 }

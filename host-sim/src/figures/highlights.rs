@@ -1,7 +1,7 @@
 //! Figures 1.8 and 1.10 (the faceted sphere's highlight under Gouraud and Phong shading) and
 //! 1.11 (the rotating 3-sided cylinder model).
 
-use super::sheet::{grid, plot, stack, Cell, Curve, Image, Row, Shot, INK};
+use super::sheet::{grid, plot, stack, Cell, Curve, Image, Row, INK};
 use super::{light, material, shoot, solid, stage};
 use crate::scene::{primitives, Scene, Shading};
 
@@ -19,7 +19,7 @@ const SPHERE_FINISH: (f64, u32) = (0.7, 2);
 const SPHERE_PX: u32 = 181;
 /// World units spanned by a sphere panel.
 const SPHERE_VIEW: f64 = 2.3;
-/// Light at the observer's point of view, and 45 degrees to the right of it.
+/// Light at the observer's point of view.
 const AT_EYE: [f64; 3] = [0.0, 0.0, 1.0];
 /// 45 degrees to the right of the line of sight.
 const RIGHT_45: [f64; 3] = [1.0, 0.0, 1.0];
@@ -29,19 +29,34 @@ fn sphere_scene(shading: Shading, towards_light: [f64; 3], gamma: f64) -> Scene 
     s.lights = vec![light(towards_light)];
     s.ambient = 0.05;
     s.gamma = gamma;
-    s.objects.push(solid(primitives::sphere(SPHERE.0, SPHERE.1), material(SPHERE_CP, SPHERE_FINISH), [0.0; 3]));
+    s.objects.push(solid(
+        primitives::sphere(SPHERE.0, SPHERE.1),
+        material(SPHERE_CP, SPHERE_FINISH),
+        [0.0; 3],
+    ));
     s
 }
 
-/// Figure 1.8: the highlight of the 12 x 6 sphere, Gouraud (top) and Phong (bottom), light at
+/// Figure 1.8: the highlight of the faceted sphere, Gouraud (top) and Phong (bottom), light at
 /// the eye (left) and 45 degrees to the right (right).
 pub fn fig_1_8() -> Result<Image, String> {
     let mut rows = Vec::new();
-    for (model, name) in [(Shading::Gouraud, "Gouraud shading"), (Shading::Phong, "Phong (improved) shading")] {
-        let cells = [(AT_EYE, "light at the eye"), (RIGHT_45, "light 45 deg to the right")]
-            .iter()
-            .map(|&(l, caption)| Ok(Cell::new(shoot(&sphere_scene(model, l, 2.2))?.image, caption)))
-            .collect::<Result<Vec<_>, String>>()?;
+    for (model, name) in [
+        (Shading::Gouraud, "Gouraud shading"),
+        (Shading::Phong, "Phong (improved) shading"),
+    ] {
+        let cells = [
+            (AT_EYE, "light at the eye"),
+            (RIGHT_45, "light 45 deg to the right"),
+        ]
+        .iter()
+        .map(|&(l, caption)| {
+            Ok(Cell::new(
+                shoot(&sphere_scene(model, l, 2.2))?.image,
+                caption,
+            ))
+        })
+        .collect::<Result<Vec<_>, String>>()?;
         rows.push(Row::new(name, cells));
     }
     let (w, n) = SPHERE_FINISH;
@@ -60,17 +75,33 @@ pub fn fig_1_10() -> Result<Image, String> {
     let s = SPHERE_PX as f64 / SPHERE_VIEW;
     let half = SPHERE_PX as f64 / 2.0;
     // Columns where the front half of the equator's edges cross the scan line.
-    let marks: Vec<f64> = equator_angles().filter(|t| t.sin() < 0.0).map(|t| half + t.cos() * s).collect();
-    let mut cells = vec![Cell::new(cross_section(), "(a) the equator from above:\nnormals, dots ~ highlight")];
-    for (model, caption) in [(Shading::Gouraud, "(b) Gouraud"), (Shading::Phong, "(c) Phong")] {
+    let marks: Vec<f64> = equator_angles()
+        .filter(|t| t.sin() < 0.0)
+        .map(|t| half + t.cos() * s)
+        .collect();
+    let mut cells = vec![Cell::new(
+        cross_section(),
+        "(a) the equator from above:\nnormals, dots ~ highlight",
+    )];
+    for (model, caption) in [
+        (Shading::Gouraud, "(b) Gouraud"),
+        (Shading::Phong, "(c) Phong"),
+    ] {
         let shot = shoot(&sphere_scene(model, AT_EYE, 2.2))?;
         // The plot reads a linear (gamma 1.0) rendering: intensity, not display code.
-        let linear: Shot = shoot(&sphere_scene(model, AT_EYE, 1.0))?;
-        let curve = Curve { values: linear.scan_line(row), color: [255, 210, 90] };
+        let linear = shoot(&sphere_scene(model, AT_EYE, 1.0))?;
+        let curve = Curve {
+            values: linear.scan_line(row),
+            color: [255, 210, 90],
+        };
         let chart = plot(SPHERE_PX, 80, &[curve], &marks);
-        cells.push(Cell::new(stack(&[&shot.with_row_ticks(row, [255, 210, 90]), &chart], 3), caption));
+        cells.push(Cell::new(
+            stack(&[&shot.with_row_ticks(row, [255, 210, 90]), &chart], 3),
+            caption,
+        ));
     }
-    let title = "Figure 1.10: light at the eye; intensity along the equator (gamma 1.0), edges dotted";
+    let title =
+        "Figure 1.10: light at the eye; intensity along the equator (gamma 1.0), edges dotted";
     Ok(grid(title, &[Row::new("", cells)]))
 }
 
@@ -97,7 +128,11 @@ fn cross_section() -> Image {
     for (i, &t) in corners.iter().enumerate() {
         let u = corners[(i + 1) % corners.len()];
         let (a, b) = (at(t, r), at(u, r));
-        img.line((a.0 as i32, a.1 as i32), (b.0 as i32, b.1 as i32), [200, 200, 200]);
+        img.line(
+            (a.0 as i32, a.1 as i32),
+            (b.0 as i32, b.1 as i32),
+            [200, 200, 200],
+        );
     }
     let eye = (cx, SPHERE_PX as f64 - 14.0);
     for y in ((cy + r) as i32 + 20..eye.1 as i32 - 4).step_by(3) {
@@ -107,7 +142,11 @@ fn cross_section() -> Image {
     let n = SPHERE_FINISH.1 as i32;
     for &t in &corners {
         let (a, b) = (at(t, r), at(t, r + 16.0));
-        img.line((a.0 as i32, a.1 as i32), (b.0 as i32, b.1 as i32), [110, 160, 255]);
+        img.line(
+            (a.0 as i32, a.1 as i32),
+            (b.0 as i32, b.1 as i32),
+            [110, 160, 255],
+        );
         // Light at the eye: R.V = cos(2 theta) with theta the normal's angle from the view.
         let cos_theta = -t.sin();
         let rv = 2.0 * cos_theta * cos_theta - 1.0;
@@ -127,17 +166,27 @@ const FRAME_STEP: f64 = 15.0;
 /// eye) turning about its axis, a frame every 15 degrees, Gouraud above and Phong below.
 pub fn fig_1_11() -> Result<Image, String> {
     let mut rows = Vec::new();
-    for (model, name) in [(Shading::Gouraud, "Gouraud shading"), (Shading::Phong, "Phong (improved) shading")] {
+    for (model, name) in [
+        (Shading::Gouraud, "Gouraud shading"),
+        (Shading::Phong, "Phong (improved) shading"),
+    ] {
         let mut cells = Vec::new();
         for f in 0..FRAMES {
             let turn = f as f64 * FRAME_STEP;
             let mut s = stage(80, 104, 2.6, 15.0, model);
             s.lights = vec![light(s.camera.eye)];
             s.ambient = 0.05;
-            s.objects.push(solid(primitives::cylinder(3, true), material(0.6, super::POLISHED_METAL), [0.0, turn, 0.0]));
+            s.objects.push(solid(
+                primitives::cylinder(3, true),
+                material(0.6, super::POLISHED_METAL),
+                [0.0, turn, 0.0],
+            ));
             cells.push(Cell::new(shoot(&s)?.image, format!("{turn} deg")));
         }
         rows.push(Row::new(name, cells));
     }
-    Ok(grid("Figure 1.11: rotation of a 3-sided cylinder model, light at the eye", &rows))
+    Ok(grid(
+        "Figure 1.11: rotation of a 3-sided cylinder model, light at the eye",
+        &rows,
+    ))
 }

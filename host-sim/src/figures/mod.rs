@@ -13,7 +13,7 @@
 //! - `models`: 4.7 (the 12-sided cone), 4.12 (the molecule), each under several models.
 //! - `finishes`: 4.16, 4.18, 4.20 (cones, cylinders, spheres of low and high specular
 //!   reflection).
-//! - `wedge`: A1.2, A1.3 (step wedges without and with compensation).
+//! - `wedge`: A1.2, A1.3 (step wedges with and without compensation).
 
 mod cylinders;
 mod finishes;
@@ -33,8 +33,10 @@ use sheet::{Image, Shot};
 use std::path::{Path, PathBuf};
 
 /// Every figure `phong-sim figure` knows, in the thesis' order.
-pub const NAMES: [&str; 13] =
-    ["1.7", "1.8", "1.10", "1.11", "2.4", "4.7", "4.12", "4.16", "4.18", "4.20", "a1.2", "a1.3", "a2.1"];
+pub const NAMES: [&str; 13] = [
+    "1.7", "1.8", "1.10", "1.11", "2.4", "4.7", "4.12", "4.16", "4.18", "4.20", "a1.2", "a1.3",
+    "a2.1",
+];
 
 /// Renders figure `name` (case-insensitive, as in [`NAMES`]) into `dir` as
 /// `figure-NAME.png`, returning the files written.
@@ -54,7 +56,11 @@ pub fn render(name: &str, dir: &Path) -> Result<Vec<PathBuf>, String> {
         "a1.2" => wedge::fig_a1_2()?,
         "a1.3" => wedge::fig_a1_3()?,
         "a2.1" => cylinders::fig_a2_1()?,
-        _ => return Err(format!("unknown figure {name:?} (try `phong-sim figure list`)")),
+        _ => {
+            return Err(format!(
+                "unknown figure {name:?} (try `phong-sim figure list`)"
+            ))
+        }
     };
     let path = dir.join(format!("figure-{key}.png"));
     png_out::write(&path, &sheet.encode()).map_err(|e| format!("{}: {e}", path.display()))?;
@@ -95,12 +101,20 @@ fn stage(width: u32, height: u32, view_height: f64, elevation_deg: f64, shading:
 
 /// A light of intensity 1 at infinity toward `direction`.
 fn light(direction: [f64; 3]) -> Light {
-    Light { direction, intensity: 1.0 }
+    Light {
+        direction,
+        intensity: 1.0,
+    }
 }
 
 /// A gray material `Cp = gray` with the finish `(W, n)`, constant reflection curve.
 fn material(gray: f64, (specular, exponent): (f64, u32)) -> Material {
-    Material { color: [gray; 3], specular, exponent, reflectance: Reflectance::Constant }
+    Material {
+        color: [gray; 3],
+        specular,
+        exponent,
+        reflectance: Reflectance::Constant,
+    }
 }
 
 /// An object with the mesh's own (analytic) normals, rotated by `rotate_deg`.
@@ -108,7 +122,10 @@ fn solid(mesh: Mesh, material: Material, rotate_deg: [f64; 3]) -> Object {
     Object {
         mesh,
         normals: NormalMethod::File,
-        transform: Transform { rotate_deg, ..Transform::default() },
+        transform: Transform {
+            rotate_deg,
+            ..Transform::default()
+        },
         material,
         two_sided: false,
     }
@@ -119,7 +136,10 @@ fn shoot(scene: &Scene) -> Result<Shot, String> {
     let core = CoreScene::new(scene).map_err(|e| e.to_string())?;
     let img = core_render::render(scene, &core, TierChoice::Exact).map_err(|e| e.to_string())?;
     if img.out_of_bounds != 0 {
-        return Err(format!("the core wrote {} spans outside the image", img.out_of_bounds));
+        return Err(format!(
+            "the core wrote {} spans outside the image",
+            img.out_of_bounds
+        ));
     }
     Ok(Shot::from_core(&img))
 }
@@ -128,6 +148,12 @@ fn shoot(scene: &Scene) -> Result<Shot, String> {
 fn shoot_each(scene: &Scene, models: &[Shading]) -> Result<Vec<Image>, String> {
     models
         .iter()
-        .map(|&m| shoot(&Scene { shading: m, ..scene.clone() }).map(|s| s.image))
+        .map(|&m| {
+            shoot(&Scene {
+                shading: m,
+                ..scene.clone()
+            })
+            .map(|s| s.image)
+        })
         .collect()
 }

@@ -44,7 +44,11 @@ pub struct Image {
 impl Image {
     /// A `width` x `height` image filled with `color`.
     pub fn new(width: u32, height: u32, color: [u8; 3]) -> Image {
-        Image { width, height, rgb: vec![color; width as usize * height as usize] }
+        Image {
+            width,
+            height,
+            rgb: vec![color; width as usize * height as usize],
+        }
     }
 
     /// Sets one pixel; outside the image does nothing.
@@ -58,7 +62,11 @@ impl Image {
     pub fn blit(&mut self, src: &Image, x: u32, y: u32) {
         for j in 0..src.height {
             for i in 0..src.width {
-                self.set((x + i) as i32, (y + j) as i32, src.rgb[(j * src.width + i) as usize]);
+                self.set(
+                    (x + i) as i32,
+                    (y + j) as i32,
+                    src.rgb[(j * src.width + i) as usize],
+                );
             }
         }
     }
@@ -126,7 +134,10 @@ impl DrawTarget for Image {
     type Color = Rgb888;
     type Error = Infallible;
 
-    fn draw_iter<I: IntoIterator<Item = Pixel<Rgb888>>>(&mut self, pixels: I) -> Result<(), Infallible> {
+    fn draw_iter<I: IntoIterator<Item = Pixel<Rgb888>>>(
+        &mut self,
+        pixels: I,
+    ) -> Result<(), Infallible> {
         for Pixel(p, c) in pixels {
             self.set(p.x, p.y, [c.r(), c.g(), c.b()]);
         }
@@ -155,7 +166,11 @@ impl Shot {
             image: Image {
                 width: img.width,
                 height: img.height,
-                rgb: img.codes.iter().map(|&c| png_out::widen(img.format, c)).collect(),
+                rgb: img
+                    .codes
+                    .iter()
+                    .map(|&c| png_out::widen(img.format, c))
+                    .collect(),
             },
             covered: img.coverage.owner.iter().map(|&o| o != u32::MAX).collect(),
         }
@@ -165,7 +180,10 @@ impl Shot {
     /// code itself for gray8 and rgb888 scenes).
     pub fn scan_line(&self, y: u32) -> Vec<Option<u8>> {
         let w = self.image.width;
-        (0..w).map(|x| (y * w + x) as usize).map(|i| self.covered[i].then_some(self.image.rgb[i][1])).collect()
+        (0..w)
+            .map(|x| (y * w + x) as usize)
+            .map(|i| self.covered[i].then_some(self.image.rgb[i][1]))
+            .collect()
     }
 
     /// The picture with row `y` marked by short ticks at both sides (where a plot samples it).
@@ -227,7 +245,8 @@ pub fn plot(width: u32, height: u32, curves: &[Curve], marks: &[f64]) -> Image {
 /// Stacks images vertically (left-aligned) with `gap` pixels of paper between them.
 pub fn stack(parts: &[&Image], gap: u32) -> Image {
     let width = parts.iter().map(|p| p.width).max().unwrap_or(0);
-    let height = parts.iter().map(|p| p.height).sum::<u32>() + gap * parts.len().saturating_sub(1) as u32;
+    let height =
+        parts.iter().map(|p| p.height).sum::<u32>() + gap * parts.len().saturating_sub(1) as u32;
     let mut out = Image::new(width, height, PAPER);
     let mut y = 0;
     for p in parts {
@@ -248,7 +267,10 @@ pub struct Cell {
 impl Cell {
     /// A panel with a caption.
     pub fn new(image: Image, caption: impl Into<String>) -> Cell {
-        Cell { image, caption: caption.into() }
+        Cell {
+            image,
+            caption: caption.into(),
+        }
     }
 }
 
@@ -263,25 +285,49 @@ pub struct Row {
 impl Row {
     /// A row with a heading.
     pub fn new(heading: impl Into<String>, cells: Vec<Cell>) -> Row {
-        Row { heading: heading.into(), cells }
+        Row {
+            heading: heading.into(),
+            cells,
+        }
     }
 }
 
 /// Lays out a figure: the title, then each row (its heading, its panels side by side with a
 /// small gap, each caption centred under its panel).
 pub fn grid(title: &str, rows: &[Row]) -> Image {
-    let cell_width = |c: &Cell| c.image.width.max(c.caption.lines().map(text_width).max().unwrap_or(0));
+    let cell_width = |c: &Cell| {
+        c.image
+            .width
+            .max(c.caption.lines().map(text_width).max().unwrap_or(0))
+    };
     let row_width = |r: &Row| {
-        let cells: u32 = r.cells.iter().map(cell_width).sum::<u32>() + GAP * r.cells.len().saturating_sub(1) as u32;
+        let cells: u32 = r.cells.iter().map(cell_width).sum::<u32>()
+            + GAP * r.cells.len().saturating_sub(1) as u32;
         cells.max(text_width(&r.heading))
     };
-    let caption_lines = |r: &Row| r.cells.iter().map(|c| c.caption.lines().count() as u32).max().unwrap_or(0);
+    let caption_lines = |r: &Row| {
+        r.cells
+            .iter()
+            .map(|c| c.caption.lines().count() as u32)
+            .max()
+            .unwrap_or(0)
+    };
     let row_height = |r: &Row| {
         let heading = if r.heading.is_empty() { 0 } else { LINE };
-        heading + r.cells.iter().map(|c| c.image.height).max().unwrap_or(0) + 2 + LINE * caption_lines(r)
+        heading
+            + r.cells.iter().map(|c| c.image.height).max().unwrap_or(0)
+            + 2
+            + LINE * caption_lines(r)
     };
-    let width = 2 * MARGIN + rows.iter().map(row_width).max().unwrap_or(0).max(text_width(title));
-    let height = 2 * MARGIN + LINE + 4 + rows.iter().map(row_height).sum::<u32>() + GAP * rows.len() as u32;
+    let width = 2 * MARGIN
+        + rows
+            .iter()
+            .map(row_width)
+            .max()
+            .unwrap_or(0)
+            .max(text_width(title));
+    let height =
+        2 * MARGIN + LINE + 4 + rows.iter().map(row_height).sum::<u32>() + GAP * rows.len() as u32;
     let mut sheet = Image::new(width, height, PAPER);
     sheet.text(MARGIN as i32, MARGIN as i32, title, INK);
     let mut y = MARGIN + LINE + 4;
