@@ -25,31 +25,63 @@ pub(crate) struct Plane {
 pub(crate) struct Basis {
     pub x: [i64; 3],
     pub y: [i64; 3],
-    /// Twice the signed area, in (1/256 px)^2; non-zero.
+    /// Twice the signed area, in (1/256 px)^2; non-zero for a basis that planes are made on.
     pub area2: i64,
+    /// `2^recip_shift / |area2|` in [2^62, 2^63]: one division per triangle, so each plane
+    /// costs two multiplies instead of two 128-bit divisions (which dominated the set-up).
+    recip: i128,
+    recip_shift: u32,
 }
 
 impl Basis {
     pub fn new(x: [i64; 3], y: [i64; 3]) -> Basis {
         let area2 = (x[1] - x[0]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[1] - y[0]);
-        Basis { x, y, area2 }
+        // |area2| < 2^51 (coordinates within the guard band), so the shift is at most 114.
+        let a = area2.unsigned_abs().max(1) as u128;
+        let recip_shift = 62 + (128 - a.leading_zeros());
+        let recip = ((1u128 << recip_shift) / a) as i128;
+        Basis {
+            x,
+            y,
+            area2,
+            recip,
+            recip_shift,
+        }
+    }
+
+    /// `num * 2^(8 + G) / area2`, rounded toward minus infinity; `|num| < 2^60`, so the
+    /// product with the reciprocal (at most 2^63) stays inside an i128. Relative error
+    /// below 2^-61.
+    #[inline]
+    fn per_pixel(&self, num: i128) -> i128 {
+        let q = (num * self.recip) >> (self.recip_shift - 8 - G);
+        if self.area2 < 0 {
+            -q
+        } else {
+            q
+        }
     }
 }
 
 impl Plane {
     /// The plane through the attribute values `a` at the basis' vertices.
     ///
-    /// Values are raw fixed-point bits below 2^33 in magnitude, coordinate differences below
-    /// 2^25 (the guard band), so each product is below 2^58 and, shifted by `8 + G`, below
-    /// 2^98: the division by the (non-zero) doubled area keeps the gradient inside an i128.
+    /// Values are raw fixed-point bits below 2^33 in magnitude and coordinate differences
+    /// below 2^25 (the guard band), so each cross term is below 2^60 (see
+    /// [`Basis::per_pixel`]) and a gradient below 2^60 * 2^32.
     pub fn new(b: &Basis, a: [i64; 3]) -> Plane {
         let (da1, da2) = ((a[1] - a[0]) as i128, (a[2] - a[0]) as i128);
         let (dx1, dx2) = ((b.x[1] - b.x[0]) as i128, (b.x[2] - b.x[0]) as i128);
         let (dy1, dy2) = ((b.y[1] - b.y[0]) as i128, (b.y[2] - b.y[0]) as i128);
-        let area = b.area2 as i128;
-        let gx = ((da1 * dy2 - da2 * dy1) << (8 + G)) / area;
-        let gy = ((da2 * dx1 - da1 * dx2) << (8 + G)) / area;
-        Plane { a0: a[0], x0: b.x[0], y0: b.y[0], gx, gy }
+        let gx = b.per_pixel(da1 * dy2 - da2 * dy1);
+        let gy = b.per_pixel(da2 * dx1 - da1 * dx2);
+        Plane {
+            a0: a[0],
+            x0: b.x[0],
+            y0: b.y[0],
+            gx,
+            gy,
+        }
     }
 
     /// The step per pixel to the right, with `G` extra fraction bits, clamped to `limit`.

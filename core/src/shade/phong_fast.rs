@@ -88,9 +88,7 @@ impl<F: PixelFormat, const S: u8> Shader<F> for PhongFast<'_, F, S> {
     fn begin(&mut self, x: i32, y: i32) {
         let (px, py) = ((x as i64) * 256 + 128, (y as i64) * 256 + 128);
         let n0: [i64; 3] = core::array::from_fn(|i| self.planes[i].at(px, py, -(1 << 31), 1 << 31));
-        let dn: [i64; 3] = core::array::from_fn(|i| {
-            self.planes[i].step_x(NORMAL_STEP_LIMIT)
-        });
+        let dn: [i64; 3] = core::array::from_fn(|i| self.planes[i].step_x(NORMAL_STEP_LIMIT));
         self.nn = dot_differences(&n0, &dn, &n0, &dn, 0);
         let sat = |x: i128| x.clamp(i32::MIN as i128, i32::MAX as i128) as i32;
         for k in 0..self.n {
