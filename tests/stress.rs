@@ -12,13 +12,17 @@ const CASES: u64 = 1500;
 
 #[test]
 fn fixed_seed_stress_run_exact() {
-    let failures: Vec<String> = (0..CASES).filter_map(|k| stress::run(k, TierChoice::Exact).err()).collect();
+    let failures: Vec<String> = (0..CASES)
+        .filter_map(|k| stress::run(k, TierChoice::Exact).err())
+        .collect();
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
 
 #[test]
 fn fixed_seed_stress_run_fast() {
-    let failures: Vec<String> = (0..CASES).filter_map(|k| stress::run(k, TierChoice::Fast).err()).collect();
+    let failures: Vec<String> = (0..CASES)
+        .filter_map(|k| stress::run(k, TierChoice::Fast).err())
+        .collect();
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
 
@@ -51,7 +55,10 @@ impl SpanTarget<Rgb565Le> for Strict {
         (self.w, self.h)
     }
     fn fill_span<S: FnMut() -> u16>(&mut self, x: u16, y: u16, len: u16, mut shade: S) {
-        assert!(y < self.h && x as u32 + len as u32 <= self.w as u32, "span {x}+{len} on line {y}");
+        assert!(
+            y < self.h && x as u32 + len as u32 <= self.w as u32,
+            "span {x}+{len} on line {y}"
+        );
         for _ in 0..len {
             shade();
         }

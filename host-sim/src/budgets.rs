@@ -43,7 +43,10 @@ pub fn max_error(shading: Shading, tier: TierChoice, exponent: u32) -> Option<u3
     if exponent <= FAST_EXPONENT_LIMIT {
         return Some(FAST_MAX_LSB);
     }
-    FAST_BEYOND.iter().find(|(e, _)| exponent <= *e).map(|&(_, m)| m)
+    FAST_BEYOND
+        .iter()
+        .find(|(e, _)| exponent <= *e)
+        .map(|&(_, m)| m)
 }
 
 /// The budget a stress case's picture must meet (the worst over its objects), if any.
@@ -81,7 +84,11 @@ impl Row {
     }
     /// Smallest exact fraction over channels.
     pub fn exact(&self) -> f64 {
-        self.report.exact_fraction.iter().copied().fold(1.0, f64::min)
+        self.report
+            .exact_fraction
+            .iter()
+            .copied()
+            .fold(1.0, f64::min)
     }
     /// Whether the row meets its budgets (the exact fraction applies to the exact tier).
     pub fn passes(&self) -> bool {
@@ -91,8 +98,11 @@ impl Row {
 }
 
 /// Pixel formats of the contract.
-pub const FORMATS: [crate::scene::PixelFormat; 3] =
-    [crate::scene::PixelFormat::Rgb888, crate::scene::PixelFormat::Rgb565, crate::scene::PixelFormat::Gray8];
+pub const FORMATS: [crate::scene::PixelFormat; 3] = [
+    crate::scene::PixelFormat::Rgb888,
+    crate::scene::PixelFormat::Rgb565,
+    crate::scene::PixelFormat::Gray8,
+];
 
 /// The exponent that matters for an object's error: its own where it has a specular term
 /// (`W > 0`, or the Fresnel curve, which is non-zero even at `W = 0`), else 1.
@@ -114,7 +124,10 @@ pub fn measure(name: &str, s: &Scene, tier: TierChoice) -> Result<Row, String> {
     let core = crate::convert::CoreScene::new(s).map_err(|e| format!("{name}: {e}"))?;
     let img = crate::core_render::render(s, &core, tier).map_err(|e| format!("{name}: {e}"))?;
     if img.out_of_bounds != 0 {
-        return Err(format!("{name}: {} spans outside the target", img.out_of_bounds));
+        return Err(format!(
+            "{name}: {} spans outside the target",
+            img.out_of_bounds
+        ));
     }
     let report = crate::check::compare(&img, &crate::reference::render_on(s, &img.coverage));
     let exponent = worst_exponent(s);
@@ -155,7 +168,12 @@ pub fn highlight_sphere(exponent: u32, format: crate::scene::PixelFormat) -> Sce
         128,
         primitives::sphere(24, 12),
         NormalMethod::Average,
-        Material { color: [0.7, 0.5, 0.3], specular: 1.0, exponent, reflectance: Reflectance::Constant },
+        Material {
+            color: [0.7, 0.5, 0.3],
+            specular: 1.0,
+            exponent,
+            reflectance: Reflectance::Constant,
+        },
         Shading::Phong,
     );
     s.pixel_format = format;
@@ -164,4 +182,109 @@ pub fn highlight_sphere(exponent: u32, format: crate::scene::PixelFormat) -> Sce
 }
 
 /// Exponents the per-exponent budgets are measured at.
-pub const EXPONENTS: [u32; 20] = [1, 2, 3, 4, 5, 6, 8, 12, 16, 24, 32, 48, 64, 96, 128, 192, 256, 384, 512, 1024];
+pub const EXPONENTS: [u32; 20] = [
+    1, 2, 3, 4, 5, 6, 8, 12, 16, 24, 32, 48, 64, 96, 128, 192, 256, 384, 512, 1024,
+];
+
+/// Most coverage mismatches per pixel of silhouette length, end to end: a pixel centre
+/// disagrees only when it lies within the core's 1/256-pixel snapping of an edge, so the
+/// expected rate is of the order of 2^-8 per pixel of edge.
+pub const END_TO_END_MISMATCH_PER_SILHOUETTE_PX: f64 = 0.02;
+
+/// An end-to-end comparison: the reference's own f64 geometry and coverage.
+#[derive(Clone, Debug)]
+pub struct EndToEnd {
+    /// Pixels covered in one picture only.
+    pub mismatches: usize,
+    /// Pixels covered in both but by different triangles (a pixel centre within the
+    /// snapping of an internal edge, or a depth tie between surfaces).
+    pub owner_mismatches: usize,
+    /// Of those, pixels that are not on either picture's silhouette (must be 0).
+    pub off_silhouette: usize,
+    /// Silhouette length in pixels: covered pixels with an uncovered 4-neighbour (reference).
+    pub silhouette: usize,
+    /// Over every pixel covered in both.
+    pub report: crate::check::Report,
+    /// Over pixels whose 3x3 neighbourhood is covered in both by the same triangles: the
+    /// shading arithmetic, with geometry snapped differently.
+    pub interior: crate::check::Report,
+}
+
+fn silhouette(covered: &[bool], w: usize, h: usize, i: usize) -> bool {
+    let (x, y) = (i % w, i / w);
+    covered[i]
+        && [(0i64, 1i64), (0, -1), (1, 0), (-1, 0)]
+            .iter()
+            .any(|&(dx, dy)| {
+                let (xx, yy) = (x as i64 + dx, y as i64 + dy);
+                xx < 0
+                    || yy < 0
+                    || xx >= w as i64
+                    || yy >= h as i64
+                    || !covered[yy as usize * w + xx as usize]
+            })
+}
+
+/// Compares the core with the reference end to end.
+pub fn end_to_end(name: &str, s: &Scene, tier: TierChoice) -> Result<EndToEnd, String> {
+    let core = crate::convert::CoreScene::new(s).map_err(|e| format!("{name}: {e}"))?;
+    let img = crate::core_render::render(s, &core, tier).map_err(|e| format!("{name}: {e}"))?;
+    let r = crate::reference::render(s);
+    let report = crate::check::compare(&img, &r);
+    let (w, h) = (img.width as usize, img.height as usize);
+    let cc: Vec<bool> = img.coverage.owner.iter().map(|&o| o != u32::MAX).collect();
+    let mut mismatches = 0;
+    let mut off_silhouette = 0;
+    for i in 0..w * h {
+        if cc[i] != r.covered[i] {
+            mismatches += 1;
+            // The pixel is covered in one picture: it must be on that picture's silhouette.
+            let on = if cc[i] {
+                silhouette(&cc, w, h, i)
+            } else {
+                silhouette(&r.covered, w, h, i)
+            };
+            off_silhouette += (!on) as usize;
+        }
+    }
+    let silhouette = (0..w * h)
+        .filter(|&i| silhouette(&r.covered, w, h, i))
+        .count();
+    // Which source triangle covers each pixel, in both pictures.
+    let rc = crate::reference::reference_coverage(s);
+    let id = |cov: &crate::reference::CoreCoverage, i: usize| {
+        let o = cov.owner[i];
+        (o != u32::MAX).then(|| {
+            let t = &cov.triangles[o as usize];
+            (t.object, t.trace.triangle)
+        })
+    };
+    let same: Vec<bool> = (0..w * h)
+        .map(|i| id(&img.coverage, i).is_some() && id(&img.coverage, i) == id(&rc, i))
+        .collect();
+    let owner_mismatches = (0..w * h)
+        .filter(|&i| cc[i] && r.covered[i] && !same[i])
+        .count();
+    let keep = |i: usize| {
+        let (x, y) = ((i % w) as i64, (i / w) as i64);
+        (-1..=1).all(|dy| {
+            (-1..=1).all(|dx| {
+                let (xx, yy) = (x + dx, y + dy);
+                xx >= 0
+                    && yy >= 0
+                    && xx < w as i64
+                    && yy < h as i64
+                    && same[yy as usize * w + xx as usize]
+            })
+        })
+    };
+    let interior = crate::check::compare_on(&img, &r, &keep);
+    Ok(EndToEnd {
+        mismatches,
+        owner_mismatches,
+        off_silhouette,
+        silhouette,
+        report,
+        interior,
+    })
+}

@@ -7,7 +7,13 @@ use crate::scene::{
 };
 
 /// A scene with one object and the contract's defaults elsewhere.
-pub fn one_object(size: u32, mesh: Mesh, normals: NormalMethod, material: Material, shading: Shading) -> Scene {
+pub fn one_object(
+    size: u32,
+    mesh: Mesh,
+    normals: NormalMethod,
+    material: Material,
+    shading: Shading,
+) -> Scene {
     Scene {
         source: None,
         width: size,
@@ -21,7 +27,10 @@ pub fn one_object(size: u32, mesh: Mesh, normals: NormalMethod, material: Materi
             up: [0.0, 1.0, 0.0],
             projection: Projection::Orthographic { view_height: 2.4 },
         },
-        lights: vec![Light { direction: [-1.0, 1.0, 1.0], intensity: 1.0 }],
+        lights: vec![Light {
+            direction: [-1.0, 1.0, 1.0],
+            intensity: 1.0,
+        }],
         ambient: 0.15,
         gamma: 2.2,
         objects: vec![Object {
@@ -36,7 +45,12 @@ pub fn one_object(size: u32, mesh: Mesh, normals: NormalMethod, material: Materi
 
 /// The thesis' polished metal: `W` 0.7, `n` 6.
 pub fn metal(color: [f64; 3]) -> Material {
-    Material { color, specular: 0.7, exponent: 6, reflectance: Reflectance::Constant }
+    Material {
+        color,
+        specular: 0.7,
+        exponent: 6,
+        reflectance: Reflectance::Constant,
+    }
 }
 
 /// The demo: a faceted sphere of 16 x 8 (as the thesis' figure 1.8) under one shading model.
@@ -45,7 +59,12 @@ pub fn demo(shading: Shading) -> Scene {
         240,
         primitives::sphere(16, 8),
         NormalMethod::Average,
-        Material { color: [0.85, 0.35, 0.2], specular: 0.6, exponent: 12, reflectance: Reflectance::Constant },
+        Material {
+            color: [0.85, 0.35, 0.2],
+            specular: 0.6,
+            exponent: 12,
+            reflectance: Reflectance::Constant,
+        },
         shading,
     );
     s.objects[0].transform.rotate_deg = [20.0, 30.0, 0.0];
@@ -53,7 +72,12 @@ pub fn demo(shading: Shading) -> Scene {
 }
 
 /// The four models of the contract, in the thesis' order.
-pub const MODELS: [Shading; 4] = [Shading::Faceted, Shading::Warnock, Shading::Gouraud, Shading::Phong];
+pub const MODELS: [Shading; 4] = [
+    Shading::Faceted,
+    Shading::Warnock,
+    Shading::Gouraud,
+    Shading::Phong,
+];
 
 /// The scene's name of a shading model.
 pub fn model_name(s: Shading) -> &'static str {
@@ -70,24 +94,53 @@ pub fn model_name(s: Shading) -> &'static str {
 pub fn scenes() -> Vec<(&'static str, Scene)> {
     let mut v = Vec::new();
     v.push(("demo-sphere", demo(Shading::Phong)));
-    let mut cone = one_object(96, primitives::cone(12, true), NormalMethod::Average, metal([0.6, 0.6, 0.9]), Shading::Phong);
+    let mut cone = one_object(
+        96,
+        primitives::cone(12, true),
+        NormalMethod::Average,
+        metal([0.6, 0.6, 0.9]),
+        Shading::Phong,
+    );
     cone.objects[0].transform.rotate_deg = [-25.0, 15.0, 0.0];
     v.push(("cone-12", cone));
-    let mut cyl = one_object(96, primitives::cylinder(8, true), NormalMethod::Average, metal([0.8, 0.8, 0.8]), Shading::Phong);
+    let mut cyl = one_object(
+        96,
+        primitives::cylinder(8, true),
+        NormalMethod::Average,
+        metal([0.8, 0.8, 0.8]),
+        Shading::Phong,
+    );
     cyl.objects[0].transform.rotate_deg = [25.0, 0.0, 10.0];
     v.push(("cylinder-8", cyl));
     let mut ico = one_object(
         96,
         primitives::icosphere(2),
         NormalMethod::Area,
-        Material { color: [0.3, 0.7, 0.4], specular: 0.9, exponent: 64, reflectance: Reflectance::Fresnel },
+        Material {
+            color: [0.3, 0.7, 0.4],
+            specular: 0.9,
+            exponent: 64,
+            reflectance: Reflectance::Fresnel,
+        },
         Shading::Phong,
     );
-    ico.lights.push(Light { direction: [1.0, 0.2, 0.5], intensity: 0.6 });
+    ico.lights.push(Light {
+        direction: [1.0, 0.2, 0.5],
+        intensity: 0.6,
+    });
     v.push(("icosphere-fresnel-2lights", ico));
-    let mut torus = one_object(96, primitives::torus(0.8, 0.35, 24, 12), NormalMethod::Edges, metal([0.9, 0.7, 0.3]), Shading::Phong);
+    let mut torus = one_object(
+        96,
+        primitives::torus(0.8, 0.35, 24, 12),
+        NormalMethod::Edges,
+        metal([0.9, 0.7, 0.3]),
+        Shading::Phong,
+    );
     torus.objects[0].transform.rotate_deg = [60.0, 0.0, 20.0];
-    torus.camera.projection = Projection::Perspective { fov_y_deg: 30.0, near: 1.0 };
+    torus.camera.projection = Projection::Perspective {
+        fov_y_deg: 30.0,
+        near: 1.0,
+    };
     torus.camera.eye = [0.0, 0.0, 5.0];
     v.push(("torus-perspective", torus));
     v

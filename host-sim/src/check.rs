@@ -46,13 +46,26 @@ fn figures(core: &CoreImage, reference: &RefImage, keep: &dyn Fn(usize) -> bool)
         }
         compared += 1;
         for (c, h) in hist.iter_mut().enumerate() {
-            let e = (core.codes[i][c] as i32 - reference.codes[i][c] as i32).unsigned_abs() as usize;
+            let e =
+                (core.codes[i][c] as i32 - reference.codes[i][c] as i32).unsigned_abs() as usize;
             h[e] += 1;
         }
     }
     let n = compared.max(1) as f64;
-    let max_error = hist.iter().map(|h| h.iter().rposition(|&k| k > 0).unwrap_or(0) as u32).collect();
-    let mean_error = hist.iter().map(|h| h.iter().enumerate().map(|(e, &k)| (e * k) as f64).sum::<f64>() / n).collect();
+    let max_error = hist
+        .iter()
+        .map(|h| h.iter().rposition(|&k| k > 0).unwrap_or(0) as u32)
+        .collect();
+    let mean_error = hist
+        .iter()
+        .map(|h| {
+            h.iter()
+                .enumerate()
+                .map(|(e, &k)| (e * k) as f64)
+                .sum::<f64>()
+                / n
+        })
+        .collect();
     let p999_error = hist
         .iter()
         .map(|h| {
@@ -68,7 +81,10 @@ fn figures(core: &CoreImage, reference: &RefImage, keep: &dyn Fn(usize) -> bool)
             0
         })
         .collect();
-    let exact_fraction = hist.iter().map(|h| if compared == 0 { 1.0 } else { h[0] as f64 / n }).collect();
+    let exact_fraction = hist
+        .iter()
+        .map(|h| if compared == 0 { 1.0 } else { h[0] as f64 / n })
+        .collect();
     Report {
         channels: ch,
         compared,
@@ -81,12 +97,20 @@ fn figures(core: &CoreImage, reference: &RefImage, keep: &dyn Fn(usize) -> bool)
     }
 }
 
+/// Compares a core picture with a reference picture over the pixels `keep` selects (which
+/// should be covered in both).
+pub fn compare_on(core: &CoreImage, reference: &RefImage, keep: &dyn Fn(usize) -> bool) -> Report {
+    figures(core, reference, keep)
+}
+
 /// Compares a core picture with a reference picture of the same scene.
 pub fn compare(core: &CoreImage, reference: &RefImage) -> Report {
     let covered_core: Vec<bool> = core.coverage.owner.iter().map(|&o| o != u32::MAX).collect();
     let both = |i: usize| covered_core[i] && reference.covered[i];
     let mut r = figures(core, reference, &both);
-    r.coverage_mismatch = (0..covered_core.len()).filter(|&i| covered_core[i] != reference.covered[i]).count();
+    r.coverage_mismatch = (0..covered_core.len())
+        .filter(|&i| covered_core[i] != reference.covered[i])
+        .count();
     let (w, h) = (core.width as i64, core.height as i64);
     let interior = |i: usize| {
         let (x, y) = ((i as i64) % w, (i as i64) / w);
@@ -122,7 +146,11 @@ impl Report {
 
     /// The report as text.
     pub fn to_text(&self) -> String {
-        let names = if self.channels == 1 { vec!["gray"] } else { vec!["red", "green", "blue"] };
+        let names = if self.channels == 1 {
+            vec!["gray"]
+        } else {
+            vec!["red", "green", "blue"]
+        };
         let mut s = format!(
             "pixels compared: {}   coverage mismatches: {}\n{:>6} {:>5} {:>9} {:>7} {:>9}\n",
             self.compared, self.coverage_mismatch, "", "max", "mean", "p99.9", "exact"
@@ -138,8 +166,10 @@ impl Report {
             );
         }
         if let Some(i) = &self.interior {
-            s += &format!("interior (3x3 neighbourhood covered in both): {} px, max {:?}, p99.9 {:?}\n",
-                i.compared, i.max_error, i.p999_error);
+            s += &format!(
+                "interior (3x3 neighbourhood covered in both): {} px, max {:?}, p99.9 {:?}\n",
+                i.compared, i.max_error, i.p999_error
+            );
         }
         s
     }
@@ -156,7 +186,9 @@ pub fn heatmap(core: &CoreImage, reference: &RefImage) -> Vec<[u8; 3]> {
                 (false, false) => [24, 24, 24],
                 (true, true) => {
                     let e = (0..ch)
-                        .map(|c| (core.codes[i][c] as i32 - reference.codes[i][c] as i32).unsigned_abs())
+                        .map(|c| {
+                            (core.codes[i][c] as i32 - reference.codes[i][c] as i32).unsigned_abs()
+                        })
                         .max()
                         .unwrap_or(0);
                     match e {

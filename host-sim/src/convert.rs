@@ -3,7 +3,10 @@
 //!
 //! Every conversion from f64 is checked: a value the core's formats cannot hold is an error
 //! that names the field, never a silent wrap or clamp.
-#![allow(clippy::float_arithmetic, reason = "the host converts the f64 scene into fixed point")]
+#![allow(
+    clippy::float_arithmetic,
+    reason = "the host converts the f64 scene into fixed point"
+)]
 
 use crate::scene::{self, Corner, NormalMethod, Projection, Scene};
 use phong::{Angle, Coord, Gamma, Point, Ratio, UnitVec};
@@ -64,25 +67,38 @@ impl std::fmt::Display for ConvertError {
 }
 
 fn err(field: impl Into<String>, message: impl Into<String>) -> ConvertError {
-    ConvertError { field: field.into(), message: message.into() }
+    ConvertError {
+        field: field.into(),
+        message: message.into(),
+    }
 }
 
 /// f64 to Q16.16, rounding to nearest; out of range is an error.
 pub fn coord(v: f64, field: &str) -> Result<Coord, ConvertError> {
     if !v.is_finite() || v.abs() >= 32767.5 {
-        return Err(err(field, format!("{v} is outside the core's coordinate range (|x| < 32767.5)")));
+        return Err(err(
+            field,
+            format!("{v} is outside the core's coordinate range (|x| < 32767.5)"),
+        ));
     }
     Ok(Coord::from_num(v))
 }
 
 fn coord3(v: [f64; 3], field: &str) -> Result<[Coord; 3], ConvertError> {
-    Ok([coord(v[0], field)?, coord(v[1], field)?, coord(v[2], field)?])
+    Ok([
+        coord(v[0], field)?,
+        coord(v[1], field)?,
+        coord(v[2], field)?,
+    ])
 }
 
 /// f64 to Q8.24 ratio, rounding to nearest.
 pub fn ratio(v: f64, field: &str) -> Result<Ratio, ConvertError> {
     if !v.is_finite() || !(0.0..255.999).contains(&v) {
-        return Err(err(field, format!("{v} is outside the core's ratio range 0..256")));
+        return Err(err(
+            field,
+            format!("{v} is outside the core's ratio range 0..256"),
+        ));
     }
     Ok(Ratio::from_num(v))
 }
@@ -116,7 +132,10 @@ impl CoreScene {
     /// Converts a validated scene.
     pub fn new(s: &Scene) -> Result<CoreScene, ConvertError> {
         if s.lights.len() > phong::MAX_LIGHTS {
-            return Err(err("lights", format!("the core takes at most {} lights", phong::MAX_LIGHTS)));
+            return Err(err(
+                "lights",
+                format!("the core takes at most {} lights", phong::MAX_LIGHTS),
+            ));
         }
         let projection = match s.camera.projection {
             Projection::Orthographic { view_height } => {
@@ -131,7 +150,10 @@ impl CoreScene {
                 if n <= Coord::ZERO {
                     return Err(err("camera.near", "too small for the core's Q16.16"));
                 }
-                phong::Projection::Perspective { fov_y: angle(fov_y_deg), near: n }
+                phong::Projection::Perspective {
+                    fov_y: angle(fov_y_deg),
+                    near: n,
+                }
             }
         };
         let camera = phong::Camera {
@@ -147,7 +169,11 @@ impl CoreScene {
             .map(|(i, l)| {
                 let d = scene::normalize_or_zero(l.direction);
                 Ok(phong::Light {
-                    direction: [Coord::from_num(d[0]), Coord::from_num(d[1]), Coord::from_num(d[2])],
+                    direction: [
+                        Coord::from_num(d[0]),
+                        Coord::from_num(d[1]),
+                        Coord::from_num(d[2]),
+                    ],
                     intensity: ratio(l.intensity, &format!("lights[{i}].intensity"))?,
                 })
             })
@@ -190,7 +216,11 @@ impl CoreScene {
 /// The power of two a mesh is divided by to fit the core's object space (|x| < 128), and
 /// its transform's scale multiplied by: exact in binary.
 fn mesh_shift(mesh: &scene::Mesh) -> i32 {
-    let big = mesh.positions.iter().flat_map(|p| p.iter()).fold(0.0f64, |m, c| m.max(c.abs()));
+    let big = mesh
+        .positions
+        .iter()
+        .flat_map(|p| p.iter())
+        .fold(0.0f64, |m, c| m.max(c.abs()));
     let mut k = 0;
     while big / f64::powi(2.0, k) >= 127.0 && k < 60 {
         k += 1;
@@ -218,12 +248,16 @@ fn convert_object(o: &scene::Object, field: &str) -> Result<CoreObject, ConvertE
         for t in &tris {
             let mut out = [0u16; 3];
             for (k, c) in t.iter().enumerate() {
-                let n = c.n.ok_or_else(|| err(format!("{field}.normals"), "a corner has no normal"))?;
+                let n =
+                    c.n.ok_or_else(|| err(format!("{field}.normals"), "a corner has no normal"))?;
                 let next = index.len();
                 let id = *index.entry((c.v, n)).or_insert(next as u16);
                 if id as usize == next {
                     if next > u16::MAX as usize {
-                        return Err(err(format!("{field}.mesh"), "more than 65536 distinct vertex/normal pairs"));
+                        return Err(err(
+                            format!("{field}.mesh"),
+                            "more than 65536 distinct vertex/normal pairs",
+                        ));
                     }
                     positions.push(pos(c.v)?);
                     normals.push(unit(o.mesh.normals[n as usize]));
@@ -239,8 +273,12 @@ fn convert_object(o: &scene::Object, field: &str) -> Result<CoreObject, ConvertE
         for v in 0..o.mesh.positions.len() {
             positions.push(pos(v as u32)?);
         }
-        let polys: Vec<Vec<u16>> =
-            o.mesh.faces.iter().map(|f| f.iter().map(|c: &Corner| c.v as u16).collect()).collect();
+        let polys: Vec<Vec<u16>> = o
+            .mesh
+            .faces
+            .iter()
+            .map(|f| f.iter().map(|c: &Corner| c.v as u16).collect())
+            .collect();
         let method = match o.normals {
             NormalMethod::Average => phong::NormalMethod::Average,
             NormalMethod::Area => phong::NormalMethod::Area,
@@ -248,16 +286,28 @@ fn convert_object(o: &scene::Object, field: &str) -> Result<CoreObject, ConvertE
         };
         let mut scratch = vec![[0i64; 3]; positions.len()];
         normals = vec![[phong::Unit::ZERO; 3]; positions.len()];
-        phong::vertex_normals(&positions, polys.iter().map(|p| p.as_slice()), method, &mut scratch, &mut normals)
-            .map_err(|e| err(format!("{field}.mesh"), format!("{e:?}")))?;
+        phong::vertex_normals(
+            &positions,
+            polys.iter().map(|p| p.as_slice()),
+            method,
+            &mut scratch,
+            &mut normals,
+        )
+        .map_err(|e| err(format!("{field}.mesh"), format!("{e:?}")))?;
         for t in &tris {
             triangles.push(t.map(|c| c.v as u16));
         }
     }
     let tf = &o.transform;
-    let scale = coord3(tf.scale.map(|s| s * unit_scale), &format!("{field}.transform.scale"))?;
+    let scale = coord3(
+        tf.scale.map(|s| s * unit_scale),
+        &format!("{field}.transform.scale"),
+    )?;
     if scale.contains(&Coord::ZERO) {
-        return Err(err(format!("{field}.transform.scale"), "rounds to zero in the core's Q16.16"));
+        return Err(err(
+            format!("{field}.transform.scale"),
+            "rounds to zero in the core's Q16.16",
+        ));
     }
     let m = &o.material;
     let color = [

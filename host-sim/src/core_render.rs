@@ -6,8 +6,8 @@ use crate::reference::{CoreCoverage, DrawnTriangle};
 use crate::scene::{PixelFormat, Scene, Shading};
 use phong::trace::{Trace, TriangleTrace};
 use phong::{
-    Canvas, Compensation, Compensations, DepthBuffer, Exact, Fast, Frame, Framebuffer, Mesh, Object,
-    SpanTarget, Stats, Tier,
+    Canvas, Compensation, Compensations, DepthBuffer, Exact, Fast, Frame, Framebuffer, Mesh,
+    Object, SpanTarget, Stats, Tier,
 };
 
 /// Which accuracy tier to render with.
@@ -68,7 +68,10 @@ struct Recorder {
 
 impl Trace for Recorder {
     fn triangle(&mut self, tri: &TriangleTrace) {
-        self.coverage.triangles.push(DrawnTriangle { object: self.object, trace: *tri });
+        self.coverage.triangles.push(DrawnTriangle {
+            object: self.object,
+            trace: *tri,
+        });
     }
     fn pixel(&mut self, x: u16, y: u16) {
         let id = self.coverage.triangles.len() as u32 - 1;
@@ -91,7 +94,9 @@ pub fn render(scene: &Scene, core: &CoreScene, tier: TierChoice) -> Result<CoreI
     match (scene.pixel_format, tier) {
         (PixelFormat::Rgb888, TierChoice::Exact) => render_as::<phong::Rgb888, Exact>(scene, core),
         (PixelFormat::Rgb888, TierChoice::Fast) => render_as::<phong::Rgb888, Fast>(scene, core),
-        (PixelFormat::Rgb565, TierChoice::Exact) => render_as::<phong::Rgb565Be, Exact>(scene, core),
+        (PixelFormat::Rgb565, TierChoice::Exact) => {
+            render_as::<phong::Rgb565Be, Exact>(scene, core)
+        }
         (PixelFormat::Rgb565, TierChoice::Fast) => render_as::<phong::Rgb565Be, Fast>(scene, core),
         (PixelFormat::Gray8, TierChoice::Exact) => render_as::<phong::Gray8, Exact>(scene, core),
         (PixelFormat::Gray8, TierChoice::Fast) => render_as::<phong::Gray8, Fast>(scene, core),
@@ -108,9 +113,13 @@ pub fn shading(s: Shading) -> phong::Shading {
     }
 }
 
-fn render_as<F: phong::PixelFormat, Ti: Tier>(scene: &Scene, core: &CoreScene) -> Result<CoreImage, CoreError> {
+fn render_as<F: phong::PixelFormat, Ti: Tier>(
+    scene: &Scene,
+    core: &CoreScene,
+) -> Result<CoreImage, CoreError> {
     let (w, h) = (core.width, core.height);
-    let frame = Frame::new(&core.settings()).map_err(|e| CoreError(format!("camera or lights: {e:?}")))?;
+    let frame =
+        Frame::new(&core.settings()).map_err(|e| CoreError(format!("camera or lights: {e:?}")))?;
     let c8;
     let c5;
     let c6;
@@ -124,21 +133,38 @@ fn render_as<F: phong::PixelFormat, Ti: Tier>(scene: &Scene, core: &CoreScene) -
     };
     let mut bytes = vec![0u8; Framebuffer::<F>::bytes(w, h)];
     let mut zbuf = vec![0u16; w as usize * h as usize];
-    let mut fb = Framebuffer::<F>::new(&mut bytes, w, h).map_err(|e| CoreError(format!("{e:?}")))?;
+    let mut fb =
+        Framebuffer::<F>::new(&mut bytes, w, h).map_err(|e| CoreError(format!("{e:?}")))?;
     fb.clear(F::background(scene.background));
-    let mut depth = DepthBuffer::new(&mut zbuf, w, h).ok_or_else(|| CoreError("depth buffer".into()))?;
+    let mut depth =
+        DepthBuffer::new(&mut zbuf, w, h).ok_or_else(|| CoreError("depth buffer".into()))?;
     depth.clear();
-    let mut canvas = Canvas::new(Checked { inner: fb, out_of_bounds: 0 }, codes, Some(depth)).map_err(|e| CoreError(format!("{e:?}")))?;
+    let mut canvas = Canvas::new(
+        Checked {
+            inner: fb,
+            out_of_bounds: 0,
+        },
+        codes,
+        Some(depth),
+    )
+    .map_err(|e| CoreError(format!("{e:?}")))?;
     let n = w as usize * h as usize;
     let mut rec = Recorder {
         object: 0,
         width: w as usize,
-        coverage: CoreCoverage { triangles: Vec::new(), owner: vec![u32::MAX; n] },
+        coverage: CoreCoverage {
+            triangles: Vec::new(),
+            owner: vec![u32::MAX; n],
+        },
     };
     for (i, o) in core.objects.iter().enumerate() {
         rec.object = i;
         let object = Object {
-            mesh: Mesh { positions: &o.positions, normals: &o.normals, triangles: &o.triangles },
+            mesh: Mesh {
+                positions: &o.positions,
+                normals: &o.normals,
+                triangles: &o.triangles,
+            },
             transform: o.transform,
             material: &o.material,
             two_sided: o.two_sided,

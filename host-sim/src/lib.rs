@@ -5,14 +5,14 @@
 //! - [`core_render`]: the core run on a scene, with its trace.
 //! - [`reference`]: the f64 reference renderer, the ground truth.
 
-pub mod convert;
-pub mod core_render;
-pub mod reference;
-pub mod scene;
+pub mod budgets;
 pub mod builtin;
 pub mod check;
-pub mod png_out;
-pub mod budgets;
-pub mod stress;
+pub mod convert;
+pub mod core_render;
 pub mod figures;
+pub mod png_out;
+pub mod reference;
+pub mod scene;
+pub mod stress;
 pub mod tables;

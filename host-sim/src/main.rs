@@ -278,8 +278,10 @@ fn run(cli: Cli) -> Result<(), String> {
         }
         Some(Command::Budgets) => {
             use phong_sim::budgets;
-            let scenes: Vec<(String, Scene)> =
-                builtin::scenes().into_iter().map(|(n, s)| (n.to_string(), s)).collect();
+            let scenes: Vec<(String, Scene)> = builtin::scenes()
+                .into_iter()
+                .map(|(n, s)| (n.to_string(), s))
+                .collect();
             println!("| scene | model | format | tier | n | max | p99.9 | exact | budget |");
             println!("|---|---|---|---|---|---|---|---|---|");
             for r in budgets::matrix(&scenes)? {
@@ -296,6 +298,25 @@ fn run(cli: Cli) -> Result<(), String> {
                     r.budget.map_or("-".into(), |b| format!("<= {b}")),
                     if r.passes() { "ok" } else { "MISSED" }
                 );
+            }
+            println!("\nEnd to end (the reference's own geometry), exact tier:\n");
+            println!("| scene | model | coverage mismatches | on silhouette of px | owner mismatches | interior worst | interior p99.9 |");
+            println!("|---|---|---|---|---|---|---|");
+            for (name, base) in &scenes {
+                for shading in builtin::MODELS {
+                    let mut s = base.clone();
+                    s.shading = shading;
+                    let e = budgets::end_to_end(name, &s, TierChoice::Exact)?;
+                    println!(
+                        "| {name} | {shading:?} | {} | {} of {} | {} | {} | {} |",
+                        e.mismatches,
+                        e.mismatches - e.off_silhouette,
+                        e.silhouette,
+                        e.owner_mismatches,
+                        e.interior.max_error.iter().max().unwrap_or(&0),
+                        e.interior.p999_error.iter().max().unwrap_or(&0)
+                    );
+                }
             }
             println!("\n| n | exact max | exact exact% | fast max | fast exact% | rgb565 exact max | rgb565 exact% |");
             println!("|---|---|---|---|---|---|---|");

@@ -8,7 +8,11 @@ use std::path::Path;
 /// 8-bit RGB of display codes in `format`'s own units.
 pub fn widen(format: PixelFormat, c: [u8; 3]) -> [u8; 3] {
     match format {
-        PixelFormat::Rgb565 => [c[0] << 3 | c[0] >> 2, c[1] << 2 | c[1] >> 4, c[2] << 3 | c[2] >> 2],
+        PixelFormat::Rgb565 => [
+            c[0] << 3 | c[0] >> 2,
+            c[1] << 2 | c[1] >> 4,
+            c[2] << 3 | c[2] >> 2,
+        ],
         PixelFormat::Rgb888 => c,
         PixelFormat::Gray8 => [c[0]; 3],
     }

@@ -4,7 +4,10 @@
 //! within the error budget against the f64 reference.
 //!
 //! `phong-sim stress --cases N` runs many; the test suite runs a short fixed-seed list.
-#![allow(clippy::float_arithmetic, reason = "random scene generation on the host")]
+#![allow(
+    clippy::float_arithmetic,
+    reason = "random scene generation on the host"
+)]
 
 use crate::builtin;
 use crate::check;
@@ -47,7 +50,11 @@ impl Rng {
     }
     fn unit(&mut self) -> [f64; 3] {
         loop {
-            let v = [self.range(-1.0, 1.0), self.range(-1.0, 1.0), self.range(-1.0, 1.0)];
+            let v = [
+                self.range(-1.0, 1.0),
+                self.range(-1.0, 1.0),
+                self.range(-1.0, 1.0),
+            ];
             let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
             if n > 0.1 && n <= 1.0 {
                 return v.map(|c| c / n);
@@ -73,7 +80,13 @@ pub enum Kind {
 }
 
 /// All kinds, in the order cases cycle through them.
-pub const KINDS: [Kind; 5] = [Kind::Degenerate, Kind::Range, Kind::NearPlane, Kind::Normals, Kind::Lighting];
+pub const KINDS: [Kind; 5] = [
+    Kind::Degenerate,
+    Kind::Range,
+    Kind::NearPlane,
+    Kind::Normals,
+    Kind::Lighting,
+];
 
 /// The outcome of one case.
 #[derive(Clone, Debug)]
@@ -91,11 +104,18 @@ fn tri_mesh(pts: Vec<[f64; 3]>, normals: Vec<[f64; 3]>) -> Mesh {
     let faces = (0..n / 3)
         .map(|t| {
             (0..3)
-                .map(|k| Corner { v: (3 * t + k) as u32, n: Some((3 * t + k) as u32) })
+                .map(|k| Corner {
+                    v: (3 * t + k) as u32,
+                    n: Some((3 * t + k) as u32),
+                })
                 .collect()
         })
         .collect();
-    Mesh { positions: pts[..n].to_vec(), normals: normals[..n].to_vec(), faces }
+    Mesh {
+        positions: pts[..n].to_vec(),
+        normals: normals[..n].to_vec(),
+        faces,
+    }
 }
 
 /// Builds case `seed` (its kind is `KINDS[seed % 5]`) and says whether it is well
@@ -104,12 +124,23 @@ pub fn case(seed: u64) -> (Kind, Scene, bool) {
     let kind = KINDS[(seed % KINDS.len() as u64) as usize];
     let mut r = Rng::new(seed.wrapping_mul(0x2545_F491_4F6C_DD1D) ^ 0x5EED);
     let size = r.pick(&[16u32, 33, 64, 96]);
-    let mut s = builtin::one_object(size, Mesh::default(), NormalMethod::File, Material {
-        color: [r.range(0.0, 1.0), r.range(0.0, 1.0), r.range(0.0, 1.0)],
-        specular: r.range(0.0, 1.0),
-        exponent: r.pick(&[1u32, 2, 5, 16, 64, 256, 1024]),
-        reflectance: r.pick(&[Reflectance::Constant, Reflectance::Fresnel]),
-    }, r.pick(&[Shading::Faceted, Shading::Warnock, Shading::Gouraud, Shading::Phong]));
+    let mut s = builtin::one_object(
+        size,
+        Mesh::default(),
+        NormalMethod::File,
+        Material {
+            color: [r.range(0.0, 1.0), r.range(0.0, 1.0), r.range(0.0, 1.0)],
+            specular: r.range(0.0, 1.0),
+            exponent: r.pick(&[1u32, 2, 5, 16, 64, 256, 1024]),
+            reflectance: r.pick(&[Reflectance::Constant, Reflectance::Fresnel]),
+        },
+        r.pick(&[
+            Shading::Faceted,
+            Shading::Warnock,
+            Shading::Gouraud,
+            Shading::Phong,
+        ]),
+    );
     s.pixel_format = r.pick(&[PixelFormat::Rgb888, PixelFormat::Rgb565, PixelFormat::Gray8]);
     s.objects[0].two_sided = r.below(2) == 0;
     let mut pts = Vec::new();
@@ -120,7 +151,11 @@ pub fn case(seed: u64) -> (Kind, Scene, bool) {
     for _ in 0..tris {
         let base = [r.range(-1.0, 1.0), r.range(-1.0, 1.0), r.range(-1.0, 1.0)];
         let mut tri: [[f64; 3]; 3] = core::array::from_fn(|_| {
-            [base[0] + r.range(-0.8, 0.8), base[1] + r.range(-0.8, 0.8), base[2] + r.range(-0.8, 0.8)]
+            [
+                base[0] + r.range(-0.8, 0.8),
+                base[1] + r.range(-0.8, 0.8),
+                base[2] + r.range(-0.8, 0.8),
+            ]
         });
         let mut ns: [[f64; 3]; 3] = core::array::from_fn(|_| r.unit());
         match kind {
@@ -142,29 +177,44 @@ pub fn case(seed: u64) -> (Kind, Scene, bool) {
                 3 => {
                     // About one pixel.
                     let px = 2.4 / size as f64;
-                    tri = core::array::from_fn(|_| core::array::from_fn(|i| base[i] + r.range(0.0, px)));
+                    tri = core::array::from_fn(|_| {
+                        core::array::from_fn(|i| base[i] + r.range(0.0, px))
+                    });
                 }
                 _ => {
                     // Far larger than the image (thousands of pixels).
-                    tri = core::array::from_fn(|_| [r.range(-300.0, 300.0), r.range(-300.0, 300.0), r.range(-1.0, 1.0)]);
+                    tri = core::array::from_fn(|_| {
+                        [
+                            r.range(-300.0, 300.0),
+                            r.range(-300.0, 300.0),
+                            r.range(-1.0, 1.0),
+                        ]
+                    });
                 }
             },
             Kind::Range => {
                 let lim = r.pick(&[100.0, 5000.0, 32000.0, 32767.0]);
-                tri = core::array::from_fn(|_| [r.range(-lim, lim), r.range(-lim, lim), r.range(-2.0, 2.0)]);
+                tri = core::array::from_fn(|_| {
+                    [r.range(-lim, lim), r.range(-lim, lim), r.range(-2.0, 2.0)]
+                });
                 s.objects[0].transform.scale = [r.pick(&[1e-3, 1.0, 0.01, 3.0]); 3];
                 well = false;
             }
             Kind::NearPlane => {
-                s.camera.projection = Projection::Perspective { fov_y_deg: r.range(20.0, 120.0), near: r.pick(&[0.01, 0.5, 2.0]) };
+                s.camera.projection = Projection::Perspective {
+                    fov_y_deg: r.range(20.0, 120.0),
+                    near: r.pick(&[0.01, 0.5, 2.0]),
+                };
                 s.camera.eye = [0.0, 0.0, 3.0];
                 // Corners from in front of the eye to behind it.
-                tri = core::array::from_fn(|_| [r.range(-3.0, 3.0), r.range(-3.0, 3.0), r.range(-2.0, 8.0)]);
+                tri = core::array::from_fn(|_| {
+                    [r.range(-3.0, 3.0), r.range(-3.0, 3.0), r.range(-2.0, 8.0)]
+                });
             }
             Kind::Normals => {
                 match r.below(4) {
-                    0 => ns[1] = ns[0].map(|c| -c),                     // opposite
-                    1 => ns[1] = [0.0; 3],                               // zero length
+                    0 => ns[1] = ns[0].map(|c| -c),                           // opposite
+                    1 => ns[1] = [0.0; 3],                                    // zero length
                     2 => ns = ns.map(|n| n.map(|c| c * r.range(0.01, 40.0))), // non-unit
                     _ => {
                         // 179 degrees apart along one edge.
@@ -183,10 +233,24 @@ pub fn case(seed: u64) -> (Kind, Scene, bool) {
     if kind == Kind::Lighting {
         s.ambient = r.pick(&[0.0, 0.1, 3.0]);
         s.lights = match r.below(4) {
-            0 => vec![Light { direction: [0.0, 0.0, 1.0], intensity: 1.0 }],  // at the eye
-            1 => vec![Light { direction: [0.0, 0.0, -1.0], intensity: 1.0 }], // behind
-            2 => vec![Light { direction: [1.0, 0.0, 1e-4], intensity: 1.0 }], // grazing
-            _ => (0..4).map(|_| Light { direction: r.unit(), intensity: r.range(0.5, 2.0) }).collect(),
+            0 => vec![Light {
+                direction: [0.0, 0.0, 1.0],
+                intensity: 1.0,
+            }], // at the eye
+            1 => vec![Light {
+                direction: [0.0, 0.0, -1.0],
+                intensity: 1.0,
+            }], // behind
+            2 => vec![Light {
+                direction: [1.0, 0.0, 1e-4],
+                intensity: 1.0,
+            }], // grazing
+            _ => (0..4)
+                .map(|_| Light {
+                    direction: r.unit(),
+                    intensity: r.range(0.5, 2.0),
+                })
+                .collect(),
         };
         s.objects[0].material.specular = r.pick(&[0.0, 1.0, 0.5]);
         s.objects[0].material.exponent = r.pick(&[1, 1024, 8]);
@@ -195,7 +259,10 @@ pub fn case(seed: u64) -> (Kind, Scene, bool) {
         well = false;
     }
     s.objects[0].mesh = tri_mesh(pts, nrm);
-    s.objects[0].transform = Transform { rotate_deg: [r.range(0.0, 360.0), r.range(0.0, 360.0), 0.0], ..s.objects[0].transform };
+    s.objects[0].transform = Transform {
+        rotate_deg: [r.range(0.0, 360.0), r.range(0.0, 360.0), 0.0],
+        ..s.objects[0].transform
+    };
     (kind, s, well)
 }
 
@@ -205,7 +272,13 @@ pub fn run(seed: u64, tier: TierChoice) -> Result<Outcome, String> {
     let core = match CoreScene::new(&scene) {
         Ok(c) => c,
         // A value the core cannot hold is a clear error, which is a correct outcome.
-        Err(_) => return Ok(Outcome { kind, compared: false, max_error: 0 }),
+        Err(_) => {
+            return Ok(Outcome {
+                kind,
+                compared: false,
+                max_error: 0,
+            })
+        }
     };
     let run_once = || std::panic::catch_unwind(|| core_render::render(&scene, &core, tier));
     let a = run_once().map_err(|_| format!("case {seed} ({kind:?}): the core panicked"))?;
@@ -219,7 +292,10 @@ pub fn run(seed: u64, tier: TierChoice) -> Result<Outcome, String> {
     }
     let n = (a.width * a.height) as usize;
     if a.out_of_bounds != 0 || a.coverage.owner.len() != n {
-        return Err(format!("case {seed} ({kind:?}): {} spans outside the target", a.out_of_bounds));
+        return Err(format!(
+            "case {seed} ({kind:?}): {} spans outside the target",
+            a.out_of_bounds
+        ));
     }
     let reference = std::panic::catch_unwind(|| reference::render_on(&scene, &a.coverage))
         .map_err(|_| format!("case {seed} ({kind:?}): the reference panicked"))?;
@@ -229,9 +305,15 @@ pub fn run(seed: u64, tier: TierChoice) -> Result<Outcome, String> {
     if well {
         if let Some(limit) = budget {
             if max_error > limit {
-                return Err(format!("case {seed} ({kind:?}): error {max_error} LSB > budget {limit}"));
+                return Err(format!(
+                    "case {seed} ({kind:?}): error {max_error} LSB > budget {limit}"
+                ));
             }
         }
     }
-    Ok(Outcome { kind, compared: well && budget.is_some(), max_error })
+    Ok(Outcome {
+        kind,
+        compared: well && budget.is_some(),
+        max_error,
+    })
 }

@@ -120,7 +120,11 @@ pub struct Transform {
 
 impl Default for Transform {
     fn default() -> Self {
-        Transform { scale: [1.0; 3], rotate_deg: [0.0; 3], translate: [0.0; 3] }
+        Transform {
+            scale: [1.0; 3],
+            rotate_deg: [0.0; 3],
+            translate: [0.0; 3],
+        }
     }
 }
 
