@@ -28,7 +28,7 @@ if [ "${1:-}" = "--instructions" ]; then
     #   scripts/bench-host.sh --instructions [SCENE [VARIANT...]]
     # Per pixel = (run of 10 frames - run of 0 frames) / 10 / pixels per frame, so set-up and
     # the picture pass are not counted. Builds with line tables into target/callgrind, so
-    # `callgrind_annotate --auto=yes target/callgrind/out/VARIANT.10.out` shows where they go.
+    # `callgrind_annotate --auto=yes target/callgrind/out/SCENE.VARIANT.10.out` shows where they go.
     command -v valgrind >/dev/null || { echo "needs valgrind (apt-get install valgrind)" >&2; exit 1; }
     shift
     scene="${1:-demo-sphere-240}"
@@ -47,12 +47,12 @@ if [ "${1:-}" = "--instructions" ]; then
     echo "|---|---|---|---|---|"
     for v in "${variants[@]}"; do
         for f in 0 10; do
-            valgrind --tool=callgrind --branch-sim=yes --callgrind-out-file="$out/$v.$f.out" \
+            valgrind --tool=callgrind --branch-sim=yes --callgrind-out-file="$out/$scene.$v.$f.out" \
                 target/callgrind/release/bench-host --only "$v" --scene "$scene" --frames "$f" \
-                >"$out/$v.$f.txt" 2>&1
+                >"$out/$scene.$v.$f.txt" 2>&1
         done
-        px="$(sed -n 's/.* frames of \([0-9]*\) px.*/\1/p' "$out/$v.10.txt")"
-        tri="$(sed -n 's/.* px, \([0-9]*\) triangles.*/\1/p' "$out/$v.10.txt")"
+        px="$(sed -n 's/.* frames of \([0-9]*\) px.*/\1/p' "$out/$scene.$v.10.txt")"
+        tri="$(sed -n 's/.* px, \([0-9]*\) triangles.*/\1/p' "$out/$scene.$v.10.txt")"
         awk -v v="$v" -v px="$px" -v tri="$tri" '
             /^events:/ { for (i = 2; i <= NF; i++) name[i] = $i }
             /^summary:/ { for (i = 2; i <= NF; i++) val[FILENAME, name[i]] = $i; files[++n] = FILENAME }
@@ -61,7 +61,7 @@ if [ "${1:-}" = "--instructions" ]; then
                 printf "| %s | %.1f | %.1f | %.2f | %.0f |\n", v,
                     (val[b, "Ir"] - val[a, "Ir"]) / d, (val[b, "Bc"] - val[a, "Bc"]) / d,
                     (val[b, "Bcm"] - val[a, "Bcm"]) / d, (val[b, "Ir"] - val[a, "Ir"]) / (10 * tri)
-            }' "$out/$v.0.out" "$out/$v.10.out"
+            }' "$out/$scene.$v.0.out" "$out/$scene.$v.10.out"
     done
     exit 0
 fi

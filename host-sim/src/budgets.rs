@@ -26,9 +26,10 @@ pub const FAST_MAX_LSB: u32 = 1;
 pub const FAST_EXPONENT_LIMIT: u32 = 16;
 /// The fast tier's Phong beyond exponent 16: `(up to exponent, worst error in 8-bit LSB)`,
 /// as measured by `phong-sim budgets` on the highlight sphere (rgb888, the worst format):
-/// 1 LSB holds to 96; past it the Q1.15 argument of the power table and its 64 entries
-/// limit it (x^n in [0.97, 1] at n = 256 spans only ~1000 Q1.15 steps).
-pub const FAST_BEYOND: [(u32, u32); 5] = [(96, 1), (192, 2), (384, 3), (512, 4), (1024, 5)];
+/// 1 LSB holds to 96; past it the Q1.15 argument of the power table limits it (x^n moves by
+/// about n 2^-16 per step of x). At 1024 the highlight sphere measures 5 and the stress
+/// cases 12 (case 117499: gray8, light at the eye, W = 1, a highlight's peak).
+pub const FAST_BEYOND: [(u32, u32); 5] = [(96, 1), (192, 2), (384, 3), (512, 4), (1024, 12)];
 /// Highest exponent the exact tier's budget covers (the input's own resolution limits it
 /// beyond: see the README).
 pub const EXACT_EXPONENT_LIMIT: u32 = 256;

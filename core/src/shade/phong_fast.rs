@@ -22,6 +22,9 @@ use crate::target::PixelFormat;
 /// Q.14 intensities saturate below 4.0 so that a Q.14 constant times a Q.16 cosine (at most
 /// 2^16) stays below 2^32.
 const Q14_MAX: u32 = (1 << 16) - 1;
+/// The scaled dot product before the `rsqrt_fast` product: at most about 2^16 for a
+/// consistent `N`, clamped so the product with the reciprocal (below 23171) fits 31 bits.
+const X_MAX: i32 = 92_000;
 /// `|N.V|` in Q.16 is kept below 1.0 so that `(ci / 2) * cv` stays below 2^31.
 const Q16_MAX: i32 = (1 << 16) - 1;
 
@@ -125,19 +128,22 @@ impl<F: PixelFormat, const S: u8> Shader<F> for PhongFast<'_, F, S> {
                 let xs = if up == 0 {
                     x >> 14
                 } else if up <= 14 {
-                    (x >> (14 - up)).clamp(-(1 << 17), 1 << 17)
+                    (x >> (14 - up)).clamp(-X_MAX, X_MAX)
                 } else {
                     // |x| < 2^(30 - up) here (|N| < 2^-up), so the shift cannot overflow.
-                    (x << (up - 14).min(16)).clamp(-(1 << 17), 1 << 17)
+                    (x << (up - 14).min(16)).clamp(-X_MAX, X_MAX)
                 };
                 (xs * r) >> 14
             };
             let cv = unit(self.nv.v).clamp(-Q16_MAX, Q16_MAX);
             for k in 0..self.n {
-                let ci = unit(self.nl[k].v).min(1 << 16);
-                if ci <= 0 {
+                // The contract adds the specular term wherever N.L > 0, and with the light
+                // behind the eye it does not vanish as N.L -> 0+: decide on the stepped Q.30
+                // value, not on the Q.16 cosine, which rounds the terminator's last pixels to 0.
+                if self.nl[k].v <= 0 {
                     continue;
                 }
+                let ci = unit(self.nl[k].v).clamp(0, 1 << 16);
                 for (sc, di) in s.iter_mut().zip(self.di[k]).take(F::CHANNELS) {
                     *sc += (di * ci as u32) as u64;
                 }
