@@ -16,7 +16,7 @@ use crate::shade::{
 use crate::stats::Stats;
 use crate::target::{PixelFormat, SpanTarget};
 use crate::trace::{NoTrace, Trace, TriangleTrace};
-use crate::vertex::{clip_planes, project, ObjectConsts};
+use crate::vertex::{clip_planes, inside_all, project, ObjectConsts};
 
 mod sealed {
     pub trait Sealed {}
@@ -197,7 +197,8 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
             let pos = tri.map(|i| consts.position(&mesh.positions[i as usize]));
             let mut poly = Polygon::triangle(pos);
             let mut was_clipped = false;
-            for pl in &planes[..n_planes] {
+            let unclipped = pos.iter().all(|p| inside_all(frame, p));
+            for pl in planes[..n_planes].iter().filter(|_| !unclipped) {
                 if !inside(&poly, pl) {
                     poly = clip(&poly, pl);
                     was_clipped = true;

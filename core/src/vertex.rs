@@ -166,6 +166,29 @@ pub(crate) fn clip_planes(frame: &Frame) -> ([Plane; 5], usize) {
     }
 }
 
+/// True when `p` is inside every plane of [`clip_planes`]: the same test as `plane_side >= 0`
+/// for each, with the products each plane shares formed once (2 or 3 products instead of 12
+/// or 15). Nearly every triangle passes it and skips the clipper.
+#[inline]
+pub(crate) fn inside_all(frame: &Frame, p: &ViewPos) -> bool {
+    match frame.proj {
+        Proj::Ortho { k } => {
+            let e = GUARD << 40;
+            let (kx, ky) = (p[0] as i128 * k as i128, p[1] as i128 * k as i128);
+            kx.abs() <= e && ky.abs() <= e
+        }
+        Proj::Persp { f, near } => {
+            let dist = -(p[2] as i128);
+            if dist - (near as i128) < 0 {
+                return false;
+            }
+            let g = (GUARD << 24) * dist;
+            let (fx, fy) = (f as i128 * p[0] as i128, f as i128 * p[1] as i128);
+            fx.abs() <= g && fy.abs() <= g
+        }
+    }
+}
+
 /// `plane . (p, 1)`.
 #[inline]
 pub(crate) fn plane_side(pl: &Plane, p: &ViewPos) -> i128 {

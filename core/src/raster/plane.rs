@@ -97,8 +97,15 @@ impl Plane {
     /// The value at `(X, Y)` with `G` extra fraction bits: below 2^91 * 2^25 + 2^(33 + G).
     #[inline]
     pub fn at_fine(&self, x: i64, y: i64) -> i128 {
-        ((self.a0 as i128) << G)
-            + ((self.gx * (x - self.x0) as i128 + self.gy * (y - self.y0) as i128) >> 8)
+        let (dx, dy) = (x - self.x0, y - self.y0);
+        // Gradients of ordinary triangles fit 64 bits: a 64 x 64 -> 128 product is one
+        // widening multiply, where a full 128-bit one is a library call. Needles take the
+        // long path.
+        let t = match (i64::try_from(self.gx), i64::try_from(self.gy)) {
+            (Ok(gx), Ok(gy)) => gx as i128 * dx as i128 + gy as i128 * dy as i128,
+            _ => self.gx * dx as i128 + self.gy * dy as i128,
+        };
+        ((self.a0 as i128) << G) + (t >> 8)
     }
 
     /// The value at `(X, Y)`, rounded to the attribute's own bits and clamped to `[lo, hi]`.
