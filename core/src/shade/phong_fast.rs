@@ -22,9 +22,11 @@ use crate::target::PixelFormat;
 /// Q.14 intensities saturate below 4.0 so that a Q.14 constant times a Q.16 cosine (at most
 /// 2^16) stays below 2^32.
 const Q14_MAX: u32 = (1 << 16) - 1;
-/// The scaled dot product before the `rsqrt_fast` product: at most about 2^16 for a
-/// consistent `N`, clamped so the product with the reciprocal (below 23171) fits 31 bits.
-const X_MAX: i32 = 92_000;
+/// The scaled dot product before the `rsqrt_fast` product: below 1.42 * 2^16 for a
+/// consistent `N`, clamped to 2^17 so the product with the reciprocal (below 23171) fits a
+/// `u32`. (A clamp at 92000, for a signed product, cut `|N.L|` by up to 0.7 % near the top
+/// of the table's octave: 14 codes in a highlight.)
+const X_MAX: u32 = 1 << 17;
 /// `|N.V|` in Q.16 is kept below 1.0 so that `(ci / 2) * cv` stays below 2^31.
 const Q16_MAX: i32 = (1 << 16) - 1;
 
@@ -121,19 +123,26 @@ impl<F: PixelFormat, const S: u8> Shader<F> for PhongFast<'_, F, S> {
             (0, 0)
         };
         if m != 0 {
-            let r = rsqrt_fast(m) as i32;
+            let r = rsqrt_fast(m);
             // x / |N| in Q.16 for x in Q.30: (x >> 14) * r >> 14 (below 2^16 * 2^14.5), with
             // the slow path's extra factor 2^up folded into the first shift.
             let unit = |x: i32| -> i32 {
                 let xs = if up == 0 {
                     x >> 14
                 } else if up <= 14 {
-                    (x >> (14 - up)).clamp(-X_MAX, X_MAX)
+                    x >> (14 - up)
                 } else {
                     // |x| < 2^(30 - up) here (|N| < 2^-up), so the shift cannot overflow.
-                    (x << (up - 14).min(16)).clamp(-X_MAX, X_MAX)
+                    x << (up - 14).min(16)
                 };
-                (xs * r) >> 14
+                // |xs| is about |N.L| / |N| * 2^16 * sqrt(m) < 1.42 * 2^16; on magnitudes
+                // clamped to 2^17 the product with r (< 23171) is below 2^32 in a u32.
+                let mag = (xs.unsigned_abs().min(X_MAX) * r as u32) >> 14;
+                if xs < 0 {
+                    -(mag as i32)
+                } else {
+                    mag as i32
+                }
             };
             let cv = unit(self.nv.v).clamp(-Q16_MAX, Q16_MAX);
             for k in 0..self.n {

@@ -1,11 +1,17 @@
 //! The benchmark cases and the one function that renders, times and checksums any of them.
 
+use crate::float;
 use crate::scene::{settings, Scene, COMP5, COMP6, COMP8, LIGHT};
-use crate::{float, fnv1a};
 use core::fmt;
+#[cfg(feature = "gray8")]
+use phong::Gray8;
+#[cfg(feature = "rgb565")]
+use phong::Rgb565Be;
+#[cfg(feature = "rgb888")]
+use phong::Rgb888;
 use phong::{
-    Canvas, Compensations, Exact, Fast, Frame, Framebuffer, Gray8, Material, Object, PixelFormat,
-    Rgb565Be, Rgb888, Shading, Stats, Tier,
+    Canvas, Compensations, Exact, Fast, Frame, Framebuffer, Material, Object, PixelFormat, Shading,
+    SpanTarget, Stats, Tier,
 };
 
 /// Reads a free-running timer (the firmware's SysTick, in ticks) or nothing (the host).
@@ -62,8 +68,16 @@ pub enum Format {
 pub const MODELS: [Model; 4] = [Model::Faceted, Model::Warnock, Model::Gouraud, Model::Phong];
 /// The core's tiers.
 pub const TIERS: [TierSel; 2] = [TierSel::Fast, TierSel::Exact];
-/// The formats.
-pub const FORMATS: [Format; 3] = [Format::Rgb565, Format::Rgb888, Format::Gray8];
+/// The formats built in (cargo features `rgb565`, `rgb888`, `gray8`: a Cortex-M0 image with
+/// all of them does not fit its 256 KB of flash).
+pub const FORMATS: &[Format] = &[
+    #[cfg(feature = "rgb565")]
+    Format::Rgb565,
+    #[cfg(feature = "rgb888")]
+    Format::Rgb888,
+    #[cfg(feature = "gray8")]
+    Format::Gray8,
+];
 
 impl Model {
     /// Log name.
@@ -138,14 +152,26 @@ impl fmt::Display for Case {
 }
 
 /// Draws per timed region in the span benchmark.
-pub const PATCH_REPEATS: u32 = 4;
+pub const PATCH_REPEATS: u32 = 8;
 
-/// The span benchmark's four frames: stretch 1 and 2, 24 and 12 lines.
+/// The span benchmark's four frames: stretch 1 and 2, 6 and 3 lines.
 pub const PATCHES: [Scene; 4] = [
-    Scene::Patch { stretch: 1, lines: 24 },
-    Scene::Patch { stretch: 2, lines: 24 },
-    Scene::Patch { stretch: 1, lines: 12 },
-    Scene::Patch { stretch: 2, lines: 12 },
+    Scene::Patch {
+        stretch: 1,
+        lines: 6,
+    },
+    Scene::Patch {
+        stretch: 2,
+        lines: 6,
+    },
+    Scene::Patch {
+        stretch: 1,
+        lines: 3,
+    },
+    Scene::Patch {
+        stretch: 2,
+        lines: 3,
+    },
 ];
 
 /// Every case, in the order the firmware runs and logs them.
@@ -153,14 +179,24 @@ pub fn cases() -> impl Iterator<Item = Case> {
     let grid = |scene: Scene, repeats: u32| {
         MODELS.into_iter().flat_map(move |model| {
             TIERS.into_iter().flat_map(move |tier| {
-                FORMATS.into_iter().map(move |format| Case { scene, model, tier, format, repeats })
+                FORMATS.iter().map(move |&format| Case {
+                    scene,
+                    model,
+                    tier,
+                    format,
+                    repeats,
+                })
             })
         })
     };
-    let frames = [Scene::Sphere, Scene::Cone].into_iter().flat_map(move |s| grid(s, 1));
-    let patches = PATCHES.into_iter().flat_map(move |s| grid(s, PATCH_REPEATS));
+    let frames = [Scene::Sphere, Scene::Cone]
+        .into_iter()
+        .flat_map(move |s| grid(s, 1));
+    let patches = PATCHES
+        .into_iter()
+        .flat_map(move |s| grid(s, PATCH_REPEATS));
     let floats = PATCHES[..2].iter().copied().flat_map(|scene| {
-        FORMATS.into_iter().map(move |format| Case {
+        FORMATS.iter().map(move |&format| Case {
             scene,
             model: Model::Phong,
             tier: TierSel::F32,
@@ -168,11 +204,20 @@ pub fn cases() -> impl Iterator<Item = Case> {
             repeats: PATCH_REPEATS,
         })
     });
-    let setup = [Scene::Offscreen, Scene::Tiny].into_iter().flat_map(|scene| {
-        MODELS.into_iter().flat_map(move |model| {
-            TIERS.into_iter().map(move |tier| Case { scene, model, tier, format: Format::Rgb565, repeats: 1 })
-        })
-    });
+    // Set-up costs do not depend on the format: measured with the first one built in.
+    let setup = [Scene::Offscreen, Scene::Tiny]
+        .into_iter()
+        .flat_map(|scene| {
+            MODELS.into_iter().flat_map(move |model| {
+                TIERS.into_iter().map(move |tier| Case {
+                    scene,
+                    model,
+                    tier,
+                    format: FORMATS[0],
+                    repeats: 1,
+                })
+            })
+        });
     frames.chain(patches).chain(floats).chain(setup)
 }
 
@@ -193,7 +238,14 @@ impl fmt::Display for Outcome {
         write!(
             f,
             "ticks={} px={} spans={} tris={} drawn={} back={} off={} sum={:08x}",
-            self.ticks, s.pixels, s.spans, s.triangles, s.drawn, s.culled_back, s.culled_offscreen, self.checksum
+            self.ticks,
+            s.pixels,
+            s.spans,
+            s.triangles,
+            s.drawn,
+            s.culled_back,
+            s.culled_offscreen,
+            self.checksum
         )
     }
 }
@@ -211,35 +263,133 @@ pub fn codes_for<F: PixelFormat>() -> Compensations<'static> {
 /// [`crate::scene::material`]), timing `Frame::new` + `Canvas::new` + the draws with `clock`.
 pub fn run(case: &Case, material: &Material, buf: &mut [u8], clock: &mut impl Clock) -> Outcome {
     match (case.format, case.tier) {
+        #[cfg(feature = "rgb565")]
         (Format::Rgb565, TierSel::Fast) => render::<Rgb565Be, Fast>(case, material, buf, clock),
+        #[cfg(feature = "rgb565")]
         (Format::Rgb565, TierSel::Exact) => render::<Rgb565Be, Exact>(case, material, buf, clock),
+        #[cfg(feature = "rgb565")]
         (Format::Rgb565, TierSel::F32) => float::render::<Rgb565Be>(case, material, buf, clock),
+        #[cfg(feature = "rgb888")]
         (Format::Rgb888, TierSel::Fast) => render::<Rgb888, Fast>(case, material, buf, clock),
+        #[cfg(feature = "rgb888")]
         (Format::Rgb888, TierSel::Exact) => render::<Rgb888, Exact>(case, material, buf, clock),
+        #[cfg(feature = "rgb888")]
         (Format::Rgb888, TierSel::F32) => float::render::<Rgb888>(case, material, buf, clock),
+        #[cfg(feature = "gray8")]
         (Format::Gray8, TierSel::Fast) => render::<Gray8, Fast>(case, material, buf, clock),
+        #[cfg(feature = "gray8")]
         (Format::Gray8, TierSel::Exact) => render::<Gray8, Exact>(case, material, buf, clock),
+        #[cfg(feature = "gray8")]
         (Format::Gray8, TierSel::F32) => float::render::<Gray8>(case, material, buf, clock),
+        #[allow(unreachable_patterns)]
+        _ => panic!("format not built in: {}", case.format.name()),
     }
 }
 
-fn render<F: PixelFormat, Ti: Tier>(case: &Case, material: &Material, buf: &mut [u8], clock: &mut impl Clock) -> Outcome {
+fn render<F: PixelFormat, Ti: Tier>(
+    case: &Case,
+    material: &Material,
+    buf: &mut [u8],
+    clock: &mut impl Clock,
+) -> Outcome {
     let def = case.scene.def();
     let lights = [LIGHT];
     let settings = settings(&def, &lights);
-    let object = Object { mesh: def.mesh, transform: def.transform, material, two_sided: false };
-    let mut fb = Framebuffer::<F>::new(buf, def.width, def.height).expect("framebuffer too small");
-    fb.clear(F::background([0, 0, 0]));
-
-    let t0 = clock.now();
-    let frame = Frame::new(&settings).expect("frame set-up");
-    let mut canvas = Canvas::new(fb, codes_for::<F>(), None).expect("canvas");
-    for _ in 0..case.repeats {
-        canvas.draw::<Ti>(&frame, &object, case.model.shading()).expect("draw");
+    let object = Object {
+        mesh: def.mesh,
+        transform: def.transform,
+        material,
+        two_sided: false,
+    };
+    let (w, h) = (def.width, def.height);
+    // Lines of the picture the buffer holds: all of them (the span benchmark's patches), or a
+    // band (the 48 x 48 frames on the micro:bit, where the draw call's stack leaves no room
+    // for a whole frame).
+    let band = ((buf.len() / (w as usize * F::BYTES)) as u16).min(h);
+    assert!(band > 0, "framebuffer too small");
+    let mut hash = Fnv::new();
+    let mut out = Outcome::default();
+    let mut draw = |y0: u16, rows: u16, buf: &mut [u8], hash: Option<&mut Fnv>| -> (u64, Stats) {
+        let mut fb = Framebuffer::<F>::new(buf, w, rows).expect("framebuffer too small");
+        fb.clear(F::background([0, 0, 0]));
+        let target = Band {
+            fb,
+            y0,
+            rows,
+            size: (w, h),
+        };
+        let t0 = clock.now();
+        let frame = Frame::new(&settings).expect("frame set-up");
+        let mut canvas = Canvas::new(target, codes_for::<F>(), None).expect("canvas");
+        for _ in 0..case.repeats {
+            canvas
+                .draw::<Ti>(&frame, &object, case.model.shading())
+                .expect("draw");
+        }
+        let t1 = clock.now();
+        if let Some(hash) = hash {
+            hash.add(canvas.target.fb.as_bytes());
+        }
+        (t1 - t0, canvas.stats)
+    };
+    // Every band's draw does the whole picture's set-up (transform, triangles, spans) and
+    // shades its own lines only: with T_e the draw of an empty band, the picture costs
+    // sum(T_band) - (bands - 1) T_e, exactly.
+    let mut y0 = 0;
+    let mut bands = 0;
+    while y0 < h {
+        let rows = band.min(h - y0);
+        let (t, stats) = draw(y0, rows, buf, Some(&mut hash));
+        out.ticks += t;
+        out.stats = stats;
+        bands += 1;
+        y0 += rows;
     }
-    let t1 = clock.now();
+    if bands > 1 {
+        let (empty, _) = draw(h, 0, buf, None);
+        out.ticks -= (bands - 1) * empty;
+    }
+    out.checksum = hash.0;
+    out
+}
 
-    Outcome { ticks: t1 - t0, stats: canvas.stats, checksum: fnv1a(canvas.target.as_bytes()) }
+/// FNV-1a, fed in pieces.
+struct Fnv(u32);
+
+impl Fnv {
+    fn new() -> Fnv {
+        Fnv(0x811c_9dc5)
+    }
+    fn add(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.0 ^= b as u32;
+            self.0 = self.0.wrapping_mul(0x0100_0193);
+        }
+    }
+}
+
+/// Lines `y0 .. y0 + rows` of a `size` picture, in a framebuffer of that many lines; spans
+/// of other lines are not shaded (the shading closure is called from one place only, so it
+/// inlines into the span loop as with the core's own `Framebuffer`, and a band that holds
+/// the whole picture costs one compare per span more).
+struct Band<'a, F: PixelFormat> {
+    fb: Framebuffer<'a, F>,
+    y0: u16,
+    rows: u16,
+    size: (u16, u16),
+}
+
+impl<F: PixelFormat> SpanTarget<F> for Band<'_, F> {
+    fn size(&self) -> (u16, u16) {
+        self.size
+    }
+
+    #[inline]
+    fn fill_span<S: FnMut() -> F::Raw>(&mut self, x: u16, y: u16, len: u16, shade: S) {
+        if y >= self.y0 && y - self.y0 < self.rows {
+            self.fb.fill_span(x, y - self.y0, len, shade);
+        }
+    }
 }
 
 /// Times `Frame::new` alone, `n` times.

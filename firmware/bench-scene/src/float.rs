@@ -17,7 +17,9 @@ use crate::case::{codes_for, Case, Clock, Outcome};
 use crate::fnv1a;
 use crate::scene::{settings, AMBIENT, LIGHT};
 use phong::trace::{Trace, TriangleTrace};
-use phong::{Canvas, Compensation, Fast, Frame, Framebuffer, Material, Object, PixelFormat, Shading, Stats};
+use phong::{
+    Canvas, Compensation, Fast, Frame, Framebuffer, Material, Object, PixelFormat, Shading, Stats,
+};
 
 const MAX_TRIS: usize = 4;
 const MAX_SPANS: usize = 64;
@@ -54,7 +56,12 @@ impl Trace for Recorder {
             }
         }
         assert!(self.n < MAX_SPANS, "too many spans for the f32 bench");
-        self.spans[self.n] = SpanRec { tri, y, x0: x, len: 1 };
+        self.spans[self.n] = SpanRec {
+            tri,
+            y,
+            x0: x,
+            len: 1,
+        };
         self.n += 1;
     }
 }
@@ -153,12 +160,25 @@ fn consts<F: PixelFormat>(m: &Material) -> Consts {
         cp[0] = 0.2126 * cp[0] + 0.7152 * cp[1] + 0.0722 * cp[2];
     }
     let a = ratio(AMBIENT);
-    Consts { l, lv: l[2], cp, amb: cp.map(|c| c * a), w: ratio(m.specular), n: m.exponent as u32 }
+    Consts {
+        l,
+        lv: l[2],
+        cp,
+        amb: cp.map(|c| c * a),
+        w: ratio(m.specular),
+        n: m.exponent as u32,
+    }
 }
 
 /// Shades one span of `len` pixels from normal `n`, stepping by `d`, into `out`.
 #[inline(always)]
-fn shade_span<F: PixelFormat>(k: &Consts, comp: [&Compensation; 3], mut n: [f32; 3], d: [f32; 3], out: &mut [u8]) {
+fn shade_span<F: PixelFormat>(
+    k: &Consts,
+    comp: [&Compensation; 3],
+    mut n: [f32; 3],
+    d: [f32; 3],
+    out: &mut [u8],
+) {
     for px in out.chunks_exact_mut(F::BYTES) {
         let nn = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
         let inv = 1.0 / sqrt(nn);
@@ -166,8 +186,8 @@ fn shade_span<F: PixelFormat>(k: &Consts, comp: [&Compensation; 3], mut n: [f32;
         let mut s = k.amb;
         if nl > 0.0 {
             let nv = n[2] * inv;
-            for c in 0..F::CHANNELS {
-                s[c] += k.cp[c] * nl;
+            for (sc, cp) in s.iter_mut().zip(k.cp).take(F::CHANNELS) {
+                *sc += cp * nl;
             }
             let rv = 2.0 * nl * nv - k.lv;
             if rv > 0.0 {
@@ -189,19 +209,36 @@ fn shade_span<F: PixelFormat>(k: &Consts, comp: [&Compensation; 3], mut n: [f32;
 }
 
 /// Renders a patch case in `f32` (see the module docs).
-pub fn render<F: PixelFormat>(case: &Case, material: &Material, buf: &mut [u8], clock: &mut impl Clock) -> Outcome {
+pub fn render<F: PixelFormat>(
+    case: &Case,
+    material: &Material,
+    buf: &mut [u8],
+    clock: &mut impl Clock,
+) -> Outcome {
     let def = case.scene.def();
     let (w, h) = (def.width, def.height);
     let lights = [LIGHT];
     let frame = Frame::new(&settings(&def, &lights)).expect("frame set-up");
-    let object = Object { mesh: def.mesh, transform: def.transform, material, two_sided: false };
+    let object = Object {
+        mesh: def.mesh,
+        transform: def.transform,
+        material,
+        two_sided: false,
+    };
 
     // The core's spans (any model gives the same; faceted is the cheapest).
-    let mut rec = Recorder { tris: [None; MAX_TRIS], ntri: 0, spans: [SpanRec::default(); MAX_SPANS], n: 0 };
+    let mut rec = Recorder {
+        tris: [None; MAX_TRIS],
+        ntri: 0,
+        spans: [SpanRec::default(); MAX_SPANS],
+        n: 0,
+    };
     {
         let fb = Framebuffer::<F>::new(buf, w, h).expect("framebuffer too small");
         let mut canvas = Canvas::new(fb, codes_for::<F>(), None).expect("canvas");
-        canvas.draw_traced::<Fast, _>(&frame, &object, Shading::Faceted, &mut rec).expect("draw");
+        canvas
+            .draw_traced::<Fast, _>(&frame, &object, Shading::Faceted, &mut rec)
+            .expect("draw");
     }
 
     // Per triangle: the view-space corner normals (the patch's transform and view are the
@@ -236,7 +273,13 @@ pub fn render<F: PixelFormat>(case: &Case, material: &Material, buf: &mut [u8], 
             let n0 = [p[0].at(cx, cy), p[1].at(cx, cy), p[2].at(cx, cy)];
             let d = [p[0].gx, p[1].gx, p[2].gx];
             let start = s.y as usize * stride + s.x0 as usize * F::BYTES;
-            shade_span::<F>(&k, comp, n0, d, &mut bytes[start..start + s.len as usize * F::BYTES]);
+            shade_span::<F>(
+                &k,
+                comp,
+                n0,
+                d,
+                &mut bytes[start..start + s.len as usize * F::BYTES],
+            );
         }
     }
     let t1 = clock.now();
@@ -246,5 +289,9 @@ pub fn render<F: PixelFormat>(case: &Case, material: &Material, buf: &mut [u8], 
     }
     stats.triangles = rec.ntri as u32 * case.repeats;
     stats.drawn = stats.triangles;
-    Outcome { ticks: t1 - t0, stats, checksum: fnv1a(bytes) }
+    Outcome {
+        ticks: t1 - t0,
+        stats,
+        checksum: fnv1a(bytes),
+    }
 }

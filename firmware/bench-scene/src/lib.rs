@@ -21,9 +21,19 @@ pub mod scene;
 
 pub use case::{cases, run, Case, Clock, Format, Model, NoClock, Outcome, TierSel};
 
-/// Bytes of the one framebuffer every case renders into: 48 x 48 Rgb888 = 96 x 24 Rgb888.
-/// Sized for the micro:bit's 16 KB of RAM.
-pub const FRAME_BYTES: usize = 6912;
+/// Bytes of the one framebuffer every case renders into: the 96 x 6 span-benchmark patch
+/// whole, or 12-line bands of the 48 x 48 frames, at the widest pixel format built in (3, 2
+/// or 1 bytes). Small because the micro:bit has 16 KB of RAM and the core's draw call takes
+/// up to 14 KB of stack.
+pub const FRAME_BYTES: usize = 96 * 6 * FRAME_PIXEL_BYTES;
+
+const FRAME_PIXEL_BYTES: usize = if cfg!(feature = "rgb888") {
+    3
+} else if cfg!(feature = "rgb565") {
+    2
+} else {
+    1
+};
 
 /// 32-bit FNV-1a of `bytes`.
 pub fn fnv1a(bytes: &[u8]) -> u32 {

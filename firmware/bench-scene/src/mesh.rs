@@ -24,7 +24,11 @@ pub struct MeshData<const V: usize, const T: usize> {
 impl<const V: usize, const T: usize> MeshData<V, T> {
     /// The core's borrowed view of it.
     pub const fn mesh(&'static self) -> Mesh<'static> {
-        Mesh { positions: &self.positions, normals: &self.normals, triangles: &self.triangles }
+        Mesh {
+            positions: &self.positions,
+            normals: &self.normals,
+            triangles: &self.triangles,
+        }
     }
 }
 
@@ -107,8 +111,16 @@ pub const fn sphere() -> MeshData<SPHERE_VERTS, SPHERE_TRIS> {
         t += 1;
         let mut i = 1;
         while i + 1 < r {
-            triangles[t] = [ring_index(i, j), ring_index(i, j + 1), ring_index(i + 1, j + 1)];
-            triangles[t + 1] = [ring_index(i, j), ring_index(i + 1, j + 1), ring_index(i + 1, j)];
+            triangles[t] = [
+                ring_index(i, j),
+                ring_index(i, j + 1),
+                ring_index(i + 1, j + 1),
+            ];
+            triangles[t + 1] = [
+                ring_index(i, j),
+                ring_index(i + 1, j + 1),
+                ring_index(i + 1, j),
+            ];
             t += 2;
             i += 1;
         }
@@ -117,7 +129,11 @@ pub const fn sphere() -> MeshData<SPHERE_VERTS, SPHERE_TRIS> {
         j += 1;
     }
     assert!(t == SPHERE_TRIS);
-    MeshData { positions, normals, triangles }
+    MeshData {
+        positions,
+        normals,
+        triangles,
+    }
 }
 
 /// Sides of Phong's cone.
@@ -151,10 +167,18 @@ pub const fn cone() -> MeshData<CONE_VERTS, CONE_TRIS> {
         let (st, ct) = (s30(theta), c30(theta));
         let (sm, cm) = (s30(mid), c30(mid));
         positions[apex + j] = [ObjCoord::ZERO, coord_int(1), ObjCoord::ZERO];
-        normals[apex + j] = [unit(mul30(cm, TWO_R5)), unit(ONE_R5), unit(mul30(sm, TWO_R5))];
+        normals[apex + j] = [
+            unit(mul30(cm, TWO_R5)),
+            unit(ONE_R5),
+            unit(mul30(sm, TWO_R5)),
+        ];
         let rim = [coord30(ct), coord_int(-1), coord30(st)];
         positions[base + j] = rim;
-        normals[base + j] = [unit(mul30(ct, TWO_R5)), unit(ONE_R5), unit(mul30(st, TWO_R5))];
+        normals[base + j] = [
+            unit(mul30(ct, TWO_R5)),
+            unit(ONE_R5),
+            unit(mul30(st, TWO_R5)),
+        ];
         positions[cap + j] = rim;
         normals[cap + j] = [unit(0), unit(-(1 << 30)), unit(0)];
         let k = (j + 1) % n;
@@ -162,7 +186,11 @@ pub const fn cone() -> MeshData<CONE_VERTS, CONE_TRIS> {
         triangles[n + j] = [centre as u16, (cap + j) as u16, (cap + k) as u16];
         j += 1;
     }
-    MeshData { positions, normals, triangles }
+    MeshData {
+        positions,
+        normals,
+        triangles,
+    }
 }
 
 /// Half the patch's width at stretch 1, in world units (= pixels in the patch scenes).
@@ -173,11 +201,13 @@ pub const PATCH_HALF_HEIGHT: i32 = 16;
 
 /// The span benchmark's patch: a rectangle `2 * 22 * stretch` wide, split along the
 /// diagonal from top-left to bottom-right, with the same corner normals at every stretch
-/// (`(-+0.8, +-0.8, 1)`, not unit: the core renormalises), so a wider patch samples the same
-/// normals more densely along lines of the same count.
+/// (`(-+0.5, +-0.5, 1)`, not unit: the core renormalises; opposite corners 70.5 degrees
+/// apart, inside the 90 degrees the fast tier's table-only path is built for, every pixel
+/// lit and most on the specular lobe), so a wider patch samples the same normals more
+/// densely along lines of the same count.
 pub const fn patch(stretch: i32) -> MeshData<4, 2> {
     let (hw, hh) = (PATCH_HALF_WIDTH * stretch, PATCH_HALF_HEIGHT);
-    let a = 858_993_459; // 0.8 in Q2.30
+    let a = 1 << 29; // 0.5 in Q2.30
     let z = 1 << 30;
     MeshData {
         // top-left, top-right, bottom-right, bottom-left

@@ -47,6 +47,11 @@ const fn deg(d: i32) -> Angle {
     Angle::from_degrees(d)
 }
 
+const SPHERE_VIEW: Coord = Coord::lit("2.25");
+const CONE_VIEW: Coord = Coord::lit("2.5");
+const OFFSCREEN_X: Coord = Coord::lit("10");
+const TINY_SCALE: Coord = Coord::lit("0.125");
+
 const SPHERE_TRANSFORM: Transform = Transform {
     scale: [Coord::ONE; 3],
     rotate: [deg(-20), deg(30), Angle::ZERO],
@@ -59,21 +64,24 @@ impl Scene {
         let sphere = |transform| SceneDef {
             width: 48,
             height: 48,
-            view_height: Coord::lit("2.25"),
+            view_height: SPHERE_VIEW,
             mesh: SPHERE.mesh(),
             transform,
         };
         match self {
             Scene::Sphere => sphere(SPHERE_TRANSFORM),
             Scene::Offscreen => sphere(Transform {
-                translate: [Coord::lit("10"), Coord::ZERO, Coord::ZERO],
+                translate: [OFFSCREEN_X, Coord::ZERO, Coord::ZERO],
                 ..SPHERE_TRANSFORM
             }),
-            Scene::Tiny => sphere(Transform { scale: [Coord::lit("0.125"); 3], ..SPHERE_TRANSFORM }),
+            Scene::Tiny => sphere(Transform {
+                scale: [TINY_SCALE; 3],
+                ..SPHERE_TRANSFORM
+            }),
             Scene::Cone => SceneDef {
                 width: 48,
                 height: 48,
-                view_height: Coord::lit("2.5"),
+                view_height: CONE_VIEW,
                 mesh: CONE.mesh(),
                 transform: Transform {
                     scale: [Coord::ONE; 3],
@@ -85,7 +93,11 @@ impl Scene {
                 width: 96,
                 height: lines as u16,
                 view_height: Coord::from_bits((lines as i32) << 16),
-                mesh: if stretch == 1 { PATCH_1.mesh() } else { PATCH_2.mesh() },
+                mesh: if stretch == 1 {
+                    PATCH_1.mesh()
+                } else {
+                    PATCH_2.mesh()
+                },
                 transform: Transform::IDENTITY,
             },
         }
@@ -98,10 +110,22 @@ impl Scene {
             Scene::Cone => "cone",
             Scene::Offscreen => "offscreen",
             Scene::Tiny => "tiny",
-            Scene::Patch { stretch: 1, lines: 24 } => "patch-w1-h24",
-            Scene::Patch { stretch: 2, lines: 24 } => "patch-w2-h24",
-            Scene::Patch { stretch: 1, lines: 12 } => "patch-w1-h12",
-            Scene::Patch { stretch: 2, lines: 12 } => "patch-w2-h12",
+            Scene::Patch {
+                stretch: 1,
+                lines: 6,
+            } => "patch-w1-h6",
+            Scene::Patch {
+                stretch: 2,
+                lines: 6,
+            } => "patch-w2-h6",
+            Scene::Patch {
+                stretch: 1,
+                lines: 3,
+            } => "patch-w1-h3",
+            Scene::Patch {
+                stretch: 2,
+                lines: 3,
+            } => "patch-w2-h3",
             Scene::Patch { .. } => "patch-other",
         }
     }
@@ -124,28 +148,32 @@ pub fn material() -> Material {
 
 /// The same material with exponent `n`.
 pub fn material_n(n: u16) -> Material {
-    Material::new(
-        [Ratio::lit("0.8"), Ratio::lit("0.55"), Ratio::lit("0.3")],
-        Ratio::lit("0.5"),
-        n,
-        Reflectance::Constant,
-    )
+    Material::new(COLOR, SPECULAR, n, Reflectance::Constant)
 }
+
+/// The material's `Cp`.
+pub const COLOR: [Ratio; 3] = [Ratio::lit("0.8"), Ratio::lit("0.55"), Ratio::lit("0.3")];
+/// The material's `W`.
+pub const SPECULAR: Ratio = Ratio::lit("0.5");
 
 /// The camera: on +z, 5 units out, looking at the origin.
 pub fn settings<'a>(def: &SceneDef, lights: &'a [Light]) -> FrameSettings<'a> {
+    const EYE_Z: Coord = Coord::lit("5");
+    const DEPTH: [Coord; 2] = [Coord::lit("4"), Coord::lit("6")];
     FrameSettings {
         width: def.width,
         height: def.height,
         camera: Camera {
-            eye: [Coord::ZERO, Coord::ZERO, Coord::lit("5")],
+            eye: [Coord::ZERO, Coord::ZERO, EYE_Z],
             target: [Coord::ZERO; 3],
             up: [Coord::ZERO, Coord::ONE, Coord::ZERO],
-            projection: Projection::Orthographic { view_height: def.view_height },
+            projection: Projection::Orthographic {
+                view_height: def.view_height,
+            },
         },
         lights,
         ambient: AMBIENT,
-        depth_range: [Coord::lit("4"), Coord::lit("6")],
+        depth_range: DEPTH,
     }
 }
 

@@ -1,2 +1,295 @@
+//! The bare-metal benchmark: runs every case of `bench-scene` under QEMU and prints, through
+//! semihosting, the SysTick ticks each took, its counters and its picture's checksum.
+//!
+//! Under `-icount shift=0` QEMU's clock advances 1 ns per instruction, so SysTick (clocked
+//! by the core, reload 0xFF_FFFF) counts instructions: 62.5 per tick on `microbit`
+//! (16 MHz), 40 on `mps2-an386` (25 MHz). The run starts by calibrating that with a
+//! `subs/bne` loop of known length and stops with exit status 1 if it is off (QEMU without
+//! `-icount` runs the timer on host time). `host-check report` turns the log into
+//! instructions per pixel and checks every checksum against the host's render.
+
 #![no_std]
 #![no_main]
+
+use bench_scene::case::{time_frame_setup, time_material};
+use bench_scene::{cases, run, Clock, FRAME_BYTES};
+use core::sync::atomic::{AtomicU32, Ordering};
+use cortex_m::peripheral::{syst::SystClkSource, SCB, SYST};
+use cortex_m_rt::{entry, exception};
+use cortex_m_semihosting::{debug, hprintln};
+use panic_semihosting as _;
+
+#[cfg(target_abi = "eabihf")]
+mod machine {
+    pub const TARGET: &str = "m4f";
+    pub const MACHINE: &str = "mps2-an386";
+    pub const HZ: u32 = 25_000_000;
+}
+#[cfg(not(target_abi = "eabihf"))]
+mod machine {
+    pub const TARGET: &str = "m0";
+    pub const MACHINE: &str = "microbit";
+    pub const HZ: u32 = 16_000_000;
+}
+use machine::{HZ, MACHINE, TARGET};
+
+/// SysTick wraps (every 2^24 ticks), counted by its exception.
+static WRAPS: AtomicU32 = AtomicU32::new(0);
+
+#[exception]
+fn SysTick() {
+    // Single core and the only writer: load + store is enough (ARMv6-M has no RMW atomics).
+    WRAPS.store(WRAPS.load(Ordering::Relaxed) + 1, Ordering::Relaxed);
+}
+
+/// A fault (a stack overflow below RAM, a bad access) ends the run with status 1 at once
+/// instead of spinning until the script's timeout.
+#[exception]
+unsafe fn HardFault(ef: &cortex_m_rt::ExceptionFrame) -> ! {
+    hprintln!(
+        "ERROR HardFault at pc={:#010x} lr={:#010x}",
+        ef.pc(),
+        ef.lr()
+    );
+    debug::exit(debug::EXIT_FAILURE);
+    loop {
+        cortex_m::asm::wfi();
+    }
+}
+
+/// SysTick extended to 64 bits by the wrap count.
+struct SysTickClock;
+
+impl Clock for SysTickClock {
+    #[inline(never)]
+    fn now(&mut self) -> u64 {
+        loop {
+            let w = WRAPS.load(Ordering::Relaxed);
+            let v = SYST::get_current();
+            // A wrap between the two reads shows as a pending SysTick: read again once the
+            // exception has counted it.
+            if WRAPS.load(Ordering::Relaxed) == w && !SCB::is_pendst_pending() {
+                return ((w as u64) << 24) | (0xFF_FFFF - v) as u64;
+            }
+        }
+    }
+}
+
+/// Exactly `2 n` instructions (plus the two of the set-up): `subs` and `bne` per turn.
+#[inline(always)]
+fn spin(n: u32) {
+    // SAFETY: register-only loop, no memory, no stack.
+    unsafe {
+        core::arch::asm!("1:", "subs r0, #1", "bne 1b", inout("r0") n => _, options(nomem, nostack));
+    }
+}
+
+/// Milli-instructions per tick: 1e12 / f_cpu (62 500 on the micro:bit, 40 000 on the AN386).
+const MILLI_INSTR_PER_TICK: u64 = 1_000_000_000_000 / HZ as u64;
+
+/// Checks that `2K - K` iterations of the `subs/bne` loop read back as `2K` instructions, to
+/// within one tick.
+fn calibrate(clock: &mut SysTickClock) -> bool {
+    const K: u32 = 100_000;
+    let t0 = clock.now();
+    spin(K);
+    let t1 = clock.now();
+    spin(2 * K);
+    let t2 = clock.now();
+    let (a, b) = (t1 - t0, t2 - t1);
+    let diff_milli = (b as i64 - a as i64) * MILLI_INSTR_PER_TICK as i64;
+    let want_milli = 2 * K as i64 * 1000;
+    let tol_milli = MILLI_INSTR_PER_TICK as i64; // one tick
+    let ok = (diff_milli - want_milli).abs() <= tol_milli;
+    hprintln!(
+        "CAL k={} ticks_k={} ticks_2k={} instr_diff_milli={} want_milli={} ok={}",
+        K,
+        a,
+        b,
+        diff_milli,
+        want_milli,
+        ok as u8
+    );
+    ok
+}
+
+const PAINT: u32 = 0x5AA5_C33C;
+
+extern "C" {
+    static mut __sheap: u32;
+    static _stack_start: u32;
+    static __sdata: u32;
+    static __edata: u32;
+    static __sbss: u32;
+    static __ebss: u32;
+}
+
+fn addr<T>(p: *const T) -> usize {
+    p as usize
+}
+
+/// Fills the free RAM between the end of `.bss` and the stack pointer (less a margin for
+/// this function) with a pattern, so the deepest stack use can be read back at the end.
+#[inline(never)]
+fn paint_stack() {
+    let sp = cortex_m::register::msp::read() as usize;
+    let start = addr(&raw const __sheap);
+    let mut p = start;
+    while p + 4 <= sp - 128 {
+        // SAFETY: free RAM below the stack pointer and above every static.
+        unsafe { core::ptr::write_volatile(p as *mut u32, PAINT) };
+        p += 4;
+    }
+}
+
+/// Bytes from the top of RAM down to the deepest word the stack overwrote, and the bytes
+/// that were free for it.
+fn stack_peak() -> (usize, usize) {
+    let start = addr(&raw const __sheap);
+    let top = addr(&raw const _stack_start);
+    let mut p = start;
+    // SAFETY: reads of RAM between the statics and the top of the stack.
+    while p < top && unsafe { core::ptr::read_volatile(p as *const u32) } == PAINT {
+        p += 4;
+    }
+    (top - p, top - start)
+}
+
+/// `BENCH_ONLY="tok tok .."` at build time runs only the cases whose log key contains every
+/// token, once each (no repeats), for `profile.sh`'s QEMU execution traces.
+const ONLY: Option<&str> = option_env!("BENCH_ONLY");
+
+/// Called right before each case's `run`: `host-check profile` counts an execution trace
+/// from this function's block to [`bench_mark_end`]'s.
+#[no_mangle]
+#[inline(never)]
+pub extern "C" fn bench_mark() {
+    // SAFETY: a nop; it keeps the call from being optimised away.
+    unsafe { core::arch::asm!("nop", options(nomem, nostack)) };
+}
+
+/// Called right after each case's `run`.
+#[no_mangle]
+#[inline(never)]
+pub extern "C" fn bench_mark_end() {
+    // SAFETY: as above (two nops, so the linker cannot fold it into `bench_mark`).
+    unsafe { core::arch::asm!("nop", "nop", options(nomem, nostack)) };
+}
+
+/// A case's log key, in a stack buffer.
+struct KeyBuf {
+    buf: [u8; 128],
+    len: usize,
+}
+
+impl core::fmt::Write for KeyBuf {
+    fn write_str(&mut self, s: &str) -> core::fmt::Result {
+        let end = (self.len + s.len()).min(self.buf.len());
+        self.buf[self.len..end].copy_from_slice(&s.as_bytes()[..end - self.len]);
+        self.len = end;
+        Ok(())
+    }
+}
+
+fn selected(case: &bench_scene::Case, only: &str) -> bool {
+    use core::fmt::Write;
+    let mut key = KeyBuf {
+        buf: [0; 128],
+        len: 0,
+    };
+    let _ = write!(key, "{case}");
+    let key = core::str::from_utf8(&key.buf[..key.len]).unwrap_or("");
+    only.split_whitespace().all(|t| key.contains(t))
+}
+
+/// The one framebuffer (in .bss).
+static mut FRAME: [u8; FRAME_BYTES] = [0; FRAME_BYTES];
+
+#[entry]
+fn main() -> ! {
+    let mut cp = cortex_m::Peripherals::take().expect("peripherals");
+    cp.SYST.set_clock_source(SystClkSource::Core);
+    cp.SYST.set_reload(0x00FF_FFFF);
+    cp.SYST.clear_current();
+    cp.SYST.enable_interrupt();
+    cp.SYST.enable_counter();
+    paint_stack();
+    let mut clock = SysTickClock;
+
+    hprintln!(
+        "INFO target={} machine={} hz={} frame_bytes={}",
+        TARGET,
+        MACHINE,
+        HZ,
+        FRAME_BYTES
+    );
+    {
+        use phong::rom::*;
+        hprintln!(
+            "ROM rsqrt={} pow={} reflect={} recip={} sine={} gamma={}",
+            rsqrt::ROM_BYTES,
+            pow::ROM_BYTES,
+            reflect::ROM_BYTES,
+            recip::ROM_BYTES,
+            sine::ROM_BYTES,
+            gamma::ROM_BYTES
+        );
+    }
+    if !calibrate(&mut clock) {
+        hprintln!("ERROR SysTick does not count instructions: run QEMU with -icount shift=0");
+        debug::exit(debug::EXIT_FAILURE);
+    }
+
+    const N: u32 = 8;
+    if ONLY.is_none() {
+        hprintln!(
+            "SETUP what=material n={} ticks={}",
+            N,
+            time_material(N, &mut clock)
+        );
+        hprintln!(
+            "SETUP what=frame n={} ticks={}",
+            N,
+            time_frame_setup(N, &mut clock)
+        );
+    }
+
+    let material = bench_scene::scene::material();
+    let frame_ptr = &raw mut FRAME;
+    // SAFETY: the only reference to FRAME, taken once.
+    let buf: &mut [u8] = unsafe { &mut *frame_ptr };
+    for mut case in cases() {
+        if let Some(only) = ONLY {
+            if !selected(&case, only) {
+                continue;
+            }
+            case.repeats = 1;
+        }
+        bench_mark();
+        let out = run(&case, &material, buf, &mut clock);
+        bench_mark_end();
+        hprintln!("CASE {} {}", case, out);
+    }
+
+    let data = addr(&raw const __edata) - addr(&raw const __sdata);
+    let bss = addr(&raw const __ebss) - addr(&raw const __sbss);
+    let (peak, free) = stack_peak();
+    hprintln!(
+        "MEM data={} bss={} frame={} stack_peak={} stack_free={}",
+        data,
+        bss,
+        FRAME_BYTES,
+        peak,
+        free
+    );
+    if peak + 64 > free {
+        // The stack reached the statics: the framebuffer (and the checksums) may be garbage.
+        hprintln!("ERROR stack overflow: {} of {} bytes used", peak, free);
+        debug::exit(debug::EXIT_FAILURE);
+    }
+    hprintln!("DONE");
+    debug::exit(debug::EXIT_SUCCESS);
+    loop {
+        cortex_m::asm::wfi();
+    }
+}
