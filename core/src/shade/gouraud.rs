@@ -70,11 +70,15 @@ impl<F: PixelFormat> Shader<F> for GouraudShader<'_, F> {
 
     #[inline(always)]
     fn next(&mut self) -> F::Raw {
-        let mut s = [0u64; 3];
-        for (sc, ch) in s.iter_mut().zip(self.ch.iter_mut()).take(F::CHANNELS) {
-            *sc = (ch.v.max(0) >> 6) as u64;
+        // Per channel, written out (no zeroed array per pixel: the Cortex-M0 build spent a
+        // `memclr` call on it).
+        let level = |ch: &mut Linear<i32>| {
+            let v = (ch.v.max(0) >> 6) as u64;
             ch.step();
-        }
+            v
+        };
+        let [r, g, b] = &mut self.ch;
+        let s = if F::CHANNELS == 1 { [level(r), 0, 0] } else { [level(r), level(g), level(b)] };
         encode::<F>(&self.codes, &s)
     }
 }

@@ -77,14 +77,6 @@ impl<'a> Compensations<'a> {
         self.r.max_code() == m[0]
             && (F::CHANNELS == 1 || (self.g.max_code() == m[1] && self.b.max_code() == m[2]))
     }
-    #[inline(always)]
-    pub(crate) fn get(&self, c: usize) -> &'a Compensation {
-        match c {
-            0 => self.r,
-            1 => self.g,
-            _ => self.b,
-        }
-    }
 }
 
 /// A source triangle, in view space, before clipping.
@@ -133,11 +125,14 @@ pub(crate) const LUMA: [u64; 3] = [3_566_836, 11_999_065, 1_211_315];
 /// compensation table of each channel.
 #[inline(always)]
 pub(crate) fn encode<F: PixelFormat>(codes: &Compensations<'_>, s: &[u64; 3]) -> F::Raw {
-    let mut out = [0u8; 3];
-    for c in 0..F::CHANNELS {
-        out[c] = codes.get(c).code(s[c].min(u32::MAX as u64) as u32);
+    // Written out per channel rather than as a loop over `get(c)`: at opt-level "s" the
+    // Cortex-M0 build kept the loop and the run-time match (firmware/README.md).
+    let code = |t: &Compensation, v: u64| t.code(v.min(u32::MAX as u64) as u32);
+    if F::CHANNELS == 1 {
+        F::pack([code(codes.r, s[0]), 0, 0])
+    } else {
+        F::pack([code(codes.r, s[0]), code(codes.g, s[1]), code(codes.b, s[2])])
     }
-    F::pack(out)
 }
 
 /// The unit vector toward the eye from view-space point `p` (perspective), Q2.30.
