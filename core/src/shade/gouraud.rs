@@ -78,7 +78,11 @@ impl<F: PixelFormat> Shader<F> for GouraudShader<'_, F> {
             v
         };
         let [r, g, b] = &mut self.ch;
-        let s = if F::CHANNELS == 1 { [level(r), 0, 0] } else { [level(r), level(g), level(b)] };
+        let s = if F::CHANNELS == 1 {
+            [level(r), 0, 0]
+        } else {
+            [level(r), level(g), level(b)]
+        };
         encode::<F>(&self.codes, &s)
     }
 }

@@ -131,7 +131,11 @@ pub(crate) fn encode<F: PixelFormat>(codes: &Compensations<'_>, s: &[u64; 3]) ->
     if F::CHANNELS == 1 {
         F::pack([code(codes.r, s[0]), 0, 0])
     } else {
-        F::pack([code(codes.r, s[0]), code(codes.g, s[1]), code(codes.b, s[2])])
+        F::pack([
+            code(codes.r, s[0]),
+            code(codes.g, s[1]),
+            code(codes.b, s[2]),
+        ])
     }
 }
 

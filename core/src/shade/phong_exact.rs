@@ -144,7 +144,11 @@ impl<F: PixelFormat, const PERSP: bool, const S: u8> Shader<F> for PhongExact<'_
                 };
                 // Decide N.L > 0 on the stepped value (Q.60), before rounding: the specular
                 // term does not vanish at the terminator when the light is behind the eye.
-                let ci = if self.nl[k].v > 0 { unit(self.nl[k].v).max(1) } else { 0 };
+                let ci = if self.nl[k].v > 0 {
+                    unit(self.nl[k].v).max(1)
+                } else {
+                    0
+                };
                 l.add_light::<S>(F::CHANNELS, &mut s, k, ci, nv, lv);
             }
         }

@@ -137,7 +137,7 @@ impl<F: PixelFormat, const S: u8> Shader<F> for PhongFast<'_, F, S> {
                 };
                 // |xs| is about |N.L| / |N| * 2^16 * sqrt(m) < 1.42 * 2^16; on magnitudes
                 // clamped to 2^17 the product with r (< 23171) is below 2^32 in a u32.
-                let mag = (xs.unsigned_abs().min(X_MAX) * r as u32) >> 14;
+                let mag = (xs.unsigned_abs().min(X_MAX) * r) >> 14;
                 if xs < 0 {
                     -(mag as i32)
                 } else {
