@@ -11,9 +11,7 @@ use crate::f32_phong::{
     Counts, Encode, Maths, MicroMaths, PowfGamma, Renderer32, Scene32, StdMaths, TableGamma,
 };
 use phong::trace::{Trace, TriangleTrace};
-use phong::{
-    Canvas, Compensation, Compensations, Exact, Fast, Frame, Framebuffer, Mesh, Object, Tier,
-};
+use phong::{Canvas, Compensation, Compensations, Exact, Fast, Frame, Framebuffer, Tier};
 use phong_sim::convert::CoreScene;
 use phong_sim::core_render::{shading as core_shading, CoreImage, TierChoice};
 use phong_sim::reference::{self, CoreCoverage};
@@ -366,16 +364,7 @@ impl<F: phong::PixelFormat + 'static, Ti: Tier + 'static> CoreRunner<F, Ti> {
         let shading = core_shading(self.scene.shading);
         let mut trace = trace;
         for o in &self.core.objects {
-            let object = Object {
-                mesh: Mesh {
-                    positions: &o.positions,
-                    normals: &o.normals,
-                    triangles: &o.triangles,
-                },
-                transform: o.transform,
-                material: &o.material,
-                two_sided: o.two_sided,
-            };
+            let object = o.as_object();
             let r = match trace.as_deref_mut() {
                 Some(t) => canvas.draw_traced::<Ti, Tr>(&frame, &object, shading, t),
                 None => canvas.draw::<Ti>(&frame, &object, shading),

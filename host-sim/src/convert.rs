@@ -30,6 +30,22 @@ pub struct CoreObject {
     pub two_sided: bool,
 }
 
+impl CoreObject {
+    /// The core's view of this object, borrowing its slices.
+    pub fn as_object(&self) -> phong::Object<'_> {
+        phong::Object {
+            mesh: phong::Mesh {
+                positions: &self.positions,
+                normals: &self.normals,
+                triangles: &self.triangles,
+            },
+            transform: self.transform,
+            material: &self.material,
+            two_sided: self.two_sided,
+        }
+    }
+}
+
 /// The whole scene in the core's formats.
 #[derive(Clone, Debug)]
 pub struct CoreScene {

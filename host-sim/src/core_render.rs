@@ -6,8 +6,8 @@ use crate::reference::{CoreCoverage, DrawnTriangle};
 use crate::scene::{PixelFormat, Scene, Shading};
 use phong::trace::{Trace, TriangleTrace};
 use phong::{
-    Canvas, Compensation, Compensations, DepthBuffer, Exact, Fast, Frame, Framebuffer, Mesh,
-    Object, SpanTarget, Stats, Tier,
+    Canvas, Compensation, Compensations, DepthBuffer, Exact, Fast, Frame, Framebuffer, SpanTarget,
+    Stats, Tier,
 };
 
 /// Which accuracy tier to render with.
@@ -159,16 +159,7 @@ fn render_as<F: phong::PixelFormat, Ti: Tier>(
     };
     for (i, o) in core.objects.iter().enumerate() {
         rec.object = i;
-        let object = Object {
-            mesh: Mesh {
-                positions: &o.positions,
-                normals: &o.normals,
-                triangles: &o.triangles,
-            },
-            transform: o.transform,
-            material: &o.material,
-            two_sided: o.two_sided,
-        };
+        let object = o.as_object();
         canvas
             .draw_traced::<Ti, _>(&frame, &object, shading(scene.shading), &mut rec)
             .map_err(|e| CoreError(format!("objects[{i}]: {e:?}")))?;
