@@ -44,6 +44,8 @@ pub const fn fresnel5(c: u32) -> u32 {
 /// `(1 - c)^5` for c in Q1.15 [0, 2^15] (above is taken as 1.0), in Q1.15; every product
 /// fits 32 bits (factors below 2^16). Error at most [`FRESNEL5_FAST_MAX_ERR`] LSB;
 /// monotone. 3 mul.
+// Per pixel: inline it (at opt-level "s" the M0 build called it out of line).
+#[inline(always)]
 pub const fn fresnel5_fast(c: u32) -> u32 {
     if c == 0 {
         return 1 << 15;

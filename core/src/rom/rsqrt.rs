@@ -159,6 +159,8 @@ pub const fn rsqrt(m: u32) -> u32 {
 ///
 /// Domain [2^13, 2^15) (1/2 to 2); inputs below are taken as 2^13, at or above as 2^15 - 1.
 /// Error at most [`RSQRT_FAST_MAX_ERR`] LSB. Cost: 1 mul (13 x 8 bits), no Newton step.
+// Per pixel: inline it (at opt-level "s" the M0 build called it out of line).
+#[inline(always)]
 pub const fn rsqrt_fast(m: u32) -> u32 {
     let m = if m < 1 << 13 {
         1 << 13
