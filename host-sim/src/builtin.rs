@@ -89,6 +89,27 @@ pub fn model_name(s: Shading) -> &'static str {
     }
 }
 
+/// A Fresnel icosphere (W 0.9, n 64, area-weighted normals) under two lights, Phong.
+pub fn icosphere_fresnel(size: u32) -> Scene {
+    let mut s = one_object(
+        size,
+        primitives::icosphere(2),
+        NormalMethod::Area,
+        Material {
+            color: [0.3, 0.7, 0.4],
+            specular: 0.9,
+            exponent: 64,
+            reflectance: Reflectance::Fresnel,
+        },
+        Shading::Phong,
+    );
+    s.lights.push(Light {
+        direction: [1.0, 0.2, 0.5],
+        intensity: 0.6,
+    });
+    s
+}
+
 /// Small named scenes every check runs over (the error budgets iterate these, with every
 /// model and pixel format).
 pub fn scenes() -> Vec<(&'static str, Scene)> {
@@ -112,23 +133,7 @@ pub fn scenes() -> Vec<(&'static str, Scene)> {
     );
     cyl.objects[0].transform.rotate_deg = [25.0, 0.0, 10.0];
     v.push(("cylinder-8", cyl));
-    let mut ico = one_object(
-        96,
-        primitives::icosphere(2),
-        NormalMethod::Area,
-        Material {
-            color: [0.3, 0.7, 0.4],
-            specular: 0.9,
-            exponent: 64,
-            reflectance: Reflectance::Fresnel,
-        },
-        Shading::Phong,
-    );
-    ico.lights.push(Light {
-        direction: [1.0, 0.2, 0.5],
-        intensity: 0.6,
-    });
-    v.push(("icosphere-fresnel-2lights", ico));
+    v.push(("icosphere-fresnel-2lights", icosphere_fresnel(96)));
     let mut torus = one_object(
         96,
         primitives::torus(0.8, 0.35, 24, 12),

@@ -111,22 +111,7 @@ fn gray8_cylinder() -> Scene {
 
 /// A Fresnel icosphere under two lights in rgb565, Phong.
 fn rgb565_icosphere() -> Scene {
-    let mut s = builtin::one_object(
-        SIZE,
-        primitives::icosphere(2),
-        NormalMethod::Area,
-        Material {
-            color: [0.3, 0.7, 0.4],
-            specular: 0.9,
-            exponent: 64,
-            reflectance: Reflectance::Fresnel,
-        },
-        Shading::Phong,
-    );
-    s.lights.push(Light {
-        direction: [1.0, 0.2, 0.5],
-        intensity: 0.6,
-    });
+    let mut s = builtin::icosphere_fresnel(SIZE);
     s.pixel_format = PixelFormat::Rgb565;
     s.background = [20, 40, 60];
     s
