@@ -76,8 +76,18 @@ fn coord() -> impl Strategy<Value = f64> {
     ]
 }
 
+/// `cases` cases from a fixed seed, unless `PROPTEST_RNG_SEED` names another (and
+/// `PROPTEST_CASES` overrides the count): the suite draws the same cases every run.
+fn fixed_seed(cases: u32) -> ProptestConfig {
+    let seed = std::env::var("PROPTEST_RNG_SEED").ok().and_then(|s| s.parse().ok());
+    ProptestConfig {
+        rng_seed: proptest::test_runner::RngSeed::Fixed(seed.unwrap_or(0x5eed_0011)),
+        ..ProptestConfig::with_cases(cases)
+    }
+}
+
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(300))]
+    #![proptest_config(fixed_seed(300))]
 
     /// Any triangle at any scale, in front of, across or behind the camera, with any normals
     /// (zero, opposite, huge): no panic, no overflow, no write outside the target, and the
@@ -92,6 +102,34 @@ proptest! {
         fast in any::<bool>(),
         size in 1u16..80,
     ) {
+        let (a, b) = extreme_case(&pts, &nrm, scale, persp, model, fast, size);
+        prop_assert_eq!(a, b);
+    }
+}
+
+/// Issue 11: the case `extreme_geometry_is_safe` shrank to when `2 (N.L)(N.V)` overflowed
+/// under a perspective camera (also in `stress.proptest-regressions`).
+#[test]
+fn extreme_geometry_regression_perspective_nv() {
+    let z = (0.0, 0.0, 0.0);
+    let pts = [(-128.0, -128.0, 0.0), z, z, z, z, z, z, (113.60011045448313, 127.99, -128.0)];
+    let mut nrm = [z; 12];
+    nrm[7] = (-0.7035594714811372, 0.0, 0.0);
+    let (a, b) = extreme_case(&pts, &nrm, 255.0, true, 3, false, 31);
+    assert_eq!(a, b);
+}
+
+/// One case of `extreme_geometry_is_safe`: the pixels written and the stats of two draws.
+fn extreme_case(
+    pts: &[(f64, f64, f64)],
+    nrm: &[(f64, f64, f64)],
+    scale: f64,
+    persp: bool,
+    model: usize,
+    fast: bool,
+    size: u16,
+) -> ((u32, Stats), (u32, Stats)) {
+    {
         let positions: Vec<Point> = pts.iter().map(|&(x, y, z)| [ObjCoord::from_num(x), ObjCoord::from_num(y), ObjCoord::from_num(z)]).collect();
         let normals: Vec<UnitVec> = nrm.iter().take(positions.len()).map(|&(x, y, z)| [Unit::from_num(x), Unit::from_num(y), Unit::from_num(z)]).collect();
         let n = positions.len() as u16;
@@ -125,8 +163,6 @@ proptest! {
             if fast { canvas.draw::<Fast>(&frame, &object, shading).unwrap() } else { canvas.draw::<Exact>(&frame, &object, shading).unwrap() }
             (canvas.target.written, canvas.stats)
         };
-        let a = run();
-        let b = run();
-        prop_assert_eq!(a, b);
+        (run(), run())
     }
 }

@@ -226,8 +226,19 @@ impl SpanTarget<Gray8> for Counter {
     }
 }
 
+/// `cases` cases from a fixed seed, unless `PROPTEST_RNG_SEED` names another.
+fn fixed_seed(cases: u32) -> ProptestConfig {
+    let seed = std::env::var("PROPTEST_RNG_SEED").ok().and_then(|s| s.parse().ok());
+    ProptestConfig {
+        rng_seed: proptest::test_runner::RngSeed::Fixed(seed.unwrap_or(0x9e37_79b9)),
+        ..ProptestConfig::with_cases(cases)
+    }
+}
+
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(256))]
+    // A fixed seed: the suite draws the same cases every run (PROPTEST_CASES and
+    // PROPTEST_RNG_SEED override both for a longer or different run).
+    #![proptest_config(fixed_seed(256))]
 
     /// A grid mesh with jittered interior vertices and a fixed rectangular border covers
     /// every pixel whose centre is inside the rectangle exactly once, and nothing else.

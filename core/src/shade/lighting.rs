@@ -111,12 +111,15 @@ impl Lighting {
 
     fn point_with<const S: u8>(&self, ch: usize, n: &Raw3, v: &Raw3) -> [u64; 3] {
         let mut s = self.ambient;
-        let nv = dot30(n, v) as i64;
+        // Dot products of unit vectors: at most 1 but for the last bit of each rounding.
+        let one = UNIT_ONE as i64;
+        let unit_dot = |a: &Raw3, b: &Raw3| (dot30(a, b) as i64).clamp(-one, one);
+        let nv = unit_dot(n, v);
         for k in 0..self.n {
             let (ci, lv) = if self.at_eye {
-                (nv, UNIT_ONE as i64)
+                (nv, one)
             } else {
-                (dot30(n, &self.dir[k]) as i64, dot30(&self.dir[k], v) as i64)
+                (unit_dot(n, &self.dir[k]), unit_dot(&self.dir[k], v))
             };
             self.add_light::<S>(ch, &mut s, k, ci, nv, lv);
         }
@@ -125,6 +128,11 @@ impl Lighting {
 
     /// Adds light `k`'s diffuse and specular terms to the first `ch` channels of `s`, for
     /// `cos i = ci`, `N.V = nv`, `L.V = lv` (all Q2.30, `N` unit).
+    ///
+    /// Bounds: `ci` is clamped to (0, 1], and callers pass `|nv|, |lv| <= 1` (each caller
+    /// clamps where it forms them), so `2 ci nv` is below 2^61 and `R.V` below 3 * 2^30.
+    /// `di`, `wi` are below 2^32 (Q8.24 products of a ratio <= 1 and an intensity < 256), so
+    /// each product with a Q2.30 value <= 1 is below 2^62.
     #[inline(always)]
     pub fn add_light<const S: u8>(
         &self,
@@ -145,6 +153,7 @@ impl Lighting {
         if S == Spec::None as u8 {
             return;
         }
+        debug_assert!(nv.abs() <= UNIT_ONE as i64 && lv.abs() <= UNIT_ONE as i64);
         let rv = ((2 * ci * nv) >> 30) - lv;
         if rv <= 0 {
             return;

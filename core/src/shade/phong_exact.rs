@@ -20,21 +20,36 @@ use crate::target::PixelFormat;
 /// Largest per-pixel step a span of two or more pixels can need: a unit-vector component
 /// changes by at most 2 across the triangle. Steps are clamped to it (with `G` extra bits).
 pub(crate) const NORMAL_STEP_LIMIT: i64 = 1 << (32 + G);
-/// The same for view-space positions (Q.16, up to 2^31 units apart after clipping).
-pub(crate) const POSITION_STEP_LIMIT: i64 = 1 << (38 + G);
+/// The same for view-space positions once a triangle's have been scaled below
+/// [`POSITION_LIMIT`] (see [`position_scale`]): at most twice it per pixel.
+pub(crate) const POSITION_STEP_LIMIT: i64 = 1 << (32 + G);
+/// Perspective Phong works on a triangle's view-space positions scaled by one power of two
+/// so that every component is below 2^30. The view vector is `-P / |P|`, which no uniform
+/// scale changes, and `N.P` (`|N| < 2^31`) and `P.P` then stay below 3 * 2^61 in an `i64`.
+/// (Unscaled, a triangle 2^14 units from the eye made `P.P` saturate at 2^63 while `N.P`
+/// did not, so `|N.V|` came out far above 1 and `2 (N.L)(N.V)` overflowed: issue 11.)
+pub(crate) const POSITION_LIMIT: i64 = 1 << 30;
+
+/// The right shift that brings every component of `pos` below [`POSITION_LIMIT`]; 0 for
+/// every triangle within 16 384 units of the eye, so ordinary scenes are unchanged.
+pub(crate) fn position_scale(pos: &[[i64; 3]; 3]) -> u32 {
+    let big = pos.iter().flatten().map(|c| c.unsigned_abs()).max().unwrap_or(0);
+    (64 - big.leading_zeros()).saturating_sub(30)
+}
 
 pub(crate) struct PhongExact<'a, F: PixelFormat, const PERSP: bool, const S: u8> {
     pub(crate) lighting: Lighting,
     codes: Compensations<'a>,
     corner_n: [[i64; 3]; 3],
-    corner_p: [[i64; 3]; 3],
     n_planes: [Plane; 3],
     p_planes: [Plane; 3],
     nn: Quadratic<i64>,
     nl: [Linear<i64>; MAX_LIGHTS],
     /// Orthographic: `N.V = Nz`, Q.60.
     nv: Linear<i64>,
-    /// Perspective: `N.P` (Q.46), `P.P` (Q.32), `L.P` per light (Q.46).
+    /// Perspective: `N.P` (Q.46), `P.P` (Q.32), `L.P` per light (Q.46), each `s` or `2 s`
+    /// bits fewer for a triangle scaled by [`position_scale`] `s`; the per-pixel
+    /// normalisation by `|P|` cancels the scale.
     np: Quadratic<i64>,
     pp: Quadratic<i64>,
     lp: [Linear<i64>; MAX_LIGHTS],
@@ -47,7 +62,6 @@ impl<'a, F: PixelFormat, const PERSP: bool, const S: u8> PhongExact<'a, F, PERSP
             lighting,
             codes,
             corner_n: [[0; 3]; 3],
-            corner_p: [[0; 3]; 3],
             n_planes: [Plane::default(); 3],
             p_planes: [Plane::default(); 3],
             nn: Quadratic::default(),
@@ -81,16 +95,16 @@ impl<F: PixelFormat, const PERSP: bool, const S: u8> Shader<F> for PhongExact<'_
     fn source(&mut self, src: &Source) {
         for c in 0..3 {
             self.corner_n[c] = core::array::from_fn(|k| src.normals[k][c] as i64);
-            self.corner_p[c] = core::array::from_fn(|k| src.pos[k][c]);
         }
     }
 
     fn setup(&mut self, d: &Drawn) {
+        let shift = if PERSP { position_scale(&d.pos) } else { 0 };
         for c in 0..3 {
             let n = core::array::from_fn(|j| weigh(&d.w[j], self.corner_n[c]));
             self.n_planes[c] = Plane::new(&d.basis, n);
             if PERSP {
-                let p = core::array::from_fn(|j| d.pos[j][c]);
+                let p = core::array::from_fn(|j| d.pos[j][c] >> shift);
                 self.p_planes[c] = Plane::new(&d.basis, p);
             }
         }
@@ -105,7 +119,7 @@ impl<F: PixelFormat, const PERSP: bool, const S: u8> Shader<F> for PhongExact<'_
             self.nl[k] = dot_linear(&n0, &dn, &self.lighting.dir[k]);
         }
         if PERSP {
-            let (p0, dp) = start(&self.p_planes, px, py, 1 << 46, POSITION_STEP_LIMIT);
+            let (p0, dp) = start(&self.p_planes, px, py, POSITION_LIMIT, POSITION_STEP_LIMIT);
             self.np = dot_differences(&n0, &dn, &p0, &dp, 0);
             self.pp = dot_differences(&p0, &dp, &p0, &dp, 0);
             for k in 0..self.lighting.n {
@@ -132,13 +146,19 @@ impl<F: PixelFormat, const PERSP: bool, const S: u8> Shader<F> for PhongExact<'_
                 let (mp, hp) = normalise_shift(pp);
                 let rp = rsqrt(mp) as i128;
                 let cv = -((self.np.v as i128 * r as i128 * rp) >> (60 + half + hp));
-                (cv as i64, (rp, hp))
+                // |N.V| <= 1 (Cauchy-Schwarz); beyond it only by rounding, or where `N.N` or
+                // `P.P` was stepped past a needle's end. Clamped here, so `2 ci nv` in
+                // `add_light` is below 2^61.
+                let one = crate::format::UNIT_ONE as i128;
+                (cv.clamp(-one, one) as i64, (rp, hp))
             } else {
                 (unit(self.nv.v), (0, 0))
             };
             for k in 0..l.n {
                 let lv = if PERSP {
-                    (-((self.lp[k].v as i128 * pinv.0) >> (45 + pinv.1))) as i64
+                    // |L.V| <= 1 likewise.
+                    let one = crate::format::UNIT_ONE as i128;
+                    (-((self.lp[k].v as i128 * pinv.0) >> (45 + pinv.1))).clamp(-one, one) as i64
                 } else {
                     l.lv[k] as i64
                 };

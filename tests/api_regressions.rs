@@ -1,0 +1,85 @@
+//! Cases that once panicked through the public API (tests run with overflow checks on).
+
+use phong::*;
+
+/// A target that checks every span against its bounds and counts the pixels written.
+struct Strict {
+    w: u16,
+    h: u16,
+    sum: u64,
+}
+
+impl SpanTarget<Rgb565Le> for Strict {
+    fn size(&self) -> (u16, u16) {
+        (self.w, self.h)
+    }
+    fn fill_span<S: FnMut() -> u16>(&mut self, x: u16, y: u16, len: u16, mut shade: S) {
+        assert!(y < self.h && x as u32 + len as u32 <= self.w as u32);
+        for i in 0..len {
+            let v = shade() as u64;
+            self.sum = self.sum.wrapping_mul(31).wrapping_add(v ^ ((x + i) as u64) << 16);
+        }
+    }
+}
+
+/// Issue 11: `2 * ci * nv` overflowed in the exact Phong loop under a perspective camera.
+/// The stepped `N.P` and `P.P` of a triangle at the edge of the coordinate range gave
+/// `|N.V|` far above 1 (it was never clamped to its Cauchy-Schwarz bound).
+#[test]
+fn perspective_nv_overflow() {
+    let lights = [Light::new([Coord::ZERO, Coord::ZERO, Coord::ONE])];
+    let frame = Frame::new(&FrameSettings {
+        width: 8,
+        height: 8,
+        camera: Camera {
+            eye: [Coord::ZERO, Coord::ZERO, Coord::MAX],
+            target: [Coord::ZERO; 3],
+            up: [Coord::ZERO, Coord::from_num(-1), Coord::ZERO],
+            projection: Projection::Perspective {
+                fov_y: Angle::from_degrees(60),
+                near: Coord::ONE,
+            },
+        },
+        lights: &lights,
+        ambient: Ratio::ZERO,
+        depth_range: [Coord::ZERO, Coord::from_num(100)],
+    })
+    .unwrap();
+    let material = Material::new(
+        [Ratio::ONE, Ratio::lit("0.5"), Ratio::lit("0.5")],
+        Ratio::lit("0.5"),
+        1,
+        Reflectance::Constant,
+    );
+    let positions = [
+        [ObjCoord::ZERO, ObjCoord::from_num(-50.26876926), ObjCoord::ZERO],
+        [ObjCoord::ONE, ObjCoord::ZERO, ObjCoord::ZERO],
+        [ObjCoord::from_num(-1), ObjCoord::ZERO, ObjCoord::ZERO],
+    ];
+    let normals = [[Unit::ZERO, Unit::ZERO, Unit::ONE]; 3];
+    let object = Object {
+        mesh: Mesh { positions: &positions, normals: &normals, triangles: &[[1, 0, 2]] },
+        transform: Transform {
+            scale: [Coord::from_num(-30000), Coord::from_num(3046.07693), Coord::ONE],
+            rotate: [Angle(0), Angle(1523071164), Angle(1694369741)],
+            translate: [Coord::ZERO, Coord::ZERO, Coord::MIN],
+        },
+        material: &material,
+        two_sided: true,
+    };
+    let c5 = Compensation::new(Gamma::from_num(2.2), 31);
+    let c6 = Compensation::new(Gamma::from_num(2.2), 63);
+    for fast in [false, true] {
+        let mut canvas = Canvas::new(
+            Strict { w: 8, h: 8, sum: 0 },
+            Compensations::rgb565(&c5, &c6),
+            None,
+        )
+        .unwrap();
+        if fast {
+            canvas.draw::<Fast>(&frame, &object, Shading::Phong).unwrap();
+        } else {
+            canvas.draw::<Exact>(&frame, &object, Shading::Phong).unwrap();
+        }
+    }
+}
