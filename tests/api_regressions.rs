@@ -17,7 +17,10 @@ impl SpanTarget<Rgb565Le> for Strict {
         assert!(y < self.h && x as u32 + len as u32 <= self.w as u32);
         for i in 0..len {
             let v = shade() as u64;
-            self.sum = self.sum.wrapping_mul(31).wrapping_add(v ^ ((x + i) as u64) << 16);
+            self.sum = self
+                .sum
+                .wrapping_mul(31)
+                .wrapping_add(v ^ ((x + i) as u64) << 16);
         }
     }
 }
@@ -52,15 +55,27 @@ fn perspective_nv_overflow() {
         Reflectance::Constant,
     );
     let positions = [
-        [ObjCoord::ZERO, ObjCoord::from_num(-50.26876926), ObjCoord::ZERO],
+        [
+            ObjCoord::ZERO,
+            ObjCoord::from_num(-50.26876926),
+            ObjCoord::ZERO,
+        ],
         [ObjCoord::ONE, ObjCoord::ZERO, ObjCoord::ZERO],
         [ObjCoord::from_num(-1), ObjCoord::ZERO, ObjCoord::ZERO],
     ];
     let normals = [[Unit::ZERO, Unit::ZERO, Unit::ONE]; 3];
     let object = Object {
-        mesh: Mesh { positions: &positions, normals: &normals, triangles: &[[1, 0, 2]] },
+        mesh: Mesh {
+            positions: &positions,
+            normals: &normals,
+            triangles: &[[1, 0, 2]],
+        },
         transform: Transform {
-            scale: [Coord::from_num(-30000), Coord::from_num(3046.07693), Coord::ONE],
+            scale: [
+                Coord::from_num(-30000),
+                Coord::from_num(3046.07693),
+                Coord::ONE,
+            ],
             rotate: [Angle(0), Angle(1523071164), Angle(1694369741)],
             translate: [Coord::ZERO, Coord::ZERO, Coord::MIN],
         },
@@ -77,9 +92,61 @@ fn perspective_nv_overflow() {
         )
         .unwrap();
         if fast {
-            canvas.draw::<Fast>(&frame, &object, Shading::Phong).unwrap();
+            canvas
+                .draw::<Fast>(&frame, &object, Shading::Phong)
+                .unwrap();
         } else {
-            canvas.draw::<Exact>(&frame, &object, Shading::Phong).unwrap();
+            canvas
+                .draw::<Exact>(&frame, &object, Shading::Phong)
+                .unwrap();
         }
     }
+}
+
+fn settings(lights: &[Light], depth_range: [Coord; 2]) -> FrameSettings<'_> {
+    FrameSettings {
+        width: 4,
+        height: 4,
+        camera: Camera {
+            eye: [Coord::ZERO, Coord::ZERO, Coord::from_num(3)],
+            target: [Coord::ZERO; 3],
+            up: [Coord::ZERO, Coord::ONE, Coord::ZERO],
+            projection: Projection::Orthographic {
+                view_height: Coord::from_num(3),
+            },
+        },
+        lights,
+        ambient: Ratio::lit("0.1"),
+        depth_range,
+    }
+}
+
+/// A reversed depth range was once taken silently as a range of one LSB; now it is refused,
+/// and an empty one (a flat scene seen edge on) is still accepted.
+#[test]
+fn depth_range_reversed_is_refused_and_empty_is_accepted() {
+    let lights = [Light::default()];
+    let reversed = settings(&lights, [Coord::from_num(5), Coord::from_num(1)]);
+    assert_eq!(
+        Frame::new(&reversed).err(),
+        Some(SetupError::ReversedDepthRange)
+    );
+    let empty = settings(&lights, [Coord::from_num(2); 2]);
+    assert!(Frame::new(&empty).is_ok());
+}
+
+/// `Material::new` clamps what it cannot draw, and says so in its fields.
+#[test]
+fn material_exponent_is_clamped_visibly() {
+    let m = Material::new(
+        [Ratio::from_num(3); 3],
+        Ratio::from_num(2),
+        0,
+        Reflectance::Constant,
+    );
+    assert_eq!(
+        (m.exponent, m.specular, m.color[0]),
+        (1, Ratio::ONE, Ratio::ONE)
+    );
+    assert_eq!(Material::gray(Ratio::ONE, Ratio::ONE, 5000).exponent, 1024);
 }

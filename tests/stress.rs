@@ -79,7 +79,9 @@ fn coord() -> impl Strategy<Value = f64> {
 /// `cases` cases from a fixed seed, unless `PROPTEST_RNG_SEED` names another (and
 /// `PROPTEST_CASES` overrides the count): the suite draws the same cases every run.
 fn fixed_seed(cases: u32) -> ProptestConfig {
-    let seed = std::env::var("PROPTEST_RNG_SEED").ok().and_then(|s| s.parse().ok());
+    let seed = std::env::var("PROPTEST_RNG_SEED")
+        .ok()
+        .and_then(|s| s.parse().ok());
     ProptestConfig {
         rng_seed: proptest::test_runner::RngSeed::Fixed(seed.unwrap_or(0x5eed_0011)),
         ..ProptestConfig::with_cases(cases)
@@ -112,7 +114,16 @@ proptest! {
 #[test]
 fn extreme_geometry_regression_perspective_nv() {
     let z = (0.0, 0.0, 0.0);
-    let pts = [(-128.0, -128.0, 0.0), z, z, z, z, z, z, (113.60011045448313, 127.99, -128.0)];
+    let pts = [
+        (-128.0, -128.0, 0.0),
+        z,
+        z,
+        z,
+        z,
+        z,
+        z,
+        (113.60011045448313, 127.99, -128.0),
+    ];
     let mut nrm = [z; 12];
     nrm[7] = (-0.7035594714811372, 0.0, 0.0);
     let (a, b) = extreme_case(&pts, &nrm, 255.0, true, 3, false, 31);
@@ -130,37 +141,103 @@ fn extreme_case(
     size: u16,
 ) -> ((u32, Stats), (u32, Stats)) {
     {
-        let positions: Vec<Point> = pts.iter().map(|&(x, y, z)| [ObjCoord::from_num(x), ObjCoord::from_num(y), ObjCoord::from_num(z)]).collect();
-        let normals: Vec<UnitVec> = nrm.iter().take(positions.len()).map(|&(x, y, z)| [Unit::from_num(x), Unit::from_num(y), Unit::from_num(z)]).collect();
+        let positions: Vec<Point> = pts
+            .iter()
+            .map(|&(x, y, z)| {
+                [
+                    ObjCoord::from_num(x),
+                    ObjCoord::from_num(y),
+                    ObjCoord::from_num(z),
+                ]
+            })
+            .collect();
+        let normals: Vec<UnitVec> = nrm
+            .iter()
+            .take(positions.len())
+            .map(|&(x, y, z)| [Unit::from_num(x), Unit::from_num(y), Unit::from_num(z)])
+            .collect();
         let n = positions.len() as u16;
-        let triangles: Vec<[u16; 3]> = (0..n - 2).map(|i| [0, i + 1, i + 2]).chain([[2, 1, 0]]).collect();
+        let triangles: Vec<[u16; 3]> = (0..n - 2)
+            .map(|i| [0, i + 1, i + 2])
+            .chain([[2, 1, 0]])
+            .collect();
         let projection = if persp {
-            Projection::Perspective { fov_y: Angle::from_degrees(60), near: Coord::from_num(0.01) }
+            Projection::Perspective {
+                fov_y: Angle::from_degrees(60),
+                near: Coord::from_num(0.01),
+            }
         } else {
-            Projection::Orthographic { view_height: Coord::from_num(3) }
+            Projection::Orthographic {
+                view_height: Coord::from_num(3),
+            }
         };
-        let lights = [Light::default(), Light { direction: [Coord::from_num(-1), Coord::ONE, Coord::ZERO], intensity: Ratio::from_num(3) }];
+        let lights = [
+            Light::default(),
+            Light {
+                direction: [Coord::from_num(-1), Coord::ONE, Coord::ZERO],
+                intensity: Ratio::from_num(3),
+            },
+        ];
         let frame = Frame::new(&FrameSettings {
-            width: size, height: size,
-            camera: Camera { eye: [Coord::ZERO, Coord::ZERO, Coord::from_num(2)], target: [Coord::ZERO; 3], up: [Coord::ZERO, Coord::ONE, Coord::ZERO], projection },
-            lights: &lights, ambient: Ratio::lit("0.1"), depth_range: [Coord::ZERO, Coord::from_num(100)],
-        }).unwrap();
-        let material = Material::new([Ratio::lit("0.8"); 3], Ratio::ONE, 1024, Reflectance::Fresnel);
+            width: size,
+            height: size,
+            camera: Camera {
+                eye: [Coord::ZERO, Coord::ZERO, Coord::from_num(2)],
+                target: [Coord::ZERO; 3],
+                up: [Coord::ZERO, Coord::ONE, Coord::ZERO],
+                projection,
+            },
+            lights: &lights,
+            ambient: Ratio::lit("0.1"),
+            depth_range: [Coord::ZERO, Coord::from_num(100)],
+        })
+        .unwrap();
+        let material = Material::new(
+            [Ratio::lit("0.8"); 3],
+            Ratio::ONE,
+            1024,
+            Reflectance::Fresnel,
+        );
         let object = Object {
-            mesh: Mesh { positions: &positions, normals: &normals, triangles: &triangles },
-            transform: Transform { scale: [Coord::from_num(scale); 3], ..Transform::IDENTITY },
+            mesh: Mesh {
+                positions: &positions,
+                normals: &normals,
+                triangles: &triangles,
+            },
+            transform: Transform {
+                scale: [Coord::from_num(scale); 3],
+                ..Transform::IDENTITY
+            },
             material: &material,
             two_sided: true,
         };
-        let shading = [Shading::Faceted, Shading::Warnock, Shading::Gouraud, Shading::Phong][model];
+        let shading = [
+            Shading::Faceted,
+            Shading::Warnock,
+            Shading::Gouraud,
+            Shading::Phong,
+        ][model];
         let c5 = Compensation::new(Gamma::from_num(2.2), 31);
         let c6 = Compensation::new(Gamma::from_num(2.2), 63);
         let run = || {
             let mut z = vec![0u16; size as usize * size as usize];
             let mut depth = DepthBuffer::new(&mut z, size, size).unwrap();
             depth.clear();
-            let mut canvas = Canvas::new(Strict { w: size, h: size, written: 0 }, Compensations::rgb565(&c5, &c6), Some(depth)).unwrap();
-            if fast { canvas.draw::<Fast>(&frame, &object, shading).unwrap() } else { canvas.draw::<Exact>(&frame, &object, shading).unwrap() }
+            let mut canvas = Canvas::new(
+                Strict {
+                    w: size,
+                    h: size,
+                    written: 0,
+                },
+                Compensations::rgb565(&c5, &c6),
+                Some(depth),
+            )
+            .unwrap();
+            if fast {
+                canvas.draw::<Fast>(&frame, &object, shading).unwrap()
+            } else {
+                canvas.draw::<Exact>(&frame, &object, shading).unwrap()
+            }
             (canvas.target.written, canvas.stats)
         };
         (run(), run())

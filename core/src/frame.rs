@@ -28,7 +28,9 @@ pub struct FrameSettings<'a> {
     pub ambient: Ratio,
     /// Distances along the view axis `[near, far]` of the scene: they scale the orthographic
     /// depth buffer and the Warnock depth cue (see [`crate::Shading::Warnock`]). The host
-    /// simulator takes the range of the corners of the scene's bounding box.
+    /// simulator takes the range of the corners of the scene's bounding box. `far < near` is
+    /// refused ([`SetupError::ReversedDepthRange`]); `far == near` (a flat scene seen edge
+    /// on) is taken as `[near, near + 2^-16]`.
     pub depth_range: [Coord; 2],
 }
 
@@ -51,6 +53,8 @@ pub enum SetupError {
     BadFieldOfView,
     /// Perspective near distance is not positive.
     BadNear,
+    /// `depth_range` has `far < near`.
+    ReversedDepthRange,
 }
 
 /// A light as the per-pixel loops use it.
@@ -184,7 +188,11 @@ impl Frame {
             });
         }
         let [dn, df] = s.depth_range.map(|c| c.to_bits() as i64);
-        let (depth_near, depth_far) = if df > dn { (dn, df) } else { (dn, dn + 1) };
+        if df < dn {
+            return Err(SetupError::ReversedDepthRange);
+        }
+        let depth_far = df.max(dn + 1);
+        let depth_near = dn;
         Ok(Frame {
             width: s.width as i32,
             height: s.height as i32,

@@ -228,7 +228,9 @@ impl SpanTarget<Gray8> for Counter {
 
 /// `cases` cases from a fixed seed, unless `PROPTEST_RNG_SEED` names another.
 fn fixed_seed(cases: u32) -> ProptestConfig {
-    let seed = std::env::var("PROPTEST_RNG_SEED").ok().and_then(|s| s.parse().ok());
+    let seed = std::env::var("PROPTEST_RNG_SEED")
+        .ok()
+        .and_then(|s| s.parse().ok());
     ProptestConfig {
         rng_seed: proptest::test_runner::RngSeed::Fixed(seed.unwrap_or(0x9e37_79b9)),
         ..ProptestConfig::with_cases(cases)

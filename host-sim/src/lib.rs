@@ -5,6 +5,7 @@
 //! - [`core_render`]: the core run on a scene, with its trace.
 //! - [`reference`]: the f64 reference renderer, the ground truth.
 
+pub mod api_stress;
 pub mod budgets;
 pub mod builtin;
 pub mod check;

@@ -86,6 +86,18 @@ enum Command {
         #[arg(long, value_enum, default_value = "exact")]
         tier: Tier,
     },
+    /// Run random cases straight through the core's public API (any value of every setting,
+    /// every model, tier, pixel format, depth on and off): each must end in a clear error or
+    /// a picture, never a panic, and the same twice. Build with `--profile stress` so an
+    /// overflow is a failing case.
+    StressApi {
+        /// How many cases.
+        #[arg(long, default_value_t = 100_000)]
+        cases: u64,
+        /// The first case's seed (cases are seed, seed + 1, ...).
+        #[arg(long, default_value_t = 0)]
+        seed: u64,
+    },
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -270,6 +282,42 @@ fn run(cli: Cli) -> Result<(), String> {
                 "{cases} cases from seed {seed}: {} failed; {compared} compared with the reference, worst {worst} LSB",
                 failures.len()
             );
+            if failures.is_empty() {
+                Ok(())
+            } else {
+                Err(format!("failing seeds: {failures:?}"))
+            }
+        }
+        Some(Command::StressApi { cases, seed }) => {
+            use phong_sim::api_stress;
+            let bar = indicatif::ProgressBar::new(cases);
+            bar.set_draw_target(indicatif::ProgressDrawTarget::stderr_with_hz(2));
+            let mut kinds = std::collections::BTreeMap::<String, u64>::new();
+            let mut failures = Vec::new();
+            let start = std::time::Instant::now();
+            for k in seed..seed.saturating_add(cases) {
+                match std::panic::catch_unwind(|| api_stress::run(k)) {
+                    Ok(Ok(o)) => *kinds.entry(o.label()).or_default() += 1,
+                    Ok(Err(e)) => {
+                        bar.suspend(|| eprintln!("seed {k}: {e}"));
+                        failures.push(k);
+                    }
+                    Err(_) => {
+                        bar.suspend(|| eprintln!("seed {k}: panicked"));
+                        failures.push(k);
+                    }
+                }
+                bar.inc(1);
+            }
+            bar.finish_and_clear();
+            println!(
+                "{cases} API cases from seed {seed} in {:.1} s: {} failed",
+                start.elapsed().as_secs_f64(),
+                failures.len()
+            );
+            for (kind, n) in &kinds {
+                println!("{n:>10}  {kind}");
+            }
             if failures.is_empty() {
                 Ok(())
             } else {

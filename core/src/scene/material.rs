@@ -35,6 +35,14 @@ pub struct Material {
 
 impl Material {
     /// A material; `exponent` is clamped to 1..=1024, `color` and `specular` to 0..=1.
+    ///
+    /// Out-of-range values are clamped, not refused, so that a material can be built in a
+    /// `const` without a `Result`: exponent 0 (which would make `cos^0 s = 1`, a uniform
+    /// "highlight" over every lit pixel) is drawn as 1, an exponent above 1024 as 1024 (the
+    /// power table's limit; at 1024 the lobe is already under a degree wide), and `Cp` or `W`
+    /// above 1 (more light reflected than received) as 1. The fields keep the clamped values,
+    /// so `material.exponent` says what is drawn. The scene loader refuses all of these with
+    /// a message instead.
     pub fn new(
         color: [Ratio; 3],
         specular: Ratio,

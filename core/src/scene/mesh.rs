@@ -14,6 +14,11 @@ pub struct Mesh<'a> {
     /// Vertex positions.
     pub positions: &'a [Point],
     /// Vertex normals, one per position (or empty for faceted and Warnock shading).
+    ///
+    /// Any length is accepted and renormalised. A zero normal carries no direction: it adds
+    /// nothing to the interpolated normal, so the triangle takes its direction from its other
+    /// corners; where the interpolated normal is zero (all three corners zero, or two
+    /// opposite normals cancelling) the pixel gets the ambient term `Cp d` alone.
     pub normals: &'a [UnitVec],
     /// Triangles as indices into `positions` (and `normals`).
     pub triangles: &'a [[u16; 3]],

@@ -74,7 +74,8 @@ impl Lighting {
             l.di[k] = cp.map(|c| (c * intensity) >> 24);
             l.wi[k] = (w * intensity) >> 24;
             l.wi1[k] = ((one - w) * intensity) >> 24;
-            l.lv[k] = dot30(&dir, &V_ORTHO);
+            // A rotated unit vector: its z can pass 1 by a rounding.
+            l.lv[k] = dot30(&dir, &V_ORTHO).clamp(-UNIT_ONE, UNIT_ONE);
             l.n += 1;
         };
         if at_eye {

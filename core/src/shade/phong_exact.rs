@@ -33,7 +33,12 @@ pub(crate) const POSITION_LIMIT: i64 = 1 << 30;
 /// The right shift that brings every component of `pos` below [`POSITION_LIMIT`]; 0 for
 /// every triangle within 16 384 units of the eye, so ordinary scenes are unchanged.
 pub(crate) fn position_scale(pos: &[[i64; 3]; 3]) -> u32 {
-    let big = pos.iter().flatten().map(|c| c.unsigned_abs()).max().unwrap_or(0);
+    let big = pos
+        .iter()
+        .flatten()
+        .map(|c| c.unsigned_abs())
+        .max()
+        .unwrap_or(0);
     (64 - big.leading_zeros()).saturating_sub(30)
 }
 
@@ -152,7 +157,9 @@ impl<F: PixelFormat, const PERSP: bool, const S: u8> Shader<F> for PhongExact<'_
                 let one = crate::format::UNIT_ONE as i128;
                 (cv.clamp(-one, one) as i64, (rp, hp))
             } else {
-                (unit(self.nv.v), (0, 0))
+                // |N.V| <= 1 but where `N.N` and `Nz` were stepped past a needle's end.
+                let one = crate::format::UNIT_ONE as i64;
+                (unit(self.nv.v).clamp(-one, one), (0, 0))
             };
             for k in 0..l.n {
                 let lv = if PERSP {

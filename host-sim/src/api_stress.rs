@@ -1,0 +1,535 @@
+//! Random cases straight through the core's public API: `Frame::new`, `Canvas::new` and
+//! `Canvas::draw` with any value each type can hold, not only what a scene file can say.
+//!
+//! Each case must end in a clear error or a picture, never a panic (the suite and the long
+//! runs build with overflow checks on), must write only inside its target, and must give the
+//! same outcome when drawn twice. The cases are built from a stream of random words
+//! ([`Entropy`]): a seeded generator for the suite and `phong-sim stress-api`, the fuzzer's
+//! bytes for `fuzz/fuzz_targets/api.rs`, so both explore the same space.
+//!
+//! Values are drawn from the edges of each format (`MIN`, `MAX`, `DELTA`, zero, one) about
+//! half the time and from all of its bits or a "scene-like" range otherwise.
+
+use crate::stress::Rng;
+use phong::{
+    Angle, Camera, Canvas, Compensation, Compensations, Coord, DepthBuffer, DrawError, Exact, Fast,
+    Frame, FrameSettings, Gamma, Gray8, Light, Material, Mesh, ObjCoord, Object, PixelFormat,
+    Projection, Ratio, Reflectance, Rgb565Be, Rgb565Le, Rgb888, SetupError, Shading, SpanTarget,
+    Stats, Transform, Unit,
+};
+
+/// A source of random words.
+pub trait Entropy {
+    /// The next 64 bits.
+    fn bits(&mut self) -> u64;
+    /// Uniform-ish in `0..n` (`n > 0`).
+    fn below(&mut self, n: u64) -> u64 {
+        self.bits() % n.max(1)
+    }
+    /// True with probability about `1 / n`.
+    fn one_in(&mut self, n: u64) -> bool {
+        self.below(n) == 0
+    }
+}
+
+impl Entropy for Rng {
+    fn bits(&mut self) -> u64 {
+        self.next_u64()
+    }
+}
+
+/// A fuzzer's input read as words, then zeros once it runs out.
+pub struct Bytes<'a>(pub &'a [u8]);
+
+impl Entropy for Bytes<'_> {
+    fn bits(&mut self) -> u64 {
+        let n = self.0.len().min(8);
+        let mut w = [0u8; 8];
+        w[..n].copy_from_slice(&self.0[..n]);
+        self.0 = &self.0[n..];
+        u64::from_le_bytes(w)
+    }
+}
+
+/// The pixel format a case draws in.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Format {
+    /// Rgb565, big-endian.
+    Rgb565Be,
+    /// Rgb565, little-endian.
+    Rgb565Le,
+    /// Rgb888.
+    Rgb888,
+    /// Gray8.
+    Gray8,
+}
+
+/// One case: everything a draw takes, owned.
+#[derive(Clone, Debug)]
+pub struct Case {
+    /// Frame size.
+    pub size: (u16, u16),
+    /// The camera.
+    pub camera: Camera,
+    /// Lights (0..=5: one past the limit now and then).
+    pub lights: Vec<Light>,
+    /// Ambient `d`.
+    pub ambient: Ratio,
+    /// Depth range.
+    pub depth_range: [Coord; 2],
+    /// The material's inputs to `Material::new`.
+    pub material: ([Ratio; 3], Ratio, u16, Reflectance),
+    /// Mesh positions.
+    pub positions: Vec<[ObjCoord; 3]>,
+    /// Mesh normals (sometimes fewer than positions).
+    pub normals: Vec<[Unit; 3]>,
+    /// Triangles (indices sometimes out of range).
+    pub triangles: Vec<[u16; 3]>,
+    /// Object to world.
+    pub transform: Transform,
+    /// Draw back faces.
+    pub two_sided: bool,
+    /// Shading model.
+    pub shading: Shading,
+    /// Exact (true) or fast tier.
+    pub exact: bool,
+    /// Pixel format.
+    pub format: Format,
+    /// Display gamma of the compensation tables, and whether they match the format.
+    pub gamma: Gamma,
+    /// False: tables of the wrong code depth (the canvas must refuse them).
+    pub matching_tables: bool,
+    /// Depth buffer: `None`, or its size (sometimes not the frame's).
+    pub depth: Option<(u16, u16)>,
+}
+
+fn coord(e: &mut impl Entropy) -> Coord {
+    match e.below(10) {
+        0 => Coord::MIN,
+        1 => Coord::MAX,
+        2 => Coord::DELTA,
+        3 => -Coord::DELTA,
+        4 => Coord::ZERO,
+        5 => Coord::from_bits(e.bits() as i32),
+        // Scene-like: within +-8 units.
+        _ => Coord::from_bits((e.bits() as i32) >> 12),
+    }
+}
+
+fn coord3(e: &mut impl Entropy) -> [Coord; 3] {
+    [coord(e), coord(e), coord(e)]
+}
+
+fn obj(e: &mut impl Entropy, tame: bool) -> ObjCoord {
+    if tame {
+        // Within +-1 unit: pictures that actually get drawn.
+        return ObjCoord::from_bits((e.bits() as i32) >> 7);
+    }
+    match e.below(6) {
+        0 => ObjCoord::MIN,
+        1 => ObjCoord::MAX,
+        2 => ObjCoord::DELTA,
+        3 => ObjCoord::ZERO,
+        _ => ObjCoord::from_bits(e.bits() as i32),
+    }
+}
+
+fn unit(e: &mut impl Entropy) -> Unit {
+    match e.below(8) {
+        0 => Unit::MIN,
+        1 => Unit::MAX,
+        2 => Unit::ZERO,
+        3 => Unit::ONE,
+        4 => -Unit::ONE,
+        5 => Unit::from_bits(e.bits() as i32),
+        // Within +-1.
+        _ => Unit::from_bits((e.bits() as i32) >> 1),
+    }
+}
+
+fn ratio(e: &mut impl Entropy) -> Ratio {
+    match e.below(6) {
+        0 => Ratio::ZERO,
+        1 => Ratio::ONE,
+        2 => Ratio::MAX,
+        3 => Ratio::from_bits(e.bits() as u32),
+        // 0..=1.
+        _ => Ratio::from_bits((e.bits() as u32) >> 7),
+    }
+}
+
+fn angle(e: &mut impl Entropy) -> Angle {
+    match e.below(4) {
+        0 => Angle(0),
+        1 => Angle::from_degrees(e.below(8) as i32 * 45),
+        _ => Angle(e.bits() as u32),
+    }
+}
+
+fn side(e: &mut impl Entropy) -> u16 {
+    match e.below(40) {
+        0 => 0,
+        1 => 4097,
+        2 => u16::MAX,
+        3 => 1,
+        _ => 1 + e.below(40) as u16,
+    }
+}
+
+impl Case {
+    /// A case from `e`.
+    pub fn generate(e: &mut impl Entropy) -> Case {
+        // Half the cases are scene-like (a camera looking at a unit-sized mesh, so pixels
+        // get shaded); in the rest every setting may take any value.
+        let tame = e.one_in(2);
+        let mut size = (side(e), side(e));
+        // A 4096-pixel line now and then, not a 4096 x 4096 frame (too slow to run often).
+        if e.one_in(30) {
+            size = if e.one_in(2) { (4096, 1) } else { (1, 4096) };
+        }
+        let projection = if e.one_in(2) {
+            Projection::Orthographic {
+                view_height: if tame || e.one_in(2) {
+                    Coord::from_bits(1 << 16) * (1 + e.below(4) as i32)
+                } else {
+                    coord(e)
+                },
+            }
+        } else {
+            Projection::Perspective {
+                fov_y: if tame || e.one_in(2) {
+                    Angle::from_degrees(10 + e.below(150) as i32)
+                } else {
+                    angle(e)
+                },
+                near: if tame || e.one_in(2) {
+                    Coord::from_bits(1 << (6 + e.below(12)))
+                } else {
+                    coord(e)
+                },
+            }
+        };
+        let camera = if tame || e.one_in(2) {
+            // Looking at the origin from a few units away.
+            Camera {
+                eye: [
+                    Coord::from_bits((e.bits() as i32) >> 15),
+                    Coord::from_bits((e.bits() as i32) >> 15),
+                    Coord::from_num(3),
+                ],
+                target: [Coord::ZERO; 3],
+                up: [Coord::ZERO, Coord::ONE, Coord::ZERO],
+                projection,
+            }
+        } else {
+            Camera {
+                eye: coord3(e),
+                target: coord3(e),
+                up: coord3(e),
+                projection,
+            }
+        };
+        let lights = (0..if e.one_in(16) { 5 } else { e.below(5) })
+            .map(|_| Light {
+                direction: coord3(e),
+                intensity: ratio(e),
+            })
+            .collect();
+        let material = (
+            [ratio(e), ratio(e), ratio(e)],
+            ratio(e),
+            match e.below(4) {
+                0 => e.bits() as u16,
+                1 => [0, 1, 1024, 1025, u16::MAX][e.below(5) as usize],
+                _ => 1 + e.below(64) as u16,
+            },
+            if e.one_in(2) {
+                Reflectance::Fresnel
+            } else {
+                Reflectance::Constant
+            },
+        );
+        let tame = tame || e.one_in(3);
+        let n = if tame { 3 + e.below(8) } else { e.below(10) } as usize;
+        let positions: Vec<[ObjCoord; 3]> = (0..n)
+            .map(|_| [obj(e, tame), obj(e, tame), obj(e, tame)])
+            .collect();
+        let n_normals = match e.below(8) {
+            0 => 0,
+            1 => n.saturating_sub(1),
+            _ => n,
+        };
+        let normals = (0..n_normals)
+            .map(|_| [unit(e), unit(e), unit(e)])
+            .collect();
+        let index_range = n as u64 + e.one_in(10) as u64; // one past the end now and then
+        let triangles = (0..if tame { 1 + e.below(12) } else { e.below(12) })
+            .map(|_| {
+                let mut t = [0u16; 3];
+                for v in t.iter_mut() {
+                    *v = e.below(index_range.max(1)) as u16;
+                }
+                if e.one_in(16) {
+                    t[1] = t[0]; // a repeated index
+                }
+                t
+            })
+            .collect();
+        let transform = if tame && e.one_in(2) {
+            // Scale within +-2 (mirrors too), a small translation.
+            let s = |e: &mut dyn FnMut() -> u64| Coord::from_bits((e() as i32) >> 14);
+            let mut w = || e.bits();
+            Transform {
+                scale: [s(&mut w), s(&mut w), s(&mut w)],
+                rotate: [Angle(w() as u32), Angle(w() as u32), Angle(w() as u32)],
+                translate: [s(&mut w) / 4, s(&mut w) / 4, s(&mut w) / 4],
+            }
+        } else if e.one_in(3) {
+            Transform {
+                rotate: [angle(e), angle(e), angle(e)],
+                ..Transform::IDENTITY
+            }
+        } else {
+            Transform {
+                scale: coord3(e),
+                rotate: [angle(e), angle(e), angle(e)],
+                translate: coord3(e),
+            }
+        };
+        let format = [
+            Format::Rgb565Be,
+            Format::Rgb565Le,
+            Format::Rgb888,
+            Format::Gray8,
+        ][e.below(4) as usize];
+        let gamma = match e.below(8) {
+            0 => Gamma::from_bits(e.bits() as u32),
+            1 => Gamma::ZERO,
+            _ => Gamma::from_num(2.2),
+        };
+        let depth = match e.below(3) {
+            0 => None,
+            // Another size now and then (small: a huge buffer would only cost time).
+            1 if e.one_in(8) => Some((e.below(48) as u16, e.below(48) as u16)),
+            _ => Some(size),
+        };
+        Case {
+            size,
+            camera,
+            lights,
+            ambient: ratio(e),
+            depth_range: [coord(e), coord(e)],
+            material,
+            positions,
+            normals,
+            triangles,
+            transform,
+            two_sided: e.one_in(2),
+            shading: [
+                Shading::Faceted,
+                Shading::Warnock,
+                Shading::Gouraud,
+                Shading::Phong,
+            ][e.below(4) as usize],
+            exact: e.one_in(2),
+            format,
+            gamma,
+            matching_tables: !e.one_in(32),
+            depth,
+        }
+    }
+}
+
+/// How a case ended.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Outcome {
+    /// `Frame::new` refused the settings.
+    Setup(SetupError),
+    /// `DepthBuffer::new` refused the buffer.
+    DepthBuffer,
+    /// `Canvas::new` refused the tables.
+    Canvas(DrawError),
+    /// `Canvas::draw` refused the object.
+    Draw(DrawError),
+    /// A picture: a hash of every pixel written (position and value) and the draw's stats.
+    Picture {
+        /// FNV-1a over (x, y, codes) of each pixel in write order.
+        hash: u64,
+        /// The draw's counters.
+        stats: Stats,
+    },
+}
+
+/// The variant's name alone (`IndexOutOfRange`, not its triangle).
+fn variant(e: &impl core::fmt::Debug) -> String {
+    let s = format!("{e:?}");
+    s.split([' ', '(']).next().unwrap_or_default().to_string()
+}
+
+impl Outcome {
+    /// The outcome's kind, for a run's summary: `picture`, `empty picture` or the error.
+    pub fn label(&self) -> String {
+        match self {
+            Outcome::Picture { stats, .. } if stats.pixels > 0 => "picture".into(),
+            Outcome::Picture { .. } => "empty picture".into(),
+            Outcome::Setup(e) => format!("Frame::new: {}", variant(e)),
+            Outcome::DepthBuffer => "DepthBuffer::new: None".into(),
+            Outcome::Canvas(e) => format!("Canvas::new: {}", variant(e)),
+            Outcome::Draw(e) => format!("draw: {}", variant(e)),
+        }
+    }
+}
+
+/// A target that panics on a write outside it and hashes what is written.
+struct Strict<F> {
+    w: u16,
+    h: u16,
+    hash: u64,
+    _f: core::marker::PhantomData<F>,
+}
+
+impl<F: PixelFormat> SpanTarget<F> for Strict<F> {
+    fn size(&self) -> (u16, u16) {
+        (self.w, self.h)
+    }
+    fn fill_span<S: FnMut() -> F::Raw>(&mut self, x: u16, y: u16, len: u16, mut shade: S) {
+        assert!(
+            y < self.h && x as u32 + len as u32 <= self.w as u32,
+            "span at ({x}, {y}) of {len} px outside a {} x {} target",
+            self.w,
+            self.h
+        );
+        for i in 0..len {
+            let c = F::unpack(shade());
+            for b in [
+                (x + i) as u8,
+                ((x + i) >> 8) as u8,
+                y as u8,
+                (y >> 8) as u8,
+                c[0],
+                c[1],
+                c[2],
+            ] {
+                self.hash = (self.hash ^ b as u64).wrapping_mul(0x100_0000_01b3);
+            }
+        }
+    }
+}
+
+/// The compensation tables of every code depth, for one gamma.
+struct Tables {
+    c5: Compensation,
+    c6: Compensation,
+    c8: Compensation,
+}
+
+fn draw<F: PixelFormat>(case: &Case, frame: &Frame, object: &Object<'_>, t: &Tables) -> Outcome {
+    let fits = case.matching_tables;
+    let codes = match (F::CHANNELS, F::MAX_CODES[0]) {
+        (3, 31) if fits => Compensations::rgb565(&t.c5, &t.c6),
+        (3, 31) => Compensations::uniform(&t.c8),
+        _ if fits => Compensations::uniform(&t.c8),
+        _ => Compensations::uniform(&t.c5),
+    };
+    let (w, h) = case.size;
+    let mut zbuf;
+    let depth = match case.depth {
+        None => None,
+        Some((dw, dh)) => {
+            zbuf = vec![0u16; dw as usize * dh as usize];
+            match DepthBuffer::new(&mut zbuf, dw, dh) {
+                Some(mut d) => {
+                    d.clear();
+                    Some(d)
+                }
+                None => return Outcome::DepthBuffer,
+            }
+        }
+    };
+    let target = Strict::<F> {
+        w,
+        h,
+        hash: 0xcbf2_9ce4_8422_2325,
+        _f: core::marker::PhantomData,
+    };
+    let mut canvas = match Canvas::new(target, codes, depth) {
+        Ok(c) => c,
+        Err(err) => return Outcome::Canvas(err),
+    };
+    let drawn = if case.exact {
+        canvas.draw::<Exact>(frame, object, case.shading)
+    } else {
+        canvas.draw::<Fast>(frame, object, case.shading)
+    };
+    match drawn {
+        Ok(()) => Outcome::Picture {
+            hash: canvas.target.hash,
+            stats: canvas.stats,
+        },
+        Err(err) => Outcome::Draw(err),
+    }
+}
+
+/// Draws `case` once.
+pub fn outcome(case: &Case) -> Outcome {
+    let settings = FrameSettings {
+        width: case.size.0,
+        height: case.size.1,
+        camera: case.camera,
+        lights: &case.lights,
+        ambient: case.ambient,
+        depth_range: case.depth_range,
+    };
+    let frame = match Frame::new(&settings) {
+        Ok(f) => f,
+        Err(err) => return Outcome::Setup(err),
+    };
+    let (color, specular, exponent, reflectance) = case.material;
+    let material = Material::new(color, specular, exponent, reflectance);
+    let object = Object {
+        mesh: Mesh {
+            positions: &case.positions,
+            normals: &case.normals,
+            triangles: &case.triangles,
+        },
+        transform: case.transform,
+        material: &material,
+        two_sided: case.two_sided,
+    };
+    let tables = Tables {
+        c5: Compensation::new(case.gamma, 31),
+        c6: Compensation::new(case.gamma, 63),
+        c8: Compensation::new(case.gamma, 255),
+    };
+    match case.format {
+        Format::Rgb565Be => draw::<Rgb565Be>(case, &frame, &object, &tables),
+        Format::Rgb565Le => draw::<Rgb565Le>(case, &frame, &object, &tables),
+        Format::Rgb888 => draw::<Rgb888>(case, &frame, &object, &tables),
+        Format::Gray8 => draw::<Gray8>(case, &frame, &object, &tables),
+    }
+}
+
+/// Draws `case` twice: the outcome, or why the two draws disagreed.
+pub fn check(case: &Case) -> Result<Outcome, String> {
+    let a = outcome(case);
+    let b = outcome(case);
+    if a != b {
+        return Err(format!("two draws differ: {a:?} then {b:?}\n{case:?}"));
+    }
+    if let Outcome::Picture { stats, .. } = &a {
+        let area = case.size.0 as u64 * case.size.1 as u64;
+        // Without a depth buffer each drawn triangle writes each pixel at most once.
+        if stats.pixels as u64 > area * stats.drawn.max(1) as u64 {
+            return Err(format!(
+                "{} pixels written for {} drawn triangles\n{case:?}",
+                stats.pixels, stats.drawn
+            ));
+        }
+    }
+    Ok(a)
+}
+
+/// Case `seed` of the seeded stream.
+pub fn run(seed: u64) -> Result<Outcome, String> {
+    check(&Case::generate(&mut Rng::new(seed)))
+}
