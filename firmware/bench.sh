@@ -2,8 +2,11 @@
 # The Cortex-M benchmark of phong, end to end (called by .ci/run; see README.md):
 #   1. installs what it needs (rustup targets, qemu-system-arm, llvm-size/llvm-nm),
 #   2. builds the QEMU benchmark for Cortex-M0 (micro:bit) and Cortex-M4F (MPS2-AN386), one
-#      image per pixel format (a Cortex-M0 image holding all three does not fit 256 KB),
-#      the RP2040 + ST7789 example and the host checker,
+#      image per pixel format (a Cortex-M0 image holding all three does not fit 256 KB), and
+#      one more per target with the 240 x 240 full frames (feature frame240: 230 KB of
+#      framebuffer and depth buffer; the Cortex-M0 one links for MPS2-AN385, which runs the
+#      same thumbv6m code with 4 MB of RAM), the RP2040 + ST7789 example (with and without
+#      its draw call, for the size of the core's draw code) and the host checker,
 #   3. runs every image in QEMU with -icount shift=0 (instruction counting),
 #   4. checks every picture checksum against the host's render of the same code, and
 #      prints the table and the machine-readable BENCH lines.
@@ -51,6 +54,9 @@ fi
 
 declare -A TRIPLE=([m0]=thumbv6m-none-eabi [m4f]=thumbv7em-none-eabihf)
 declare -A MACHINE=([m0]=microbit [m4f]=mps2-an386)
+# The frame240 images (240 x 240 frames with a depth buffer) need 230 KB of RAM: the
+# Cortex-M0 code runs them on the MPS2-AN385 (Cortex-M3, 4 MB; ARMv6-M code unchanged).
+declare -A MACHINE240=([m0]=mps2-an385 [m4f]=mps2-an386)
 FORMATS="rgb565 rgb888 gray8"
 
 step "build: QEMU benchmark images (release, LTO, opt-level from Cargo.toml)"
@@ -61,14 +67,31 @@ for t in m0 m4f; do
             || die "build of qemu-bench $t $f failed"
         cp "target/${TRIPLE[$t]}/release/qemu-bench" "$OUT/qemu-bench-$t-$f.elf"
     done
+    cargo build --locked --release -p qemu-bench --target "${TRIPLE[$t]}" \
+        --no-default-features --features frame240 \
+        || die "build of qemu-bench $t frame240 failed"
+    cp "target/${TRIPLE[$t]}/release/qemu-bench" "$OUT/qemu-bench-$t-frame240.elf"
 done
 
-step "build: RP2040 + ST7789 example (both drawing paths)"
+step "build: RP2040 + ST7789 example (both drawing paths; and without its draw call)"
 cargo build --locked --release -p rp2040-st7789 --target thumbv6m-none-eabi || die "rp2040 example build failed"
 cp target/thumbv6m-none-eabi/release/rp2040-st7789 "$OUT/rp2040-st7789.elf"
 cargo build --locked --release -p rp2040-st7789 --target thumbv6m-none-eabi --features direct \
     || die "rp2040 example (direct) build failed"
 cp target/thumbv6m-none-eabi/release/rp2040-st7789 "$OUT/rp2040-st7789-direct.elf"
+# The size of the core's draw code as an application links it: the example's .text minus
+# that of the same example with its draw call compiled out (feature no-draw). For the
+# Cortex-M4F figure the same source is built for thumbv7em-none-eabihf (it links; no board
+# runs it: only the difference of the two builds is used).
+cp "$OUT/rp2040-st7789.elf" "$OUT/rp2040-st7789-m0.elf"
+for t in m0 m4f; do
+    for v in "" no-draw; do
+        [ "$t$v" = m0 ] && continue # the default Cortex-M0 build, just above
+        cargo build --locked --release -p rp2040-st7789 --target "${TRIPLE[$t]}" ${v:+--features "$v"} \
+            || die "rp2040 example $t ${v:-default} build failed"
+        cp "target/${TRIPLE[$t]}/release/rp2040-st7789" "$OUT/rp2040-st7789-$t${v:+-$v}.elf"
+    done
+done
 
 step "build: host checker"
 cargo build --locked --profile host -p host-check || die "host-check build failed"
@@ -88,6 +111,16 @@ for t in m0 m4f; do
         [ "$rc" -eq 0 ] || { tail -5 "$log" >&2; die "QEMU run $t $f exited with $rc (124 = timeout)"; }
         if [ "$t" = m0 ]; then LOGS_m0="$LOGS_m0${LOGS_m0:+,}$log"; else LOGS_m4f="$LOGS_m4f${LOGS_m4f:+,}$log"; fi
     done
+    log="$OUT/$t-frame240.log"
+    set +e
+    timeout 300 qemu-system-arm -machine "${MACHINE240[$t]}" -nographic -monitor none -serial none \
+        -semihosting-config enable=on,target=native -icount shift=0 \
+        -kernel "$OUT/qemu-bench-$t-frame240.elf" > "$log" 2>&1
+    rc=$?
+    set -e
+    grep -E '^(INFO|CAL|MEM|ERROR)' "$log" | sed "s/^/  $t frame240: /" || true
+    [ "$rc" -eq 0 ] || { tail -5 "$log" >&2; die "QEMU run $t frame240 exited with $rc (124 = timeout)"; }
+    if [ "$t" = m0 ]; then LOGS_m0="$LOGS_m0,$log"; else LOGS_m4f="$LOGS_m4f,$log"; fi
 done
 
 step "check against the host render, and the figures"
@@ -112,8 +145,22 @@ size_line() { # target elf
 }
 BENCH_SIZE=""
 for t in m0 m4f; do size_line "$t" "$OUT/qemu-bench-$t-rgb565.elf"; done
-for e in rp2040-st7789 rp2040-st7789-direct; do
+for e in rp2040-st7789 rp2040-st7789-direct rp2040-st7789-m0-no-draw rp2040-st7789-m4f rp2040-st7789-m4f-no-draw; do
     echo "  $e: $("$LLVM_SIZE" -A "$OUT/$e.elf" | awk '$1 == ".text" { t = $2 } $1 == ".rodata" { r = $2 } $1 == ".bss" { b = $2 } END { print ".text=" t " .rodata=" r " .bss=" b }')"
+done
+text_of() { "$LLVM_SIZE" -A "$1" | awk '$1 == ".text" { t = $2 } END { print t + 0 }'; }
+# core_text: the core's draw code as the RP2040 example links it (the example's .text minus
+# the no-draw build's); image_text: the rgb565 benchmark image's .text; stack_peak: the
+# deepest stack of that image's run (its MEM line: free RAM painted, scanned at the end).
+for t in m0 m4f; do
+    full=$(text_of "$OUT/rp2040-st7789-$t.elf")
+    bare=$(text_of "$OUT/rp2040-st7789-$t-no-draw.elf")
+    [ "$full" -gt "$bare" ] && [ "$bare" -gt 0 ] || die "rp2040 example $t: .text $full not above the no-draw build's $bare"
+    image=$(text_of "$OUT/qemu-bench-$t-rgb565.elf")
+    peak=$(sed -n 's/^MEM .*stack_peak=\([0-9][0-9]*\).*/\1/p' "$OUT/$t-rgb565.log")
+    [ -n "$peak" ] || die "no stack_peak in $OUT/$t-rgb565.log"
+    echo "  $t: core draw code $((full - bare)) (rp2040-st7789 $full - no-draw $bare), rgb565 image .text $image, stack peak $peak"
+    BENCH_SIZE="${BENCH_SIZE}BENCH target=$t size core_text=$((full - bare)) image_text=$image stack_peak=$peak"$'\n'
 done
 printf '%s' "$BENCH_SIZE" | tee -a "$OUT/report.txt"
 

@@ -1,11 +1,15 @@
-//! Picks the QEMU machine's memory map by target: thumbv6m -> micro:bit, thumbv7em ->
+//! Picks the QEMU machine's memory map by target: thumbv6m -> micro:bit (with feature
+//! `frame240`: MPS2-AN385, which runs the same ARMv6-M code with 4 MB of RAM), thumbv7em ->
 //! MPS2-AN386; and links with cortex-m-rt's link.x.
 
 use std::{env, fs, path::PathBuf};
 
 fn main() {
     let target = env::var("TARGET").unwrap_or_default();
-    let memory: &[u8] = if target.starts_with("thumbv6m") {
+    let frame240 = env::var_os("CARGO_FEATURE_FRAME240").is_some();
+    let memory: &[u8] = if target.starts_with("thumbv6m") && frame240 {
+        include_bytes!("memory-an385.x")
+    } else if target.starts_with("thumbv6m") {
         include_bytes!("memory-microbit.x")
     } else if target.starts_with("thumbv7em") {
         include_bytes!("memory-an386.x")
@@ -21,5 +25,6 @@ fn main() {
     }
     println!("cargo:rerun-if-changed=memory-microbit.x");
     println!("cargo:rerun-if-changed=memory-an386.x");
+    println!("cargo:rerun-if-changed=memory-an385.x");
     println!("cargo:rerun-if-changed=build.rs");
 }

@@ -10,8 +10,8 @@ use phong::Rgb565Be;
 #[cfg(feature = "rgb888")]
 use phong::Rgb888;
 use phong::{
-    Canvas, Compensations, Exact, Fast, Frame, Framebuffer, Material, Object, PixelFormat, Shading,
-    SpanTarget, Stats, Tier,
+    Canvas, Compensations, DepthBuffer, Exact, Fast, Frame, Framebuffer, Material, Object,
+    PixelFormat, Shading, SpanTarget, Stats, Tier,
 };
 
 /// Reads a free-running timer (the firmware's SysTick, in ticks) or nothing (the host).
@@ -221,6 +221,31 @@ pub fn cases() -> impl Iterator<Item = Case> {
     frames.chain(patches).chain(floats).chain(setup)
 }
 
+/// The 240 x 240 full frames with a depth buffer, in the order their image runs and logs
+/// them: sphere240 and torus240, each Phong fast, Phong exact and Gouraud fast, Rgb565.
+/// They need [`crate::FULL_FRAME_BYTES`] of framebuffer and [`crate::FULL_DEPTH_LEN`] depth
+/// values, so they run in an image of their own on the 4 MB MPS2 machines, not in
+/// [`cases`].
+#[cfg(feature = "frame240")]
+pub fn frame240_cases() -> impl Iterator<Item = Case> {
+    const SHADERS: [(Model, TierSel); 3] = [
+        (Model::Phong, TierSel::Fast),
+        (Model::Phong, TierSel::Exact),
+        (Model::Gouraud, TierSel::Fast),
+    ];
+    [Scene::Sphere240, Scene::Torus240]
+        .into_iter()
+        .flat_map(|scene| {
+            SHADERS.into_iter().map(move |(model, tier)| Case {
+                scene,
+                model,
+                tier,
+                format: Format::Rgb565,
+                repeats: 1,
+            })
+        })
+}
+
 /// What a case measured.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Outcome {
@@ -260,25 +285,45 @@ pub fn codes_for<F: PixelFormat>() -> Compensations<'static> {
 }
 
 /// Renders `case` into `buf` (at least [`crate::FRAME_BYTES`]) with `material` (from
-/// [`crate::scene::material`]), timing `Frame::new` + `Canvas::new` + the draws with `clock`.
-pub fn run(case: &Case, material: &Material, buf: &mut [u8], clock: &mut impl Clock) -> Outcome {
+/// [`crate::scene::material_for`] of the case's scene), timing `Frame::new`, `Canvas::new`
+/// and the draws with `clock`. Scenes with a depth buffer
+/// ([`crate::scene::SceneDef::depth`]) are drawn whole: `buf` must hold the whole picture and
+/// `depth` at least one value per pixel; the depth buffer's clear is timed too (after
+/// `Frame::new`, before `Canvas::new`). Other scenes leave `depth` alone (it may be empty).
+pub fn run(
+    case: &Case,
+    material: &Material,
+    buf: &mut [u8],
+    depth: &mut [u16],
+    clock: &mut impl Clock,
+) -> Outcome {
     match (case.format, case.tier) {
         #[cfg(feature = "rgb565")]
-        (Format::Rgb565, TierSel::Fast) => render::<Rgb565Be, Fast>(case, material, buf, clock),
+        (Format::Rgb565, TierSel::Fast) => {
+            render::<Rgb565Be, Fast>(case, material, buf, depth, clock)
+        }
         #[cfg(feature = "rgb565")]
-        (Format::Rgb565, TierSel::Exact) => render::<Rgb565Be, Exact>(case, material, buf, clock),
+        (Format::Rgb565, TierSel::Exact) => {
+            render::<Rgb565Be, Exact>(case, material, buf, depth, clock)
+        }
         #[cfg(feature = "rgb565")]
         (Format::Rgb565, TierSel::F32) => float::render::<Rgb565Be>(case, material, buf, clock),
         #[cfg(feature = "rgb888")]
-        (Format::Rgb888, TierSel::Fast) => render::<Rgb888, Fast>(case, material, buf, clock),
+        (Format::Rgb888, TierSel::Fast) => {
+            render::<Rgb888, Fast>(case, material, buf, depth, clock)
+        }
         #[cfg(feature = "rgb888")]
-        (Format::Rgb888, TierSel::Exact) => render::<Rgb888, Exact>(case, material, buf, clock),
+        (Format::Rgb888, TierSel::Exact) => {
+            render::<Rgb888, Exact>(case, material, buf, depth, clock)
+        }
         #[cfg(feature = "rgb888")]
         (Format::Rgb888, TierSel::F32) => float::render::<Rgb888>(case, material, buf, clock),
         #[cfg(feature = "gray8")]
-        (Format::Gray8, TierSel::Fast) => render::<Gray8, Fast>(case, material, buf, clock),
+        (Format::Gray8, TierSel::Fast) => render::<Gray8, Fast>(case, material, buf, depth, clock),
         #[cfg(feature = "gray8")]
-        (Format::Gray8, TierSel::Exact) => render::<Gray8, Exact>(case, material, buf, clock),
+        (Format::Gray8, TierSel::Exact) => {
+            render::<Gray8, Exact>(case, material, buf, depth, clock)
+        }
         #[cfg(feature = "gray8")]
         (Format::Gray8, TierSel::F32) => float::render::<Gray8>(case, material, buf, clock),
         #[allow(unreachable_patterns)]
@@ -286,10 +331,14 @@ pub fn run(case: &Case, material: &Material, buf: &mut [u8], clock: &mut impl Cl
     }
 }
 
+/// The one place that calls the core's drawing API (`Frame::new`, `DepthBuffer`,
+/// `Canvas::new`, `Canvas::draw`) for every timed case; the `f32` bench's span recording
+/// (`float.rs`) and `time_frame_setup` are the others.
 fn render<F: PixelFormat, Ti: Tier>(
     case: &Case,
     material: &Material,
     buf: &mut [u8],
+    depth: &mut [u16],
     clock: &mut impl Clock,
 ) -> Outcome {
     let def = case.scene.def();
@@ -307,6 +356,12 @@ fn render<F: PixelFormat, Ti: Tier>(
     // for a whole frame).
     let band = ((buf.len() / (w as usize * F::BYTES)) as u16).min(h);
     assert!(band > 0, "framebuffer too small");
+    // A depth buffer is the whole frame's: such a scene is drawn in one band.
+    let with_depth = def.depth;
+    assert!(
+        !with_depth || band == h,
+        "framebuffer too small for a depth-buffered scene"
+    );
     let mut hash = Fnv::new();
     let mut out = Outcome::default();
     let mut draw = |y0: u16, rows: u16, buf: &mut [u8], hash: Option<&mut Fnv>| -> (u64, Stats) {
@@ -318,9 +373,25 @@ fn render<F: PixelFormat, Ti: Tier>(
             rows,
             size: (w, h),
         };
+        // Without feature `frame240` no scene has a depth buffer: a constant `None` leaves the
+        // images of the small cases as they were (the optimiser drops the depth paths).
+        #[cfg(feature = "frame240")]
+        let mut zbuf = if with_depth {
+            Some(DepthBuffer::new(&mut *depth, w, h).expect("depth buffer too small"))
+        } else {
+            None
+        };
+        #[cfg(not(feature = "frame240"))]
+        let mut zbuf: Option<DepthBuffer<'_>> = {
+            let _ = &depth;
+            None
+        };
         let t0 = clock.now();
         let frame = Frame::new(&settings).expect("frame set-up");
-        let mut canvas = Canvas::new(target, codes_for::<F>(), None).expect("canvas");
+        if let Some(z) = zbuf.as_mut() {
+            z.clear();
+        }
+        let mut canvas = Canvas::new(target, codes_for::<F>(), zbuf).expect("canvas");
         for _ in 0..case.repeats {
             canvas
                 .draw::<Ti>(&frame, &object, case.model.shading())

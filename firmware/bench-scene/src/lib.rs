@@ -2,23 +2,30 @@
 //! (`qemu-bench`) and the host checker (`host-check`), so that both run the very same code
 //! and their picture checksums can be compared bit for bit.
 //!
-//! 1. **Meshes** ([`mesh`]): a 16 x 8 lat-long sphere, Phong's 12-sided cone and a
-//!    two-triangle "patch", built by `const fn` integer code from [`phong::rom::sine`] into
-//!    `static`s (so they sit in flash and cost no RAM on a 16 KB Cortex-M0).
+//! 1. **Meshes** ([`mesh`]): a 16 x 8 lat-long sphere, Phong's 12-sided cone, a
+//!    two-triangle "patch" and (feature `frame240`) a 48 x 24 torus, built by `const fn`
+//!    integer code from [`phong::rom::sine`] into `static`s (so they sit in flash and cost
+//!    no RAM on a 16 KB Cortex-M0).
 //! 2. **Scenes** ([`scene`]): camera, light, material and frame size of each benchmark.
 //! 3. **Cases** ([`case`]): one render of one scene with one shading model, tier and pixel
 //!    format, timed by a caller-supplied [`Clock`] around `Frame::new` + `Canvas::new` +
-//!    `draw`, then checksummed (FNV-1a of the framebuffer bytes).
+//!    `draw` (and the depth buffer's clear in the 240 x 240 frames), then checksummed
+//!    (FNV-1a of the framebuffer bytes).
 //! 4. **The f32 competitor** ([`float`]): the same Phong formula in `f32` over the very spans
 //!    the core drew, for the fixed-point/float ratio.
 
 #![no_std]
+
+#[cfg(test)]
+extern crate std;
 
 pub mod case;
 pub mod float;
 pub mod mesh;
 pub mod scene;
 
+#[cfg(feature = "frame240")]
+pub use case::frame240_cases;
 pub use case::{cases, run, Case, Clock, Format, Model, NoClock, Outcome, TierSel};
 
 /// Bytes of the one framebuffer every case renders into: the 96 x 6 span-benchmark patch
@@ -26,6 +33,11 @@ pub use case::{cases, run, Case, Clock, Format, Model, NoClock, Outcome, TierSel
 /// or 1 bytes). Small because the micro:bit has 16 KB of RAM and the core's draw call takes
 /// up to 14 KB of stack.
 pub const FRAME_BYTES: usize = 96 * 6 * FRAME_PIXEL_BYTES;
+
+/// Bytes of the framebuffer of the 240 x 240 full-frame scenes (Rgb565, whole).
+pub const FULL_FRAME_BYTES: usize = 240 * 240 * 2;
+/// Values of their 16-bit depth buffer.
+pub const FULL_DEPTH_LEN: usize = 240 * 240;
 
 const FRAME_PIXEL_BYTES: usize = if cfg!(feature = "rgb888") {
     3

@@ -227,10 +227,88 @@ pub const fn patch(stretch: i32) -> MeshData<4, 2> {
     }
 }
 
+/// Segments around the torus's axis (+y).
+pub const TORUS_SEGS: usize = 48;
+/// Segments around its tube.
+pub const TORUS_RINGS: usize = 24;
+/// One vertex per (segment, ring).
+pub const TORUS_VERTS: usize = TORUS_SEGS * TORUS_RINGS;
+/// Two triangles per quad.
+pub const TORUS_TRIS: usize = 2 * TORUS_SEGS * TORUS_RINGS;
+/// The torus's major radius (centre of the tube from the axis), Q2.30: 1.
+pub const TORUS_MAJOR: i32 = 1 << 30;
+/// Its minor radius (the tube's), Q2.30: 0.4, rounded.
+pub const TORUS_MINOR: i32 = 429_496_730;
+
+/// Index of the torus's vertex on tube ring `i`, axis segment `j` (both wrapping).
+const fn torus_index(i: usize, j: usize) -> u16 {
+    ((i % TORUS_RINGS) * TORUS_SEGS + j % TORUS_SEGS) as u16
+}
+
+/// The torus, `TORUS_SEGS` x `TORUS_RINGS`, around +y: major radius 1, minor 0.4. Vertex
+/// `(i, j)` sits at tube angle `phi = i / 24` turn and axis angle `theta = j / 48` turn:
+/// normal `(cos phi cos theta, sin phi, cos phi sin theta)` (exact, not averaged), position
+/// `R (cos theta, 0, sin theta) + r * normal`.
+pub const fn torus() -> MeshData<TORUS_VERTS, TORUS_TRIS> {
+    let (s, r) = (TORUS_SEGS, TORUS_RINGS);
+    let mut positions = [[ObjCoord::ZERO; 3]; TORUS_VERTS];
+    let mut normals = [[Unit::ZERO; 3]; TORUS_VERTS];
+    let mut i = 0;
+    while i < r {
+        let phi = (((i as u64) << 32) / r as u64) as u32;
+        let (sp, cp) = (s30(phi), c30(phi));
+        // Distance from the axis, below 1.4: fits Q2.30.
+        let rho = TORUS_MAJOR + mul30(TORUS_MINOR, cp);
+        let y = mul30(TORUS_MINOR, sp);
+        let mut j = 0;
+        while j < s {
+            let theta = (((j as u64) << 32) / s as u64) as u32;
+            let (st, ct) = (s30(theta), c30(theta));
+            let v = torus_index(i, j) as usize;
+            positions[v] = [coord30(mul30(rho, ct)), coord30(y), coord30(mul30(rho, st))];
+            normals[v] = [unit(mul30(cp, ct)), unit(sp), unit(mul30(cp, st))];
+            j += 1;
+        }
+        i += 1;
+    }
+    let mut triangles = [[0u16; 3]; TORUS_TRIS];
+    let mut t = 0;
+    let mut i = 0;
+    while i < r {
+        let mut j = 0;
+        while j < s {
+            // Seen from outside, ring i + 1 lies above ring i on the outer equator and
+            // segment j + 1 to its left (as the sphere's, with the ring order reversed).
+            triangles[t] = [
+                torus_index(i, j),
+                torus_index(i + 1, j + 1),
+                torus_index(i, j + 1),
+            ];
+            triangles[t + 1] = [
+                torus_index(i, j),
+                torus_index(i + 1, j),
+                torus_index(i + 1, j + 1),
+            ];
+            t += 2;
+            j += 1;
+        }
+        i += 1;
+    }
+    assert!(t == TORUS_TRIS);
+    MeshData {
+        positions,
+        normals,
+        triangles,
+    }
+}
+
 /// The sphere.
 pub static SPHERE: MeshData<SPHERE_VERTS, SPHERE_TRIS> = sphere();
 /// Phong's cone.
 pub static CONE: MeshData<CONE_VERTS, CONE_TRIS> = cone();
+/// The torus (41 KB of flash: built only into the images that draw it).
+#[cfg(feature = "frame240")]
+pub static TORUS: MeshData<TORUS_VERTS, TORUS_TRIS> = torus();
 /// The patch at stretch 1 (44 px wide).
 pub static PATCH_1: MeshData<4, 2> = patch(1);
 /// The patch at stretch 2 (88 px wide).
@@ -253,6 +331,59 @@ mod tests {
             let c = [0, 1, 2].map(|k| (p[0][k] + p[1][k] + p[2][k]) / 3 - centre[k]);
             let d: i128 = (0..3).map(|k| n[k] as i128 * c[k] as i128).sum();
             assert!(d > 0, "triangle {t} faces inward");
+        }
+    }
+
+    /// Every triangle's face normal agrees with its vertex normals.
+    fn agrees_with_normals<const V: usize, const T: usize>(m: &MeshData<V, T>) {
+        for (t, tri) in m.triangles.iter().enumerate() {
+            let p = tri.map(|i| m.positions[i as usize].map(|c| c.to_bits() as i64));
+            let e1 = [0, 1, 2].map(|k| p[1][k] - p[0][k]);
+            let e2 = [0, 1, 2].map(|k| p[2][k] - p[0][k]);
+            let n = [
+                e1[1] * e2[2] - e1[2] * e2[1],
+                e1[2] * e2[0] - e1[0] * e2[2],
+                e1[0] * e2[1] - e1[1] * e2[0],
+            ];
+            let s: [i64; 3] = [0, 1, 2].map(|k| {
+                tri.iter()
+                    .map(|&i| m.normals[i as usize][k].to_bits() as i64)
+                    .sum()
+            });
+            let d: i128 = (0..3).map(|k| n[k] as i128 * s[k] as i128).sum();
+            assert!(d > 0, "triangle {t} faces against its vertex normals");
+        }
+    }
+
+    #[test]
+    fn torus_is_closed_and_exact() {
+        let m = torus();
+        agrees_with_normals(&m);
+        agrees_with_normals(&SPHERE);
+        // Every edge is shared by exactly two triangles, once in each direction.
+        let mut edges = std::collections::HashMap::new();
+        for tri in m.triangles.iter() {
+            for k in 0..3 {
+                *edges.entry((tri[k], tri[(k + 1) % 3])).or_insert(0) += 1;
+            }
+        }
+        for (&(a, b), &c) in edges.iter() {
+            assert_eq!(c, 1, "edge {a}-{b}");
+            assert_eq!(edges.get(&(b, a)), Some(&1), "edge {b}-{a} missing");
+        }
+        // Positions on the tube: distance from the tube's centre circle is r, and the
+        // normals are unit.
+        let one = 1.0 / (1u64 << FRAC) as f64;
+        for (p, n) in m.positions.iter().zip(m.normals.iter()) {
+            let [x, y, z] = p.map(|c| c.to_bits() as f64 * one);
+            let rho = (x * x + z * z).sqrt();
+            let d = ((rho - 1.0).powi(2) + y * y).sqrt();
+            assert!((d - 0.4).abs() < 1e-6, "{d}");
+            let n2: f64 = n
+                .iter()
+                .map(|c| (c.to_bits() as f64 / (1u64 << 30) as f64).powi(2))
+                .sum();
+            assert!((n2 - 1.0).abs() < 1e-8, "{n2}");
         }
     }
 

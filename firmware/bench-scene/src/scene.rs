@@ -1,6 +1,9 @@
-//! The benchmark scenes: one object, one light, orthographic camera, no depth buffer (a
-//! single convex object needs none).
+//! The benchmark scenes: one object, one light, orthographic camera; no depth buffer (a
+//! single convex object needs none) except in the 240 x 240 full frames (feature
+//! `frame240`), which draw with the core's 16-bit `DepthBuffer` as an application would.
 
+#[cfg(feature = "frame240")]
+use crate::mesh::TORUS;
 use crate::mesh::{CONE, PATCH_1, PATCH_2, SPHERE};
 use phong::{
     Angle, Camera, Compensation, Coord, FrameSettings, Gamma, Light, Material, Mesh, Projection,
@@ -27,6 +30,12 @@ pub enum Scene {
     Offscreen,
     /// The sphere at 1/8 scale (radius 2.7 px): triangle set-up with hardly any pixel.
     Tiny,
+    /// The sphere in a 240 x 240 frame (radius 105 px), depth buffer on.
+    #[cfg(feature = "frame240")]
+    Sphere240,
+    /// The 48 x 24 torus filling a 240 x 240 frame, `n` 24, depth buffer on.
+    #[cfg(feature = "frame240")]
+    Torus240,
 }
 
 /// A scene's frame and object.
@@ -41,6 +50,10 @@ pub struct SceneDef {
     pub mesh: Mesh<'static>,
     /// Object to world.
     pub transform: Transform,
+    /// Near and far distance from the eye (the depth buffer's range).
+    pub depth_range: [Coord; 2],
+    /// Draw with a depth buffer of the frame's size, cleared before the frame.
+    pub depth: bool,
 }
 
 const fn deg(d: i32) -> Angle {
@@ -51,6 +64,18 @@ const SPHERE_VIEW: Coord = Coord::lit("2.25");
 const CONE_VIEW: Coord = Coord::lit("2.5");
 const OFFSCREEN_X: Coord = Coord::lit("10");
 const TINY_SCALE: Coord = Coord::lit("0.125");
+/// Near and far of the 48 x 48 and patch scenes (the unit sphere touches both).
+const DEPTH: [Coord; 2] = [Coord::lit("4"), Coord::lit("6")];
+/// 240 / 105: the unit sphere's radius is 105 px in a 240-line frame.
+#[cfg(feature = "frame240")]
+const VIEW_240: Coord = Coord::lit("2.2857");
+/// Near and far of the 240 x 240 scenes: room around the unit sphere.
+#[cfg(feature = "frame240")]
+const DEPTH_240: [Coord; 2] = [Coord::lit("3.5"), Coord::lit("6.5")];
+/// The torus (extent +-1.355 x +-1.266 x +-0.981 after its rotation) at this scale spans
+/// 236 x 220 of the 240 x 240 frame.
+#[cfg(feature = "frame240")]
+const TORUS_SCALE: Coord = Coord::lit("0.83");
 
 const SPHERE_TRANSFORM: Transform = Transform {
     scale: [Coord::ONE; 3],
@@ -67,6 +92,8 @@ impl Scene {
             view_height: SPHERE_VIEW,
             mesh: SPHERE.mesh(),
             transform,
+            depth_range: DEPTH,
+            depth: false,
         };
         match self {
             Scene::Sphere => sphere(SPHERE_TRANSFORM),
@@ -88,6 +115,8 @@ impl Scene {
                     rotate: [deg(-25), deg(15), Angle::ZERO],
                     translate: [Coord::ZERO; 3],
                 },
+                depth_range: DEPTH,
+                depth: false,
             },
             Scene::Patch { stretch, lines } => SceneDef {
                 width: 96,
@@ -99,7 +128,42 @@ impl Scene {
                     PATCH_2.mesh()
                 },
                 transform: Transform::IDENTITY,
+                depth_range: DEPTH,
+                depth: false,
             },
+            #[cfg(feature = "frame240")]
+            Scene::Sphere240 => SceneDef {
+                width: 240,
+                height: 240,
+                view_height: VIEW_240,
+                mesh: SPHERE.mesh(),
+                transform: SPHERE_TRANSFORM,
+                depth_range: DEPTH_240,
+                depth: true,
+            },
+            #[cfg(feature = "frame240")]
+            Scene::Torus240 => SceneDef {
+                width: 240,
+                height: 240,
+                view_height: VIEW_240,
+                mesh: TORUS.mesh(),
+                transform: Transform {
+                    scale: [TORUS_SCALE; 3],
+                    rotate: [deg(60), deg(20), Angle::ZERO],
+                    translate: [Coord::ZERO; 3],
+                },
+                depth_range: DEPTH_240,
+                depth: true,
+            },
+        }
+    }
+
+    /// The material's exponent `n` in this scene.
+    pub fn exponent(self) -> u16 {
+        match self {
+            #[cfg(feature = "frame240")]
+            Scene::Torus240 => 24,
+            _ => 8,
         }
     }
 
@@ -110,6 +174,10 @@ impl Scene {
             Scene::Cone => "cone",
             Scene::Offscreen => "offscreen",
             Scene::Tiny => "tiny",
+            #[cfg(feature = "frame240")]
+            Scene::Sphere240 => "sphere240",
+            #[cfg(feature = "frame240")]
+            Scene::Torus240 => "torus240",
             Scene::Patch {
                 stretch: 1,
                 lines: 6,
@@ -146,6 +214,11 @@ pub fn material() -> Material {
     material_n(8)
 }
 
+/// The material of `scene` (its exponent from [`Scene::exponent`]).
+pub fn material_for(scene: Scene) -> Material {
+    material_n(scene.exponent())
+}
+
 /// The same material with exponent `n`.
 pub fn material_n(n: u16) -> Material {
     Material::new(COLOR, SPECULAR, n, Reflectance::Constant)
@@ -159,7 +232,6 @@ pub const SPECULAR: Ratio = Ratio::lit("0.5");
 /// The camera: on +z, 5 units out, looking at the origin.
 pub fn settings<'a>(def: &SceneDef, lights: &'a [Light]) -> FrameSettings<'a> {
     const EYE_Z: Coord = Coord::lit("5");
-    const DEPTH: [Coord; 2] = [Coord::lit("4"), Coord::lit("6")];
     FrameSettings {
         width: def.width,
         height: def.height,
@@ -173,7 +245,7 @@ pub fn settings<'a>(def: &SceneDef, lights: &'a [Light]) -> FrameSettings<'a> {
         },
         lights,
         ambient: AMBIENT,
-        depth_range: DEPTH,
+        depth_range: def.depth_range,
     }
 }
 

@@ -1,16 +1,19 @@
 //! The host side of the Cortex-M benchmark.
 //!
 //! - `host-check expect`: renders every benchmark case on the host and prints its checksum.
+//! - `host-check picture SCENE MODEL TIER FORMAT OUT.ppm`: one case's picture, as a PPM.
 //! - `host-check report m0=LOG[,LOG..] m4f=LOG[,LOG..]`: reads the QEMU logs, renders every
 //!   case they name on the host with the same code (`bench-scene`) and fails on any
 //!   checksum or counter mismatch, on a failed calibration or on a missing case; then turns
 //!   SysTick ticks into instructions and prints the table and the `BENCH` lines.
 //!
-//! Instructions per tick are `1e9 / f_cpu` (QEMU `-icount shift=0`: 1 ns per instruction).
+//! Instructions per tick are `1e9 / f_cpu` (QEMU `-icount shift=0`: 1 ns per instruction),
+//! with the clock of each log's own machine: a target's logs may come from two (the M0 code
+//! runs its small cases on the micro:bit and its 240 x 240 frames on the MPS2-AN385).
 
 use bench_scene::case::{Format, Model, TierSel, FORMATS, MODELS, PATCHES, TIERS};
-use bench_scene::scene::{material, Scene};
-use bench_scene::{cases, run, Case, NoClock, Outcome, FRAME_BYTES};
+use bench_scene::scene::{material_for, Scene};
+use bench_scene::{cases, frame240_cases, run, Case, NoClock, Outcome, FRAME_BYTES};
 use phong::{Gray8, PixelFormat, Rgb565Be, Rgb888};
 use std::collections::{BTreeMap, HashMap};
 use std::fmt::Write as _;
@@ -24,6 +27,8 @@ fn scene_from(name: &str) -> Option<Scene> {
         "cone" => Scene::Cone,
         "offscreen" => Scene::Offscreen,
         "tiny" => Scene::Tiny,
+        "sphere240" => Scene::Sphere240,
+        "torus240" => Scene::Torus240,
         "patch-w1-h6" => Scene::Patch {
             stretch: 1,
             lines: 6,
@@ -71,6 +76,10 @@ fn fields(line: &str) -> HashMap<&str, &str> {
 struct Measured {
     case: Case,
     out: Outcome,
+    /// Instructions per tick of the machine that ran it.
+    ipt: f64,
+    /// Index of its log in [`TargetLog::machines`].
+    log: usize,
 }
 
 fn parse_case(line: &str) -> Result<Measured, String> {
@@ -104,17 +113,37 @@ fn parse_case(line: &str) -> Result<Measured, String> {
     out.stats.culled_offscreen = num("off")? as u32;
     out.checksum =
         u32::from_str_radix(get("sum")?, 16).map_err(|e| format!("sum: {e} in: {line}"))?;
-    Ok(Measured { case, out })
+    Ok(Measured {
+        case,
+        out,
+        ipt: 0.0,
+        log: 0,
+    })
 }
 
 /// A target's parsed logs.
 #[derive(Default)]
 struct TargetLog {
-    hz: u64,
-    machine: String,
+    /// Machine and clock (Hz) of each log, in order.
+    machines: Vec<(String, u64)>,
     cases: Vec<Measured>,
-    setup: BTreeMap<String, (u64, u64)>,
+    /// Calls and instructions of each set-up timing.
+    setup: BTreeMap<String, (u64, f64)>,
     mem: Vec<String>,
+}
+
+impl TargetLog {
+    /// The distinct machines, with their clocks, for the header.
+    fn machine_list(&self) -> String {
+        let mut seen: Vec<String> = Vec::new();
+        for (m, hz) in &self.machines {
+            let s = format!("{m} ({} MHz)", hz / 1_000_000);
+            if !seen.contains(&s) {
+                seen.push(s);
+            }
+        }
+        seen.join(" + ")
+    }
 }
 
 fn read_logs(target: &str, paths: &[&str], errors: &mut Vec<String>) -> TargetLog {
@@ -128,25 +157,35 @@ fn read_logs(target: &str, paths: &[&str], errors: &mut Vec<String>) -> TargetLo
             }
         };
         let (mut cal_ok, mut done) = (false, false);
+        let index = log.machines.len();
+        let mut hz: u64 = 0;
         for line in text.lines() {
             let f = fields(line);
+            let ipt = 1e9 / hz.max(1) as f64;
             match line.split_whitespace().next() {
                 Some("INFO") => {
                     if f.get("target") != Some(&target) {
                         errors.push(format!("{path}: not a {target} log: {line}"));
                     }
-                    log.hz = f.get("hz").and_then(|h| h.parse().ok()).unwrap_or(0);
-                    log.machine = f.get("machine").unwrap_or(&"?").to_string();
+                    hz = f.get("hz").and_then(|h| h.parse().ok()).unwrap_or(0);
+                    log.machines
+                        .push((f.get("machine").unwrap_or(&"?").to_string(), hz));
                 }
                 Some("CAL") => cal_ok = f.get("ok") == Some(&"1"),
                 Some("SETUP") => {
                     let n = f.get("n").and_then(|v| v.parse().ok()).unwrap_or(1);
-                    let t = f.get("ticks").and_then(|v| v.parse().ok()).unwrap_or(0);
-                    log.setup
-                        .insert(f.get("what").unwrap_or(&"?").to_string(), (n, t));
+                    let t: u64 = f.get("ticks").and_then(|v| v.parse().ok()).unwrap_or(0);
+                    log.setup.insert(
+                        f.get("what").unwrap_or(&"?").to_string(),
+                        (n, t as f64 * ipt),
+                    );
                 }
                 Some("CASE") => match parse_case(line) {
-                    Ok(m) => log.cases.push(m),
+                    Ok(m) => log.cases.push(Measured {
+                        ipt,
+                        log: index,
+                        ..m
+                    }),
                     Err(e) => errors.push(format!("{path}: {e}")),
                 },
                 Some("MEM") => log.mem.push(line.to_string()),
@@ -160,9 +199,9 @@ fn read_logs(target: &str, paths: &[&str], errors: &mut Vec<String>) -> TargetLo
         if !done {
             errors.push(format!("{path}: the run did not finish (no DONE line)"));
         }
-    }
-    if log.hz == 0 {
-        errors.push(format!("{target}: no INFO line with the clock"));
+        if hz == 0 || log.machines.len() != index + 1 {
+            errors.push(format!("{path}: not one INFO line with the clock"));
+        }
     }
     log
 }
@@ -177,10 +216,22 @@ impl Host {
     fn get(&mut self, case: &Case) -> Outcome {
         let key = case.to_string();
         *self.done.entry(key).or_insert_with(|| {
-            let m = material();
-            let mut buf = vec![0u8; FRAME_BYTES];
-            run(case, &m, &mut buf, &mut NoClock)
+            let m = material_for(case.scene);
+            let (mut buf, mut depth) = buffers(case.scene, FRAME_BYTES);
+            run(case, &m, &mut buf, &mut depth, &mut NoClock)
         })
+    }
+}
+
+/// The framebuffer (`bytes`, or the whole picture when the scene has a depth buffer, as on
+/// the board) and the depth buffer (empty without one) to render `scene` with.
+fn buffers(scene: Scene, bytes: usize) -> (Vec<u8>, Vec<u16>) {
+    let def = scene.def();
+    let pixels = def.width as usize * def.height as usize;
+    if def.depth {
+        (vec![0u8; bytes.max(pixels * 2)], vec![0u16; pixels])
+    } else {
+        (vec![0u8; bytes], Vec::new())
     }
 }
 
@@ -205,7 +256,7 @@ fn check(target: &str, log: &TargetLog, host: &mut Host, errors: &mut Vec<String
             ));
         }
     }
-    for c in cases() {
+    for c in cases().chain(frame240_cases()) {
         if !log.cases.iter().any(|m| m.case == c) {
             errors.push(format!("{target}: case missing from the logs: {c}"));
         }
@@ -215,7 +266,6 @@ fn check(target: &str, log: &TargetLog, host: &mut Host, errors: &mut Vec<String
 
 struct Figures<'a> {
     log: &'a TargetLog,
-    ipt: f64,
 }
 
 impl Figures<'_> {
@@ -228,7 +278,7 @@ impl Figures<'_> {
         })
     }
     fn instr(&self, m: &Measured) -> f64 {
-        m.out.ticks as f64 * self.ipt
+        m.out.ticks as f64 * m.ipt
     }
     /// Whole frame: instructions / pixels.
     fn frame(&self, scene: Scene, model: Model, tier: TierSel, format: Format) -> Option<f64> {
@@ -298,13 +348,13 @@ fn compare_tiers(case: Case, other: TierSel) -> (u32, f64, f64) {
             .map(|b| F::unpack(F::load(b)))
             .collect()
     }
-    let m = material();
+    let m = material_for(case.scene);
     let render = |c: &Case| {
-        // Room for the whole picture, so `run` draws it in one band.
-        let mut buf = vec![0u8; 48 * 48 * 3];
-        run(c, &m, &mut buf, &mut NoClock);
         let def = c.scene.def();
         let n = def.width as usize * def.height as usize;
+        // Room for the whole picture, so `run` draws it in one band.
+        let (mut buf, mut depth) = buffers(c.scene, n * 3);
+        run(c, &m, &mut buf, &mut depth, &mut NoClock);
         match c.format {
             Format::Rgb565 => codes::<Rgb565Be>(&buf[..n * 2]),
             Format::Rgb888 => codes::<Rgb888>(&buf[..n * 3]),
@@ -358,15 +408,11 @@ fn report(args: &[String]) -> ExitCode {
         let refs: Vec<&str> = paths.iter().map(String::as_str).collect();
         let log = read_logs(target, &refs, &mut errors);
         let matched = check(target, &log, &mut host, &mut errors);
-        let fig = Figures {
-            log: &log,
-            ipt: 1e9 / log.hz.max(1) as f64,
-        };
+        let fig = Figures { log: &log };
         let _ = writeln!(
             text,
-            "\n== {target}: QEMU {} ({} MHz), -icount shift=0, release + LTO; INSTRUCTIONS (not cycles)",
-            log.machine,
-            log.hz / 1_000_000
+            "\n== {target}: QEMU {}, -icount shift=0, release + LTO; INSTRUCTIONS (not cycles)",
+            log.machine_list()
         );
         let _ = writeln!(
             text,
@@ -441,12 +487,8 @@ fn report(args: &[String]) -> ExitCode {
         }
         // Set-up: transform and cull per triangle; triangle set-up; per-frame and per-material.
         let _ = writeln!(text, "   set-up (rgb565 build; instructions):");
-        for (what, (n, t)) in &log.setup {
-            let _ = writeln!(
-                text,
-                "     {what:<30} {:>12.0} per call",
-                *t as f64 * fig.ipt / *n as f64
-            );
+        for (what, (n, instr)) in &log.setup {
+            let _ = writeln!(text, "     {what:<30} {:>12.0} per call", instr / *n as f64);
         }
         for tier in TIERS {
             let off = fig.find(Scene::Offscreen, Model::Phong, tier, FORMATS[0]);
@@ -483,6 +525,7 @@ fn report(args: &[String]) -> ExitCode {
                 }
             }
         }
+        full_frames(target, &fig, &mut text, &mut bench);
         for m in &log.mem {
             let _ = writeln!(text, "   {m}");
         }
@@ -529,6 +572,23 @@ fn report(args: &[String]) -> ExitCode {
             );
         }
     }
+    for scene in [Scene::Sphere240, Scene::Torus240] {
+        let case = Case {
+            scene,
+            model: Model::Phong,
+            tier: TierSel::Exact,
+            format: Format::Rgb565,
+            repeats: 1,
+        };
+        let (worst, mean, pct) = compare_tiers(case, TierSel::Fast);
+        let _ = writeln!(
+            text,
+            "   {:<13} {:<7} {:<5} vs exact: max {worst}, mean {mean:.4}, {pct:.2} %",
+            scene.name(),
+            Format::Rgb565.name(),
+            TierSel::Fast.name()
+        );
+    }
     print!("{text}");
     println!();
     print!("{bench}");
@@ -544,9 +604,102 @@ fn report(args: &[String]) -> ExitCode {
     }
 }
 
+/// The 240 x 240 full frames with a depth buffer: table rows and `scope=scene` BENCH lines,
+/// whole-frame instructions (`Frame::new` + depth clear + `Canvas::new` + `draw`).
+fn full_frames(target: &str, fig: &Figures, text: &mut String, bench: &mut String) {
+    let _ = writeln!(
+        text,
+        "   240 x 240 full frames, depth buffer on (Frame::new + depth clear + Canvas::new + draw):"
+    );
+    let _ = writeln!(
+        text,
+        "   {:<10} {:<8} {:<6} {:<11} {:>13} {:>7} {:>9} {:>6} {:>6}",
+        "scene", "model", "tier", "machine", "instr/frame", "pixels", "instr/px", "drawn", "spans"
+    );
+    for c in frame240_cases() {
+        let Some(m) = fig.log.cases.iter().find(|m| m.case == c) else {
+            continue;
+        };
+        let instr = fig.instr(m).round() as u64;
+        let s = &m.out.stats;
+        let machine = fig
+            .log
+            .machines
+            .get(m.log)
+            .map_or("?", |(name, _)| name.as_str());
+        let _ = writeln!(
+            text,
+            "   {:<10} {:<8} {:<6} {:<11} {:>13} {:>7} {:>9.2} {:>6} {:>6}",
+            c.scene.name(),
+            c.model.name(),
+            c.tier.name(),
+            machine,
+            instr,
+            s.pixels,
+            instr as f64 / s.pixels.max(1) as f64,
+            s.drawn,
+            s.spans
+        );
+        let _ = writeln!(
+            bench,
+            "BENCH target={target} model={} tier={} format={} scope=scene scene={} depth={} instr_per_frame={instr} pixels={}",
+            c.model.name(),
+            c.tier.name(),
+            c.format.name(),
+            c.scene.name(),
+            if c.scene.def().depth { "on" } else { "off" },
+            s.pixels
+        );
+    }
+}
+
+/// `host-check picture SCENE MODEL TIER FORMAT OUT.ppm`: one case's picture (host render,
+/// the boards' are bit-identical), whole, as a binary PPM.
+fn picture(args: &[String]) -> Result<(), String> {
+    fn rgb<F: PixelFormat>(bytes: &[u8]) -> Vec<u8> {
+        bytes
+            .chunks_exact(F::BYTES)
+            .flat_map(|b| {
+                let c = F::unpack(F::load(b));
+                (0..3).map(move |k| (c[k] as u32 * 255 / F::MAX_CODES[k].max(1) as u32) as u8)
+            })
+            .collect()
+    }
+    let [scene, model, tier, format, out] = args else {
+        return Err("usage: host-check picture SCENE MODEL TIER FORMAT OUT.ppm".into());
+    };
+    let case = Case {
+        scene: scene_from(scene).ok_or_else(|| format!("unknown scene {scene}"))?,
+        model: model_from(model).ok_or_else(|| format!("unknown model {model}"))?,
+        tier: tier_from(tier).ok_or_else(|| format!("unknown tier {tier}"))?,
+        format: format_from(format).ok_or_else(|| format!("unknown format {format}"))?,
+        repeats: 1,
+    };
+    let def = case.scene.def();
+    let (w, h) = (def.width as usize, def.height as usize);
+    let (mut buf, mut depth) = buffers(case.scene, w * h * 3);
+    let o = run(
+        &case,
+        &material_for(case.scene),
+        &mut buf,
+        &mut depth,
+        &mut NoClock,
+    );
+    let pixels = match case.format {
+        Format::Rgb565 => rgb::<Rgb565Be>(&buf[..w * h * 2]),
+        Format::Rgb888 => rgb::<Rgb888>(&buf[..w * h * 3]),
+        Format::Gray8 => rgb::<Gray8>(&buf[..w * h]),
+    };
+    let mut file = format!("P6\n{w} {h}\n255\n").into_bytes();
+    file.extend_from_slice(&pixels);
+    std::fs::write(out, file).map_err(|e| format!("{out}: {e}"))?;
+    println!("CASE {case} {o}");
+    Ok(())
+}
+
 fn expect() -> ExitCode {
     let mut host = Host::default();
-    for c in cases() {
+    for c in cases().chain(frame240_cases()) {
         println!("CASE {c} {}", host.get(&c));
     }
     let _ = PATCHES;
@@ -558,6 +711,13 @@ fn main() -> ExitCode {
     match args.first().map(String::as_str) {
         Some("expect") => expect(),
         Some("report") => report(&args[1..]),
+        Some("picture") => match picture(&args[1..]) {
+            Ok(()) => ExitCode::SUCCESS,
+            Err(e) => {
+                eprintln!("host-check picture: {e}");
+                ExitCode::FAILURE
+            }
+        },
         Some("profile") => match profile::profile(&args[1..]) {
             Ok(()) => ExitCode::SUCCESS,
             Err(e) => {
@@ -566,7 +726,7 @@ fn main() -> ExitCode {
             }
         },
         _ => {
-            eprintln!("usage: host-check expect | report m0=LOG[,LOG..] m4f=LOG[,LOG..] | profile TRACE STDOUT NM");
+            eprintln!("usage: host-check expect | report m0=LOG[,LOG..] m4f=LOG[,LOG..] | picture SCENE MODEL TIER FORMAT OUT.ppm | profile TRACE STDOUT NM");
             ExitCode::from(2)
         }
     }

@@ -3,16 +3,22 @@
 //!
 //! Under `-icount shift=0` QEMU's clock advances 1 ns per instruction, so SysTick (clocked
 //! by the core, reload 0xFF_FFFF) counts instructions: 62.5 per tick on `microbit`
-//! (16 MHz), 40 on `mps2-an386` (25 MHz). The run starts by calibrating that with a
-//! `subs/bne` loop of known length and stops with exit status 1 if it is off (QEMU without
-//! `-icount` runs the timer on host time). `host-check report` turns the log into
+//! (16 MHz), 40 on `mps2-an385` and `mps2-an386` (25 MHz). The run starts by calibrating
+//! that with a `subs/bne` loop of known length and stops with exit status 1 if it is off
+//! (QEMU without `-icount` runs the timer on host time). `host-check report` turns the log into
 //! instructions per pixel and checks every checksum against the host's render.
+//!
+//! With feature `frame240` the image runs only the 240 x 240 full frames with a depth buffer
+//! (`bench_scene::frame240_cases`), with a 115 200-byte framebuffer and a 115 200-byte depth
+//! buffer; its thumbv6m build links for `mps2-an385` (a Cortex-M3 running the unchanged
+//! ARMv6-M code, 4 MB of RAM) instead of the micro:bit.
 
 #![no_std]
 #![no_main]
 
+#[cfg(not(feature = "frame240"))]
 use bench_scene::case::{time_frame_setup, time_material};
-use bench_scene::{cases, run, Clock, FRAME_BYTES};
+use bench_scene::{run, Case, Clock};
 use core::sync::atomic::{AtomicU32, Ordering};
 use cortex_m::peripheral::{syst::SystClkSource, SCB, SYST};
 use cortex_m_rt::{entry, exception};
@@ -25,11 +31,18 @@ mod machine {
     pub const MACHINE: &str = "mps2-an386";
     pub const HZ: u32 = 25_000_000;
 }
-#[cfg(not(target_abi = "eabihf"))]
+#[cfg(all(not(target_abi = "eabihf"), not(feature = "frame240")))]
 mod machine {
     pub const TARGET: &str = "m0";
     pub const MACHINE: &str = "microbit";
     pub const HZ: u32 = 16_000_000;
+}
+/// The same Cortex-M0 (thumbv6m) code on a Cortex-M3 board with 4 MB of RAM.
+#[cfg(all(not(target_abi = "eabihf"), feature = "frame240"))]
+mod machine {
+    pub const TARGET: &str = "m0";
+    pub const MACHINE: &str = "mps2-an385";
+    pub const HZ: u32 = 25_000_000;
 }
 use machine::{HZ, MACHINE, TARGET};
 
@@ -84,7 +97,8 @@ fn spin(n: u32) {
     }
 }
 
-/// Milli-instructions per tick: 1e12 / f_cpu (62 500 on the micro:bit, 40 000 on the AN386).
+/// Milli-instructions per tick: 1e12 / f_cpu (62 500 on the micro:bit, 40 000 on the AN385
+/// and AN386).
 const MILLI_INSTR_PER_TICK: u64 = 1_000_000_000_000 / HZ as u64;
 
 /// Checks that `2K - K` iterations of the `subs/bne` loop read back as `2K` instructions, to
@@ -191,7 +205,7 @@ impl core::fmt::Write for KeyBuf {
     }
 }
 
-fn selected(case: &bench_scene::Case, only: &str) -> bool {
+fn selected(case: &Case, only: &str) -> bool {
     use core::fmt::Write;
     let mut key = KeyBuf {
         buf: [0; 128],
@@ -202,8 +216,25 @@ fn selected(case: &bench_scene::Case, only: &str) -> bool {
     only.split_whitespace().all(|t| key.contains(t))
 }
 
+/// Bytes of the framebuffer, values of the depth buffer, and the cases of this image.
+#[cfg(not(feature = "frame240"))]
+mod image {
+    pub use bench_scene::cases as image_cases;
+    pub const FRAME_BYTES: usize = bench_scene::FRAME_BYTES;
+    pub const DEPTH_LEN: usize = 0;
+}
+#[cfg(feature = "frame240")]
+mod image {
+    pub use bench_scene::frame240_cases as image_cases;
+    pub const FRAME_BYTES: usize = bench_scene::FULL_FRAME_BYTES;
+    pub const DEPTH_LEN: usize = bench_scene::FULL_DEPTH_LEN;
+}
+use image::{image_cases, DEPTH_LEN, FRAME_BYTES};
+
 /// The one framebuffer (in .bss).
 static mut FRAME: [u8; FRAME_BYTES] = [0; FRAME_BYTES];
+/// The one depth buffer (in .bss; empty but in the `frame240` image).
+static mut DEPTH: [u16; DEPTH_LEN] = [0; DEPTH_LEN];
 
 #[entry]
 fn main() -> ! {
@@ -240,8 +271,11 @@ fn main() -> ! {
         debug::exit(debug::EXIT_FAILURE);
     }
 
-    const N: u32 = 8;
+    // Set-up timings: in the images of the small cases only (the frame240 image runs on
+    // another machine, whose clock the host would have to tell apart).
+    #[cfg(not(feature = "frame240"))]
     if ONLY.is_none() {
+        const N: u32 = 8;
         hprintln!(
             "SETUP what=material n={} ticks={}",
             N,
@@ -254,19 +288,30 @@ fn main() -> ! {
         );
     }
 
-    let material = bench_scene::scene::material();
+    // One material. The frame240 image rebuilds it (untimed) when a scene wants another
+    // exponent; in the others every scene has `n` 8 and it stays the one built here, as
+    // before the frame240 cases came (their images' code unchanged).
+    #[cfg_attr(not(feature = "frame240"), allow(unused_mut))]
+    let mut material = bench_scene::scene::material();
     let frame_ptr = &raw mut FRAME;
     // SAFETY: the only reference to FRAME, taken once.
     let buf: &mut [u8] = unsafe { &mut *frame_ptr };
-    for mut case in cases() {
+    let depth_ptr = &raw mut DEPTH;
+    // SAFETY: the only reference to DEPTH, taken once.
+    let depth: &mut [u16] = unsafe { &mut *depth_ptr };
+    for mut case in image_cases() {
         if let Some(only) = ONLY {
             if !selected(&case, only) {
                 continue;
             }
             case.repeats = 1;
         }
+        #[cfg(feature = "frame240")]
+        if material.exponent != case.scene.exponent() {
+            material = bench_scene::scene::material_for(case.scene);
+        }
         bench_mark();
-        let out = run(&case, &material, buf, &mut clock);
+        let out = run(&case, &material, buf, depth, &mut clock);
         bench_mark_end();
         hprintln!("CASE {} {}", case, out);
     }
@@ -275,10 +320,11 @@ fn main() -> ! {
     let bss = addr(&raw const __ebss) - addr(&raw const __sbss);
     let (peak, free) = stack_peak();
     hprintln!(
-        "MEM data={} bss={} frame={} stack_peak={} stack_free={}",
+        "MEM data={} bss={} frame={} depth={} stack_peak={} stack_free={}",
         data,
         bss,
         FRAME_BYTES,
+        DEPTH_LEN * 2,
         peak,
         free
     );

@@ -30,8 +30,8 @@ use mipidsi::options::ColorInversion;
 use mipidsi::Builder;
 use panic_halt as _;
 use phong::{
-    Angle, Camera, Canvas, Compensations, Coord, Fast, Frame, FrameSettings, Object, Projection,
-    Shading, Transform,
+    Angle, Camera, Canvas, Compensations, Coord, Frame, FrameSettings, Object, Projection,
+    Transform,
 };
 use rp2040_hal as hal;
 
@@ -49,6 +49,24 @@ const H: u16 = 240;
 
 #[cfg(not(feature = "direct"))]
 static mut FRAME: [u8; W as usize * H as usize * 2] = [0; W as usize * H as usize * 2];
+
+/// The example's one draw call. With feature `no-draw` it is compiled out (its arguments
+/// are kept alive with `black_box`, so that everything else, `Frame::new`, `Material::new`,
+/// `Canvas::new` and the panel code, stays): the `.text` difference of the two builds is the
+/// code of the core's draw (`bench.sh` reports it as `core_text`).
+#[inline(always)]
+fn draw<F: phong::PixelFormat, T: phong::SpanTarget<F>>(
+    canvas: &mut Canvas<'_, F, T>,
+    frame: &Frame,
+    object: &Object<'_>,
+) {
+    #[cfg(not(feature = "no-draw"))]
+    canvas
+        .draw::<phong::Fast>(frame, object, phong::Shading::Phong)
+        .unwrap();
+    #[cfg(feature = "no-draw")]
+    core::hint::black_box((canvas, frame, object));
+}
 
 #[hal::entry]
 fn main() -> ! {
@@ -147,9 +165,7 @@ fn main() -> ! {
             let mut fb = phong::Framebuffer::<phong::Rgb565Be>::new(buf, W, H).unwrap();
             fb.clear(0);
             let mut canvas = Canvas::new(fb, codes, None).unwrap();
-            canvas
-                .draw::<Fast>(&frame, &object, Shading::Phong)
-                .unwrap();
+            draw(&mut canvas, &frame, &object);
             let bytes = canvas.target.as_bytes();
             let pixels = bytes.chunks_exact(2).map(|b| {
                 Rgb565::from(embedded_graphics_core::pixelcolor::raw::RawU16::new(
@@ -166,9 +182,7 @@ fn main() -> ! {
             display.clear(Rgb565::BLACK).unwrap();
             let target = phong::DisplayTarget::<_, phong::Rgb565Be>::new(&mut display);
             let mut canvas = Canvas::new(target, codes, None).unwrap();
-            canvas
-                .draw::<Fast>(&frame, &object, Shading::Phong)
-                .unwrap();
+            draw(&mut canvas, &frame, &object);
         }
 
         turn = turn.wrapping_add(step);
