@@ -73,7 +73,8 @@ pub fn normalize(v: [i128; 3]) -> UnitVec {
             (v[i] << (-shift)) as i64
         }
     });
-    let nn: u64 = c.iter().map(|&x| (x as i128 * x as i128) as u64).sum();
+    // |x| < 2^31: each square fits an i64, their sum (< 3 * 2^62) a u64.
+    let nn: u64 = c.iter().map(|&x| (x * x) as u64).sum();
     let (m, half) = normalise_shift(nn);
     let r = rsqrt(m) as i64;
     // c_i / sqrt(nn) = c_i * r * 2^-(15 + half) in Q2.30 (see `normalise_shift`).

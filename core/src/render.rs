@@ -5,7 +5,7 @@ use crate::depth::DepthBuffer;
 use crate::frame::Frame;
 use crate::math::Raw3;
 use crate::raster::clip::{clip, inside, Polygon};
-use crate::raster::plane::{Basis, Plane, G};
+use crate::raster::plane::{area2, Basis, Plane, G};
 use crate::raster::span::Linear;
 use crate::raster::{scan, SpanSink};
 use crate::scene::Object;
@@ -230,10 +230,9 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
             // Orientation of the whole polygon (its pieces share it). Front faces are
             // counter-clockwise seen from the front, so on screen (y down) their doubled
             // signed area is negative; clockwise on screen (positive) faces away.
+            // (No `Basis` here: its reciprocal is a 128-bit division, wasted on a culled face.)
             let area: i128 = (1..poly.n - 1)
-                .map(|i| {
-                    Basis::new([sx[0], sx[i], sx[i + 1]], [sy[0], sy[i], sy[i + 1]]).area2 as i128
-                })
+                .map(|i| area2([sx[0], sx[i], sx[i + 1]], [sy[0], sy[i], sy[i + 1]]) as i128)
                 .sum();
             if area == 0 {
                 self.stats.degenerate += 1;
@@ -258,10 +257,11 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
             shader.source(&Source { pos, normals, face });
             for i in 1..poly.n - 1 {
                 let k = [0, i, i + 1];
-                let basis = Basis::new(k.map(|j| sx[j]), k.map(|j| sy[j]));
-                if basis.area2 == 0 {
+                let (bx, by) = (k.map(|j| sx[j]), k.map(|j| sy[j]));
+                if area2(bx, by) == 0 {
                     continue;
                 }
+                let basis = Basis::new(bx, by);
                 let d = Drawn {
                     basis,
                     w: k.map(|j| poly.v[j].w),

@@ -174,7 +174,7 @@ pub(crate) fn inside_all(frame: &Frame, p: &ViewPos) -> bool {
     match frame.proj {
         Proj::Ortho { k } => {
             let e = GUARD << 40;
-            let (kx, ky) = (p[0] as i128 * k as i128, p[1] as i128 * k as i128);
+            let (kx, ky) = (mul_wide(p[0], k), mul_wide(p[1], k));
             kx.abs() <= e && ky.abs() <= e
         }
         Proj::Persp { f, near } => {
@@ -183,7 +183,7 @@ pub(crate) fn inside_all(frame: &Frame, p: &ViewPos) -> bool {
                 return false;
             }
             let g = (GUARD << 24) * dist;
-            let (fx, fy) = (f as i128 * p[0] as i128, f as i128 * p[1] as i128);
+            let (fx, fy) = (mul_wide(f, p[0]), mul_wide(f, p[1]));
             fx.abs() <= g && fy.abs() <= g
         }
     }
@@ -195,6 +195,31 @@ pub(crate) fn plane_side(pl: &Plane, p: &ViewPos) -> i128 {
     pl[0] * p[0] as i128 + pl[1] * p[1] as i128 + pl[2] * p[2] as i128 + pl[3]
 }
 
+/// `n / d` truncated toward zero, as `i128` division does, in 64 bits when both fit: the
+/// same quotient, at a fraction of the cost on Cortex-M (a 128-bit division is a long
+/// library call there; nearly every vertex of a real scene takes the 64-bit path).
+#[inline]
+fn div_trunc(n: i128, d: i128) -> i128 {
+    match (i64::try_from(n), i64::try_from(d)) {
+        (Ok(n), Ok(d)) if d != 0 && !(n == i64::MIN && d == -1) => (n / d) as i128,
+        _ => n / d,
+    }
+}
+
+/// `a * b`, exact, in one 64-bit product when the operands' bit lengths add up to at most 63
+/// (the product is then below 2^63), which is the case for nearly every vertex: a 64 x 64 ->
+/// 128 product is a library call on Cortex-M0. (`checked_mul` is no help: LLVM widens it to
+/// a 128-bit product on targets without a 64-bit multiply.)
+#[inline]
+fn mul_wide(a: i64, b: i64) -> i128 {
+    let bits = |v: i64| 64 - v.unsigned_abs().leading_zeros();
+    if bits(a) + bits(b) <= 63 {
+        (a * b) as i128
+    } else {
+        a as i128 * b as i128
+    }
+}
+
 /// Projects a view-space point that is inside every clip plane.
 pub(crate) fn project(frame: &Frame, p: &ViewPos) -> ScreenPos {
     let cx = (frame.width as i64) << (SUBPIXEL_BITS - 1);
@@ -203,11 +228,11 @@ pub(crate) fn project(frame: &Frame, p: &ViewPos) -> ScreenPos {
     const DEPTH_MAX: i128 = 65535 << 16;
     match frame.proj {
         Proj::Ortho { k } => {
-            let ox = (p[0] as i128 * k as i128) >> 40;
-            let oy = (p[1] as i128 * k as i128) >> 40;
+            let ox = mul_wide(p[0], k) >> 40;
+            let oy = mul_wide(p[1], k) >> 40;
             // Nearer is larger z; depth grows with the distance -z along the view axis.
             let dist = -(p[2] as i128) - frame.depth_near as i128;
-            let depth = (dist * DEPTH_MAX / range).clamp(0, DEPTH_MAX);
+            let depth = div_trunc(dist * DEPTH_MAX, range).clamp(0, DEPTH_MAX);
             ScreenPos {
                 x: cx + ox as i64,
                 y: cy - oy as i64,
@@ -216,10 +241,10 @@ pub(crate) fn project(frame: &Frame, p: &ViewPos) -> ScreenPos {
         }
         Proj::Persp { f, near } => {
             let dist = (-(p[2] as i128)).max(1);
-            let ox = (p[0] as i128 * f as i128 / dist) >> 24;
-            let oy = (p[1] as i128 * f as i128 / dist) >> 24;
+            let ox = div_trunc(mul_wide(p[0], f), dist) >> 24;
+            let oy = div_trunc(mul_wide(p[1], f), dist) >> 24;
             // 1/z, mapped so the near plane is 0 and infinity 65535.
-            let depth = DEPTH_MAX - DEPTH_MAX * near as i128 / dist;
+            let depth = DEPTH_MAX - div_trunc(DEPTH_MAX * near as i128, dist);
             ScreenPos {
                 x: cx + ox as i64,
                 y: cy - oy as i64,

@@ -33,9 +33,16 @@ pub(crate) struct Basis {
     recip_shift: u32,
 }
 
+/// Twice the signed area of a screen triangle, in (1/256 px)^2: below 2^51 in magnitude for
+/// coordinates within the guard band (differences below 2^25).
+#[inline]
+pub(crate) fn area2(x: [i64; 3], y: [i64; 3]) -> i64 {
+    (x[1] - x[0]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[1] - y[0])
+}
+
 impl Basis {
     pub fn new(x: [i64; 3], y: [i64; 3]) -> Basis {
-        let area2 = (x[1] - x[0]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[1] - y[0]);
+        let area2 = area2(x, y);
         // |area2| < 2^51 (coordinates within the guard band), so the shift is at most 114.
         let a = area2.unsigned_abs().max(1) as u128;
         let recip_shift = 62 + (128 - a.leading_zeros());
