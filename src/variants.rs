@@ -333,6 +333,8 @@ struct CoreRunner<F: phong::PixelFormat, Ti: Tier> {
     c5: Box<Compensation>,
     c6: Box<Compensation>,
     bytes: Vec<u8>,
+    /// The vertex cache, sized for the largest object (allocated once, outside the timing).
+    vertices: Vec<phong::ViewVertex>,
     _f: core::marker::PhantomData<(F, Ti)>,
 }
 
@@ -340,7 +342,13 @@ impl<F: phong::PixelFormat + 'static, Ti: Tier + 'static> CoreRunner<F, Ti> {
     fn new(scene: Scene, core: CoreScene) -> Box<Self> {
         let g = core.gamma;
         let bytes = vec![0; Framebuffer::<F>::bytes(core.width, core.height)];
+        let largest = core
+            .objects
+            .iter()
+            .map(|o| o.as_object().mesh.positions.len());
+        let vertices = vec![phong::ViewVertex::EMPTY; largest.max().unwrap_or(0)];
         Box::new(CoreRunner {
+            vertices,
             scene,
             c8: Box::new(Compensation::new(g, 255)),
             c5: Box::new(Compensation::new(g, 31)),
@@ -360,7 +368,9 @@ impl<F: phong::PixelFormat + 'static, Ti: Tier + 'static> CoreRunner<F, Ti> {
             Compensations::uniform(&self.c8)
         };
         let fb = Framebuffer::<F>::new(&mut self.bytes, w, h).expect("sized at set-up");
-        let mut canvas = Canvas::new(fb, codes, None).expect("tables match the format");
+        let mut canvas = Canvas::new(fb, codes, None)
+            .expect("tables match the format")
+            .with_vertex_cache(&mut self.vertices);
         let shading = core_shading(self.scene.shading);
         let mut trace = trace;
         for o in &self.core.objects {

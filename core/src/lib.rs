@@ -77,3 +77,4 @@ pub use stats::Stats;
 pub use target::{
     DisplayTarget, Framebuffer, Gray8, PixelFormat, Rgb565Be, Rgb565Le, Rgb888, SpanTarget,
 };
+pub use vertex::ViewVertex;

@@ -37,6 +37,21 @@ pub(crate) fn dot30(a: &Raw3, b: &Raw3) -> i32 {
     round_shift(dot60(a, b), 30).clamp(i32::MIN as i64, i32::MAX as i64) as i32
 }
 
+/// `a * b`, exact, in one 64-bit product when the operands' bit lengths add up to at most 63
+/// (the product is then below 2^63), which is the case for nearly every product of the
+/// set-up: a 64 x 64 -> 128 product is a library call on Cortex-M (`__multi3`), a 64-bit one
+/// a few instructions. (`checked_mul` is no help: LLVM widens it to a 128-bit product on
+/// targets without a 64-bit multiply.)
+#[inline]
+pub(crate) fn mul_wide(a: i64, b: i64) -> i128 {
+    let bits = |v: i64| 64 - v.unsigned_abs().leading_zeros();
+    if bits(a) + bits(b) <= 63 {
+        (a * b) as i128
+    } else {
+        a as i128 * b as i128
+    }
+}
+
 /// `x / 2^s`, rounded to nearest (halves up). `s` in 1..=62.
 #[inline]
 pub(crate) const fn round_shift(x: i64, s: u32) -> i64 {

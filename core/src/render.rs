@@ -16,7 +16,7 @@ use crate::shade::{
 use crate::stats::Stats;
 use crate::target::{PixelFormat, SpanTarget};
 use crate::trace::{NoTrace, Trace, TriangleTrace};
-use crate::vertex::{clip_planes, inside_all, project, ObjectConsts};
+use crate::vertex::{clip_planes, project, ObjectConsts, ViewVertex};
 
 mod sealed {
     pub trait Sealed {}
@@ -57,6 +57,12 @@ pub enum DrawError {
     SizeMismatch,
     /// The compensation tables' code depths are not the pixel format's.
     CompensationMismatch,
+    /// The vertex cache ([`Canvas::with_vertex_cache`]) has fewer entries than the mesh has
+    /// positions.
+    VertexCacheTooSmall {
+        /// Entries the mesh needs (its number of positions).
+        needed: usize,
+    },
 }
 
 /// A target, its optional depth buffer and compensation tables, and the draw statistics.
@@ -68,6 +74,7 @@ pub struct Canvas<'a, F: PixelFormat, T: SpanTarget<F>> {
     /// Counters of what was drawn and skipped.
     pub stats: Stats,
     codes: Compensations<'a>,
+    vertices: Option<&'a mut [ViewVertex]>,
     _f: core::marker::PhantomData<F>,
 }
 
@@ -86,8 +93,20 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
             depth,
             stats: Stats::default(),
             codes,
+            vertices: None,
             _f: core::marker::PhantomData,
         })
+    }
+
+    /// Gives the draws a vertex cache: each draw then transforms, normalises and projects
+    /// each mesh vertex once, into `cache`, instead of each triangle's three corners (a
+    /// closed mesh has about twice as many triangles as vertices, so this is about 6 times
+    /// fewer vertex transforms). `cache` needs one entry per position of the largest mesh
+    /// drawn ([`DrawError::VertexCacheTooSmall`] otherwise): 56 bytes a vertex. The pictures
+    /// are the same with and without it.
+    pub fn with_vertex_cache(mut self, cache: &'a mut [ViewVertex]) -> Self {
+        self.vertices = Some(cache);
+        self
     }
 
     /// Draws `object` with `shading` in tier `Ti`.
@@ -132,6 +151,9 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
         if smooth && mesh.normals.len() < n {
             return Err(DrawError::MissingNormals);
         }
+        if self.vertices.as_ref().is_some_and(|c| c.len() < n) {
+            return Err(DrawError::VertexCacheTooSmall { needed: n });
+        }
         let codes = self.codes;
         let lighting = Lighting::new::<F>(frame, object.material, shading == Shading::Warnock);
         let persp = frame.is_perspective();
@@ -170,10 +192,14 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
                     }
                 } else {
                     let pow = &object.material.pow;
-                    match s {
-                        0 => self.run(ctx, PhongFast::<F, 0>::new(&lighting, pow, codes)),
-                        1 => self.run(ctx, PhongFast::<F, 1>::new(&lighting, pow, codes)),
-                        _ => self.run(ctx, PhongFast::<F, 2>::new(&lighting, pow, codes)),
+                    let l = &lighting;
+                    match (s, lighting.n == 1) {
+                        (0, true) => self.run(ctx, PhongFast::<F, 0, true>::new(l, pow, codes)),
+                        (1, true) => self.run(ctx, PhongFast::<F, 1, true>::new(l, pow, codes)),
+                        (_, true) => self.run(ctx, PhongFast::<F, 2, true>::new(l, pow, codes)),
+                        (0, false) => self.run(ctx, PhongFast::<F, 0, false>::new(l, pow, codes)),
+                        (1, false) => self.run(ctx, PhongFast::<F, 1, false>::new(l, pow, codes)),
+                        (_, false) => self.run(ctx, PhongFast::<F, 2, false>::new(l, pow, codes)),
                     }
                 }
             }
@@ -192,12 +218,33 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
         let (planes, n_planes) = clip_planes(frame);
         let mesh = &object.mesh;
         let (w, h) = (frame.width, frame.height);
+        let vertex = |i: usize| {
+            let n = if smooth { Some(&mesh.normals[i]) } else { None };
+            ViewVertex::new(frame, &consts, &mesh.positions[i], n)
+        };
+        // With a cache, every vertex once; without, each corner when its triangle needs it.
+        // (Taken out of `self` for the draw so the triangle loop can borrow the rest.)
+        let mut cache = self.vertices.take();
+        if let Some(c) = cache.as_deref_mut() {
+            let c = &mut c[..mesh.positions.len()];
+            for (i, v) in c.iter_mut().enumerate() {
+                *v = vertex(i);
+            }
+            self.stats.vertices += c.len() as u32;
+        }
         for (t, tri) in mesh.triangles.iter().enumerate() {
             self.stats.triangles += 1;
-            let pos = tri.map(|i| consts.position(&mesh.positions[i as usize]));
+            let corner: [ViewVertex; 3] = match cache.as_deref() {
+                Some(c) => tri.map(|i| c[i as usize]),
+                None => {
+                    self.stats.vertices += 3;
+                    tri.map(|i| vertex(i as usize))
+                }
+            };
+            let pos = corner.map(|v| v.pos);
             let mut poly = Polygon::triangle(pos);
             let mut was_clipped = false;
-            let unclipped = pos.iter().all(|p| inside_all(frame, p));
+            let unclipped = corner.iter().all(|v| v.inside);
             for pl in planes[..n_planes].iter().filter(|_| !unclipped) {
                 if !inside(&poly, pl) {
                     poly = clip(&poly, pl);
@@ -215,9 +262,15 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
             let mut sx = [0i64; 8];
             let mut sy = [0i64; 8];
             let mut sd = [0i64; 8];
-            for i in 0..poly.n {
-                let p = project(frame, &poly.v[i].pos);
-                (sx[i], sy[i], sd[i]) = (p.x, p.y, p.depth);
+            if unclipped {
+                for (i, v) in corner.iter().enumerate() {
+                    (sx[i], sy[i], sd[i]) = (v.x as i64, v.y as i64, v.depth as i64);
+                }
+            } else {
+                for i in 0..poly.n {
+                    let p = project(frame, &poly.v[i].pos);
+                    (sx[i], sy[i], sd[i]) = (p.x, p.y, p.depth);
+                }
             }
             let (minx, maxx) = (sx[..poly.n].iter().min(), sx[..poly.n].iter().max());
             let (miny, maxy) = (sy[..poly.n].iter().min(), sy[..poly.n].iter().max());
@@ -244,11 +297,7 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
                 continue;
             }
             let flip = |v: Raw3| if back { v.map(|c| -c) } else { v };
-            let normals = if smooth {
-                tri.map(|i| flip(consts.normal(&mesh.normals[i as usize])))
-            } else {
-                [[0; 3]; 3]
-            };
+            let normals = corner.map(|v| flip(v.normal));
             let face = if smooth {
                 [0; 3]
             } else {
@@ -289,6 +338,7 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
                 scan(&basis, w, h, &mut fill);
             }
         }
+        self.vertices = cache;
     }
 }
 

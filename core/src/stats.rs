@@ -3,6 +3,9 @@
 /// Counters, summed over the draws that share them.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Stats {
+    /// Vertices transformed (and normalised and projected): once per mesh vertex with a
+    /// vertex cache, three per triangle without.
+    pub vertices: u32,
     /// Triangles looked at.
     pub triangles: u32,
     /// Not drawn: facing away from the camera (and not two-sided).

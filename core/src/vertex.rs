@@ -3,7 +3,7 @@
 
 use crate::format::{Point, UnitVec, SCREEN_LIMIT, SUBPIXEL_BITS};
 use crate::frame::{Frame, Proj};
-use crate::math::{mat_mul, normalize, raw, Mat3, Raw3};
+use crate::math::{mat_mul, mul_wide, normalize, raw, Mat3, Raw3};
 use crate::scene::Transform;
 
 /// A vertex in view space, Q.16 per component (can exceed `i32` far from the eye).
@@ -16,6 +16,67 @@ pub(crate) struct ScreenPos {
     pub x: i64,
     pub y: i64,
     pub depth: i64,
+}
+
+/// One mesh vertex as a draw uses it, worked out once per draw: its view-space position,
+/// its unit view-space normal, whether it is inside every clip plane and, if so, its screen
+/// position and depth. 56 bytes.
+///
+/// A draw reads each vertex from a caller-provided cache of these
+/// ([`crate::Canvas::with_vertex_cache`]), one per mesh position, so a vertex shared by six
+/// triangles is transformed, normalised and projected once instead of six times. Without a
+/// cache the draw works each triangle's three corners out afresh (same pictures, no RAM).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct ViewVertex {
+    pub(crate) pos: ViewPos,
+    pub(crate) normal: Raw3,
+    /// Screen position in 1/256 px and depth (valid when `inside`): inside the guard band
+    /// both coordinates are below 2^24 and the depth below 2^32.
+    pub(crate) x: i32,
+    pub(crate) y: i32,
+    pub(crate) depth: u32,
+    pub(crate) inside: bool,
+}
+
+impl ViewVertex {
+    /// An unused entry, for initialising a cache (`[ViewVertex::EMPTY; N]` in a `static`).
+    pub const EMPTY: ViewVertex = ViewVertex {
+        pos: [0; 3],
+        normal: [0; 3],
+        x: 0,
+        y: 0,
+        depth: 0,
+        inside: false,
+    };
+
+    /// Position `p` and normal `n` (when the draw needs normals) for this draw.
+    #[inline]
+    pub(crate) fn new(
+        frame: &Frame,
+        consts: &ObjectConsts,
+        p: &Point,
+        n: Option<&UnitVec>,
+    ) -> Self {
+        let pos = consts.position(p);
+        let inside = inside_all(frame, &pos);
+        let s = if inside {
+            project(frame, &pos)
+        } else {
+            ScreenPos {
+                x: 0,
+                y: 0,
+                depth: 0,
+            }
+        };
+        ViewVertex {
+            pos,
+            normal: n.map_or([0; 3], |n| consts.normal(n)),
+            x: s.x as i32,
+            y: s.y as i32,
+            depth: s.depth as u32,
+            inside,
+        }
+    }
 }
 
 /// An object's constants for this frame.
@@ -203,20 +264,6 @@ fn div_trunc(n: i128, d: i128) -> i128 {
     match (i64::try_from(n), i64::try_from(d)) {
         (Ok(n), Ok(d)) if d != 0 && !(n == i64::MIN && d == -1) => (n / d) as i128,
         _ => n / d,
-    }
-}
-
-/// `a * b`, exact, in one 64-bit product when the operands' bit lengths add up to at most 63
-/// (the product is then below 2^63), which is the case for nearly every vertex: a 64 x 64 ->
-/// 128 product is a library call on Cortex-M0. (`checked_mul` is no help: LLVM widens it to
-/// a 128-bit product on targets without a 64-bit multiply.)
-#[inline]
-fn mul_wide(a: i64, b: i64) -> i128 {
-    let bits = |v: i64| 64 - v.unsigned_abs().leading_zeros();
-    if bits(a) + bits(b) <= 63 {
-        (a * b) as i128
-    } else {
-        a as i128 * b as i128
     }
 }
 

@@ -15,7 +15,7 @@ use phong::{
     Angle, Camera, Canvas, Compensation, Compensations, Coord, DepthBuffer, DrawError, Exact, Fast,
     Frame, FrameSettings, Gamma, Gray8, Light, Material, Mesh, ObjCoord, Object, PixelFormat,
     Projection, Ratio, Reflectance, Rgb565Be, Rgb565Le, Rgb888, SetupError, Shading, SpanTarget,
-    Stats, Transform, Unit,
+    Stats, Transform, Unit, ViewVertex,
 };
 
 /// A source of random words.
@@ -318,7 +318,15 @@ impl Case {
             camera,
             lights,
             ambient: ratio(e),
-            depth_range: [coord(e), coord(e)],
+            depth_range: {
+                let (a, b) = (coord(e), coord(e));
+                // Reversed now and then (refused), in order otherwise.
+                if e.one_in(16) {
+                    [a, b]
+                } else {
+                    [a.min(b), a.max(b)]
+                }
+            },
             material,
             positions,
             normals,
@@ -423,7 +431,13 @@ struct Tables {
     c8: Compensation,
 }
 
-fn draw<F: PixelFormat>(case: &Case, frame: &Frame, object: &Object<'_>, t: &Tables) -> Outcome {
+fn draw<F: PixelFormat>(
+    case: &Case,
+    frame: &Frame,
+    object: &Object<'_>,
+    t: &Tables,
+    cache: Option<usize>,
+) -> Outcome {
     let fits = case.matching_tables;
     let codes = match (F::CHANNELS, F::MAX_CODES[0]) {
         (3, 31) if fits => Compensations::rgb565(&t.c5, &t.c6),
@@ -452,7 +466,9 @@ fn draw<F: PixelFormat>(case: &Case, frame: &Frame, object: &Object<'_>, t: &Tab
         hash: 0xcbf2_9ce4_8422_2325,
         _f: core::marker::PhantomData,
     };
+    let mut vertices = vec![ViewVertex::EMPTY; cache.unwrap_or(0)];
     let mut canvas = match Canvas::new(target, codes, depth) {
+        Ok(c) if cache.is_some() => c.with_vertex_cache(&mut vertices),
         Ok(c) => c,
         Err(err) => return Outcome::Canvas(err),
     };
@@ -470,8 +486,8 @@ fn draw<F: PixelFormat>(case: &Case, frame: &Frame, object: &Object<'_>, t: &Tab
     }
 }
 
-/// Draws `case` once.
-pub fn outcome(case: &Case) -> Outcome {
+/// Draws `case` once, with a vertex cache of `cache` entries or none.
+pub fn outcome(case: &Case, cache: Option<usize>) -> Outcome {
     let settings = FrameSettings {
         width: case.size.0,
         height: case.size.1,
@@ -502,19 +518,48 @@ pub fn outcome(case: &Case) -> Outcome {
         c8: Compensation::new(case.gamma, 255),
     };
     match case.format {
-        Format::Rgb565Be => draw::<Rgb565Be>(case, &frame, &object, &tables),
-        Format::Rgb565Le => draw::<Rgb565Le>(case, &frame, &object, &tables),
-        Format::Rgb888 => draw::<Rgb888>(case, &frame, &object, &tables),
-        Format::Gray8 => draw::<Gray8>(case, &frame, &object, &tables),
+        Format::Rgb565Be => draw::<Rgb565Be>(case, &frame, &object, &tables, cache),
+        Format::Rgb565Le => draw::<Rgb565Le>(case, &frame, &object, &tables, cache),
+        Format::Rgb888 => draw::<Rgb888>(case, &frame, &object, &tables, cache),
+        Format::Gray8 => draw::<Gray8>(case, &frame, &object, &tables, cache),
     }
 }
 
-/// Draws `case` twice: the outcome, or why the two draws disagreed.
+/// Draws `case` twice without a vertex cache and once with one (and, when it has vertices,
+/// once with a cache one entry short): the outcome, or why the draws disagreed.
 pub fn check(case: &Case) -> Result<Outcome, String> {
-    let a = outcome(case);
-    let b = outcome(case);
+    let a = outcome(case, None);
+    let b = outcome(case, None);
     if a != b {
         return Err(format!("two draws differ: {a:?} then {b:?}\n{case:?}"));
+    }
+    let n = case.positions.len();
+    let cached = outcome(case, Some(n));
+    let same = match (&a, &cached) {
+        (
+            Outcome::Picture {
+                hash: h1,
+                stats: s1,
+            },
+            Outcome::Picture {
+                hash: h2,
+                stats: s2,
+            },
+        ) => h1 == h2 && Stats { vertices: 0, ..*s1 } == Stats { vertices: 0, ..*s2 },
+        (x, y) => x == y,
+    };
+    if !same {
+        return Err(format!(
+            "the vertex cache changed the draw: {a:?} then {cached:?}\n{case:?}"
+        ));
+    }
+    if n > 0 {
+        if let Outcome::Picture { .. } = a {
+            let short = outcome(case, Some(n - 1));
+            if short != Outcome::Draw(DrawError::VertexCacheTooSmall { needed: n }) {
+                return Err(format!("a short vertex cache gave {short:?}\n{case:?}"));
+            }
+        }
     }
     if let Outcome::Picture { stats, .. } = &a {
         let area = case.size.0 as u64 * case.size.1 as u64;

@@ -139,7 +139,7 @@ fn render_as<F: phong::PixelFormat, Ti: Tier>(
     let mut depth =
         DepthBuffer::new(&mut zbuf, w, h).ok_or_else(|| CoreError("depth buffer".into()))?;
     depth.clear();
-    let mut canvas = Canvas::new(
+    let canvas = Canvas::new(
         Checked {
             inner: fb,
             out_of_bounds: 0,
@@ -148,6 +148,13 @@ fn render_as<F: phong::PixelFormat, Ti: Tier>(
         Some(depth),
     )
     .map_err(|e| CoreError(format!("{e:?}")))?;
+    // A vertex cache sized for the largest object, as firmware with RAM to spare would use.
+    let largest = core
+        .objects
+        .iter()
+        .map(|o| o.as_object().mesh.positions.len());
+    let mut vertices = vec![phong::ViewVertex::EMPTY; largest.max().unwrap_or(0)];
+    let mut canvas = canvas.with_vertex_cache(&mut vertices);
     let n = w as usize * h as usize;
     let mut rec = Recorder {
         object: 0,

@@ -4,6 +4,8 @@
 //! exact value at its first pixel centre (rounded once) and a 4096-pixel span stepped with
 //! them drifts by less than 2^-12 of the attribute's LSB.
 
+use crate::math::mul_wide;
+
 /// Extra fraction bits of a gradient: a 4096-pixel span stepped with them drifts by under
 /// 2^-(G - 13) of the attribute's LSB.
 pub(crate) const G: u32 = 24;
@@ -77,11 +79,11 @@ impl Plane {
     /// below 2^25 (the guard band), so each cross term is below 2^60 (see
     /// [`Basis::per_pixel`]) and a gradient below 2^60 * 2^32.
     pub fn new(b: &Basis, a: [i64; 3]) -> Plane {
-        let (da1, da2) = ((a[1] - a[0]) as i128, (a[2] - a[0]) as i128);
-        let (dx1, dx2) = ((b.x[1] - b.x[0]) as i128, (b.x[2] - b.x[0]) as i128);
-        let (dy1, dy2) = ((b.y[1] - b.y[0]) as i128, (b.y[2] - b.y[0]) as i128);
-        let gx = b.per_pixel(da1 * dy2 - da2 * dy1);
-        let gy = b.per_pixel(da2 * dx1 - da1 * dx2);
+        let (da1, da2) = (a[1] - a[0], a[2] - a[0]);
+        let (dx1, dx2) = (b.x[1] - b.x[0], b.x[2] - b.x[0]);
+        let (dy1, dy2) = (b.y[1] - b.y[0], b.y[2] - b.y[0]);
+        let gx = b.per_pixel(mul_wide(da1, dy2) - mul_wide(da2, dy1));
+        let gy = b.per_pixel(mul_wide(da2, dx1) - mul_wide(da1, dx2));
         Plane {
             a0: a[0],
             x0: b.x[0],
@@ -109,7 +111,7 @@ impl Plane {
         // widening multiply, where a full 128-bit one is a library call. Needles take the
         // long path.
         let t = match (i64::try_from(self.gx), i64::try_from(self.gy)) {
-            (Ok(gx), Ok(gy)) => gx as i128 * dx as i128 + gy as i128 * dy as i128,
+            (Ok(gx), Ok(gy)) => mul_wide(gx, dx) + mul_wide(gy, dy),
             _ => self.gx * dx as i128 + self.gy * dy as i128,
         };
         ((self.a0 as i128) << G) + (t >> 8)

@@ -79,8 +79,11 @@ pub(crate) fn dot_differences(
     shift: u32,
 ) -> Quadratic<i64> {
     use super::plane::G;
-    let dot =
-        |x: &[i64; 3], y: &[i64; 3]| -> i128 { (0..3).map(|i| x[i] as i128 * y[i] as i128).sum() };
+    let dot = |x: &[i64; 3], y: &[i64; 3]| -> i128 {
+        crate::math::mul_wide(x[0], y[0])
+            + crate::math::mul_wide(x[1], y[1])
+            + crate::math::mul_wide(x[2], y[2])
+    };
     let round = |v: i128, s: u32| -> i64 {
         let r = if s == 0 {
             v

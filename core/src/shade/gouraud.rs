@@ -2,7 +2,7 @@
 //! linearly in screen space. The span loop steps one Q2.30 value per channel (2^-31 a step:
 //! a 4096-pixel span drifts by under 2^-19, far below an 8-bit code).
 
-use super::{encode, toward_eye, weigh, Compensations, Drawn, Lighting, Shader, Source};
+use super::{encode32, toward_eye, weigh, Compensations, Drawn, Lighting, Shader, Source};
 use crate::frame::{Frame, V_ORTHO};
 use crate::raster::plane::{Plane, G};
 use crate::raster::span::Linear;
@@ -72,17 +72,17 @@ impl<F: PixelFormat> Shader<F> for GouraudShader<'_, F> {
     fn next(&mut self) -> F::Raw {
         // Per channel, written out (no zeroed array per pixel: the Cortex-M0 build spent a
         // `memclr` call on it).
+        // Q2.30 in 0..=1 (the planes clamp their start values there) to Q8.24: a `u32`.
         let level = |ch: &mut Linear<i32>| {
-            let v = (ch.v.max(0) >> 6) as u64;
+            let v = (ch.v.max(0) >> 6) as u32;
             ch.step();
             v
         };
         let [r, g, b] = &mut self.ch;
-        let s = if F::CHANNELS == 1 {
-            [level(r), 0, 0]
+        if F::CHANNELS == 1 {
+            encode32::<F>(&self.codes, level(r), 0, 0)
         } else {
-            [level(r), level(g), level(b)]
-        };
-        encode::<F>(&self.codes, &s)
+            encode32::<F>(&self.codes, level(r), level(g), level(b))
+        }
     }
 }

@@ -113,7 +113,9 @@ pub(crate) trait Shader<F: PixelFormat> {
 /// Interpolates per-corner values with Q2.30 weights.
 #[inline]
 pub(crate) fn weigh(w: &[i32; 3], v: [i64; 3]) -> i64 {
-    let s: i128 = (0..3).map(|k| w[k] as i128 * v[k] as i128).sum();
+    let s: i128 = (0..3)
+        .map(|k| crate::math::mul_wide(w[k] as i64, v[k]))
+        .sum();
     ((s + (1 << 29)) >> 30) as i64
 }
 
@@ -136,6 +138,21 @@ pub(crate) fn encode<F: PixelFormat>(codes: &Compensations<'_>, s: &[u64; 3]) ->
             code(codes.g, s[1]),
             code(codes.b, s[2]),
         ])
+    }
+}
+
+/// [`encode`] of a shade already in Q8.24 `u32`s, one per channel (gray: `r` only).
+#[inline(always)]
+pub(crate) fn encode32<F: PixelFormat>(
+    codes: &Compensations<'_>,
+    r: u32,
+    g: u32,
+    b: u32,
+) -> F::Raw {
+    if F::CHANNELS == 1 {
+        F::pack([codes.r.code(r), 0, 0])
+    } else {
+        F::pack([codes.r.code(r), codes.g.code(g), codes.b.code(b)])
     }
 }
 

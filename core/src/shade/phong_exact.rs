@@ -11,7 +11,7 @@
 use super::lighting::Lighting;
 use super::{encode, weigh, Compensations, Drawn, Shader, Source};
 use crate::frame::MAX_LIGHTS;
-use crate::math::normalise_shift;
+use crate::math::{mul_wide, normalise_shift};
 use crate::raster::plane::{Plane, G};
 use crate::raster::span::{dot_differences, Linear, Quadratic};
 use crate::rom::rsqrt::rsqrt;
@@ -91,7 +91,7 @@ fn start(planes: &[Plane; 3], px: i64, py: i64, lim: i64, step_lim: i64) -> ([i6
 /// `a . l` for a Q(f) vector and a Q2.30 direction, and the same for its step (G extra bits).
 #[inline(always)]
 fn dot_linear(v: &[i64; 3], d: &[i64; 3], l: &[i32; 3]) -> Linear<i64> {
-    let dot = |x: &[i64; 3]| -> i128 { (0..3).map(|i| x[i] as i128 * l[i] as i128).sum() };
+    let dot = |x: &[i64; 3]| -> i128 { (0..3).map(|i| mul_wide(x[i], l[i] as i64)).sum() };
     let sat = |x: i128| x.clamp(i64::MIN as i128, i64::MAX as i128) as i64;
     Linear::new(sat(dot(v)), sat(dot(d) >> G))
 }

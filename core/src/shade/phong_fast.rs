@@ -9,9 +9,9 @@
 
 use super::lighting::{Lighting, Spec};
 use super::phong_exact::NORMAL_STEP_LIMIT;
-use super::{encode, weigh, Compensations, Drawn, Shader, Source};
+use super::{encode32, weigh, Compensations, Drawn, Shader, Source};
 use crate::frame::MAX_LIGHTS;
-use crate::math::normalise_shift;
+use crate::math::{mul_wide, normalise_shift};
 use crate::raster::plane::{Plane, G};
 use crate::raster::span::{dot_differences, Linear, Quadratic};
 use crate::rom::pow::PowTable;
@@ -30,7 +30,9 @@ const X_MAX: u32 = 1 << 17;
 /// `|N.V|` in Q.16 is kept below 1.0 so that `(ci / 2) * cv` stays below 2^31.
 const Q16_MAX: i32 = (1 << 16) - 1;
 
-pub(crate) struct PhongFast<'a, F: PixelFormat, const S: u8> {
+/// `L1`: exactly one light (the common case, whose loop unrolls); otherwise up to
+/// [`MAX_LIGHTS`].
+pub(crate) struct PhongFast<'a, F: PixelFormat, const S: u8, const L1: bool> {
     codes: Compensations<'a>,
     pow: &'a PowTable,
     n: usize,
@@ -39,8 +41,8 @@ pub(crate) struct PhongFast<'a, F: PixelFormat, const S: u8> {
     wi: [u32; MAX_LIGHTS],
     wi1: [u32; MAX_LIGHTS],
     lv: [i32; MAX_LIGHTS],
-    /// `Cp_c d` in Q.30.
-    ambient: [u64; 3],
+    /// `Cp_c d` in Q.30, saturated to `u32` (see `next`).
+    ambient: [u32; 3],
     corner_n: [[i64; 3]; 3],
     planes: [Plane; 3],
     nn: Quadratic<i64>,
@@ -53,7 +55,7 @@ fn q14(x: u64) -> u32 {
     (x >> 10).min(Q14_MAX as u64) as u32
 }
 
-impl<'a, F: PixelFormat, const S: u8> PhongFast<'a, F, S> {
+impl<'a, F: PixelFormat, const S: u8, const L1: bool> PhongFast<'a, F, S, L1> {
     pub fn new(l: &Lighting, pow: &'a PowTable, codes: Compensations<'a>) -> Self {
         PhongFast {
             codes,
@@ -64,7 +66,7 @@ impl<'a, F: PixelFormat, const S: u8> PhongFast<'a, F, S> {
             wi: l.wi.map(q14),
             wi1: l.wi1.map(q14),
             lv: l.lv.map(|v| v >> 15),
-            ambient: l.ambient.map(|a| a << 6),
+            ambient: l.ambient.map(|a| (a << 6).min(u32::MAX as u64) as u32),
             corner_n: [[0; 3]; 3],
             planes: [Plane::default(); 3],
             nn: Quadratic::default(),
@@ -75,7 +77,7 @@ impl<'a, F: PixelFormat, const S: u8> PhongFast<'a, F, S> {
     }
 }
 
-impl<F: PixelFormat, const S: u8> Shader<F> for PhongFast<'_, F, S> {
+impl<F: PixelFormat, const S: u8, const L1: bool> Shader<F> for PhongFast<'_, F, S, L1> {
     fn source(&mut self, src: &Source) {
         for c in 0..3 {
             self.corner_n[c] = core::array::from_fn(|k| src.normals[k][c] as i64);
@@ -98,8 +100,8 @@ impl<F: PixelFormat, const S: u8> Shader<F> for PhongFast<'_, F, S> {
         let sat = |x: i128| x.clamp(i32::MIN as i128, i32::MAX as i128) as i32;
         for k in 0..self.n {
             let l = &self.dir[k];
-            let v: i128 = (0..3).map(|i| n0[i] as i128 * l[i] as i128).sum();
-            let d: i128 = (0..3).map(|i| dn[i] as i128 * l[i] as i128).sum();
+            let v: i128 = (0..3).map(|i| mul_wide(n0[i], l[i] as i64)).sum();
+            let d: i128 = (0..3).map(|i| mul_wide(dn[i], l[i] as i64)).sum();
             self.nl[k] = Linear::new(sat(v >> 30), sat(d >> (30 + G)));
         }
         self.nv = Linear::new(sat(n0[2] as i128), sat((dn[2] >> G) as i128));
@@ -107,10 +109,13 @@ impl<F: PixelFormat, const S: u8> Shader<F> for PhongFast<'_, F, S> {
 
     #[inline]
     fn next(&mut self) -> F::Raw {
-        // The shade accumulates in Q.30 (64-bit adds, no 64-bit products): a Q.14 constant
-        // times a Q.16 cosine is below 2^32, so no term is rounded before the final shift.
-        // (Accumulating in Q.14 lost up to 4 codes near black at gamma 2.2.)
-        let mut s = self.ambient;
+        // The shade accumulates in Q.30 (no 64-bit products): a Q.14 constant times a Q.16
+        // cosine is below 2^32, so no term is rounded before the final shift. (Accumulating
+        // in Q.14 lost up to 4 codes near black at gamma 2.2.) The sums saturate at 2^32 - 1
+        // in a `u32`: anything at or above 2^30 (1.0) encodes as the top code either way, so
+        // the saturation changes no display code, and the accumulators stay in registers
+        // (a `[u64; 3]` on the stack cost about 80 instructions a pixel on Cortex-M0).
+        let [mut s0, mut s1, mut s2] = self.ambient;
         let nn = self.nn.v;
         // |N| in [0.707, 1.41): N.N in Q.60 is in [2^59, 2^61), the table's domain after one
         // fixed shift. Only normals interpolated across more than 90 degrees leave it.
@@ -122,6 +127,8 @@ impl<F: PixelFormat, const S: u8> Shader<F> for PhongFast<'_, F, S> {
         } else {
             (0, 0)
         };
+        // One light: a constant trip count, so the loop unrolls and its state stays in locals.
+        let lights = if L1 { 1 } else { self.n };
         if m != 0 {
             let r = rsqrt_fast(m);
             // x / |N| in Q.16 for x in Q.30: (x >> 14) * r >> 14 (below 2^16 * 2^14.5), with
@@ -145,42 +152,51 @@ impl<F: PixelFormat, const S: u8> Shader<F> for PhongFast<'_, F, S> {
                 }
             };
             let cv = unit(self.nv.v).clamp(-Q16_MAX, Q16_MAX);
-            for k in 0..self.n {
+            for k in 0..lights {
                 // The contract adds the specular term wherever N.L > 0, and with the light
                 // behind the eye it does not vanish as N.L -> 0+: decide on the stepped Q.30
                 // value, not on the Q.16 cosine, which rounds the terminator's last pixels to 0.
                 if self.nl[k].v <= 0 {
                     continue;
                 }
-                let ci = unit(self.nl[k].v).clamp(0, 1 << 16);
-                for (sc, di) in s.iter_mut().zip(self.di[k]).take(F::CHANNELS) {
-                    *sc += (di * ci as u32) as u64;
+                let ci = unit(self.nl[k].v).clamp(0, 1 << 16) as u32;
+                // Q.14 (< 2^16) times Q.16 (<= 2^16): below 2^32.
+                let di = self.di[k];
+                s0 = s0.saturating_add(di[0] * ci);
+                if F::CHANNELS == 3 {
+                    s1 = s1.saturating_add(di[1] * ci);
+                    s2 = s2.saturating_add(di[2] * ci);
                 }
                 if S == Spec::None as u8 {
                     continue;
                 }
                 // R.V = 2 ci cv - L.V in Q1.15; (ci / 2) * cv is below 2^31.
-                let rv = (((ci >> 1) * cv) >> 15) - self.lv[k];
+                let rv = ((((ci >> 1) as i32) * cv) >> 15) - self.lv[k];
                 if rv <= 0 {
                     continue;
                 }
                 let p = self.pow.eval(rv.min(1 << 15) as u32);
                 let w = if S == Spec::Fresnel as u8 {
-                    self.wi[k] + ((self.wi1[k] * fresnel5_fast((ci >> 1) as u32)) >> 15)
+                    self.wi[k] + ((self.wi1[k] * fresnel5_fast(ci >> 1)) >> 15)
                 } else {
                     self.wi[k]
                 };
-                let t = ((w.min(Q14_MAX) * p) as u64) << 1;
-                for sc in s.iter_mut().take(F::CHANNELS) {
-                    *sc += t;
+                // Q.14 (< 2^16) times Q.15 (<= 2^15) is below 2^31; doubled into Q.30.
+                let t = (w.min(Q14_MAX) * p) << 1;
+                s0 = s0.saturating_add(t);
+                if F::CHANNELS == 3 {
+                    s1 = s1.saturating_add(t);
+                    s2 = s2.saturating_add(t);
                 }
             }
         }
         self.nn.step();
-        for k in 0..self.n {
+        for k in 0..lights {
             self.nl[k].step();
         }
         self.nv.step();
-        encode::<F>(&self.codes, &s.map(|c| (c + (1 << 5)) >> 6))
+        // Q.30 to Q.24, rounded: (s + 32) >> 6 without the add's overflow.
+        let q24 = |s: u32| (s >> 6) + ((s >> 5) & 1);
+        encode32::<F>(&self.codes, q24(s0), q24(s1), q24(s2))
     }
 }

@@ -11,7 +11,7 @@ use phong::Rgb565Be;
 use phong::Rgb888;
 use phong::{
     Canvas, Compensations, DepthBuffer, Exact, Fast, Frame, Framebuffer, Material, Object,
-    PixelFormat, Shading, SpanTarget, Stats, Tier,
+    PixelFormat, Shading, SpanTarget, Stats, Tier, ViewVertex,
 };
 
 /// Reads a free-running timer (the firmware's SysTick, in ticks) or nothing (the host).
@@ -295,34 +295,37 @@ pub fn run(
     material: &Material,
     buf: &mut [u8],
     depth: &mut [u16],
+    vertices: &mut [ViewVertex],
     clock: &mut impl Clock,
 ) -> Outcome {
     match (case.format, case.tier) {
         #[cfg(feature = "rgb565")]
         (Format::Rgb565, TierSel::Fast) => {
-            render::<Rgb565Be, Fast>(case, material, buf, depth, clock)
+            render::<Rgb565Be, Fast>(case, material, buf, depth, vertices, clock)
         }
         #[cfg(feature = "rgb565")]
         (Format::Rgb565, TierSel::Exact) => {
-            render::<Rgb565Be, Exact>(case, material, buf, depth, clock)
+            render::<Rgb565Be, Exact>(case, material, buf, depth, vertices, clock)
         }
         #[cfg(feature = "rgb565")]
         (Format::Rgb565, TierSel::F32) => float::render::<Rgb565Be>(case, material, buf, clock),
         #[cfg(feature = "rgb888")]
         (Format::Rgb888, TierSel::Fast) => {
-            render::<Rgb888, Fast>(case, material, buf, depth, clock)
+            render::<Rgb888, Fast>(case, material, buf, depth, vertices, clock)
         }
         #[cfg(feature = "rgb888")]
         (Format::Rgb888, TierSel::Exact) => {
-            render::<Rgb888, Exact>(case, material, buf, depth, clock)
+            render::<Rgb888, Exact>(case, material, buf, depth, vertices, clock)
         }
         #[cfg(feature = "rgb888")]
         (Format::Rgb888, TierSel::F32) => float::render::<Rgb888>(case, material, buf, clock),
         #[cfg(feature = "gray8")]
-        (Format::Gray8, TierSel::Fast) => render::<Gray8, Fast>(case, material, buf, depth, clock),
+        (Format::Gray8, TierSel::Fast) => {
+            render::<Gray8, Fast>(case, material, buf, depth, vertices, clock)
+        }
         #[cfg(feature = "gray8")]
         (Format::Gray8, TierSel::Exact) => {
-            render::<Gray8, Exact>(case, material, buf, depth, clock)
+            render::<Gray8, Exact>(case, material, buf, depth, vertices, clock)
         }
         #[cfg(feature = "gray8")]
         (Format::Gray8, TierSel::F32) => float::render::<Gray8>(case, material, buf, clock),
@@ -339,6 +342,7 @@ fn render<F: PixelFormat, Ti: Tier>(
     material: &Material,
     buf: &mut [u8],
     depth: &mut [u16],
+    vertices: &mut [ViewVertex],
     clock: &mut impl Clock,
 ) -> Outcome {
     let def = case.scene.def();
@@ -391,7 +395,14 @@ fn render<F: PixelFormat, Ti: Tier>(
         if let Some(z) = zbuf.as_mut() {
             z.clear();
         }
-        let mut canvas = Canvas::new(target, codes_for::<F>(), zbuf).expect("canvas");
+        let canvas = Canvas::new(target, codes_for::<F>(), zbuf).expect("canvas");
+        // The full frames (the ones with a depth buffer) draw with a vertex cache, as a board
+        // with RAM to spare would; the micro:bit cases have no room for one.
+        let mut canvas = if with_depth && vertices.len() >= object.mesh.positions.len() {
+            canvas.with_vertex_cache(&mut *vertices)
+        } else {
+            canvas
+        };
         for _ in 0..case.repeats {
             canvas
                 .draw::<Ti>(&frame, &object, case.model.shading())

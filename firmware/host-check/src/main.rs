@@ -13,8 +13,10 @@
 
 use bench_scene::case::{Format, Model, TierSel, FORMATS, MODELS, PATCHES, TIERS};
 use bench_scene::scene::{material_for, Scene};
-use bench_scene::{cases, frame240_cases, run, Case, NoClock, Outcome, FRAME_BYTES};
-use phong::{Gray8, PixelFormat, Rgb565Be, Rgb888};
+use bench_scene::{
+    cases, frame240_cases, run, Case, NoClock, Outcome, FRAME_BYTES, FULL_VERTEX_LEN,
+};
+use phong::{Gray8, PixelFormat, Rgb565Be, Rgb888, ViewVertex};
 use std::collections::{BTreeMap, HashMap};
 use std::fmt::Write as _;
 use std::process::ExitCode;
@@ -218,7 +220,8 @@ impl Host {
         *self.done.entry(key).or_insert_with(|| {
             let m = material_for(case.scene);
             let (mut buf, mut depth) = buffers(case.scene, FRAME_BYTES);
-            run(case, &m, &mut buf, &mut depth, &mut NoClock)
+            let mut verts = vec![ViewVertex::EMPTY; FULL_VERTEX_LEN];
+            run(case, &m, &mut buf, &mut depth, &mut verts, &mut NoClock)
         })
     }
 }
@@ -354,7 +357,8 @@ fn compare_tiers(case: Case, other: TierSel) -> (u32, f64, f64) {
         let n = def.width as usize * def.height as usize;
         // Room for the whole picture, so `run` draws it in one band.
         let (mut buf, mut depth) = buffers(c.scene, n * 3);
-        run(c, &m, &mut buf, &mut depth, &mut NoClock);
+        let mut verts = vec![ViewVertex::EMPTY; FULL_VERTEX_LEN];
+        run(c, &m, &mut buf, &mut depth, &mut verts, &mut NoClock);
         match c.format {
             Format::Rgb565 => codes::<Rgb565Be>(&buf[..n * 2]),
             Format::Rgb888 => codes::<Rgb888>(&buf[..n * 3]),
@@ -678,11 +682,13 @@ fn picture(args: &[String]) -> Result<(), String> {
     let def = case.scene.def();
     let (w, h) = (def.width as usize, def.height as usize);
     let (mut buf, mut depth) = buffers(case.scene, w * h * 3);
+    let mut verts = vec![ViewVertex::EMPTY; FULL_VERTEX_LEN];
     let o = run(
         &case,
         &material_for(case.scene),
         &mut buf,
         &mut depth,
+        &mut verts,
         &mut NoClock,
     );
     let pixels = match case.format {

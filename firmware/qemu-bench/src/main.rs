@@ -222,19 +222,23 @@ mod image {
     pub use bench_scene::cases as image_cases;
     pub const FRAME_BYTES: usize = bench_scene::FRAME_BYTES;
     pub const DEPTH_LEN: usize = 0;
+    pub const VERTEX_LEN: usize = 0;
 }
 #[cfg(feature = "frame240")]
 mod image {
     pub use bench_scene::frame240_cases as image_cases;
     pub const FRAME_BYTES: usize = bench_scene::FULL_FRAME_BYTES;
     pub const DEPTH_LEN: usize = bench_scene::FULL_DEPTH_LEN;
+    pub const VERTEX_LEN: usize = bench_scene::FULL_VERTEX_LEN;
 }
-use image::{image_cases, DEPTH_LEN, FRAME_BYTES};
+use image::{image_cases, DEPTH_LEN, FRAME_BYTES, VERTEX_LEN};
 
 /// The one framebuffer (in .bss).
 static mut FRAME: [u8; FRAME_BYTES] = [0; FRAME_BYTES];
 /// The one depth buffer (in .bss; empty but in the `frame240` image).
 static mut DEPTH: [u16; DEPTH_LEN] = [0; DEPTH_LEN];
+/// The vertex cache of the full frames (in .bss; empty but in the `frame240` image).
+static mut VERTICES: [phong::ViewVertex; VERTEX_LEN] = [phong::ViewVertex::EMPTY; VERTEX_LEN];
 
 #[entry]
 fn main() -> ! {
@@ -299,6 +303,9 @@ fn main() -> ! {
     let depth_ptr = &raw mut DEPTH;
     // SAFETY: the only reference to DEPTH, taken once.
     let depth: &mut [u16] = unsafe { &mut *depth_ptr };
+    let vertices_ptr = &raw mut VERTICES;
+    // SAFETY: the only reference to VERTICES, taken once.
+    let vertices: &mut [phong::ViewVertex] = unsafe { &mut *vertices_ptr };
     for mut case in image_cases() {
         if let Some(only) = ONLY {
             if !selected(&case, only) {
@@ -311,7 +318,7 @@ fn main() -> ! {
             material = bench_scene::scene::material_for(case.scene);
         }
         bench_mark();
-        let out = run(&case, &material, buf, depth, &mut clock);
+        let out = run(&case, &material, buf, depth, vertices, &mut clock);
         bench_mark_end();
         hprintln!("CASE {} {}", case, out);
     }
