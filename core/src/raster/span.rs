@@ -99,3 +99,61 @@ pub(crate) fn dot_differences(
     let d2 = round(2 * dot(da, db), shift + 2 * G);
     Quadratic::new(q0, d1, d2)
 }
+
+/// `a * b` for `|a| <= 2^31` and any `b`, exact, as two 32 x 32 -> 64 products (`b` split in
+/// 32-bit halves: `|a * hi| <= 2^62`, `|a * lo| < 2^63`) instead of a 128-bit one, which is
+/// a long library call on Cortex-M.
+#[inline]
+pub(crate) fn mul_31_64(a: i64, b: i64) -> i128 {
+    debug_assert!(a.unsigned_abs() <= 1 << 31);
+    let (hi, lo) = (b >> 32, (b as u64 & 0xFFFF_FFFF) as i64);
+    (((a * hi) as i128) << 32) + (a * lo) as i128
+}
+
+/// The forward differences of `|a(k)|^2` for `a(k) = a0 + k da` ([`dot_differences`] of a
+/// vector with itself), split by what changes when: `da` is a triangle's per-pixel step, the
+/// same on every span, so its square and the second difference are worked out once per
+/// triangle, and a span's start costs three squares and three `a0 . da` products in 64 bits.
+/// The results are exactly [`dot_differences`]'s.
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct SquareSteps {
+    da: [i64; 3],
+    /// `da . da` (`2G` extra fraction bits).
+    dd: i128,
+    d2: i64,
+}
+
+impl SquareSteps {
+    /// For the step `da` (raw bits with `G` extra fraction bits).
+    pub fn new(da: [i64; 3]) -> SquareSteps {
+        use super::plane::G;
+        let dd: i128 = da.iter().map(|&d| d as i128 * d as i128).sum();
+        SquareSteps {
+            da,
+            dd,
+            d2: round_clamp(2 * dd, 2 * G),
+        }
+    }
+
+    /// The stepper from `a0` (components within `+-2^31`).
+    #[inline]
+    pub fn at(&self, a0: &[i64; 3]) -> Quadratic<i64> {
+        use super::plane::G;
+        // Each square is below 2^62: the sum of three is formed in 128 bits.
+        let q0: i128 = a0.iter().map(|&c| (c * c) as i128).sum();
+        let ad: i128 = (0..3).map(|i| mul_31_64(a0[i], self.da[i])).sum();
+        let d1 = round_clamp(((2 * ad) << G) + self.dd, 2 * G);
+        Quadratic::new(round_clamp(q0, 0), d1, self.d2)
+    }
+}
+
+/// `v / 2^s` rounded to nearest (halves up), clamped to `i64`: [`dot_differences`]'s rounding.
+#[inline]
+fn round_clamp(v: i128, s: u32) -> i64 {
+    let r = if s == 0 {
+        v
+    } else {
+        (v + (1i128 << (s - 1))) >> s
+    };
+    r.clamp(i64::MIN as i128, i64::MAX as i128) as i64
+}

@@ -13,7 +13,7 @@ use super::{encode, weigh, Compensations, Drawn, Shader, Source};
 use crate::frame::MAX_LIGHTS;
 use crate::math::{mul_wide, normalise_shift};
 use crate::raster::plane::{Plane, G};
-use crate::raster::span::{dot_differences, Linear, Quadratic};
+use crate::raster::span::{dot_differences, Linear, Quadratic, SquareSteps};
 use crate::rom::rsqrt::rsqrt;
 use crate::target::PixelFormat;
 
@@ -48,6 +48,12 @@ pub(crate) struct PhongExact<'a, F: PixelFormat, const PERSP: bool, const S: u8>
     corner_n: [[i64; 3]; 3],
     n_planes: [Plane; 3],
     p_planes: [Plane; 3],
+    /// The triangle's per-pixel steps, the same for each of its spans: of `N` (and `N.N`),
+    /// of `N.L` per light, and of `N.V` for the orthographic camera.
+    dn: [i64; 3],
+    nn_steps: SquareSteps,
+    nl_step: [i64; MAX_LIGHTS],
+    nv_step: i64,
     nn: Quadratic<i64>,
     nl: [Linear<i64>; MAX_LIGHTS],
     /// Orthographic: `N.V = Nz`, Q.60.
@@ -69,6 +75,10 @@ impl<'a, F: PixelFormat, const PERSP: bool, const S: u8> PhongExact<'a, F, PERSP
             corner_n: [[0; 3]; 3],
             n_planes: [Plane::default(); 3],
             p_planes: [Plane::default(); 3],
+            dn: [0; 3],
+            nn_steps: SquareSteps::default(),
+            nl_step: [0; MAX_LIGHTS],
+            nv_step: 0,
             nn: Quadratic::default(),
             nl: [Linear::default(); MAX_LIGHTS],
             nv: Linear::default(),
@@ -113,15 +123,28 @@ impl<F: PixelFormat, const PERSP: bool, const S: u8> Shader<F> for PhongExact<'_
                 self.p_planes[c] = Plane::new(&d.basis, p);
             }
         }
+        let dn = core::array::from_fn(|i| self.n_planes[i].step_x(NORMAL_STEP_LIMIT));
+        self.dn = dn;
+        self.nn_steps = SquareSteps::new(dn);
+        for k in 0..self.lighting.n {
+            self.nl_step[k] = dot_linear(&[0; 3], &dn, &self.lighting.dir[k]).d;
+        }
+        self.nv_step = (((dn[2] as i128) << 30) >> G) as i64;
     }
 
     #[inline]
     fn begin(&mut self, x: i32, y: i32) {
         let (px, py) = ((x as i64) * 256 + 128, (y as i64) * 256 + 128);
-        let (n0, dn) = start(&self.n_planes, px, py, 1 << 31, NORMAL_STEP_LIMIT);
-        self.nn = dot_differences(&n0, &dn, &n0, &dn, 0);
+        let n0: [i64; 3] =
+            core::array::from_fn(|i| self.n_planes[i].at(px, py, -(1 << 31), 1 << 31));
+        let dn = self.dn;
+        self.nn = self.nn_steps.at(&n0);
         for k in 0..self.lighting.n {
-            self.nl[k] = dot_linear(&n0, &dn, &self.lighting.dir[k]);
+            // |n0_i|, |l_i| <= 2^31: each product below 2^62, the sum in 128 bits.
+            let l = &self.lighting.dir[k];
+            let v: i128 = (0..3).map(|i| (n0[i] * l[i] as i64) as i128).sum();
+            let v = v.clamp(i64::MIN as i128, i64::MAX as i128) as i64;
+            self.nl[k] = Linear::new(v, self.nl_step[k]);
         }
         if PERSP {
             let (p0, dp) = start(&self.p_planes, px, py, POSITION_LIMIT, POSITION_STEP_LIMIT);
@@ -131,7 +154,7 @@ impl<F: PixelFormat, const PERSP: bool, const S: u8> Shader<F> for PhongExact<'_
                 self.lp[k] = dot_linear(&p0, &dp, &self.lighting.dir[k]);
             }
         } else {
-            self.nv = Linear::new(n0[2] << 30, (((dn[2] as i128) << 30) >> G) as i64);
+            self.nv = Linear::new(n0[2] << 30, self.nv_step);
         }
     }
 

@@ -13,7 +13,7 @@ use super::{encode32, weigh, Compensations, Drawn, Shader, Source};
 use crate::frame::MAX_LIGHTS;
 use crate::math::{mul_wide, normalise_shift};
 use crate::raster::plane::{Plane, G};
-use crate::raster::span::{dot_differences, Linear, Quadratic};
+use crate::raster::span::{Linear, Quadratic, SquareSteps};
 use crate::rom::pow::PowTable;
 use crate::rom::reflect::fresnel5_fast;
 use crate::rom::rsqrt::rsqrt_fast;
@@ -45,10 +45,19 @@ pub(crate) struct PhongFast<'a, F: PixelFormat, const S: u8, const L1: bool> {
     ambient: [u32; 3],
     corner_n: [[i64; 3]; 3],
     planes: [Plane; 3],
+    /// The triangle's per-pixel steps, the same for each of its spans: of `N` (for `N.N`),
+    /// of `N.L` per light and of `N.V`.
+    nn_steps: SquareSteps,
+    nl_step: [i32; MAX_LIGHTS],
+    nv_step: i32,
     nn: Quadratic<i64>,
     nl: [Linear<i32>; MAX_LIGHTS],
     nv: Linear<i32>,
     _f: core::marker::PhantomData<F>,
+}
+
+fn sat32(x: i128) -> i32 {
+    x.clamp(i32::MIN as i128, i32::MAX as i128) as i32
 }
 
 fn q14(x: u64) -> u32 {
@@ -69,6 +78,9 @@ impl<'a, F: PixelFormat, const S: u8, const L1: bool> PhongFast<'a, F, S, L1> {
             ambient: l.ambient.map(|a| (a << 6).min(u32::MAX as u64) as u32),
             corner_n: [[0; 3]; 3],
             planes: [Plane::default(); 3],
+            nn_steps: SquareSteps::default(),
+            nl_step: [0; MAX_LIGHTS],
+            nv_step: 0,
             nn: Quadratic::default(),
             nl: [Linear::default(); MAX_LIGHTS],
             nv: Linear::default(),
@@ -89,22 +101,28 @@ impl<F: PixelFormat, const S: u8, const L1: bool> Shader<F> for PhongFast<'_, F,
             let n = core::array::from_fn(|j| weigh(&d.w[j], self.corner_n[c]));
             self.planes[c] = Plane::new(&d.basis, n);
         }
+        let dn: [i64; 3] = core::array::from_fn(|i| self.planes[i].step_x(NORMAL_STEP_LIMIT));
+        self.nn_steps = SquareSteps::new(dn);
+        for k in 0..self.n {
+            let l = &self.dir[k];
+            let d: i128 = (0..3).map(|i| mul_wide(dn[i], l[i] as i64)).sum();
+            self.nl_step[k] = sat32(d >> (30 + G));
+        }
+        self.nv_step = sat32((dn[2] >> G) as i128);
     }
 
     #[inline]
     fn begin(&mut self, x: i32, y: i32) {
         let (px, py) = ((x as i64) * 256 + 128, (y as i64) * 256 + 128);
         let n0: [i64; 3] = core::array::from_fn(|i| self.planes[i].at(px, py, -(1 << 31), 1 << 31));
-        let dn: [i64; 3] = core::array::from_fn(|i| self.planes[i].step_x(NORMAL_STEP_LIMIT));
-        self.nn = dot_differences(&n0, &dn, &n0, &dn, 0);
-        let sat = |x: i128| x.clamp(i32::MIN as i128, i32::MAX as i128) as i32;
+        self.nn = self.nn_steps.at(&n0);
         for k in 0..self.n {
             let l = &self.dir[k];
-            let v: i128 = (0..3).map(|i| mul_wide(n0[i], l[i] as i64)).sum();
-            let d: i128 = (0..3).map(|i| mul_wide(dn[i], l[i] as i64)).sum();
-            self.nl[k] = Linear::new(sat(v >> 30), sat(d >> (30 + G)));
+            // |n0_i|, |l_i| <= 2^31: each product below 2^62, the sum in 128 bits.
+            let v: i128 = (0..3).map(|i| (n0[i] * l[i] as i64) as i128).sum();
+            self.nl[k] = Linear::new(sat32(v >> 30), self.nl_step[k]);
         }
-        self.nv = Linear::new(sat(n0[2] as i128), sat((dn[2] >> G) as i128));
+        self.nv = Linear::new(sat32(n0[2] as i128), self.nv_step);
     }
 
     #[inline]
