@@ -207,139 +207,192 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
         Ok(())
     }
 
-    fn run<Sh: Shader<F>, Tr: Trace>(&mut self, ctx: Ctx<'_, '_, Tr>, mut shader: Sh) {
+    /// The monomorphised part of a draw: wraps `shader` with the target, the depth buffer
+    /// and the trace into a [`BackEnd`], and hands it to the one non-generic front end.
+    fn run<Sh: Shader<F>, Tr: Trace>(&mut self, ctx: Ctx<'_, '_, Tr>, shader: Sh) {
         let Ctx {
             frame,
             object,
             smooth,
             trace,
         } = ctx;
-        let consts = ObjectConsts::new(frame, &object.transform);
-        let (planes, n_planes) = clip_planes(frame);
-        let mesh = &object.mesh;
-        let (w, h) = (frame.width, frame.height);
-        let vertex = |i: usize| {
-            let n = if smooth { Some(&mesh.normals[i]) } else { None };
-            ViewVertex::new(frame, &consts, &mesh.positions[i], n)
+        let mut back = Fill {
+            shader,
+            target: &mut self.target,
+            depth: self.depth.as_mut(),
+            depth_plane: Plane::default(),
+            stats: Stats::default(),
+            trace,
+            _f: core::marker::PhantomData,
         };
-        // With a cache, every vertex once; without, each corner when its triangle needs it.
-        // (Taken out of `self` for the draw so the triangle loop can borrow the rest.)
         let mut cache = self.vertices.take();
-        if let Some(c) = cache.as_deref_mut() {
-            let c = &mut c[..mesh.positions.len()];
-            for (i, v) in c.iter_mut().enumerate() {
-                *v = vertex(i);
-            }
-            self.stats.vertices += c.len() as u32;
-        }
-        for (t, tri) in mesh.triangles.iter().enumerate() {
-            self.stats.triangles += 1;
-            let corner: [ViewVertex; 3] = match cache.as_deref() {
-                Some(c) => tri.map(|i| c[i as usize]),
-                None => {
-                    self.stats.vertices += 3;
-                    tri.map(|i| vertex(i as usize))
-                }
-            };
-            let pos = corner.map(|v| v.pos);
-            let mut poly = Polygon::triangle(pos);
-            let mut was_clipped = false;
-            let unclipped = corner.iter().all(|v| v.inside);
-            for pl in planes[..n_planes].iter().filter(|_| !unclipped) {
-                if !inside(&poly, pl) {
-                    poly = clip(&poly, pl);
-                    was_clipped = true;
-                    if poly.n < 3 {
-                        break;
-                    }
-                }
-            }
-            if poly.n < 3 {
-                self.stats.culled_offscreen += 1;
-                continue;
-            }
-            self.stats.clipped += was_clipped as u32;
-            let mut sx = [0i64; 8];
-            let mut sy = [0i64; 8];
-            let mut sd = [0i64; 8];
-            if unclipped {
-                for (i, v) in corner.iter().enumerate() {
-                    (sx[i], sy[i], sd[i]) = (v.x as i64, v.y as i64, v.depth as i64);
-                }
-            } else {
-                for i in 0..poly.n {
-                    let p = project(frame, &poly.v[i].pos);
-                    (sx[i], sy[i], sd[i]) = (p.x, p.y, p.depth);
-                }
-            }
-            let (minx, maxx) = (sx[..poly.n].iter().min(), sx[..poly.n].iter().max());
-            let (miny, maxy) = (sy[..poly.n].iter().min(), sy[..poly.n].iter().max());
-            if let (Some(&x0), Some(&x1), Some(&y0), Some(&y1)) = (minx, maxx, miny, maxy) {
-                if x1 < 0 || y1 < 0 || x0 >= (w as i64) << 8 || y0 >= (h as i64) << 8 {
-                    self.stats.culled_offscreen += 1;
-                    continue;
-                }
-            }
-            // Orientation of the whole polygon (its pieces share it). Front faces are
-            // counter-clockwise seen from the front, so on screen (y down) their doubled
-            // signed area is negative; clockwise on screen (positive) faces away.
-            // (No `Basis` here: its reciprocal is a 128-bit division, wasted on a culled face.)
-            let area: i128 = (1..poly.n - 1)
-                .map(|i| area2([sx[0], sx[i], sx[i + 1]], [sy[0], sy[i], sy[i + 1]]) as i128)
-                .sum();
-            if area == 0 {
-                self.stats.degenerate += 1;
-                continue;
-            }
-            let back = area > 0;
-            if back && !object.two_sided {
-                self.stats.culled_back += 1;
-                continue;
-            }
-            let flip = |v: Raw3| if back { v.map(|c| -c) } else { v };
-            let normals = corner.map(|v| flip(v.normal));
-            let face = if smooth {
-                [0; 3]
-            } else {
-                flip(consts.face_normal(tri.map(|i| &mesh.positions[i as usize])))
-            };
-            shader.source(&Source { pos, normals, face });
-            for i in 1..poly.n - 1 {
-                let k = [0, i, i + 1];
-                let (bx, by) = (k.map(|j| sx[j]), k.map(|j| sy[j]));
-                if area2(bx, by) == 0 {
-                    continue;
-                }
-                let basis = Basis::new(bx, by);
-                let d = Drawn {
-                    basis,
-                    w: k.map(|j| poly.v[j].w),
-                    pos: k.map(|j| poly.v[j].pos),
-                };
-                shader.setup(&d);
-                trace.triangle(&TriangleTrace {
-                    triangle: t as u32,
-                    corners: *tri,
-                    screen: k.map(|j| [sx[j] as i32, sy[j] as i32]),
-                    weights: d.w,
-                    back_facing: back,
-                });
-                self.stats.drawn += 1;
-                let depth = Plane::new(&basis, k.map(|j| sd[j]));
-                let mut fill = Fill {
-                    shader: &mut shader,
-                    target: &mut self.target,
-                    depth: self.depth.as_mut(),
-                    depth_plane: depth,
-                    stats: &mut self.stats,
-                    trace,
-                    _f: core::marker::PhantomData,
-                };
-                scan(&basis, w, h, &mut fill);
-            }
-        }
+        let front = front_end(frame, object, smooth, cache.as_deref_mut(), &mut back);
+        let b = back.stats;
+        let s = &mut self.stats;
+        s.vertices += front.vertices;
+        s.triangles += front.triangles;
+        s.culled_back += front.culled_back;
+        s.culled_offscreen += front.culled_offscreen;
+        s.degenerate += front.degenerate;
+        s.clipped += front.clipped;
+        s.drawn += b.drawn;
+        s.spans += b.spans;
+        s.pixels += b.pixels;
+        s.hidden += b.hidden;
         self.vertices = cache;
     }
+}
+
+/// What the front end hands each triangle to: the draw's shader, span loop, depth test and
+/// target, monomorphised per model, tier and format ([`Fill`]). Called per triangle and per
+/// span, never per pixel, so a dynamic call costs nothing measurable and the front end
+/// exists once in the binary instead of once per shader (issue 12: the 128-bit set-up was
+/// copied into every variant).
+trait BackEnd {
+    /// Once per source triangle that survives culling.
+    fn source(&mut self, src: &Source);
+    /// Once per drawn piece: the shader's set-up, the depth plane, the trace.
+    fn setup(&mut self, d: &Drawn, depth: Plane, tt: &TriangleTrace);
+    /// One span of the current piece.
+    fn span(&mut self, y: i32, x0: i32, x1: i32);
+}
+
+/// The span sink of the edge walk: forwards to the back end.
+struct ToBack<'b>(&'b mut dyn BackEnd);
+
+impl SpanSink for ToBack<'_> {
+    #[inline]
+    fn span(&mut self, y: i32, x0: i32, x1: i32) {
+        self.0.span(y, x0, x1)
+    }
+}
+
+/// The geometry of a draw, the same code for every model, tier and format: vertices to view
+/// space (once each with a cache), clipping, projection, culling, triangle set-up and the
+/// edge walk. Returns its counters (vertices, triangles, culled, degenerate, clipped).
+fn front_end(
+    frame: &Frame,
+    object: &Object<'_>,
+    smooth: bool,
+    cache: Option<&mut [ViewVertex]>,
+    back: &mut dyn BackEnd,
+) -> Stats {
+    let mut stats = Stats::default();
+    let consts = ObjectConsts::new(frame, &object.transform);
+    let (planes, n_planes) = clip_planes(frame);
+    let mesh = &object.mesh;
+    let (w, h) = (frame.width, frame.height);
+    // With a cache, every vertex once (normals too); without, each corner when its
+    // triangle needs it, and its normal only once the triangle survives culling.
+    let cache = cache.map(|c| {
+        let c = &mut c[..mesh.positions.len()];
+        for (i, v) in c.iter_mut().enumerate() {
+            let n = if smooth { Some(&mesh.normals[i]) } else { None };
+            *v = ViewVertex::new(frame, &consts, &mesh.positions[i], n);
+        }
+        stats.vertices += c.len() as u32;
+        &*c
+    });
+    for (t, tri) in mesh.triangles.iter().enumerate() {
+        stats.triangles += 1;
+        let corner: [ViewVertex; 3] = match cache {
+            Some(c) => tri.map(|i| c[i as usize]),
+            None => {
+                stats.vertices += 3;
+                tri.map(|i| ViewVertex::new(frame, &consts, &mesh.positions[i as usize], None))
+            }
+        };
+        let pos = corner.map(|v| v.pos);
+        let mut poly = Polygon::triangle(pos);
+        let mut was_clipped = false;
+        let unclipped = corner.iter().all(|v| v.inside);
+        for pl in planes[..n_planes].iter().filter(|_| !unclipped) {
+            if !inside(&poly, pl) {
+                poly = clip(&poly, pl);
+                was_clipped = true;
+                if poly.n < 3 {
+                    break;
+                }
+            }
+        }
+        if poly.n < 3 {
+            stats.culled_offscreen += 1;
+            continue;
+        }
+        stats.clipped += was_clipped as u32;
+        let mut sx = [0i64; 8];
+        let mut sy = [0i64; 8];
+        let mut sd = [0i64; 8];
+        if unclipped {
+            for (i, v) in corner.iter().enumerate() {
+                (sx[i], sy[i], sd[i]) = (v.x as i64, v.y as i64, v.depth as i64);
+            }
+        } else {
+            for i in 0..poly.n {
+                let p = project(frame, &poly.v[i].pos);
+                (sx[i], sy[i], sd[i]) = (p.x, p.y, p.depth);
+            }
+        }
+        let (minx, maxx) = (sx[..poly.n].iter().min(), sx[..poly.n].iter().max());
+        let (miny, maxy) = (sy[..poly.n].iter().min(), sy[..poly.n].iter().max());
+        if let (Some(&x0), Some(&x1), Some(&y0), Some(&y1)) = (minx, maxx, miny, maxy) {
+            if x1 < 0 || y1 < 0 || x0 >= (w as i64) << 8 || y0 >= (h as i64) << 8 {
+                stats.culled_offscreen += 1;
+                continue;
+            }
+        }
+        // Orientation of the whole polygon (its pieces share it). Front faces are
+        // counter-clockwise seen from the front, so on screen (y down) their doubled
+        // signed area is negative; clockwise on screen (positive) faces away.
+        // (No `Basis` here: its reciprocal is a 128-bit division, wasted on a culled face.)
+        let area: i128 = (1..poly.n - 1)
+            .map(|i| area2([sx[0], sx[i], sx[i + 1]], [sy[0], sy[i], sy[i + 1]]) as i128)
+            .sum();
+        if area == 0 {
+            stats.degenerate += 1;
+            continue;
+        }
+        let back_facing = area > 0;
+        if back_facing && !object.two_sided {
+            stats.culled_back += 1;
+            continue;
+        }
+        let flip = |v: Raw3| if back_facing { v.map(|c| -c) } else { v };
+        let normals = match (smooth, cache) {
+            (false, _) => [[0; 3]; 3],
+            (true, Some(_)) => corner.map(|v| flip(v.normal)),
+            (true, None) => tri.map(|i| flip(consts.normal(&mesh.normals[i as usize]))),
+        };
+        let face = if smooth {
+            [0; 3]
+        } else {
+            flip(consts.face_normal(tri.map(|i| &mesh.positions[i as usize])))
+        };
+        back.source(&Source { pos, normals, face });
+        for i in 1..poly.n - 1 {
+            let k = [0, i, i + 1];
+            let (bx, by) = (k.map(|j| sx[j]), k.map(|j| sy[j]));
+            if area2(bx, by) == 0 {
+                continue;
+            }
+            let basis = Basis::new(bx, by);
+            let d = Drawn {
+                basis,
+                w: k.map(|j| poly.v[j].w),
+                pos: k.map(|j| poly.v[j].pos),
+            };
+            let tt = TriangleTrace {
+                triangle: t as u32,
+                corners: *tri,
+                screen: k.map(|j| [sx[j] as i32, sy[j] as i32]),
+                weights: d.w,
+                back_facing,
+            };
+            back.setup(&d, Plane::new(&basis, k.map(|j| sd[j])), &tt);
+            scan(&basis, w, h, &mut ToBack(back));
+        }
+    }
+    stats
 }
 
 struct Ctx<'f, 't, Tr> {
@@ -349,15 +402,35 @@ struct Ctx<'f, 't, Tr> {
     trace: &'t mut Tr,
 }
 
-/// The span consumer: depth test, shading, writing.
+/// The back end of a draw: depth test, shading, writing (one per model, tier and format).
 struct Fill<'x, 'a, F: PixelFormat, T, Sh, Tr> {
-    shader: &'x mut Sh,
+    shader: Sh,
     target: &'x mut T,
     depth: Option<&'x mut DepthBuffer<'a>>,
     depth_plane: Plane,
-    stats: &'x mut Stats,
+    /// Drawn pieces, spans, pixels, hidden pixels.
+    stats: Stats,
     trace: &'x mut Tr,
     _f: core::marker::PhantomData<F>,
+}
+
+impl<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, Tr: Trace> BackEnd
+    for Fill<'_, '_, F, T, Sh, Tr>
+{
+    fn source(&mut self, src: &Source) {
+        self.shader.source(src);
+    }
+
+    fn setup(&mut self, d: &Drawn, depth: Plane, tt: &TriangleTrace) {
+        self.shader.setup(d);
+        self.trace.triangle(tt);
+        self.stats.drawn += 1;
+        self.depth_plane = depth;
+    }
+
+    fn span(&mut self, y: i32, x0: i32, x1: i32) {
+        SpanSink::span(self, y, x0, x1)
+    }
 }
 
 impl<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, Tr: Trace> Fill<'_, '_, F, T, Sh, Tr> {
@@ -366,7 +439,7 @@ impl<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, Tr: Trace> Fill<'_, '_, F,
         self.stats.spans += 1;
         self.stats.pixels += (x1 - x0) as u32;
         self.shader.begin(x0, y);
-        let shader = &mut *self.shader;
+        let shader = &mut self.shader;
         self.target
             .fill_span(x0 as u16, y as u16, (x1 - x0) as u16, || shader.next());
         for x in x0..x1 {
