@@ -23,8 +23,18 @@ pub(crate) struct Edge {
     rs: i64,
 }
 
+/// `(ceil(n / d), ceil(n / d) d - n)` for `d > 0`. Within the guard band `|n| < 2^50` and
+/// `d < 2^34` (coordinates below 2^24 in 1/256 px), so one 64-bit division does it: a
+/// 128-bit one is a long library call on Cortex-M, and this runs three times per triangle.
 fn ceil_div(n: i128, d: i128) -> (i64, i64) {
-    // d > 0.
+    const LIMIT: u128 = 1 << 62;
+    if n.unsigned_abs() < LIMIT && d.unsigned_abs() < LIMIT {
+        // |q d| <= |n| + d < 2^63: nothing below overflows.
+        let (n, d) = (n as i64, d as i64);
+        let (q, r) = (n.div_euclid(d), n.rem_euclid(d));
+        let q = q + (r != 0) as i64;
+        return (q, q * d - n);
+    }
     let q = n.div_euclid(d) + if n.rem_euclid(d) != 0 { 1 } else { 0 };
     (q as i64, (q * d - n) as i64)
 }
