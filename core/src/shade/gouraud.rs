@@ -15,6 +15,8 @@ pub(crate) struct GouraudShader<'a, F: PixelFormat> {
     /// Clamped vertex shades of the source triangle, Q2.30, per channel.
     corner: [[i64; 3]; 3],
     planes: [Plane; 3],
+    /// Each channel's step per pixel, the same on every span of the triangle.
+    step: [i32; 3],
     ch: [Linear<i32>; 3],
     _f: core::marker::PhantomData<F>,
 }
@@ -27,6 +29,7 @@ impl<'a, F: PixelFormat> GouraudShader<'a, F> {
             perspective: frame.is_perspective(),
             corner: [[0; 3]; 3],
             planes: [Plane::default(); 3],
+            step: [0; 3],
             ch: [Linear::default(); 3],
             _f: core::marker::PhantomData,
         }
@@ -53,6 +56,8 @@ impl<F: PixelFormat> Shader<F> for GouraudShader<'_, F> {
         for c in 0..F::CHANNELS {
             let a = core::array::from_fn(|j| weigh(&d.w[j], self.corner[c]));
             self.planes[c] = Plane::new(&d.basis, a);
+            // A span of two or more pixels inside the triangle changes by at most 1.0 a pixel.
+            self.step[c] = (self.planes[c].step_x(1 << (30 + G)) >> G) as i32;
         }
     }
 
@@ -62,9 +67,7 @@ impl<F: PixelFormat> Shader<F> for GouraudShader<'_, F> {
         for c in 0..F::CHANNELS {
             let p = &self.planes[c];
             let v = p.at(px, py, 0, 1 << 30) as i32;
-            // A span of two or more pixels inside the triangle changes by at most 1.0 a pixel.
-            let d = (p.step_x(1 << (30 + G)) >> G) as i32;
-            self.ch[c] = Linear::new(v, d);
+            self.ch[c] = Linear::new(v, self.step[c]);
         }
     }
 
