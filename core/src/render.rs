@@ -32,6 +32,8 @@ pub trait Tier: sealed::Sealed {
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Exact;
 /// Every per-pixel product fits 32 bits (orthographic Phong); within 1 LSB up to exponent 16.
+/// A perspective Phong draw in this tier runs the exact tier's loop (counted in
+/// [`Stats::fast_as_exact`]).
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Fast;
 impl sealed::Sealed for Exact {}
@@ -175,6 +177,9 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
             Shading::Gouraud => self.run(ctx, GouraudShader::<F>::new(frame, lighting, codes)),
             Shading::Phong => {
                 let s = spec(&lighting);
+                if !Ti::EXACT && persp {
+                    self.stats.fast_as_exact += 1;
+                }
                 if Ti::EXACT || persp {
                     match (persp, s) {
                         (false, 0) => {

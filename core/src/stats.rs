@@ -24,4 +24,8 @@ pub struct Stats {
     pub pixels: u32,
     /// Pixels covered but hidden by the depth test.
     pub hidden: u32,
+    /// Phong draws asked for in the [`crate::Fast`] tier with a perspective camera, which ran
+    /// the [`crate::Exact`] tier's loop instead (the fast tier has no 32-bit loop for a view
+    /// vector that changes per pixel yet): their pixels cost the exact tier's instructions.
+    pub fast_as_exact: u32,
 }
