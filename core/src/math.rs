@@ -37,19 +37,39 @@ pub(crate) fn dot30(a: &Raw3, b: &Raw3) -> i32 {
     round_shift(dot60(a, b), 30).clamp(i32::MIN as i64, i32::MAX as i64) as i32
 }
 
-/// `a * b`, exact, in one 64-bit product when the operands' bit lengths add up to at most 63
-/// (the product is then below 2^63), which is the case for nearly every product of the
-/// set-up: a 64 x 64 -> 128 product is a library call on Cortex-M (`__multi3`), a 64-bit one
-/// a few instructions. (`checked_mul` is no help: LLVM widens it to a 128-bit product on
-/// targets without a 64-bit multiply.)
+/// `a * b`, exact, in 64-bit products where the operands allow: one when one operand is
+/// below 2^31 and the other below 2^32 (the product is then below 2^63), two
+/// ([`mul_31_64`]) when one is below 2^31, a 128-bit product otherwise. Nearly every product
+/// of the set-up takes one of the first two: a 64 x 64 -> 128 product is a library call on
+/// Cortex-M (`__multi3`). The test is two compares per operand: an earlier version counted
+/// bit lengths, and `leading_zeros` is itself a library call on ARMv6-M (`__clzsi2`, 4.1 M of
+/// a 28.7 M-instruction `sphere240` frame). (`checked_mul` is no help either: LLVM widens it
+/// to a 128-bit product on targets without a 64-bit multiply.)
 #[inline]
 pub(crate) fn mul_wide(a: i64, b: i64) -> i128 {
-    let bits = |v: i64| 64 - v.unsigned_abs().leading_zeros();
-    if bits(a) + bits(b) <= 63 {
-        (a * b) as i128
-    } else {
-        a as i128 * b as i128
+    let (ua, ub) = (a.unsigned_abs(), b.unsigned_abs());
+    if ua < 1 << 31 {
+        if ub < 1 << 32 {
+            return (a * b) as i128;
+        }
+        return mul_31_64(a, b);
     }
+    if ub < 1 << 31 {
+        if ua < 1 << 32 {
+            return (a * b) as i128;
+        }
+        return mul_31_64(b, a);
+    }
+    a as i128 * b as i128
+}
+
+/// `a * b` for `|a| <= 2^31` and any `b`, exact, as two 32 x 32 -> 64 products (`b` split in
+/// 32-bit halves: `|a * hi| <= 2^62`, `|a * lo| < 2^63`) instead of a 128-bit one.
+#[inline]
+pub(crate) fn mul_31_64(a: i64, b: i64) -> i128 {
+    debug_assert!(a.unsigned_abs() <= 1 << 31);
+    let (hi, lo) = (b >> 32, (b as u64 & 0xFFFF_FFFF) as i64);
+    (((a * hi) as i128) << 32) + (a * lo) as i128
 }
 
 /// `x / 2^s`, rounded to nearest (halves up). `s` in 1..=62.
@@ -129,4 +149,38 @@ pub(crate) fn mat_mul(a: &Mat3, b: &Mat3) -> Mat3 {
 /// `m * v` for a Q2.30 matrix of unit rows and a Q2.30 vector of length at most 2.
 pub(crate) fn mat_vec(m: &Mat3, v: &Raw3) -> Raw3 {
     core::array::from_fn(|i| dot30(&m[i], v))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `mul_wide` and `mul_31_64` are exact for operands at every edge of their paths.
+    #[test]
+    fn wide_products_are_exact() {
+        let edges: [i64; 14] = [
+            0,
+            1,
+            -1,
+            (1 << 31) - 1,
+            1 << 31,
+            -(1 << 31),
+            (1 << 32) - 1,
+            1 << 32,
+            -(1 << 32),
+            (1 << 47) + 12345,
+            -(1 << 56) - 7,
+            i64::MAX,
+            i64::MIN,
+            i64::MIN + 1,
+        ];
+        for &a in &edges {
+            for &b in &edges {
+                assert_eq!(mul_wide(a, b), a as i128 * b as i128, "{a} * {b}");
+                if a.unsigned_abs() <= 1 << 31 {
+                    assert_eq!(mul_31_64(a, b), a as i128 * b as i128, "{a} * {b}");
+                }
+            }
+        }
+    }
 }

@@ -100,16 +100,6 @@ pub(crate) fn dot_differences(
     Quadratic::new(q0, d1, d2)
 }
 
-/// `a * b` for `|a| <= 2^31` and any `b`, exact, as two 32 x 32 -> 64 products (`b` split in
-/// 32-bit halves: `|a * hi| <= 2^62`, `|a * lo| < 2^63`) instead of a 128-bit one, which is
-/// a long library call on Cortex-M.
-#[inline]
-pub(crate) fn mul_31_64(a: i64, b: i64) -> i128 {
-    debug_assert!(a.unsigned_abs() <= 1 << 31);
-    let (hi, lo) = (b >> 32, (b as u64 & 0xFFFF_FFFF) as i64);
-    (((a * hi) as i128) << 32) + (a * lo) as i128
-}
-
 /// The forward differences of `|a(k)|^2` for `a(k) = a0 + k da` ([`dot_differences`] of a
 /// vector with itself), split by what changes when: `da` is a triangle's per-pixel step, the
 /// same on every span, so its square and the second difference are worked out once per
@@ -141,7 +131,7 @@ impl SquareSteps {
         use super::plane::G;
         // Each square is below 2^62: the sum of three is formed in 128 bits.
         let q0: i128 = a0.iter().map(|&c| (c * c) as i128).sum();
-        let ad: i128 = (0..3).map(|i| mul_31_64(a0[i], self.da[i])).sum();
+        let ad: i128 = (0..3).map(|i| crate::math::mul_31_64(a0[i], self.da[i])).sum();
         let d1 = round_clamp(((2 * ad) << G) + self.dd, 2 * G);
         Quadratic::new(round_clamp(q0, 0), d1, self.d2)
     }
