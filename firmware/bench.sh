@@ -8,8 +8,9 @@
 #      same thumbv6m code with 4 MB of RAM), the RP2040 + ST7789 example (with and without
 #      its draw call, for the size of the core's draw code) and the host checker,
 #   3. runs every image in QEMU with -icount shift=0 (instruction counting),
-#   4. checks every picture checksum against the host's render of the same code, and
-#      prints the table and the machine-readable BENCH lines.
+#   4. checks every picture checksum (and the counters of the vertex cache's set-up cases,
+#      which draw nothing) against the host's render of the same code, and prints the table
+#      and the machine-readable BENCH lines (scope=span/frame/scene, scope=setup, size).
 # Any failure (install, build, QEMU, calibration, checksum, missing case) exits non-zero.
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -126,6 +127,9 @@ done
 step "check against the host render, and the figures"
 target/host/host-check report "m0=$LOGS_m0" "m4f=$LOGS_m4f" | tee "$OUT/report.txt" \
     || die "host check failed (see above)"
+# The set-up figures per unit (vertex, culled triangle, drawn triangle, span), six per target.
+n=$(grep -c '^BENCH target=[a-z0-9]* scope=setup what=[a-z_]* instr=[0-9]*$' "$OUT/report.txt" || true)
+[ "$n" -eq 12 ] || die "expected 12 scope=setup BENCH lines (6 per target) in the report, got $n"
 
 step "code size (rgb565 images: the core, both tiers, every model, the f32 competitor, harness)"
 size_line() { # target elf

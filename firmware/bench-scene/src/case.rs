@@ -246,6 +246,28 @@ pub fn frame240_cases() -> impl Iterator<Item = Case> {
         })
 }
 
+/// The set-up cases of the `frame240` image, run after [`frame240_cases`]: Phong fast,
+/// Rgb565, depth buffer on, with the vertex cache, drawing nothing: the sphere's 114 and the
+/// torus' 1 152 positions with no triangles (per vertex of the cache), and the torus off the
+/// frame (per culled triangle). They draw no pixel, so `host-check` compares their counters
+/// (vertices, triangles, culled) with the host's, not their (blank) pictures.
+#[cfg(feature = "frame240")]
+pub fn frame240_setup_cases() -> impl Iterator<Item = Case> {
+    [
+        Scene::Sphere240Vertices,
+        Scene::Torus240Vertices,
+        Scene::Offscreen240,
+    ]
+    .into_iter()
+    .map(|scene| Case {
+        scene,
+        model: Model::Phong,
+        tier: TierSel::Fast,
+        format: Format::Rgb565,
+        repeats: 1,
+    })
+}
+
 /// What a case measured.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Outcome {
@@ -262,10 +284,11 @@ impl fmt::Display for Outcome {
         let s = &self.stats;
         write!(
             f,
-            "ticks={} px={} spans={} tris={} drawn={} back={} off={} sum={:08x}",
+            "ticks={} px={} spans={} verts={} tris={} drawn={} back={} off={} sum={:08x}",
             self.ticks,
             s.pixels,
             s.spans,
+            s.vertices,
             s.triangles,
             s.drawn,
             s.culled_back,

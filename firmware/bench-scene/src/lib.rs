@@ -25,7 +25,7 @@ pub mod mesh;
 pub mod scene;
 
 #[cfg(feature = "frame240")]
-pub use case::frame240_cases;
+pub use case::{frame240_cases, frame240_setup_cases};
 pub use case::{cases, run, Case, Clock, Format, Model, NoClock, Outcome, TierSel};
 
 /// Bytes of the one framebuffer every case renders into: the 96 x 6 span-benchmark patch

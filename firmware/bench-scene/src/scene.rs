@@ -36,6 +36,19 @@ pub enum Scene {
     /// The 48 x 24 torus filling a 240 x 240 frame, `n` 24, depth buffer on.
     #[cfg(feature = "frame240")]
     Torus240,
+    /// `Torus240` with no triangles (an empty triangle slice over its 1 152 positions): the
+    /// vertex cache's transforms alone (set-up figure `vertex`).
+    #[cfg(feature = "frame240")]
+    Torus240Vertices,
+    /// The sphere's 114 positions with no triangles, in `Torus240`'s frame, transform and
+    /// material: the other end of the set-up figure `vertex`.
+    #[cfg(feature = "frame240")]
+    Sphere240Vertices,
+    /// `Torus240` moved off the right of the frame (inside the guard band, as `Offscreen`
+    /// moves the sphere): its vertex cache and 2 304 culled triangles (set-up figure
+    /// `triangle_culled`).
+    #[cfg(feature = "frame240")]
+    Offscreen240,
 }
 
 /// A scene's frame and object.
@@ -77,6 +90,14 @@ const DEPTH_240: [Coord; 2] = [Coord::lit("3.5"), Coord::lit("6.5")];
 #[cfg(feature = "frame240")]
 const TORUS_SCALE: Coord = Coord::lit("0.83");
 
+/// The torus in the 240 x 240 frame.
+#[cfg(feature = "frame240")]
+const TORUS_TRANSFORM: Transform = Transform {
+    scale: [TORUS_SCALE; 3],
+    rotate: [deg(60), deg(20), Angle::ZERO],
+    translate: [Coord::ZERO; 3],
+};
+
 const SPHERE_TRANSFORM: Transform = Transform {
     scale: [Coord::ONE; 3],
     rotate: [deg(-20), deg(30), Angle::ZERO],
@@ -86,6 +107,16 @@ const SPHERE_TRANSFORM: Transform = Transform {
 impl Scene {
     /// The scene's frame and object.
     pub fn def(self) -> SceneDef {
+        #[cfg(feature = "frame240")]
+        let frame240 = |mesh, transform| SceneDef {
+            width: 240,
+            height: 240,
+            view_height: VIEW_240,
+            mesh,
+            transform,
+            depth_range: DEPTH_240,
+            depth: true,
+        };
         let sphere = |transform| SceneDef {
             width: 48,
             height: 48,
@@ -142,19 +173,31 @@ impl Scene {
                 depth: true,
             },
             #[cfg(feature = "frame240")]
-            Scene::Torus240 => SceneDef {
-                width: 240,
-                height: 240,
-                view_height: VIEW_240,
-                mesh: TORUS.mesh(),
-                transform: Transform {
-                    scale: [TORUS_SCALE; 3],
-                    rotate: [deg(60), deg(20), Angle::ZERO],
-                    translate: [Coord::ZERO; 3],
+            Scene::Torus240 => frame240(TORUS.mesh(), TORUS_TRANSFORM),
+            #[cfg(feature = "frame240")]
+            Scene::Torus240Vertices => frame240(
+                Mesh {
+                    triangles: &[],
+                    ..TORUS.mesh()
                 },
-                depth_range: DEPTH_240,
-                depth: true,
-            },
+                TORUS_TRANSFORM,
+            ),
+            #[cfg(feature = "frame240")]
+            Scene::Sphere240Vertices => frame240(
+                Mesh {
+                    triangles: &[],
+                    ..SPHERE.mesh()
+                },
+                TORUS_TRANSFORM,
+            ),
+            #[cfg(feature = "frame240")]
+            Scene::Offscreen240 => frame240(
+                TORUS.mesh(),
+                Transform {
+                    translate: [OFFSCREEN_X, Coord::ZERO, Coord::ZERO],
+                    ..TORUS_TRANSFORM
+                },
+            ),
         }
     }
 
@@ -162,7 +205,10 @@ impl Scene {
     pub fn exponent(self) -> u16 {
         match self {
             #[cfg(feature = "frame240")]
-            Scene::Torus240 => 24,
+            Scene::Torus240
+            | Scene::Torus240Vertices
+            | Scene::Sphere240Vertices
+            | Scene::Offscreen240 => 24,
             _ => 8,
         }
     }
@@ -178,6 +224,12 @@ impl Scene {
             Scene::Sphere240 => "sphere240",
             #[cfg(feature = "frame240")]
             Scene::Torus240 => "torus240",
+            #[cfg(feature = "frame240")]
+            Scene::Torus240Vertices => "torus240-verts",
+            #[cfg(feature = "frame240")]
+            Scene::Sphere240Vertices => "sphere240-verts",
+            #[cfg(feature = "frame240")]
+            Scene::Offscreen240 => "offscreen240",
             Scene::Patch {
                 stretch: 1,
                 lines: 6,

@@ -14,7 +14,8 @@
 use bench_scene::case::{Format, Model, TierSel, FORMATS, MODELS, PATCHES, TIERS};
 use bench_scene::scene::{material_for, Scene};
 use bench_scene::{
-    cases, frame240_cases, run, Case, NoClock, Outcome, FRAME_BYTES, FULL_VERTEX_LEN,
+    cases, frame240_cases, frame240_setup_cases, run, Case, NoClock, Outcome, FRAME_BYTES,
+    FULL_VERTEX_LEN,
 };
 use phong::{Gray8, PixelFormat, Rgb565Be, Rgb888, ViewVertex};
 use std::collections::{BTreeMap, HashMap};
@@ -31,6 +32,9 @@ fn scene_from(name: &str) -> Option<Scene> {
         "tiny" => Scene::Tiny,
         "sphere240" => Scene::Sphere240,
         "torus240" => Scene::Torus240,
+        "torus240-verts" => Scene::Torus240Vertices,
+        "sphere240-verts" => Scene::Sphere240Vertices,
+        "offscreen240" => Scene::Offscreen240,
         "patch-w1-h6" => Scene::Patch {
             stretch: 1,
             lines: 6,
@@ -109,6 +113,7 @@ fn parse_case(line: &str) -> Result<Measured, String> {
     };
     out.stats.pixels = num("px")? as u32;
     out.stats.spans = num("spans")? as u32;
+    out.stats.vertices = num("verts")? as u32;
     out.stats.triangles = num("tris")? as u32;
     out.stats.drawn = num("drawn")? as u32;
     out.stats.culled_back = num("back")? as u32;
@@ -238,33 +243,58 @@ fn buffers(scene: Scene, bytes: usize) -> (Vec<u8>, Vec<u16>) {
     }
 }
 
-fn check(target: &str, log: &TargetLog, host: &mut Host, errors: &mut Vec<String>) -> usize {
-    let mut ok = 0;
+/// Compares every logged case with the host's render: the picture's checksum and every
+/// counter. The set-up cases ([`frame240_setup_cases`]) draw nothing (checked on both
+/// sides): only their counters are compared, and they are not counted as pictures.
+/// Returns (pictures matched, set-up cases matched).
+fn check(
+    target: &str,
+    log: &TargetLog,
+    host: &mut Host,
+    errors: &mut Vec<String>,
+) -> (usize, usize) {
+    let (mut ok, mut setup_ok) = (0, 0);
     for m in &log.cases {
         let h = host.get(&m.case);
         let (a, b) = (&m.out.stats, &h.stats);
-        let same = m.out.checksum == h.checksum
+        let setup = frame240_setup_cases().any(|c| c == m.case);
+        let blank = |s: &phong::Stats| s.pixels == 0 && s.spans == 0 && s.drawn == 0;
+        if setup && !(blank(a) && blank(b)) {
+            errors.push(format!(
+                "{target}: set-up case {} draws something: board px={} spans={} drawn={}, host px={} spans={} drawn={}",
+                m.case, a.pixels, a.spans, a.drawn, b.pixels, b.spans, b.drawn
+            ));
+            continue;
+        }
+        let same = (setup || m.out.checksum == h.checksum)
             && a.pixels == b.pixels
             && a.spans == b.spans
+            && a.vertices == b.vertices
             && a.triangles == b.triangles
             && a.drawn == b.drawn
             && a.culled_back == b.culled_back
             && a.culled_offscreen == b.culled_offscreen;
-        if same {
-            ok += 1;
-        } else {
+        if !same {
             errors.push(format!(
-                "{target}: MISMATCH {}: board sum={:08x} px={} spans={} drawn={}, host sum={:08x} px={} spans={} drawn={}",
-                m.case, m.out.checksum, a.pixels, a.spans, a.drawn, h.checksum, b.pixels, b.spans, b.drawn
+                "{target}: MISMATCH {}: board sum={:08x} px={} spans={} verts={} tris={} drawn={} back={} off={}, host sum={:08x} px={} spans={} verts={} tris={} drawn={} back={} off={}",
+                m.case, m.out.checksum, a.pixels, a.spans, a.vertices, a.triangles, a.drawn, a.culled_back, a.culled_offscreen,
+                h.checksum, b.pixels, b.spans, b.vertices, b.triangles, b.drawn, b.culled_back, b.culled_offscreen
             ));
+        } else if setup {
+            setup_ok += 1;
+        } else {
+            ok += 1;
         }
     }
-    for c in cases().chain(frame240_cases()) {
+    for c in cases()
+        .chain(frame240_cases())
+        .chain(frame240_setup_cases())
+    {
         if !log.cases.iter().any(|m| m.case == c) {
             errors.push(format!("{target}: case missing from the logs: {c}"));
         }
     }
-    ok
+    (ok, setup_ok)
 }
 
 struct Figures<'a> {
@@ -411,7 +441,7 @@ fn report(args: &[String]) -> ExitCode {
     for (target, paths) in &targets {
         let refs: Vec<&str> = paths.iter().map(String::as_str).collect();
         let log = read_logs(target, &refs, &mut errors);
-        let matched = check(target, &log, &mut host, &mut errors);
+        let (matched, setup_matched) = check(target, &log, &mut host, &mut errors);
         let fig = Figures { log: &log };
         let _ = writeln!(
             text,
@@ -420,7 +450,8 @@ fn report(args: &[String]) -> ExitCode {
         );
         let _ = writeln!(
             text,
-            "   {matched} pictures bit-identical to the host render (x86_64, same code)"
+            "   {matched} pictures bit-identical to the host render (x86_64, same code); \
+             {setup_matched} set-up cases (nothing drawn) with the host's counters"
         );
         let _ = writeln!(
             text,
@@ -494,6 +525,8 @@ fn report(args: &[String]) -> ExitCode {
         for (what, (n, instr)) in &log.setup {
             let _ = writeln!(text, "     {what:<30} {:>12.0} per call", instr / *n as f64);
         }
+        // Per drawn triangle (fast tier), for the `scope=setup` lines.
+        let mut triangle: HashMap<&str, f64> = HashMap::new();
         for tier in TIERS {
             let off = fig.find(Scene::Offscreen, Model::Phong, tier, FORMATS[0]);
             if let Some(off) = off {
@@ -517,6 +550,9 @@ fn report(args: &[String]) -> ExitCode {
                         - per * s.triangles as f64
                         - a * s.pixels as f64
                         - b * s.spans as f64;
+                    if tier == TierSel::Fast {
+                        triangle.insert(model.name(), rest / s.drawn.max(1) as f64);
+                    }
                     let _ = writeln!(
                         text,
                         "     {:<30} {:>12.0} per drawn triangle beyond transform+cull ({} drawn, {} back-culled, {} px)",
@@ -530,6 +566,7 @@ fn report(args: &[String]) -> ExitCode {
             }
         }
         full_frames(target, &fig, &mut text, &mut bench);
+        setup_lines(target, &fig, &triangle, &mut text, &mut bench, &mut errors);
         for m in &log.mem {
             let _ = writeln!(text, "   {m}");
         }
@@ -657,6 +694,96 @@ fn full_frames(target: &str, fig: &Figures, text: &mut String, bench: &mut Strin
     }
 }
 
+/// The `scope=setup` figures: per cached vertex and per culled triangle with the cache (the
+/// `frame240` image's set-up cases), per drawn triangle (the `tiny` scene's, fast tier) and
+/// per span (the patches', fast tier, Rgb565) of Phong and Gouraud: table rows and BENCH
+/// lines.
+fn setup_lines(
+    target: &str,
+    fig: &Figures,
+    triangle: &HashMap<&str, f64>,
+    text: &mut String,
+    bench: &mut String,
+    errors: &mut Vec<String>,
+) {
+    let find = |scene| fig.find(scene, Model::Phong, TierSel::Fast, Format::Rgb565);
+    let (sphere, torus, off) = (
+        find(Scene::Sphere240Vertices),
+        find(Scene::Torus240Vertices),
+        find(Scene::Offscreen240),
+    );
+    let mut rows: Vec<(&str, Option<f64>, String)> = Vec::new();
+    match (sphere, torus) {
+        (Some(s), Some(t)) if t.out.stats.vertices > s.out.stats.vertices => {
+            let (vs, vt) = (s.out.stats.vertices, t.out.stats.vertices);
+            let machine = fig.log.machines.get(t.log).map_or("?", |(n, _)| n.as_str());
+            rows.push((
+                "vertex",
+                Some((fig.instr(t) - fig.instr(s)) / (vt - vs) as f64),
+                format!(
+                    "per cached vertex: (torus240-verts {:.0} - sphere240-verts {:.0}) / ({vt} - {vs}); {machine}",
+                    fig.instr(t),
+                    fig.instr(s)
+                ),
+            ));
+        }
+        _ => rows.push(("vertex", None, String::new())),
+    }
+    match (torus, off) {
+        (Some(t), Some(o)) if o.out.stats.triangles > 0 && o.out.stats.drawn == 0 => {
+            let s = &o.out.stats;
+            rows.push((
+                "triangle_culled",
+                Some((fig.instr(o) - fig.instr(t)) / s.triangles as f64),
+                format!(
+                    "per culled triangle, with the cache: (offscreen240 {:.0} - torus240-verts {:.0}) / {} ({} back, {} off screen)",
+                    fig.instr(o),
+                    fig.instr(t),
+                    s.triangles,
+                    s.culled_back,
+                    s.culled_offscreen
+                ),
+            ));
+        }
+        _ => rows.push(("triangle_culled", None, String::new())),
+    }
+    for (what, model) in [("triangle_phong", "phong"), ("triangle_gouraud", "gouraud")] {
+        rows.push((
+            what,
+            triangle.get(model).copied(),
+            format!("per drawn triangle beyond transform+cull: set-up {model}/fast above"),
+        ));
+    }
+    for (what, model) in [
+        ("span_phong", Model::Phong),
+        ("span_gouraud", Model::Gouraud),
+    ] {
+        rows.push((
+            what,
+            fig.per_span(model, TierSel::Fast, Format::Rgb565, errors),
+            format!("per span: `per span` of {} fast rgb565 above", model.name()),
+        ));
+    }
+    let _ = writeln!(
+        text,
+        "   set-up per unit (the scope=setup lines; instructions):"
+    );
+    for (what, v, how) in rows {
+        let Some(v) = v else {
+            errors.push(format!(
+                "{target}: set-up figure {what} missing (cases not in the logs?)"
+            ));
+            continue;
+        };
+        let v = v.round() as i64;
+        let _ = writeln!(text, "     {what:<16} {v:>12}  {how}");
+        let _ = writeln!(
+            bench,
+            "BENCH target={target} scope=setup what={what} instr={v}"
+        );
+    }
+}
+
 /// `host-check picture SCENE MODEL TIER FORMAT OUT.ppm`: one case's picture (host render,
 /// the boards' are bit-identical), whole, as a binary PPM.
 fn picture(args: &[String]) -> Result<(), String> {
@@ -705,7 +832,10 @@ fn picture(args: &[String]) -> Result<(), String> {
 
 fn expect() -> ExitCode {
     let mut host = Host::default();
-    for c in cases().chain(frame240_cases()) {
+    for c in cases()
+        .chain(frame240_cases())
+        .chain(frame240_setup_cases())
+    {
         println!("CASE {c} {}", host.get(&c));
     }
     let _ = PATCHES;

@@ -9,8 +9,9 @@
 //! instructions per pixel and checks every checksum against the host's render.
 //!
 //! With feature `frame240` the image runs only the 240 x 240 full frames with a depth buffer
-//! (`bench_scene::frame240_cases`), with a 115 200-byte framebuffer and a 115 200-byte depth
-//! buffer; its thumbv6m build links for `mps2-an385` (a Cortex-M3 running the unchanged
+//! (`bench_scene::frame240_cases`, then the set-up cases `frame240_setup_cases`), with a
+//! 115 200-byte framebuffer, a 115 200-byte depth buffer and a vertex cache for 1 152
+//! vertices; its thumbv6m build links for `mps2-an385` (a Cortex-M3 running the unchanged
 //! ARMv6-M code, 4 MB of RAM) instead of the micro:bit.
 
 #![no_std]
@@ -226,7 +227,10 @@ mod image {
 }
 #[cfg(feature = "frame240")]
 mod image {
-    pub use bench_scene::frame240_cases as image_cases;
+    /// The full frames, then the set-up cases (vertex cache and culling, nothing drawn).
+    pub fn image_cases() -> impl Iterator<Item = bench_scene::Case> {
+        bench_scene::frame240_cases().chain(bench_scene::frame240_setup_cases())
+    }
     pub const FRAME_BYTES: usize = bench_scene::FULL_FRAME_BYTES;
     pub const DEPTH_LEN: usize = bench_scene::FULL_DEPTH_LEN;
     pub const VERTEX_LEN: usize = bench_scene::FULL_VERTEX_LEN;
