@@ -131,7 +131,9 @@ impl SquareSteps {
         use super::plane::G;
         // Each square is below 2^62: the sum of three is formed in 128 bits.
         let q0: i128 = a0.iter().map(|&c| (c * c) as i128).sum();
-        let ad: i128 = (0..3).map(|i| crate::math::mul_31_64(a0[i], self.da[i])).sum();
+        let ad: i128 = (0..3)
+            .map(|i| crate::math::mul_31_64(a0[i], self.da[i]))
+            .sum();
         let d1 = round_clamp(((2 * ad) << G) + self.dd, 2 * G);
         Quadratic::new(round_clamp(q0, 0), d1, self.d2)
     }

@@ -24,9 +24,9 @@ pub mod float;
 pub mod mesh;
 pub mod scene;
 
+pub use case::{cases, run, Case, Clock, Format, Model, NoClock, Outcome, TierSel};
 #[cfg(feature = "frame240")]
 pub use case::{frame240_cases, frame240_setup_cases};
-pub use case::{cases, run, Case, Clock, Format, Model, NoClock, Outcome, TierSel};
 
 /// Bytes of the one framebuffer every case renders into: the 96 x 6 span-benchmark patch
 /// whole, or 12-line bands of the 48 x 48 frames, at the widest pixel format built in (3, 2
