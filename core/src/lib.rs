@@ -15,7 +15,9 @@
 //!    ([`rom::gamma::Compensation`]) once per gamma; the material's power table once per
 //!    material.
 //! 3. **Per vertex**: object to view space, normals by the inverse transpose (cofactors, no
-//!    division) and renormalised; projected to a 1/256-pixel grid.
+//!    division) and renormalised; projected to a 1/256-pixel grid. With a vertex cache
+//!    ([`Canvas::with_vertex_cache`], 56 bytes a [`ViewVertex`]) once per mesh vertex per
+//!    draw; without one, per triangle corner (same pictures, no RAM).
 //! 4. **Per triangle**: clipped in view space (near plane; a guard band that keeps every
 //!    coordinate inside the range where the set-up is proven not to overflow), back faces
 //!    culled, off-screen triangles skipped before any per-pixel work, plane equations set
@@ -35,6 +37,14 @@
 //!
 //! ## Choices and their reasons
 //!
+//! - Generic only at the span: steps 3-5 are one non-generic front end for every model,
+//!   tier and pixel format, handing each triangle and span to the draw's monomorphised
+//!   shader through one dynamic call (`render.rs`, `BackEnd`): one copy of the 128-bit set-up
+//!   in flash instead of one per shader variant (the Cortex-M0 benchmark image went from
+//!   182 KB to 117 KB of `.text` over the redesign, `firmware/README.md`).
+//! - Set-up products in 64 bits where the operands allow, checked by magnitude compares
+//!   (`math::mul_wide`): a 128-bit product or division is a long library call on Cortex-M,
+//!   and so is `leading_zeros` on ARMv6-M.
 //! - Normals and cosines in Q2.30 and dot products in 64 bits: length errors are multiplied
 //!   by the exponent (`docs/numerics`: `e = 256` needs relative errors below 2^-19).
 //! - Deferred normalisation: `N.L` and `N.V` are scaled by `1/|N|` instead of forming the unit
