@@ -100,6 +100,8 @@ fn perspective_nv_overflow() {
                 .draw::<Exact>(&frame, &object, Shading::Phong)
                 .unwrap();
         }
+        // The fast tier has no perspective loop of its own, and says so.
+        assert_eq!(canvas.stats.fast_as_exact, fast as u32);
     }
 }
 
@@ -149,4 +151,71 @@ fn material_exponent_is_clamped_visibly() {
         (1, Ratio::ONE, Ratio::ONE)
     );
     assert_eq!(Material::gray(Ratio::ONE, Ratio::ONE, 5000).exponent, 1024);
+}
+
+/// Every error type prints a message and converts into `Box<dyn Error>` with `?`.
+#[test]
+fn errors_print_and_convert() {
+    let setup = [
+        SetupError::BadSize,
+        SetupError::TooManyLights,
+        SetupError::ZeroLightDirection(2),
+        SetupError::DegenerateCamera,
+        SetupError::BadViewHeight,
+        SetupError::BadFieldOfView,
+        SetupError::BadNear,
+        SetupError::ReversedDepthRange,
+    ];
+    let draw = [
+        DrawError::IndexOutOfRange { triangle: 7 },
+        DrawError::MissingNormals,
+        DrawError::SizeMismatch,
+        DrawError::CompensationMismatch,
+        DrawError::VertexCacheTooSmall { needed: 114 },
+    ];
+    let mut messages: Vec<String> = setup.iter().map(|e| e.to_string()).collect();
+    messages.extend(draw.iter().map(|e| e.to_string()));
+    messages.push(NormalsError::SliceTooShort.to_string());
+    messages.push(NormalsError::BadPolygon(3).to_string());
+    messages.push(BufferTooSmall { needed: 115_200 }.to_string());
+    for m in &messages {
+        assert!(m.len() > 10, "{m:?}");
+    }
+    let distinct: std::collections::HashSet<_> = messages.iter().collect();
+    assert_eq!(
+        distinct.len(),
+        messages.len(),
+        "messages must tell the variants apart"
+    );
+    assert!(messages.iter().any(|m| m.contains("light 2")));
+    assert!(messages.iter().any(|m| m.contains("114 entries")));
+
+    fn frame(depth_range: [Coord; 2]) -> Result<Frame, Box<dyn std::error::Error>> {
+        let lights = [Light::default()];
+        Ok(Frame::new(&settings(&lights, depth_range))?)
+    }
+    let err = frame([Coord::ONE, Coord::ZERO]).unwrap_err();
+    assert_eq!(err.to_string(), "depth range has far < near");
+    assert!(frame([Coord::ZERO, Coord::ONE]).is_ok());
+}
+
+/// A material, power table and all, is a `static` (built at compile time).
+#[test]
+fn material_is_a_static() {
+    static SHINY: Material = Material::new(
+        [Ratio::ONE; 3],
+        Ratio::lit("0.5"),
+        2000,
+        Reflectance::Fresnel,
+    );
+    assert_eq!(SHINY.exponent, 1024);
+    assert_eq!(
+        SHINY,
+        Material::new(
+            [Ratio::ONE; 3],
+            Ratio::lit("0.5"),
+            1024,
+            Reflectance::Fresnel
+        )
+    );
 }

@@ -58,6 +58,7 @@
 #![warn(missing_docs)]
 
 mod depth;
+mod error;
 pub mod format;
 mod frame;
 mod math;
@@ -85,6 +86,7 @@ pub use scene::{Camera, Light, Material, Mesh, Object, Projection, Reflectance, 
 pub use shade::{Compensations, Shading};
 pub use stats::Stats;
 pub use target::{
-    DisplayTarget, Framebuffer, Gray8, PixelFormat, Rgb565Be, Rgb565Le, Rgb888, SpanTarget,
+    BufferTooSmall, DisplayTarget, Framebuffer, Gray8, PixelFormat, Rgb565Be, Rgb565Le, Rgb888,
+    SpanTarget,
 };
 pub use vertex::ViewVertex;

@@ -6,7 +6,7 @@ mod draw_target;
 mod framebuffer;
 
 pub use draw_target::DisplayTarget;
-pub use framebuffer::Framebuffer;
+pub use framebuffer::{BufferTooSmall, Framebuffer};
 
 use embedded_graphics_core::pixelcolor::PixelColor;
 use embedded_graphics_core::pixelcolor::{

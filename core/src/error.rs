@@ -1,0 +1,87 @@
+//! What each error of the public API says when printed: every error type implements
+//! `Display` and `core::error::Error`, so a firmware or host `main` can `?` them into
+//! `Box<dyn core::error::Error>` (or log them) without matching each variant.
+
+use crate::frame::SetupError;
+use crate::normals::NormalsError;
+use crate::render::DrawError;
+use crate::target::BufferTooSmall;
+use core::fmt;
+
+impl fmt::Display for SetupError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            SetupError::BadSize => f.write_str("frame width or height outside 1..=4096"),
+            SetupError::TooManyLights => {
+                write!(f, "more than {} lights", crate::frame::MAX_LIGHTS)
+            }
+            SetupError::ZeroLightDirection(i) => write!(f, "light {i} has a zero direction"),
+            SetupError::DegenerateCamera => {
+                f.write_str("camera eye equals its target, or up is parallel to the view direction")
+            }
+            SetupError::BadViewHeight => f.write_str(
+                "orthographic view height not positive, or above 2^28 pixels per unit",
+            ),
+            SetupError::BadFieldOfView => f.write_str(
+                "perspective field of view outside (0, 180) degrees, or a focal length above 2^28 pixels",
+            ),
+            SetupError::BadNear => f.write_str("perspective near distance not positive"),
+            SetupError::ReversedDepthRange => f.write_str("depth range has far < near"),
+        }
+    }
+}
+
+impl core::error::Error for SetupError {}
+
+impl fmt::Display for DrawError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            DrawError::IndexOutOfRange { triangle } => {
+                write!(
+                    f,
+                    "triangle {triangle} names a vertex past the end of the positions"
+                )
+            }
+            DrawError::MissingNormals => {
+                f.write_str("Gouraud and Phong shading need one normal per position")
+            }
+            DrawError::SizeMismatch => f.write_str(
+                "the target is smaller than the frame, or the depth buffer is not the frame's size",
+            ),
+            DrawError::CompensationMismatch => {
+                f.write_str("the compensation tables' code depths are not the pixel format's")
+            }
+            DrawError::VertexCacheTooSmall { needed } => {
+                write!(
+                    f,
+                    "the vertex cache needs {needed} entries (one per position)"
+                )
+            }
+        }
+    }
+}
+
+impl core::error::Error for DrawError {}
+
+impl fmt::Display for NormalsError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            NormalsError::SliceTooShort => {
+                f.write_str("the scratch or output slice is shorter than the positions")
+            }
+            NormalsError::BadPolygon(i) => {
+                write!(f, "polygon {i} names a missing vertex or has fewer than 3")
+            }
+        }
+    }
+}
+
+impl core::error::Error for NormalsError {}
+
+impl fmt::Display for BufferTooSmall {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "the framebuffer needs {} bytes", self.needed)
+    }
+}
+
+impl core::error::Error for BufferTooSmall {}
