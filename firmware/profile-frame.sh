@@ -1,0 +1,64 @@
+#!/usr/bin/env bash
+# Where a whole 240 x 240 frame's instructions go, by function (not per pixel: see
+# profile.sh for that). Builds the frame240 image with only the cases whose key contains
+# every token of FILTER, runs it on QEMU mps2-an385 (M0 code) or mps2-an386 (M4F) with an
+# execution trace, and sums the executed instructions per function (from llvm-nm). Manual,
+# not in CI: the trace of one torus240 frame is about 1.3 GB (deleted afterwards).
+#   ./profile-frame.sh m0 "sphere240 model=phong tier=fast"
+set -euo pipefail
+cd "$(dirname "$0")"
+[ $# -eq 2 ] || { echo "usage: $0 m0|m4f FILTER" >&2; exit 2; }
+case $1 in
+    m0) triple=thumbv6m-none-eabi machine=mps2-an385 ;;
+    m4f) triple=thumbv7em-none-eabihf machine=mps2-an386 ;;
+    *) echo "target must be m0 or m4f" >&2; exit 2 ;;
+esac
+out=target/profile-frame/$1
+mkdir -p "$out"
+BENCH_ONLY="$2" cargo build --locked --release -p qemu-bench --target $triple \
+    --no-default-features --features frame240
+cp target/$triple/release/qemu-bench "$out/image.elf"
+nm=$(ls "$(rustc --print sysroot)"/lib/rustlib/*/bin/llvm-nm 2>/dev/null | head -1 || true)
+[ -n "$nm" ] || nm=$(command -v llvm-nm)
+"$nm" -S --radix=d -C "$out/image.elf" > "$out/nm.txt"
+timeout 900 qemu-system-arm -machine $machine -nographic -monitor none -serial none \
+    -semihosting-config enable=on,target=native -icount shift=0 \
+    -d in_asm,exec,nochain -D "$out/trace.log" -kernel "$out/image.elf" > "$out/stdout.log"
+grep '^CASE' "$out/stdout.log"
+python3 - "$out" <<'PY'
+import bisect, collections, re, sys
+out = sys.argv[1]
+# Each translated block's instructions (in_asm), then one "Trace" line per execution (exec).
+blocks, cur, runs = {}, None, collections.Counter()
+ins = re.compile(r'^0x([0-9a-f]{8}):')
+trace = re.compile(r'^Trace \d+: \S+ \[[0-9a-f]+/([0-9a-f]{8})/')
+with open(f'{out}/trace.log') as f:
+    for line in f:
+        if line.startswith('Trace'):
+            m = trace.match(line)
+            if m:
+                runs[int(m.group(1), 16)] += 1
+            cur = None
+        elif line.startswith('IN:'):
+            cur = []
+        elif cur is not None and (m := ins.match(line)):
+            a = int(m.group(1), 16)
+            if not cur:
+                blocks[a] = cur
+            cur.append(a)
+syms = sorted((int(p[0]), int(p[1]), p[3].strip()) for p in
+              (l.split(None, 3) for l in open(f'{out}/nm.txt')) if len(p) == 4 and p[2] in 'tTwW')
+starts = [s[0] for s in syms]
+def name(a):
+    i = bisect.bisect_right(starts, a | 1) - 1
+    return syms[i][2] if i >= 0 and a < syms[i][0] + syms[i][1] + 2 else '?'
+per = collections.Counter()
+for pc, n in runs.items():
+    for a in blocks.get(pc, []):
+        per[name(a)] += n
+total = sum(per.values())
+print(f'{total} instructions in the whole run (start-up, stack painting and checksums included)')
+for fn, n in per.most_common(25):
+    print(f'{n:>12} {100 * n / total:5.1f} %  {fn[:100]}')
+PY
+rm -f "$out/trace.log"
