@@ -46,7 +46,7 @@ impl fmt::Display for DrawError {
                 f.write_str("Gouraud and Phong shading need one normal per position")
             }
             DrawError::SizeMismatch => f.write_str(
-                "the target is smaller than the frame, or the depth buffer is not the frame's size",
+                "the target is narrower than the frame (or shorter, unless drawing a band), or the depth buffer is not the target's part of the frame",
             ),
             DrawError::CompensationMismatch => {
                 f.write_str("the compensation tables' code depths are not the pixel format's")
@@ -56,6 +56,9 @@ impl fmt::Display for DrawError {
                     f,
                     "the vertex cache needs {needed} entries (one per position)"
                 )
+            }
+            DrawError::BandOutsideFrame => {
+                f.write_str("the band starts at or below the frame's last line")
             }
         }
     }
@@ -85,3 +88,18 @@ impl fmt::Display for BufferTooSmall {
 }
 
 impl core::error::Error for BufferTooSmall {}
+
+impl<E: fmt::Display> fmt::Display for crate::BandsError<E> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        use crate::BandsError as B;
+        match self {
+            B::Draw(e) => e.fmt(f),
+            B::Buffer(b) => write!(f, "a band buffer needs {} bytes", b.needed),
+            B::Depth(b) => write!(f, "the depth buffer needs {} values for one band", b.needed),
+            B::NoRows => f.write_str("the band height is 0"),
+            B::Send(e) => write!(f, "sending a band failed: {e}"),
+        }
+    }
+}
+
+impl<E: fmt::Debug + fmt::Display> core::error::Error for crate::BandsError<E> {}

@@ -57,6 +57,7 @@
 #![deny(clippy::float_arithmetic)]
 #![warn(missing_docs)]
 
+mod bands;
 mod depth;
 mod error;
 pub mod format;
@@ -73,6 +74,7 @@ pub mod target;
 pub mod trace;
 mod vertex;
 
+pub use bands::{Band, Bands, BandsError};
 pub use depth::DepthBuffer;
 pub use format::{
     Angle, Coord, Depth, Gamma, ObjCoord, Point, Ratio, ScreenCoord, Unit, UnitVec, WorldPoint,

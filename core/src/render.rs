@@ -7,7 +7,7 @@ use crate::math::Raw3;
 use crate::raster::clip::{clip, inside, Polygon};
 use crate::raster::plane::{area2, Basis, Plane, G};
 use crate::raster::span::Linear;
-use crate::raster::{scan, SpanSink};
+use crate::raster::{scan, Rows, SpanSink};
 use crate::scene::Object;
 use crate::shade::{
     Compensations, ConstantShader, Drawn, GouraudShader, Lighting, PhongExact, PhongFast, Shader,
@@ -55,16 +55,20 @@ pub enum DrawError {
     },
     /// Gouraud and Phong need one normal per position.
     MissingNormals,
-    /// The target is smaller than the frame, or the depth buffer is not the frame's size.
+    /// The target is narrower than the frame, or shorter (unless drawing a band:
+    /// [`Canvas::band`]), or the depth buffer is not the size of the target's part of the
+    /// frame (the whole frame, or the band's `width x rows`).
     SizeMismatch,
     /// The compensation tables' code depths are not the pixel format's.
     CompensationMismatch,
     /// The vertex cache ([`Canvas::with_vertex_cache`]) has fewer entries than the mesh has
-    /// positions.
+    /// positions (or, for [`crate::Bands`], than all the frame's meshes have together).
     VertexCacheTooSmall {
-        /// Entries the mesh needs (its number of positions).
+        /// Entries needed.
         needed: usize,
     },
+    /// The band ([`Canvas::band`]) starts at or below the frame's last line.
+    BandOutsideFrame,
 }
 
 /// A target, its optional depth buffer and compensation tables, and the draw statistics.
@@ -77,7 +81,19 @@ pub struct Canvas<'a, F: PixelFormat, T: SpanTarget<F>> {
     pub stats: Stats,
     codes: Compensations<'a>,
     vertices: Option<&'a mut [ViewVertex]>,
+    /// The frame line the target's first row shows, when drawing a band ([`Canvas::band`]).
+    band: Option<u16>,
     _f: core::marker::PhantomData<F>,
+}
+
+/// Where a draw's vertices come from.
+pub(crate) enum Vertices<'c> {
+    /// Each triangle transforms its own corners (no RAM).
+    Corners,
+    /// Transform every mesh vertex once into the cache, then draw from it.
+    Fill(&'c mut [ViewVertex]),
+    /// The cache already holds this mesh under this frame (a later band of the same frame).
+    Ready(&'c [ViewVertex]),
 }
 
 impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
@@ -96,8 +112,50 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
             stats: Stats::default(),
             codes,
             vertices: None,
+            band: None,
             _f: core::marker::PhantomData,
         })
+    }
+
+    /// Makes the target (and the depth buffer) one band of the frame: their first row is the
+    /// frame's line `first_row`, and a draw writes only the frame lines they hold,
+    /// `first_row..first_row + rows` (`rows` the target's height, cut at the frame's
+    /// bottom; the depth buffer must be `frame width x rows`). Every pixel is computed exactly
+    /// as in a whole-frame draw, so the bands of a frame put together are the whole-frame
+    /// picture, bit for bit. Triangles outside the band are skipped before any set-up
+    /// ([`Stats::outside_band`]). [`crate::Bands`] runs the whole loop (and keeps the
+    /// vertex cache from band to band).
+    ///
+    /// Without it the target must hold the whole frame ([`DrawError::SizeMismatch`]
+    /// otherwise), so a framebuffer that is too short is an error, never a silent band.
+    pub fn band(mut self, first_row: u16) -> Self {
+        self.band = Some(first_row);
+        self
+    }
+
+    /// The frame lines a draw of `frame` writes, or why there are none.
+    fn rows(&self, frame: &Frame) -> Result<Rows, DrawError> {
+        let ((tw, th), (fw, fh)) = (self.target.size(), frame.size());
+        let first = self.band.unwrap_or(0);
+        if first >= fh {
+            return Err(DrawError::BandOutsideFrame);
+        }
+        let whole = self.band.is_none();
+        if tw < fw || th == 0 || (whole && th < fh) {
+            return Err(DrawError::SizeMismatch);
+        }
+        let rows = Rows {
+            first,
+            end: fh.min(first.saturating_add(th)),
+        };
+        if self
+            .depth
+            .as_ref()
+            .is_some_and(|d| d.size() != (fw, rows.end - first))
+        {
+            return Err(DrawError::SizeMismatch);
+        }
+        Ok(rows)
     }
 
     /// Gives the draws a vertex cache: each draw then transforms, normalises and projects
@@ -129,33 +187,31 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
         shading: Shading,
         trace: &mut Tr,
     ) -> Result<(), DrawError> {
-        let ((tw, th), (fw, fh)) = (self.target.size(), frame.size());
-        if tw < fw || th < fh {
-            return Err(DrawError::SizeMismatch);
-        }
-        if self
-            .depth
-            .as_ref()
-            .is_some_and(|d| d.size() != frame.size())
-        {
-            return Err(DrawError::SizeMismatch);
-        }
-        let mesh = &object.mesh;
-        let n = mesh.positions.len();
-        if let Some(t) = mesh
-            .triangles
-            .iter()
-            .position(|t| t.iter().any(|&i| i as usize >= n))
-        {
-            return Err(DrawError::IndexOutOfRange { triangle: t });
-        }
+        check_mesh(object, shading)?;
+        let n = object.mesh.positions.len();
+        let mut cache = self.vertices.take();
+        let vertices = match cache.as_deref_mut() {
+            Some(c) if c.len() < n => Err(DrawError::VertexCacheTooSmall { needed: n }),
+            Some(c) => Ok(Vertices::Fill(c)),
+            None => Ok(Vertices::Corners),
+        };
+        let drawn =
+            vertices.and_then(|v| self.draw_from::<Ti, Tr>(frame, object, shading, trace, v));
+        self.vertices = cache;
+        drawn
+    }
+
+    /// The draw, with its vertices from `vertices` (the mesh already checked).
+    pub(crate) fn draw_from<Ti: Tier, Tr: Trace>(
+        &mut self,
+        frame: &Frame,
+        object: &Object<'_>,
+        shading: Shading,
+        trace: &mut Tr,
+        vertices: Vertices<'_>,
+    ) -> Result<(), DrawError> {
+        let rows = self.rows(frame)?;
         let smooth = matches!(shading, Shading::Gouraud | Shading::Phong);
-        if smooth && mesh.normals.len() < n {
-            return Err(DrawError::MissingNormals);
-        }
-        if self.vertices.as_ref().is_some_and(|c| c.len() < n) {
-            return Err(DrawError::VertexCacheTooSmall { needed: n });
-        }
         let codes = self.codes;
         let lighting = Lighting::new::<F>(frame, object.material, shading == Shading::Warnock);
         let persp = frame.is_perspective();
@@ -164,6 +220,8 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
             frame,
             object,
             smooth,
+            rows,
+            vertices,
             trace,
         };
         match shading {
@@ -219,32 +277,24 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
             frame,
             object,
             smooth,
+            rows,
+            vertices,
             trace,
         } = ctx;
         let mut back = Fill {
             shader,
             target: &mut self.target,
+            first_row: rows.first as i32,
             depth: self.depth.as_mut(),
             depth_plane: Plane::default(),
             stats: Stats::default(),
             trace,
             _f: core::marker::PhantomData,
         };
-        let mut cache = self.vertices.take();
-        let front = front_end(frame, object, smooth, cache.as_deref_mut(), &mut back);
-        let b = back.stats;
-        let s = &mut self.stats;
-        s.vertices += front.vertices;
-        s.triangles += front.triangles;
-        s.culled_back += front.culled_back;
-        s.culled_offscreen += front.culled_offscreen;
-        s.degenerate += front.degenerate;
-        s.clipped += front.clipped;
-        s.drawn += b.drawn;
-        s.spans += b.spans;
-        s.pixels += b.pixels;
-        s.hidden += b.hidden;
-        self.vertices = cache;
+        let front = front_end(frame, object, smooth, rows, vertices, &mut back);
+        // The front end counts geometry, the back end spans and pixels: disjoint fields.
+        self.stats += front;
+        self.stats += back.stats;
     }
 }
 
@@ -279,7 +329,8 @@ fn front_end(
     frame: &Frame,
     object: &Object<'_>,
     smooth: bool,
-    cache: Option<&mut [ViewVertex]>,
+    rows: Rows,
+    vertices: Vertices<'_>,
     back: &mut dyn BackEnd,
 ) -> Stats {
     let mut stats = Stats::default();
@@ -289,15 +340,23 @@ fn front_end(
     let (w, h) = (frame.width, frame.height);
     // With a cache, every vertex once (normals too); without, each corner when its
     // triangle needs it, and its normal only once the triangle survives culling.
-    let cache = cache.map(|c| {
-        let c = &mut c[..mesh.positions.len()];
-        for (i, v) in c.iter_mut().enumerate() {
-            let n = if smooth { Some(&mesh.normals[i]) } else { None };
-            *v = ViewVertex::new(frame, &consts, &mesh.positions[i], n);
+    let cache: Option<&[ViewVertex]> = match vertices {
+        Vertices::Corners => None,
+        Vertices::Ready(c) => Some(c),
+        Vertices::Fill(c) => {
+            let c = &mut c[..mesh.positions.len()];
+            for (i, v) in c.iter_mut().enumerate() {
+                let n = if smooth { Some(&mesh.normals[i]) } else { None };
+                *v = ViewVertex::new(frame, &consts, &mesh.positions[i], n);
+            }
+            stats.vertices += c.len() as u32;
+            Some(c)
         }
-        stats.vertices += c.len() as u32;
-        &*c
-    });
+    };
+    // The band's lines in 1/256 px: a triangle whose screen extent misses them has no
+    // pixel centre on them.
+    let (band_top, band_end) = ((rows.first as i64) << 8, (rows.end as i64) << 8);
+    let banded = rows.first != 0 || rows.end as i32 != h;
     for (t, tri) in mesh.triangles.iter().enumerate() {
         stats.triangles += 1;
         let corner: [ViewVertex; 3] = match cache {
@@ -311,6 +370,16 @@ fn front_end(
         let mut poly = Polygon::triangle(pos);
         let mut was_clipped = false;
         let unclipped = corner.iter().all(|v| v.inside);
+        if unclipped && banded {
+            // The band's bounds test on the (cached) screen coordinates, before the polygon
+            // is even built. Triangles off the frame fall through to be counted as such.
+            let ys = corner.map(|v| v.y as i64);
+            let (lo, hi) = (ys[0].min(ys[1]).min(ys[2]), ys[0].max(ys[1]).max(ys[2]));
+            if (hi < band_top || lo >= band_end) && hi >= 0 && lo < (h as i64) << 8 {
+                stats.outside_band += 1;
+                continue;
+            }
+        }
         for pl in planes[..n_planes].iter().filter(|_| !unclipped) {
             if !inside(&poly, pl) {
                 poly = clip(&poly, pl);
@@ -343,6 +412,12 @@ fn front_end(
         if let (Some(&x0), Some(&x1), Some(&y0), Some(&y1)) = (minx, maxx, miny, maxy) {
             if x1 < 0 || y1 < 0 || x0 >= (w as i64) << 8 || y0 >= (h as i64) << 8 {
                 stats.culled_offscreen += 1;
+                continue;
+            }
+            if y1 < band_top || y0 >= band_end {
+                // Inside the frame, outside this band (a clipped triangle: the unclipped
+                // ones were sorted out above, before the clip).
+                stats.outside_band += 1;
                 continue;
             }
         }
@@ -394,7 +469,7 @@ fn front_end(
                 back_facing,
             };
             back.setup(&d, Plane::new(&basis, k.map(|j| sd[j])), &tt);
-            scan(&basis, w, h, &mut ToBack(back));
+            scan(&basis, w, rows, &mut ToBack(back));
         }
     }
     stats
@@ -404,13 +479,35 @@ struct Ctx<'f, 't, Tr> {
     frame: &'f Frame,
     object: &'f Object<'f>,
     smooth: bool,
+    rows: Rows,
+    vertices: Vertices<'f>,
     trace: &'t mut Tr,
+}
+
+/// The mesh checks of a draw: indices in range, normals where the model needs them.
+pub(crate) fn check_mesh(object: &Object<'_>, shading: Shading) -> Result<(), DrawError> {
+    let mesh = &object.mesh;
+    let n = mesh.positions.len();
+    if let Some(t) = mesh
+        .triangles
+        .iter()
+        .position(|t| t.iter().any(|&i| i as usize >= n))
+    {
+        return Err(DrawError::IndexOutOfRange { triangle: t });
+    }
+    let smooth = matches!(shading, Shading::Gouraud | Shading::Phong);
+    if smooth && mesh.normals.len() < n {
+        return Err(DrawError::MissingNormals);
+    }
+    Ok(())
 }
 
 /// The back end of a draw: depth test, shading, writing (one per model, tier and format).
 struct Fill<'x, 'a, F: PixelFormat, T, Sh, Tr> {
     shader: Sh,
     target: &'x mut T,
+    /// The frame line of the target's (and the depth buffer's) first row.
+    first_row: i32,
     depth: Option<&'x mut DepthBuffer<'a>>,
     depth_plane: Plane,
     /// Drawn pieces, spans, pixels, hidden pixels.
@@ -445,8 +542,9 @@ impl<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, Tr: Trace> Fill<'_, '_, F,
         self.stats.pixels += (x1 - x0) as u32;
         self.shader.begin(x0, y);
         let shader = &mut self.shader;
+        let row = (y - self.first_row) as u16;
         self.target
-            .fill_span(x0 as u16, y as u16, (x1 - x0) as u16, || shader.next());
+            .fill_span(x0 as u16, row, (x1 - x0) as u16, || shader.next());
         for x in x0..x1 {
             self.trace.pixel(x as u16, y as u16);
         }
@@ -468,7 +566,7 @@ impl<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, Tr: Trace> SpanSink
         let start = p.at_fine(px, py).clamp(0, (u16::MAX as i128) << (16 + G)) as i64;
         // Depth changes by at most its whole range (2^32 in Q16.16) a stepped pixel.
         let mut z = Linear::new(start, p.step_x(1 << (32 + G)));
-        let row = depth.row(y);
+        let row = depth.row(y - self.first_row);
         let mut x = x0;
         while x < x1 {
             while x < x1 && (z.v >> (16 + G)).clamp(0, 65535) as u16 >= row[x as usize] {

@@ -6,8 +6,8 @@ use crate::reference::{CoreCoverage, DrawnTriangle};
 use crate::scene::{PixelFormat, Scene, Shading};
 use phong::trace::{Trace, TriangleTrace};
 use phong::{
-    Canvas, Compensation, Compensations, DepthBuffer, Exact, Fast, Frame, Framebuffer, SpanTarget,
-    Stats, Tier,
+    Bands, Canvas, Compensation, Compensations, DepthBuffer, Exact, Fast, Frame, Framebuffer,
+    SpanTarget, Stats, Tier,
 };
 
 /// Which accuracy tier to render with.
@@ -113,6 +113,130 @@ pub fn shading(s: Shading) -> phong::Shading {
     }
 }
 
+/// The compensation tables of `F` at `gamma`, owned.
+struct Codes {
+    c5: Compensation,
+    c6: Compensation,
+    c8: Compensation,
+}
+
+impl Codes {
+    fn new(gamma: phong::Gamma) -> Self {
+        Codes {
+            c5: Compensation::new(gamma, 31),
+            c6: Compensation::new(gamma, 63),
+            c8: Compensation::new(gamma, 255),
+        }
+    }
+    fn of<F: phong::PixelFormat>(&self) -> Compensations<'_> {
+        if F::MAX_CODES[1] == 63 {
+            Compensations::rgb565(&self.c5, &self.c6)
+        } else {
+            Compensations::uniform(&self.c8)
+        }
+    }
+}
+
+/// How [`render_plain`] draws: the whole frame at once, or in bands.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Drawing {
+    /// With a depth buffer.
+    pub depth: bool,
+    /// With a vertex cache.
+    pub cache: bool,
+    /// `None`: the whole frame in one buffer ([`phong::Canvas`]); `Some(rows)`: bands of
+    /// `rows` lines ([`phong::Bands`]).
+    pub bands: Option<u16>,
+    /// With bands, two band buffers alternating.
+    pub two_buffers: bool,
+}
+
+/// The picture (display codes, row-major) and counters of `scene` drawn by the core as
+/// `how` says, without the coverage trace: what a board does.
+pub fn render_plain(
+    scene: &Scene,
+    core: &CoreScene,
+    tier: TierChoice,
+    how: Drawing,
+) -> Result<(Vec<[u8; 3]>, Stats), CoreError> {
+    match (scene.pixel_format, tier) {
+        (PixelFormat::Rgb888, TierChoice::Exact) => plain::<phong::Rgb888, Exact>(scene, core, how),
+        (PixelFormat::Rgb888, TierChoice::Fast) => plain::<phong::Rgb888, Fast>(scene, core, how),
+        (PixelFormat::Rgb565, TierChoice::Exact) => {
+            plain::<phong::Rgb565Be, Exact>(scene, core, how)
+        }
+        (PixelFormat::Rgb565, TierChoice::Fast) => plain::<phong::Rgb565Be, Fast>(scene, core, how),
+        (PixelFormat::Gray8, TierChoice::Exact) => plain::<phong::Gray8, Exact>(scene, core, how),
+        (PixelFormat::Gray8, TierChoice::Fast) => plain::<phong::Gray8, Fast>(scene, core, how),
+    }
+}
+
+fn plain<F: phong::PixelFormat, Ti: Tier>(
+    scene: &Scene,
+    core: &CoreScene,
+    how: Drawing,
+) -> Result<(Vec<[u8; 3]>, Stats), CoreError> {
+    let (w, h) = (core.width, core.height);
+    let frame =
+        Frame::new(&core.settings()).map_err(|e| CoreError(format!("camera or lights: {e:?}")))?;
+    let tables = Codes::new(core.gamma);
+    let codes = tables.of::<F>();
+    let objects: Vec<phong::Object<'_>> = core.objects.iter().map(|o| o.as_object()).collect();
+    let all: usize = objects.iter().map(|o| o.mesh.positions.len()).sum();
+    let err = |e: &dyn std::fmt::Debug| CoreError(format!("{e:?}"));
+    let model = shading(scene.shading);
+    let background = F::background(scene.background);
+    let rows = how.bands.unwrap_or(h);
+    let mut bytes = vec![0u8; Framebuffer::<F>::bytes(w, rows)];
+    let mut second = vec![0u8; if how.two_buffers { bytes.len() } else { 0 }];
+    let mut zbuf = vec![0u16; w as usize * rows as usize];
+    let mut vertices = vec![phong::ViewVertex::EMPTY; if how.cache { all } else { 0 }];
+    let mut out = Vec::with_capacity(w as usize * h as usize);
+    let unpack = |out: &mut Vec<[u8; 3]>, b: &[u8]| {
+        out.extend(b.chunks_exact(F::BYTES).map(|p| F::unpack(F::load(p))));
+    };
+    let Some(_) = how.bands else {
+        let mut fb = Framebuffer::<F>::new(&mut bytes, w, h).map_err(|e| err(&e))?;
+        fb.clear(background);
+        let depth = if how.depth {
+            let mut d = DepthBuffer::new(&mut zbuf, w, h).ok_or_else(|| err(&"depth"))?;
+            d.clear();
+            Some(d)
+        } else {
+            None
+        };
+        let mut canvas = Canvas::new(fb, codes, depth).map_err(|e| err(&e))?;
+        if how.cache {
+            canvas = canvas.with_vertex_cache(&mut vertices);
+        }
+        for o in &objects {
+            canvas.draw::<Ti>(&frame, o, model).map_err(|e| err(&e))?;
+        }
+        unpack(&mut out, canvas.target.as_bytes());
+        return Ok((out, canvas.stats));
+    };
+    let mut bands = Bands::<F>::new(codes, rows, &mut bytes).with_background(background);
+    if how.two_buffers {
+        bands = bands.with_second_buffer(&mut second);
+    }
+    if how.depth {
+        bands = bands.with_depth(&mut zbuf);
+    }
+    if how.cache {
+        bands = bands.with_vertex_cache(&mut vertices);
+    }
+    let stats = bands
+        .draw::<Ti, CoreError>(&frame, &objects, model, |band| {
+            if band.first_row as usize * w as usize != out.len() {
+                return Err(CoreError(format!("band {} out of order", band.index)));
+            }
+            unpack(&mut out, band.pixels);
+            Ok(())
+        })
+        .map_err(|e| err(&e))?;
+    Ok((out, stats))
+}
+
 fn render_as<F: phong::PixelFormat, Ti: Tier>(
     scene: &Scene,
     core: &CoreScene,
@@ -120,17 +244,8 @@ fn render_as<F: phong::PixelFormat, Ti: Tier>(
     let (w, h) = (core.width, core.height);
     let frame =
         Frame::new(&core.settings()).map_err(|e| CoreError(format!("camera or lights: {e:?}")))?;
-    let c8;
-    let c5;
-    let c6;
-    let codes = if F::MAX_CODES[1] == 63 {
-        c5 = Compensation::new(core.gamma, 31);
-        c6 = Compensation::new(core.gamma, 63);
-        Compensations::rgb565(&c5, &c6)
-    } else {
-        c8 = Compensation::new(core.gamma, 255);
-        Compensations::uniform(&c8)
-    };
+    let tables = Codes::new(core.gamma);
+    let codes = tables.of::<F>();
     let mut bytes = vec![0u8; Framebuffer::<F>::bytes(w, h)];
     let mut zbuf = vec![0u16; w as usize * h as usize];
     let mut fb =

@@ -8,6 +8,13 @@ pub(crate) mod span;
 use edge::{first_centre_at_or_after, Edge};
 use plane::Basis;
 
+/// The lines `first..end` of the frame that a draw writes: all of them, or one band.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct Rows {
+    pub first: u16,
+    pub end: u16,
+}
+
 /// Receives the spans of a triangle, top to bottom: pixels `x0..x1` of line `y`, all inside
 /// the image.
 pub(crate) trait SpanSink {
@@ -15,9 +22,11 @@ pub(crate) trait SpanSink {
 }
 
 /// Walks the covered pixels of a triangle with non-zero area (either winding) inside a
-/// `width` x `height` image. Lines and pixels outside the image are never visited: a
-/// triangle far off screen costs its set-up only.
-pub(crate) fn scan(b: &Basis, width: i32, height: i32, sink: &mut impl SpanSink) {
+/// `width` pixels wide image, on its lines `rows` (the whole frame, or one band of it). Lines
+/// and pixels outside are never visited: a triangle far off screen costs its set-up only.
+/// Which pixels a line covers does not depend on `rows`, so a frame drawn band by band is
+/// covered exactly as when drawn whole.
+pub(crate) fn scan(b: &Basis, width: i32, rows: Rows, sink: &mut impl SpanSink) {
     let mut v = [(b.x[0], b.y[0]), (b.x[1], b.y[1]), (b.x[2], b.y[2])];
     v.sort_unstable_by_key(|p| p.1);
     let [t, m, bot] = v;
@@ -28,9 +37,9 @@ pub(crate) fn scan(b: &Basis, width: i32, height: i32, sink: &mut impl SpanSink)
         return;
     }
     let mid_left = s > 0;
-    let h = height as i64;
-    let j0 = first_centre_at_or_after(t.1).max(0);
-    let j_mid = first_centre_at_or_after(m.1).clamp(0, h);
+    let (top, h) = (rows.first as i64, rows.end as i64);
+    let j0 = first_centre_at_or_after(t.1).max(top);
+    let j_mid = first_centre_at_or_after(m.1).clamp(top, h);
     let j_end = first_centre_at_or_after(bot.1).min(h);
     if j0 >= j_end {
         return;

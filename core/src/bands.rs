@@ -1,0 +1,235 @@
+//! A frame drawn a band of lines at a time, for boards that cannot hold a whole frame: the
+//! colour and depth buffers hold one band (say 240 x 24 pixels: 11.5 KB of Rgb565 and as
+//! much of depth instead of 115 KB each), and each finished band goes to the caller, to be
+//! sent to the panel, while the next one is drawn.
+//!
+//! Per band, every object is drawn into the band's rows only ([`Canvas::band`]): a triangle
+//! outside the band costs a bounds test on its screen coordinates, and a triangle that
+//! crosses bands is set up once in each band it touches. With a vertex cache the vertices
+//! are transformed once per frame, in the first band, and the later bands read their screen
+//! coordinates from it; without one each band transforms the corners of every triangle
+//! again (no RAM, more instructions: `firmware/README.md` has both figures).
+//!
+//! Every pixel is computed as in a whole-frame draw, so the bands put together are the
+//! whole-frame picture, bit for bit (`tests/bands.rs` checks every model, tier and format,
+//! with and without depth).
+
+use crate::depth::DepthBuffer;
+use crate::frame::Frame;
+use crate::render::{check_mesh, Canvas, DrawError, Tier, Vertices};
+use crate::scene::Object;
+use crate::shade::{Compensations, Shading};
+use crate::stats::Stats;
+use crate::target::{BufferTooSmall, Framebuffer, PixelFormat};
+use crate::trace::NoTrace;
+use crate::vertex::ViewVertex;
+
+/// The memory of a frame drawn in bands, and the loop that draws it ([`Bands::draw`]).
+///
+/// ```
+/// # use phong::*;
+/// # fn demo(codes: Compensations<'_>, frame: &Frame, objects: &[Object<'_>]) {
+/// const W: u16 = 240;
+/// const ROWS: u16 = 24;
+/// let mut pixels = [0u8; Framebuffer::<Rgb565Be>::bytes(W, ROWS)];
+/// let mut depth = [0u16; W as usize * ROWS as usize];
+/// let mut bands = Bands::<Rgb565Be>::new(codes, ROWS, &mut pixels).with_depth(&mut depth);
+/// let stats = bands.draw::<Fast, ()>(frame, objects, Shading::Phong, |band| {
+///     // Send `band.pixels` (big-endian Rgb565, `band.rows` lines from line
+///     // `band.first_row`) to the panel's window of those lines.
+///     Ok(())
+/// });
+/// # let _ = stats;
+/// # }
+/// ```
+pub struct Bands<'a, F: PixelFormat> {
+    rows: u16,
+    buffers: [Option<&'a mut [u8]>; 2],
+    depth: Option<&'a mut [u16]>,
+    cache: Option<&'a mut [ViewVertex]>,
+    codes: Compensations<'a>,
+    background: F::Raw,
+}
+
+/// A finished band: `rows` lines of the frame from line `first_row`, `width` pixels each.
+#[derive(Debug)]
+pub struct Band<'b> {
+    /// Which band of the frame, from 0 at the top.
+    pub index: u16,
+    /// The frame line of the band's first row.
+    pub first_row: u16,
+    /// Lines in this band (the last band of a frame may have fewer than the others).
+    pub rows: u16,
+    /// Pixels per line (the frame's width).
+    pub width: u16,
+    /// The band's pixels in the format's byte layout, row-major: `width * rows` pixels.
+    pub pixels: &'b [u8],
+}
+
+/// Why a frame drawn in bands stopped. Nothing is drawn, and no band sent, when an input is
+/// wrong: every check runs before the first band.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BandsError<E> {
+    /// A draw was refused (the same reasons as [`Canvas::draw`]; a too-small vertex cache
+    /// reports the entries of all the objects together).
+    Draw(DrawError),
+    /// A band buffer holds fewer bytes than one band needs.
+    Buffer(BufferTooSmall),
+    /// The depth buffer holds fewer values than one band needs (`needed` values).
+    Depth(BufferTooSmall),
+    /// The band height is 0.
+    NoRows,
+    /// The caller's band handler returned this error; the frame stopped there.
+    Send(E),
+}
+
+impl<'a, F: PixelFormat> Bands<'a, F> {
+    /// Bands of `rows` lines, drawn into `pixels` (at least
+    /// [`Framebuffer::bytes`]`(frame width, rows)` bytes) with the compensation tables
+    /// `codes`. No depth buffer, no vertex cache, a black background: add them with the
+    /// `with_` methods.
+    pub fn new(codes: Compensations<'a>, rows: u16, pixels: &'a mut [u8]) -> Self {
+        Bands {
+            rows,
+            buffers: [Some(pixels), None],
+            depth: None,
+            cache: None,
+            codes,
+            background: F::Raw::default(),
+        }
+    }
+
+    /// A second band buffer: bands then alternate between the two, so one can be sent while
+    /// the other is drawn. The buffer handed to the handler is not written again until the
+    /// handler's next call has returned: a handler that starts a transfer should, on its next
+    /// call, wait for that transfer before starting the new one (and once more after
+    /// [`Bands::draw`] returns).
+    pub fn with_second_buffer(mut self, pixels: &'a mut [u8]) -> Self {
+        self.buffers[1] = Some(pixels);
+        self
+    }
+
+    /// A depth buffer of at least `frame width * rows` values, cleared before each band.
+    pub fn with_depth(mut self, depth: &'a mut [u16]) -> Self {
+        self.depth = Some(depth);
+        self
+    }
+
+    /// A vertex cache with one entry per position of all the objects together (56 bytes a
+    /// vertex): the vertices are transformed once per frame instead of once per band, and a
+    /// triangle outside a band costs a bounds test on its cached screen coordinates.
+    pub fn with_vertex_cache(mut self, cache: &'a mut [ViewVertex]) -> Self {
+        self.cache = Some(cache);
+        self
+    }
+
+    /// The colour each band is cleared to before it is drawn.
+    pub fn with_background(mut self, raw: F::Raw) -> Self {
+        self.background = raw;
+        self
+    }
+
+    /// Draws `objects` with `shading` in tier `Ti`, band after band from the top: clears the
+    /// band, draws every object into it, and hands it to `send`. Returns the counters
+    /// summed over the bands.
+    pub fn draw<Ti: Tier, E>(
+        &mut self,
+        frame: &Frame,
+        objects: &[Object<'_>],
+        shading: Shading,
+        mut send: impl FnMut(Band<'_>) -> Result<(), E>,
+    ) -> Result<Stats, BandsError<E>> {
+        let (width, height) = frame.size();
+        let rows = self.rows.min(height);
+        if rows == 0 {
+            return Err(BandsError::NoRows);
+        }
+        let needed = Framebuffer::<F>::bytes(width, rows);
+        for b in self.buffers.iter().flatten() {
+            if b.len() < needed {
+                return Err(BandsError::Buffer(BufferTooSmall { needed }));
+            }
+        }
+        let depth_needed = width as usize * rows as usize;
+        if self.depth.as_ref().is_some_and(|d| d.len() < depth_needed) {
+            return Err(BandsError::Depth(BufferTooSmall {
+                needed: depth_needed,
+            }));
+        }
+        let mut vertices = 0usize;
+        for o in objects {
+            check_mesh(o, shading).map_err(BandsError::Draw)?;
+            vertices = vertices.saturating_add(o.mesh.positions.len());
+        }
+        if self.cache.as_ref().is_some_and(|c| c.len() < vertices) {
+            return Err(BandsError::Draw(DrawError::VertexCacheTooSmall {
+                needed: vertices,
+            }));
+        }
+        if !self.codes.fits::<F>() {
+            return Err(BandsError::Draw(DrawError::CompensationMismatch));
+        }
+
+        let mut stats = Stats::default();
+        let (mut first_row, mut index) = (0u16, 0u16);
+        while first_row < height {
+            let n = rows.min(height - first_row);
+            let slot = (index & 1) as usize;
+            let Some(buf) = (match self.buffers[slot] {
+                Some(_) => self.buffers[slot].as_deref_mut(),
+                None => self.buffers[0].as_deref_mut(),
+            }) else {
+                return Err(BandsError::Buffer(BufferTooSmall { needed }));
+            };
+            let mut target = Framebuffer::<F>::new(buf, width, n).map_err(BandsError::Buffer)?;
+            target.clear(self.background);
+            let depth = match self.depth.as_deref_mut() {
+                Some(d) => {
+                    let mut d =
+                        DepthBuffer::new(d, width, n).ok_or(BandsError::Depth(BufferTooSmall {
+                            needed: depth_needed,
+                        }))?;
+                    d.clear();
+                    Some(d)
+                }
+                None => None,
+            };
+            let mut canvas = Canvas::new(target, self.codes, depth)
+                .map_err(BandsError::Draw)?
+                .band(first_row);
+            let mut offset = 0usize;
+            for o in objects {
+                let len = o.mesh.positions.len();
+                let v = match self.cache.as_deref_mut() {
+                    None => Vertices::Corners,
+                    Some(c) => match c.get_mut(offset..offset + len) {
+                        // The first band fills the cache; the later ones read it.
+                        Some(seg) if index == 0 => Vertices::Fill(seg),
+                        Some(seg) => Vertices::Ready(seg),
+                        None => {
+                            return Err(BandsError::Draw(DrawError::VertexCacheTooSmall {
+                                needed: vertices,
+                            }))
+                        }
+                    },
+                };
+                offset += len;
+                canvas
+                    .draw_from::<Ti, NoTrace>(frame, o, shading, &mut NoTrace, v)
+                    .map_err(BandsError::Draw)?;
+            }
+            stats += canvas.stats;
+            let band = Band {
+                index,
+                first_row,
+                rows: n,
+                width,
+                pixels: canvas.target.as_bytes(),
+            };
+            send(band).map_err(BandsError::Send)?;
+            first_row += n;
+            index = index.wrapping_add(1);
+        }
+        Ok(stats)
+    }
+}
