@@ -64,6 +64,7 @@ fn bands_give_the_whole_frame_picture() {
                         let whole = Drawing {
                             depth,
                             cache: true,
+                            index: false,
                             bands: None,
                             two_buffers: false,
                         };
@@ -76,7 +77,8 @@ fn bands_give_the_whole_frame_picture() {
                         case += 1;
                         let how = Drawing {
                             depth,
-                            cache: case % 3 != 0,
+                            cache: case % 3 == 1,
+                            index: case % 3 == 2,
                             bands: Some(heights[case % heights.len()]),
                             two_buffers: case % 2 == 0,
                         };
@@ -108,6 +110,7 @@ fn triangles_outside_a_band_are_skipped_and_counted() {
     let how = |bands| Drawing {
         depth: true,
         cache: true,
+        index: false,
         bands,
         two_buffers: false,
     };
@@ -119,6 +122,20 @@ fn triangles_outside_a_band_are_skipped_and_counted() {
     assert!(banded.outside_band > 0);
     // A triangle crossing bands is set up once in each band it reaches.
     assert!(banded.drawn > whole.drawn);
+
+    // The row index: the same picture; culled triangles are looked at once, then skipped.
+    let indexed = Drawing {
+        cache: false,
+        index: true,
+        ..how(Some(24))
+    };
+    let (_, ix) = render_plain(&scene, &core, TierChoice::Fast, indexed).unwrap();
+    assert_eq!((ix.drawn, ix.pixels), (banded.drawn, banded.pixels));
+    assert_eq!(ix.culled_back, whole.culled_back);
+    assert_eq!(
+        ix.culled_back + ix.outside_band,
+        banded.culled_back + banded.outside_band
+    );
 }
 
 /// The inputs of the error tests: a frame and the demo sphere.
@@ -213,6 +230,15 @@ fn bands_refuse_bad_memory_before_sending_anything() {
             needed: n
         }))
     );
+    let mut px = vec![0u8; band_bytes];
+    let mut ix = vec![0u16; n + 1];
+    let tris = objects[0].mesh.triangles.len();
+    let needed = Bands::<Rgb565Be>::row_index_len(n, tris);
+    assert_eq!(needed, n + tris.div_ceil(16));
+    let r = Bands::<Rgb565Be>::new(codes, 8, &mut px)
+        .with_row_index(&mut ix)
+        .draw::<Exact, ()>(&f.frame, &objects, Shading::Phong, |_| Ok(()));
+    assert_eq!(r, Err(BandsError::Index(BufferTooSmall { needed })));
     assert_eq!(sent.get(), 0);
     // 20 lines in bands of 8: 8, 8 and 4.
     assert_eq!(run(band_bytes, 8, 256, Some(n)), Ok(()));

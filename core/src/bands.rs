@@ -16,7 +16,7 @@
 
 use crate::depth::DepthBuffer;
 use crate::frame::Frame;
-use crate::render::{check_mesh, Canvas, DrawError, Tier, Vertices};
+use crate::render::{check_mesh, Canvas, DrawError, RowIndex, Tier, Vertices};
 use crate::scene::Object;
 use crate::shade::{Compensations, Shading};
 use crate::stats::Stats;
@@ -47,6 +47,7 @@ pub struct Bands<'a, F: PixelFormat> {
     buffers: [Option<&'a mut [u8]>; 2],
     depth: Option<&'a mut [u16]>,
     cache: Option<&'a mut [ViewVertex]>,
+    index: Option<&'a mut [u16]>,
     codes: Compensations<'a>,
     background: F::Raw,
 }
@@ -77,6 +78,8 @@ pub enum BandsError<E> {
     Buffer(BufferTooSmall),
     /// The depth buffer holds fewer values than one band needs (`needed` values).
     Depth(BufferTooSmall),
+    /// The row index holds fewer entries than [`Bands::row_index_len`] (`needed`).
+    Index(BufferTooSmall),
     /// The band height is 0.
     NoRows,
     /// The caller's band handler returned this error; the frame stopped there.
@@ -94,6 +97,7 @@ impl<'a, F: PixelFormat> Bands<'a, F> {
             buffers: [Some(pixels), None],
             depth: None,
             cache: None,
+            index: None,
             codes,
             background: F::Raw::default(),
         }
@@ -120,6 +124,25 @@ impl<'a, F: PixelFormat> Bands<'a, F> {
     /// triangle outside a band costs a bounds test on its cached screen coordinates.
     pub fn with_vertex_cache(mut self, cache: &'a mut [ViewVertex]) -> Self {
         self.cache = Some(cache);
+        self
+    }
+
+    /// Entries of a row index ([`Bands::with_row_index`]) for a mesh of `vertices` positions
+    /// and `triangles` triangles: one per vertex and one per 16 triangles (for several
+    /// objects, the sum over their meshes).
+    pub const fn row_index_len(vertices: usize, triangles: usize) -> usize {
+        vertices + triangles.div_ceil(16)
+    }
+
+    /// For boards without RAM for a vertex cache: a band index of two bytes a vertex (its
+    /// screen line) and one bit a triangle (culled in an earlier band), at least
+    /// [`Bands::row_index_len`] entries. Once per frame each vertex position is transformed
+    /// for its line; then a triangle outside a band, or culled before, costs a bounds test
+    /// on two bytes per corner, and only the triangles a band draws transform their corners
+    /// again. (A vertex cache, if also given, takes precedence.) A 1 152-vertex,
+    /// 2 304-triangle torus needs 2 592 bytes, where its vertex cache would take 64 512.
+    pub fn with_row_index(mut self, index: &'a mut [u16]) -> Self {
+        self.index = Some(index);
         self
     }
 
@@ -156,10 +179,15 @@ impl<'a, F: PixelFormat> Bands<'a, F> {
                 needed: depth_needed,
             }));
         }
-        let mut vertices = 0usize;
+        let (mut vertices, mut index_len) = (0usize, 0usize);
         for o in objects {
             check_mesh(o, shading).map_err(BandsError::Draw)?;
-            vertices = vertices.saturating_add(o.mesh.positions.len());
+            let (v, t) = (o.mesh.positions.len(), o.mesh.triangles.len());
+            vertices = vertices.saturating_add(v);
+            index_len = index_len.saturating_add(Self::row_index_len(v, t));
+        }
+        if self.cache.is_none() && self.index.as_ref().is_some_and(|i| i.len() < index_len) {
+            return Err(BandsError::Index(BufferTooSmall { needed: index_len }));
         }
         if self.cache.as_ref().is_some_and(|c| c.len() < vertices) {
             return Err(BandsError::Draw(DrawError::VertexCacheTooSmall {
@@ -198,10 +226,31 @@ impl<'a, F: PixelFormat> Bands<'a, F> {
                 .map_err(BandsError::Draw)?
                 .band(first_row);
             let mut offset = 0usize;
+            // The index: every object's vertex lines, then every object's triangle bits
+            // (each object's bits start on a new word).
+            let (mut lines, mut bits) = match self.index.as_deref_mut() {
+                Some(ix) if self.cache.is_none() => {
+                    let (l, b) = ix.split_at_mut(vertices.min(ix.len()));
+                    (Some(l), Some(b))
+                }
+                _ => (None, None),
+            };
             for o in objects {
                 let len = o.mesh.positions.len();
+                let words = o.mesh.triangles.len().div_ceil(16);
                 let v = match self.cache.as_deref_mut() {
-                    None => Vertices::Corners,
+                    None => match (lines.take(), bits.take()) {
+                        (Some(l), Some(b)) => {
+                            let (rows, l_rest) = l.split_at_mut(len.min(l.len()));
+                            let (culled, b_rest) = b.split_at_mut(words.min(b.len()));
+                            (lines, bits) = (Some(l_rest), Some(b_rest));
+                            Vertices::Rows {
+                                index: RowIndex { rows, culled },
+                                fill: index == 0,
+                            }
+                        }
+                        _ => Vertices::Corners,
+                    },
                     Some(c) => match c.get_mut(offset..offset + len) {
                         // The first band fills the cache; the later ones read it.
                         Some(seg) if index == 0 => Vertices::Fill(seg),

@@ -96,6 +96,7 @@ impl<E: fmt::Display> fmt::Display for crate::BandsError<E> {
             B::Draw(e) => e.fmt(f),
             B::Buffer(b) => write!(f, "a band buffer needs {} bytes", b.needed),
             B::Depth(b) => write!(f, "the depth buffer needs {} values for one band", b.needed),
+            B::Index(b) => write!(f, "the row index needs {} entries", b.needed),
             B::NoRows => f.write_str("the band height is 0"),
             B::Send(e) => write!(f, "sending a band failed: {e}"),
         }

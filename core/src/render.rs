@@ -94,6 +94,42 @@ pub(crate) enum Vertices<'c> {
     Fill(&'c mut [ViewVertex]),
     /// The cache already holds this mesh under this frame (a later band of the same frame).
     Ready(&'c [ViewVertex]),
+    /// Corners transformed per triangle, with the mesh's band index ([`RowIndex`]), filled
+    /// when `fill` (the frame's first band).
+    Rows { index: RowIndex<'c>, fill: bool },
+}
+
+/// The compact band index of one mesh ([`crate::Bands::with_row_index`]): per vertex its
+/// screen line (or [`RowIndex::UNKNOWN`] where it needs clipping), per triangle one bit set
+/// once the triangle was culled in an earlier band (back face, off screen, degenerate: none
+/// of which depends on the band).
+pub(crate) struct RowIndex<'c> {
+    pub rows: &'c mut [u16],
+    pub culled: &'c mut [u16],
+}
+
+impl RowIndex<'_> {
+    /// A vertex outside a clip plane: its screen line is not known before clipping.
+    pub const UNKNOWN: u16 = u16::MAX;
+
+    /// The line of a screen `y` in 1/256 px, clamped to `0..UNKNOWN`. The clamps only widen
+    /// a triangle's extent (to line 0 above the frame) or move it past every band (below),
+    /// so the band test stays conservative.
+    fn line(y: i32) -> u16 {
+        (y >> 8).clamp(0, Self::UNKNOWN as i32 - 1) as u16
+    }
+
+    fn is_culled(&self, t: usize) -> bool {
+        self.culled
+            .get(t / 16)
+            .is_some_and(|w| w & (1 << (t % 16)) != 0)
+    }
+
+    fn cull(&mut self, t: usize) {
+        if let Some(w) = self.culled.get_mut(t / 16) {
+            *w |= 1 << (t % 16);
+        }
+    }
 }
 
 impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
@@ -340,9 +376,27 @@ fn front_end(
     let (w, h) = (frame.width, frame.height);
     // With a cache, every vertex once (normals too); without, each corner when its
     // triangle needs it, and its normal only once the triangle survives culling.
+    let mut index = None;
     let cache: Option<&[ViewVertex]> = match vertices {
         Vertices::Corners => None,
         Vertices::Ready(c) => Some(c),
+        Vertices::Rows { index: ix, fill } => {
+            if fill {
+                // Positions only (no normals): the screen line of every vertex, once a frame.
+                for (r, p) in ix.rows.iter_mut().zip(mesh.positions) {
+                    let v = ViewVertex::new(frame, &consts, p, None);
+                    *r = if v.inside {
+                        RowIndex::line(v.y)
+                    } else {
+                        RowIndex::UNKNOWN
+                    };
+                }
+                ix.culled.fill(0);
+                stats.vertices += ix.rows.len() as u32;
+            }
+            index = Some(ix);
+            None
+        }
         Vertices::Fill(c) => {
             let c = &mut c[..mesh.positions.len()];
             for (i, v) in c.iter_mut().enumerate() {
@@ -357,8 +411,31 @@ fn front_end(
     // pixel centre on them.
     let (band_top, band_end) = ((rows.first as i64) << 8, (rows.end as i64) << 8);
     let banded = rows.first != 0 || rows.end as i32 != h;
+    // Marks a triangle culled for the later bands (with a row index).
+    macro_rules! culled {
+        ($t:expr) => {
+            if let Some(ix) = index.as_mut() {
+                ix.cull($t);
+            }
+        };
+    }
     for (t, tri) in mesh.triangles.iter().enumerate() {
         stats.triangles += 1;
+        if let Some(ix) = &index {
+            // The band test on two bytes a vertex, before any transform.
+            let r = tri.map(|i| {
+                ix.rows
+                    .get(i as usize)
+                    .copied()
+                    .unwrap_or(RowIndex::UNKNOWN)
+            });
+            let known = r.iter().all(|&r| r != RowIndex::UNKNOWN);
+            let (lo, hi) = (r[0].min(r[1]).min(r[2]), r[0].max(r[1]).max(r[2]));
+            if ix.is_culled(t) || (banded && known && (hi < rows.first || lo >= rows.end)) {
+                stats.outside_band += 1;
+                continue;
+            }
+        }
         let corner: [ViewVertex; 3] = match cache {
             Some(c) => tri.map(|i| c[i as usize]),
             None => {
@@ -391,6 +468,7 @@ fn front_end(
         }
         if poly.n < 3 {
             stats.culled_offscreen += 1;
+            culled!(t);
             continue;
         }
         stats.clipped += was_clipped as u32;
@@ -412,6 +490,7 @@ fn front_end(
         if let (Some(&x0), Some(&x1), Some(&y0), Some(&y1)) = (minx, maxx, miny, maxy) {
             if x1 < 0 || y1 < 0 || x0 >= (w as i64) << 8 || y0 >= (h as i64) << 8 {
                 stats.culled_offscreen += 1;
+                culled!(t);
                 continue;
             }
             if y1 < band_top || y0 >= band_end {
@@ -430,11 +509,13 @@ fn front_end(
             .sum();
         if area == 0 {
             stats.degenerate += 1;
+            culled!(t);
             continue;
         }
         let back_facing = area > 0;
         if back_facing && !object.two_sided {
             stats.culled_back += 1;
+            culled!(t);
             continue;
         }
         let flip = |v: Raw3| if back_facing { v.map(|c| -c) } else { v };

@@ -144,6 +144,8 @@ pub struct Drawing {
     pub depth: bool,
     /// With a vertex cache.
     pub cache: bool,
+    /// With bands and no vertex cache, with a row index ([`phong::Bands::with_row_index`]).
+    pub index: bool,
     /// `None`: the whole frame in one buffer ([`phong::Canvas`]); `Some(rows)`: bands of
     /// `rows` lines ([`phong::Bands`]).
     pub bands: Option<u16>,
@@ -191,6 +193,11 @@ fn plain<F: phong::PixelFormat, Ti: Tier>(
     let mut second = vec![0u8; if how.two_buffers { bytes.len() } else { 0 }];
     let mut zbuf = vec![0u16; w as usize * rows as usize];
     let mut vertices = vec![phong::ViewVertex::EMPTY; if how.cache { all } else { 0 }];
+    let index_len: usize = objects
+        .iter()
+        .map(|o| Bands::<F>::row_index_len(o.mesh.positions.len(), o.mesh.triangles.len()))
+        .sum();
+    let mut index = vec![0u16; if how.index { index_len } else { 0 }];
     let mut out = Vec::with_capacity(w as usize * h as usize);
     let unpack = |out: &mut Vec<[u8; 3]>, b: &[u8]| {
         out.extend(b.chunks_exact(F::BYTES).map(|p| F::unpack(F::load(p))));
@@ -224,6 +231,9 @@ fn plain<F: phong::PixelFormat, Ti: Tier>(
     }
     if how.cache {
         bands = bands.with_vertex_cache(&mut vertices);
+    }
+    if how.index {
+        bands = bands.with_row_index(&mut index);
     }
     let stats = bands
         .draw::<Ti, CoreError>(&frame, &objects, model, |band| {
