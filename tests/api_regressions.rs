@@ -172,12 +172,21 @@ fn errors_print_and_convert() {
         DrawError::SizeMismatch,
         DrawError::CompensationMismatch,
         DrawError::VertexCacheTooSmall { needed: 114 },
+        DrawError::BandOutsideFrame,
     ];
     let mut messages: Vec<String> = setup.iter().map(|e| e.to_string()).collect();
     messages.extend(draw.iter().map(|e| e.to_string()));
     messages.push(NormalsError::SliceTooShort.to_string());
     messages.push(NormalsError::BadPolygon(3).to_string());
     messages.push(BufferTooSmall { needed: 115_200 }.to_string());
+    let bands: [BandsError<&str>; 5] = [
+        BandsError::Buffer(BufferTooSmall { needed: 11 }),
+        BandsError::Depth(BufferTooSmall { needed: 12 }),
+        BandsError::Index(BufferTooSmall { needed: 13 }),
+        BandsError::NoRows,
+        BandsError::Send("spi"),
+    ];
+    messages.extend(bands.iter().map(|e| e.to_string()));
     for m in &messages {
         assert!(m.len() > 10, "{m:?}");
     }
@@ -217,5 +226,20 @@ fn material_is_a_static() {
             1024,
             Reflectance::Fresnel
         )
+    );
+}
+
+#[test]
+fn a_depth_buffer_over_zeroed_memory_is_ready_to_draw() {
+    // Zeroed memory means "everything nearest": `new` clears it, so nothing is hidden.
+    let mut z = [0u16; 16 * 16];
+    let depth = DepthBuffer::new(&mut z, 16, 16).unwrap();
+    assert_eq!(depth.size(), (16, 16));
+    drop(depth);
+    assert!(z.iter().all(|&d| d == u16::MAX));
+    let mut short = [0u16; 255];
+    assert_eq!(
+        DepthBuffer::new(&mut short, 16, 16).err(),
+        Some(BufferTooSmall { needed: 256 })
     );
 }

@@ -221,8 +221,7 @@ fn extreme_case(
         let c6 = Compensation::new(Gamma::from_num(2.2), 63);
         let run = || {
             let mut z = vec![0u16; size as usize * size as usize];
-            let mut depth = DepthBuffer::new(&mut z, size, size).unwrap();
-            depth.clear();
+            let depth = DepthBuffer::new(&mut z, size, size).unwrap();
             let mut canvas = Canvas::new(
                 Strict {
                     w: size,

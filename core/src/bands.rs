@@ -213,12 +213,8 @@ impl<'a, F: PixelFormat> Bands<'a, F> {
             target.clear(self.background);
             let depth = match self.depth.as_deref_mut() {
                 Some(d) => {
-                    let mut d =
-                        DepthBuffer::new(d, width, n).ok_or(BandsError::Depth(BufferTooSmall {
-                            needed: depth_needed,
-                        }))?;
-                    d.clear();
-                    Some(d)
+                    // Cleared by `new`.
+                    Some(DepthBuffer::new(d, width, n).map_err(BandsError::Depth)?)
                 }
                 None => None,
             };

@@ -1,5 +1,7 @@
 //! The optional depth buffer, supplied by the caller.
 
+use crate::target::BufferTooSmall;
+
 /// A 16-bit depth buffer, one value per pixel, row-major; 0 is nearest.
 ///
 /// Orthographic cameras store view-space depth scaled over the frame's depth range;
@@ -13,17 +15,21 @@ pub struct DepthBuffer<'a> {
 }
 
 impl<'a> DepthBuffer<'a> {
-    /// Wraps `data` (at least `width * height` values); `None` when it is too small.
-    pub fn new(data: &'a mut [u16], width: u16, height: u16) -> Option<Self> {
+    /// Wraps `data` (at least `width * height` values: [`BufferTooSmall`] otherwise) and
+    /// clears it to the farthest depth, so zeroed memory (a `static`, `[0; N]`) is ready to
+    /// draw into. Before each later frame, [`DepthBuffer::clear`] it (one store a pixel).
+    pub fn new(data: &'a mut [u16], width: u16, height: u16) -> Result<Self, BufferTooSmall> {
         let n = width as usize * height as usize;
-        if data.len() < n {
-            return None;
-        }
-        Some(DepthBuffer {
-            data: &mut data[..n],
+        let Some(data) = data.get_mut(..n) else {
+            return Err(BufferTooSmall { needed: n });
+        };
+        let mut d = DepthBuffer {
+            data,
             width,
             height,
-        })
+        };
+        d.clear();
+        Ok(d)
     }
 
     /// Sets every value to the farthest, before a frame.

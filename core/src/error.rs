@@ -83,7 +83,11 @@ impl core::error::Error for NormalsError {}
 
 impl fmt::Display for BufferTooSmall {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "the framebuffer needs {} bytes", self.needed)
+        write!(
+            f,
+            "the buffer needs {} elements (bytes of pixels, or u16 values of depth)",
+            self.needed
+        )
     }
 }
 

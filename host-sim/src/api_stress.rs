@@ -381,7 +381,7 @@ impl Outcome {
             Outcome::Picture { stats, .. } if stats.pixels > 0 => "picture".into(),
             Outcome::Picture { .. } => "empty picture".into(),
             Outcome::Setup(e) => format!("Frame::new: {}", variant(e)),
-            Outcome::DepthBuffer => "DepthBuffer::new: None".into(),
+            Outcome::DepthBuffer => "DepthBuffer::new: BufferTooSmall".into(),
             Outcome::Canvas(e) => format!("Canvas::new: {}", variant(e)),
             Outcome::Draw(e) => format!("draw: {}", variant(e)),
         }
@@ -452,11 +452,8 @@ fn draw<F: PixelFormat>(
         Some((dw, dh)) => {
             zbuf = vec![0u16; dw as usize * dh as usize];
             match DepthBuffer::new(&mut zbuf, dw, dh) {
-                Some(mut d) => {
-                    d.clear();
-                    Some(d)
-                }
-                None => return Outcome::DepthBuffer,
+                Ok(d) => Some(d),
+                Err(_) => return Outcome::DepthBuffer,
             }
         }
     };

@@ -206,9 +206,7 @@ fn plain<F: phong::PixelFormat, Ti: Tier>(
         let mut fb = Framebuffer::<F>::new(&mut bytes, w, h).map_err(|e| err(&e))?;
         fb.clear(background);
         let depth = if how.depth {
-            let mut d = DepthBuffer::new(&mut zbuf, w, h).ok_or_else(|| err(&"depth"))?;
-            d.clear();
-            Some(d)
+            Some(DepthBuffer::new(&mut zbuf, w, h).map_err(|e| err(&e))?)
         } else {
             None
         };
@@ -261,9 +259,8 @@ fn render_as<F: phong::PixelFormat, Ti: Tier>(
     let mut fb =
         Framebuffer::<F>::new(&mut bytes, w, h).map_err(|e| CoreError(format!("{e:?}")))?;
     fb.clear(F::background(scene.background));
-    let mut depth =
-        DepthBuffer::new(&mut zbuf, w, h).ok_or_else(|| CoreError("depth buffer".into()))?;
-    depth.clear();
+    let depth =
+        DepthBuffer::new(&mut zbuf, w, h).map_err(|e| CoreError(format!("depth buffer: {e}")))?;
     let canvas = Canvas::new(
         Checked {
             inner: fb,

@@ -18,7 +18,8 @@ pub struct Framebuffer<'a, F: PixelFormat> {
 /// The buffer is too small for the size asked for.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct BufferTooSmall {
-    /// Bytes needed.
+    /// Elements needed: bytes for a [`Framebuffer`] or a band buffer, `u16` values for a
+    /// depth buffer or a row index.
     pub needed: usize,
 }
 
