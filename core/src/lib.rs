@@ -92,3 +92,17 @@ pub use target::{
     SpanTarget,
 };
 pub use vertex::ViewVertex;
+
+/// The names a drawing program uses, for `use phong::prelude::*;` next to
+/// `use embedded_graphics::prelude::*;`: no name here is also in embedded-graphics' prelude.
+/// Left out for that reason, and named by path instead: [`crate::Point`] (an object-space
+/// point), [`crate::Angle`] (a binary angle) and [`crate::Transform`] (an object's placement).
+pub mod prelude {
+    pub use crate::{
+        vertex_normals, Band, Bands, BandsError, Camera, Canvas, Compensation, Compensations,
+        Coord, DepthBuffer, DisplayTarget, DrawError, Exact, Fast, Frame, FrameSettings,
+        Framebuffer, Gamma, Gray8, Light, Material, Mesh, NormalMethod, ObjCoord, Object,
+        PixelFormat, Projection, Ratio, Reflectance, Rgb565Be, Rgb565Le, Rgb888, SetupError,
+        Shading, SpanTarget, Stats, Tier, Unit, UnitVec, ViewVertex,
+    };
+}
