@@ -1,12 +1,11 @@
 //! The README's Rust example is `core/examples/readme.rs`, word for word, and it runs.
 
-mod example {
-    include!("../core/examples/readme.rs");
+#[path = "../core/examples/readme.rs"]
+mod example;
 
-    #[test]
-    fn the_readme_example_runs() {
-        main().unwrap();
-    }
+#[test]
+fn the_readme_example_runs() {
+    example::main().unwrap();
 }
 
 #[test]
@@ -14,7 +13,7 @@ fn the_readme_shows_the_example_as_it_is() {
     let readme = include_str!("../README.md");
     let example = include_str!("../core/examples/readme.rs");
     let start = readme
-        .find("```rust\n// The README's example")
+        .find("```rust\n//! The README's example")
         .expect("README: the example's code block");
     let body = &readme[start + "```rust\n".len()..];
     let end = body.find("```\n").expect("README: the end of the example's block");

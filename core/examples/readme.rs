@@ -1,6 +1,6 @@
-// The README's example, compiled and run by `cargo test` (`tests/readme.rs` checks that the
-// README shows this file as it is): an octahedron in flash, drawn with Phong shading in
-// bands of 24 lines, each band handed on as a panel driver would take it.
+//! The README's example, compiled and run by `cargo test` (`tests/readme.rs` checks that the
+//! README shows this file as it is): an octahedron in flash, drawn with Phong shading in
+//! bands of 24 lines, each band handed on as a panel driver would take it.
 
 use embedded_graphics::prelude::*;
 use phong::prelude::*;
@@ -48,7 +48,8 @@ const W: u16 = 240;
 const H: u16 = 240;
 const ROWS: u16 = 24;
 
-fn main() -> Result<(), Box<dyn core::error::Error>> {
+/// Draws one frame; `pub` so that `tests/readme.rs` can run it.
+pub fn main() -> Result<(), Box<dyn core::error::Error>> {
     let lights = [Light::new([
         Coord::from_num(-1),
         Coord::ONE,
