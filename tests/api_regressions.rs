@@ -233,9 +233,7 @@ fn material_is_a_static() {
 fn a_depth_buffer_over_zeroed_memory_is_ready_to_draw() {
     // Zeroed memory means "everything nearest": `new` clears it, so nothing is hidden.
     let mut z = [0u16; 16 * 16];
-    let depth = DepthBuffer::new(&mut z, 16, 16).unwrap();
-    assert_eq!(depth.size(), (16, 16));
-    drop(depth);
+    assert_eq!(DepthBuffer::new(&mut z, 16, 16).unwrap().size(), (16, 16));
     assert!(z.iter().all(|&d| d == u16::MAX));
     let mut short = [0u16; 255];
     assert_eq!(
