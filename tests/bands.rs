@@ -80,7 +80,7 @@ fn bands_give_the_whole_frame_picture() {
                             cache: case % 3 == 1,
                             index: case % 3 == 2,
                             bands: Some(heights[case % heights.len()]),
-                            two_buffers: case % 2 == 0,
+                            two_buffers: case.is_multiple_of(2),
                         };
                         let (got, bs) = render_plain(&scene, &core, tier, how).unwrap();
                         let label = format!("{name} {model:?} {format:?} {tier:?} {how:?}");
