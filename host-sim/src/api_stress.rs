@@ -12,10 +12,10 @@
 
 use crate::stress::Rng;
 use phong::{
-    Angle, Camera, Canvas, Compensation, Compensations, Coord, DepthBuffer, DrawError, Exact, Fast,
-    Frame, FrameSettings, Gamma, Gray8, Light, Material, Mesh, ObjCoord, Object, PixelFormat,
-    Projection, Ratio, Reflectance, Rgb565Be, Rgb565Le, Rgb888, SetupError, Shading, SpanTarget,
-    Stats, Transform, Unit, ViewVertex,
+    Angle, Bands, Camera, Canvas, Compensation, Compensations, Coord, DepthBuffer, DrawError,
+    Exact, Fast, Frame, FrameSettings, Framebuffer, Gamma, Gray8, Light, Material, Mesh, ObjCoord,
+    Object, PixelFormat, Projection, Ratio, Reflectance, Rgb565Be, Rgb565Le, Rgb888, SetupError,
+    Shading, SpanTarget, Stats, Transform, Unit, ViewVertex,
 };
 
 /// A source of random words.
@@ -483,6 +483,125 @@ fn draw<F: PixelFormat>(
     }
 }
 
+/// How [`picture`] draws a case.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Layout {
+    /// The whole frame into one framebuffer.
+    Whole,
+    /// Bands of `rows` lines ([`phong::Bands`]); `memory` 0: no vertex memory, 1: a vertex
+    /// cache, 2: a row index.
+    Bands {
+        /// Band height.
+        rows: u16,
+        /// Vertex memory.
+        memory: u8,
+    },
+}
+
+fn picture_as<F: PixelFormat>(
+    case: &Case,
+    frame: &Frame,
+    object: &Object<'_>,
+    codes: Compensations<'_>,
+    layout: Layout,
+) -> Result<Vec<u8>, String> {
+    let (w, h) = case.size;
+    let depth = case.depth.is_some();
+    let err = |e: &dyn core::fmt::Debug| format!("{e:?}");
+    let shading = case.shading;
+    let n = object.mesh.positions.len();
+    match layout {
+        Layout::Whole => {
+            let mut px = vec![0u8; Framebuffer::<F>::bytes(w, h)];
+            let mut z = vec![0u16; if depth { w as usize * h as usize } else { 0 }];
+            let fb = Framebuffer::<F>::new(&mut px, w, h).map_err(|e| err(&e))?;
+            let d = if depth {
+                Some(DepthBuffer::new(&mut z, w, h).map_err(|e| err(&e))?)
+            } else {
+                None
+            };
+            let mut c = Canvas::new(fb, codes, d).map_err(|e| err(&e))?;
+            let r = if case.exact {
+                c.draw::<Exact>(frame, object, shading)
+            } else {
+                c.draw::<Fast>(frame, object, shading)
+            };
+            r.map_err(|e| err(&e))?;
+            Ok(c.target.as_bytes().to_vec())
+        }
+        Layout::Bands { rows, memory } => {
+            let mut px = vec![0u8; Framebuffer::<F>::bytes(w, rows)];
+            let mut z = vec![0u16; w as usize * rows as usize];
+            let mut v = vec![ViewVertex::EMPTY; n];
+            let tris = object.mesh.triangles.len();
+            let mut ix = vec![0u16; Bands::<F>::row_index_len(n, tris)];
+            let mut b = Bands::<F>::new(codes, rows, &mut px);
+            if depth {
+                b = b.with_depth(&mut z);
+            }
+            b = match memory {
+                1 => b.with_vertex_cache(&mut v),
+                2 => b.with_row_index(&mut ix),
+                _ => b,
+            };
+            let mut out = Vec::new();
+            let objects = [*object];
+            let mut send = |band: phong::Band<'_>| {
+                out.extend_from_slice(band.pixels);
+                Ok::<(), ()>(())
+            };
+            let r = if case.exact {
+                b.draw::<Exact, ()>(frame, &objects, shading, &mut send)
+            } else {
+                b.draw::<Fast, ()>(frame, &objects, shading, &mut send)
+            };
+            r.map_err(|e| err(&e))?;
+            Ok(out)
+        }
+    }
+}
+
+/// The picture of `case` in the format's bytes, drawn as `layout` says (a depth buffer of
+/// the frame's size when the case has one), or the error.
+pub fn picture(case: &Case, layout: Layout) -> Result<Vec<u8>, String> {
+    let settings = FrameSettings {
+        width: case.size.0,
+        height: case.size.1,
+        camera: case.camera,
+        lights: &case.lights,
+        ambient: case.ambient,
+        depth_range: case.depth_range,
+    };
+    let frame = Frame::new(&settings).map_err(|e| format!("{e:?}"))?;
+    let (color, specular, exponent, reflectance) = case.material;
+    let material = Material::new(color, specular, exponent, reflectance);
+    let object = Object {
+        mesh: Mesh {
+            positions: &case.positions,
+            normals: &case.normals,
+            triangles: &case.triangles,
+        },
+        transform: case.transform,
+        material: &material,
+        two_sided: case.two_sided,
+    };
+    let t = Tables {
+        c5: Compensation::new(case.gamma, 31),
+        c6: Compensation::new(case.gamma, 63),
+        c8: Compensation::new(case.gamma, 255),
+    };
+    let (c565, c8) = (
+        Compensations::rgb565(&t.c5, &t.c6),
+        Compensations::uniform(&t.c8),
+    );
+    match case.format {
+        Format::Rgb565Be => picture_as::<Rgb565Be>(case, &frame, &object, c565, layout),
+        Format::Rgb565Le => picture_as::<Rgb565Le>(case, &frame, &object, c565, layout),
+        Format::Rgb888 => picture_as::<Rgb888>(case, &frame, &object, c8, layout),
+        Format::Gray8 => picture_as::<Gray8>(case, &frame, &object, c8, layout),
+    }
+}
+
 /// Draws `case` once, with a vertex cache of `cache` entries or none.
 pub fn outcome(case: &Case, cache: Option<usize>) -> Outcome {
     let settings = FrameSettings {
@@ -555,6 +674,27 @@ pub fn check(case: &Case) -> Result<Outcome, String> {
             let short = outcome(case, Some(n - 1));
             if short != Outcome::Draw(DrawError::VertexCacheTooSmall { needed: n }) {
                 return Err(format!("a short vertex cache gave {short:?}\n{case:?}"));
+            }
+        }
+    }
+    if let Outcome::Picture { .. } = a {
+        if case.matching_tables {
+            // The same picture drawn in bands, of a height and with vertex memory that vary
+            // from case to case.
+            let h = case.size.1;
+            let k = case.positions.len() + 3 * case.triangles.len() + h as usize;
+            let layout = Layout::Bands {
+                rows: 1 + (k as u16 % h.max(1)),
+                memory: (k % 3) as u8,
+            };
+            let whole = picture(case, Layout::Whole);
+            let banded = picture(case, layout);
+            if whole != banded {
+                return Err(format!(
+                    "bands ({layout:?}) changed the picture: {:?} vs {:?}\n{case:?}",
+                    whole.as_ref().map(|p| p.len()),
+                    banded.as_ref().map(|p| p.len())
+                ));
             }
         }
     }
