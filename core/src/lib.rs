@@ -34,6 +34,12 @@
 //!    order), Rgb888 or Gray8, and written a span at a time into the crate's [`Framebuffer`]
 //!    (direct row writes) or any `embedded-graphics` `DrawTarget` ([`DisplayTarget`], one
 //!    `fill_contiguous` per span).
+//! 8. **Bands** ([`Bands`]): a frame can be drawn a band of lines at a time into a band-sized
+//!    colour and depth buffer, each finished band handed to the caller (for the panel) while
+//!    the next is drawn. Steps 3-7 run per band on the band's lines only; triangles outside a
+//!    band cost a bounds test on cached screen coordinates ([`Canvas::with_vertex_cache`], or
+//!    the two-bytes-a-vertex [`Bands::with_row_index`]), and the bands put together are the
+//!    whole-frame picture, bit for bit.
 //!
 //! ## Choices and their reasons
 //!
