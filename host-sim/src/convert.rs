@@ -244,58 +244,124 @@ fn mesh_shift(mesh: &scene::Mesh) -> i32 {
     k
 }
 
-fn convert_object(o: &scene::Object, field: &str) -> Result<CoreObject, ConvertError> {
-    let tris = o.mesh.triangles();
+/// A mesh in the core's formats, owned: what a [`phong::Mesh`] borrows, and what
+/// `phong-sim bake` writes out for flash.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct CoreMesh {
+    /// Vertex positions.
+    pub positions: Vec<Point>,
+    /// Vertex normals (one per position).
+    pub normals: Vec<UnitVec>,
+    /// Triangles, in [`scene::Mesh::triangles`] order.
+    pub triangles: Vec<[u16; 3]>,
+}
+
+impl CoreMesh {
+    /// The core's view of this mesh, borrowing its slices.
+    pub fn as_mesh(&self) -> phong::Mesh<'_> {
+        phong::Mesh {
+            positions: &self.positions,
+            normals: &self.normals,
+            triangles: &self.triangles,
+        }
+    }
+}
+
+/// Converts `m` to the core's formats, its positions divided by `2^shift` (rounded to the
+/// nearest Q8.24), with vertex normals by `method`: `File` takes the mesh's own normals
+/// (Q2.30, one core vertex per distinct position/normal pair), the others are computed by
+/// [`phong::vertex_normals`] from the converted positions and the unfanned polygons.
+///
+/// The one conversion of a mesh: `phong-sim render` (through [`CoreScene::new`]) and
+/// `phong-sim bake` both call it, so a baked mesh draws what the scene draws. `field` names
+/// the mesh in messages. A position the core cannot hold, a corner with no normal under
+/// `File`, an index out of range or more than [`scene::MAX_VERTICES`] vertices is an error.
+pub fn mesh(
+    m: &scene::Mesh,
+    method: NormalMethod,
+    shift: i32,
+    field: &str,
+) -> Result<CoreMesh, ConvertError> {
+    let tris = m.triangles();
     let mut positions = Vec::new();
     let mut normals = Vec::new();
     let mut triangles = Vec::with_capacity(tris.len());
-    let shift = mesh_shift(&o.mesh);
     let unit_scale = f64::powi(2.0, shift);
-    let pos = |v: u32| -> Result<Point, ConvertError> {
-        let p = o.mesh.positions[v as usize];
-        if p.iter().any(|c| !c.is_finite()) {
-            return Err(err(format!("{field}.mesh: vertex {v}"), "not finite"));
-        }
-        Ok(p.map(|c| phong::ObjCoord::from_num(c / unit_scale)))
+    let too_many = || {
+        err(
+            field,
+            format!(
+                "more than {} vertices (the core indexes them with u16)",
+                scene::MAX_VERTICES
+            ),
+        )
     };
-    if o.normals == NormalMethod::File {
+    let pos = |v: u32| -> Result<Point, ConvertError> {
+        let p = m.positions.get(v as usize).ok_or_else(|| {
+            err(
+                field,
+                format!("a face names missing vertex {}", v as u64 + 1),
+            )
+        })?;
+        if p.iter().any(|c| !c.is_finite()) {
+            return Err(err(
+                format!("{field}: vertex {}", v as u64 + 1),
+                "not finite",
+            ));
+        }
+        let mut out = [phong::ObjCoord::ZERO; 3];
+        for (o, (&c, axis)) in out.iter_mut().zip(p.iter().zip(["x", "y", "z"])) {
+            *o = phong::ObjCoord::checked_from_num(c / unit_scale).ok_or_else(|| {
+                err(
+                    format!("{field}: vertex {}", v as u64 + 1),
+                    format!("{axis} = {c} is outside the core's object space (Q8.24: -128..128)"),
+                )
+            })?;
+        }
+        Ok(out)
+    };
+    if method == NormalMethod::File {
         // One core vertex per distinct (position, normal) pair.
         let mut index: HashMap<(u32, u32), u16> = HashMap::new();
         for t in &tris {
             let mut out = [0u16; 3];
             for (k, c) in t.iter().enumerate() {
-                let n =
-                    c.n.ok_or_else(|| err(format!("{field}.normals"), "a corner has no normal"))?;
-                let next = index.len();
-                let id = *index.entry((c.v, n)).or_insert(next as u16);
-                if id as usize == next {
-                    if next > u16::MAX as usize {
-                        return Err(err(
-                            format!("{field}.mesh"),
-                            "more than 65536 distinct vertex/normal pairs",
-                        ));
+                let n = c.n.ok_or_else(|| err(field, "a corner has no normal"))?;
+                out[k] = match index.get(&(c.v, n)) {
+                    Some(&id) => id,
+                    None => {
+                        if positions.len() >= scene::MAX_VERTICES {
+                            return Err(too_many());
+                        }
+                        let id = positions.len() as u16;
+                        let normal = m.normals.get(n as usize).ok_or_else(|| {
+                            err(
+                                field,
+                                format!("a face names missing normal {}", n as u64 + 1),
+                            )
+                        })?;
+                        positions.push(pos(c.v)?);
+                        normals.push(unit(*normal));
+                        index.insert((c.v, n), id);
+                        id
                     }
-                    positions.push(pos(c.v)?);
-                    normals.push(unit(o.mesh.normals[n as usize]));
-                }
-                out[k] = id;
+                };
             }
             triangles.push(out);
         }
     } else {
-        if o.mesh.positions.len() > u16::MAX as usize + 1 {
-            return Err(err(format!("{field}.mesh"), "more than 65536 vertices"));
+        if m.positions.len() > scene::MAX_VERTICES {
+            return Err(too_many());
         }
-        for v in 0..o.mesh.positions.len() {
+        for v in 0..m.positions.len() {
             positions.push(pos(v as u32)?);
         }
-        let polys: Vec<Vec<u16>> = o
-            .mesh
+        let polys: Vec<Vec<u16>> = m
             .faces
             .iter()
             .map(|f| f.iter().map(|c: &Corner| c.v as u16).collect())
             .collect();
-        let method = match o.normals {
+        let method = match method {
             NormalMethod::Average => phong::NormalMethod::Average,
             NormalMethod::Area => phong::NormalMethod::Area,
             _ => phong::NormalMethod::Edges,
@@ -309,11 +375,26 @@ fn convert_object(o: &scene::Object, field: &str) -> Result<CoreObject, ConvertE
             &mut scratch,
             &mut normals,
         )
-        .map_err(|e| err(format!("{field}.mesh"), format!("{e:?}")))?;
+        .map_err(|e| err(field, format!("{e:?}")))?;
         for t in &tris {
             triangles.push(t.map(|c| c.v as u16));
         }
     }
+    Ok(CoreMesh {
+        positions,
+        normals,
+        triangles,
+    })
+}
+
+fn convert_object(o: &scene::Object, field: &str) -> Result<CoreObject, ConvertError> {
+    let shift = mesh_shift(&o.mesh);
+    let unit_scale = f64::powi(2.0, shift);
+    let CoreMesh {
+        positions,
+        normals,
+        triangles,
+    } = mesh(&o.mesh, o.normals, shift, &format!("{field}.mesh"))?;
     let tf = &o.transform;
     let scale = coord3(
         tf.scale.map(|s| s * unit_scale),

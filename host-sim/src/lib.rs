@@ -4,8 +4,10 @@
 //! - [`convert`]: the scene in the core's fixed-point formats.
 //! - [`core_render`]: the core run on a scene, with its trace.
 //! - [`reference`]: the f64 reference renderer, the ground truth.
+//! - [`bake`]: an OBJ model as Rust source for flash (`phong-sim bake`).
 
 pub mod api_stress;
+pub mod bake;
 pub mod budgets;
 pub mod builtin;
 pub mod check;

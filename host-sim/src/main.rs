@@ -86,6 +86,45 @@ enum Command {
         #[arg(long, value_enum, default_value = "exact")]
         tier: Tier,
     },
+    /// Bake an OBJ model into a Rust source file for flash, ready to `include!` in a `no_std`
+    /// crate that depends on `phong`.
+    ///
+    /// The file holds `pub static POSITIONS: [phong::Point; N]` (Q8.24), `NORMALS:
+    /// [phong::UnitVec; N]` (Q2.30), `TRIANGLES: [[u16; 3]; T]` and `MESH: phong::Mesh<'static>`
+    /// over them, with fully qualified paths, under a header with the command that made it,
+    /// the counts, the model's bounds and the bytes of flash each array takes. The numbers are
+    /// converted exactly as `phong-sim render` converts a scene naming the same OBJ with the
+    /// same `normals`, so a board draws the simulator's picture bit for bit (with --scale 1).
+    /// The same model and options always give the same bytes.
+    ///
+    /// Fails, writing nothing, if the model cannot be read, has no faces, has a coordinate
+    /// that times --scale is outside -128..128 (the message names the vertex and the largest
+    /// --scale that fits), lacks a normal at a corner with --normals file, or has more than
+    /// 65535 vertices (u16 indices; with --normals file, distinct position/normal pairs).
+    ///
+    /// Example: `phong-sim bake host-sim/tests/data/models/torus-knot.obj -o
+    /// firmware/models/torus_knot.rs`
+    Bake {
+        /// The Wavefront OBJ model (`v`, `vn`, `f`; polygons are fanned from their first
+        /// corner, as in a scene).
+        model: PathBuf,
+        /// Vertex normals: the OBJ's own `vn` (`file`), or computed from the polygons as a
+        /// scene's `normals` would be (mean of unit face normals, area-weighted, or the
+        /// thesis' eq. 4.3).
+        #[arg(long, value_enum, default_value = "average")]
+        normals: Normals,
+        /// Multiply every coordinate by S before converting (finite, above 0).
+        #[arg(
+            long,
+            value_name = "S",
+            default_value_t = 1.0,
+            allow_negative_numbers = true
+        )]
+        scale: f64,
+        /// The Rust file to write.
+        #[arg(short, long, value_name = "MESH.rs")]
+        output: PathBuf,
+    },
     /// Run random cases straight through the core's public API (any value of every setting,
     /// every model, tier, pixel format, depth on and off): each must end in a clear error or
     /// a picture, never a panic, and the same twice. Build with `--profile stress` so an
@@ -104,6 +143,25 @@ enum Command {
 enum Tier {
     Exact,
     Fast,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum Normals {
+    File,
+    Average,
+    Area,
+    Edges,
+}
+
+impl From<Normals> for scene::NormalMethod {
+    fn from(n: Normals) -> scene::NormalMethod {
+        match n {
+            Normals::File => scene::NormalMethod::File,
+            Normals::Average => scene::NormalMethod::Average,
+            Normals::Area => scene::NormalMethod::Area,
+            Normals::Edges => scene::NormalMethod::Edges,
+        }
+    }
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -383,6 +441,28 @@ fn run(cli: Cli) -> Result<(), String> {
                     100.0 * c.exact()
                 );
             }
+            Ok(())
+        }
+        Some(Command::Bake {
+            model,
+            normals,
+            scale,
+            output,
+        }) => {
+            let opts = phong_sim::bake::Options {
+                normals: normals.into(),
+                scale,
+            };
+            let baked =
+                phong_sim::bake::bake_file(&model, &output, &opts).map_err(|e| e.to_string())?;
+            std::fs::write(&output, &baked.source)
+                .map_err(|e| format!("{}: {e}", output.display()))?;
+            println!(
+                "wrote {}: {} vertices, {} triangles",
+                output.display(),
+                baked.mesh.positions.len(),
+                baked.mesh.triangles.len()
+            );
             Ok(())
         }
         Some(Command::Tables) => {

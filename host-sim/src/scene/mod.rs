@@ -10,7 +10,9 @@ pub mod error;
 pub use error::LoadError;
 
 pub mod obj;
-pub use obj::{load_obj, parse_obj, MAX_VERTICES};
+pub use obj::{
+    load_obj, load_obj_with_lines, parse_obj, parse_obj_with_lines, ObjMesh, MAX_VERTICES,
+};
 
 pub mod primitives;
 pub use primitives::{BoardCells, Primitive, PrimitiveError};

@@ -54,12 +54,17 @@ pub fn parse_obj(text: &str, file_name: &str) -> Result<Mesh, LoadError> {
 
 /// Reads and parses an OBJ file.
 pub fn load_obj(path: &Path) -> Result<Mesh, LoadError> {
+    load_obj_with_lines(path).map(|m| m.mesh)
+}
+
+/// Reads and parses an OBJ file, keeping the line of each face.
+pub fn load_obj_with_lines(path: &Path) -> Result<ObjMesh, LoadError> {
     let name = path.display().to_string();
     let bytes = std::fs::read(path)
         .map_err(|e| LoadError::new(&name, "(file)", format!("cannot read the file: {e}")))?;
     let text = String::from_utf8(bytes)
         .map_err(|e| LoadError::new(&name, "(file)", format!("not UTF-8 text: {e}")))?;
-    parse_obj(&text, &name)
+    parse_obj_with_lines(&text, &name)
 }
 
 /// One corner as written, with 0-based indices (negative ones already resolved) that are
