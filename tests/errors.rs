@@ -1,0 +1,212 @@
+//! Every error variant of the public API, reached through the call that returns it (not
+//! built by hand). Elsewhere: `BandsError` and `DrawError::BandOutsideFrame` in
+//! `tests/bands.rs`, `DrawError::Target` in `core/tests/raster.rs`, `DepthBuffer::new`'s
+//! `BufferTooSmall` in `tests/api_regressions.rs`.
+
+use phong::*;
+
+fn settings(lights: &[Light]) -> FrameSettings<'_> {
+    FrameSettings {
+        width: 8,
+        height: 8,
+        camera: Camera {
+            eye: [Coord::ZERO, Coord::ZERO, Coord::from_num(3)],
+            target: [Coord::ZERO; 3],
+            up: [Coord::ZERO, Coord::ONE, Coord::ZERO],
+            projection: Projection::Orthographic {
+                view_height: Coord::from_num(3),
+            },
+        },
+        lights,
+        ambient: Ratio::lit("0.1"),
+        depth_range: [Coord::from_num(2), Coord::from_num(4)],
+    }
+}
+
+#[test]
+fn every_setup_error() {
+    let one = [Light::default()];
+    let frame = |edit: &dyn Fn(&mut FrameSettings<'_>)| {
+        let mut s = settings(&one);
+        edit(&mut s);
+        Frame::new(&s).err()
+    };
+    assert_eq!(frame(&|s| s.width = 0), Some(SetupError::BadSize));
+    assert_eq!(frame(&|s| s.height = 4097), Some(SetupError::BadSize));
+    let five = [Light::default(); MAX_LIGHTS + 1];
+    assert_eq!(
+        Frame::new(&settings(&five)).err(),
+        Some(SetupError::TooManyLights)
+    );
+    let dark = [Light::default(), Light::new([Coord::ZERO; 3])];
+    assert_eq!(
+        Frame::new(&settings(&dark)).err(),
+        Some(SetupError::ZeroLightDirection(1))
+    );
+    assert_eq!(
+        frame(&|s| s.camera.target = s.camera.eye),
+        Some(SetupError::DegenerateCamera)
+    );
+    assert_eq!(
+        frame(&|s| s.camera.up = [Coord::ZERO, Coord::ZERO, Coord::ONE]),
+        Some(SetupError::DegenerateCamera)
+    );
+    assert_eq!(
+        frame(&|s| {
+            s.camera.projection = Projection::Orthographic {
+                view_height: Coord::ZERO,
+            }
+        }),
+        Some(SetupError::BadViewHeight)
+    );
+    let perspective = |fov: Angle, near: Coord| {
+        move |s: &mut FrameSettings<'_>| {
+            s.camera.projection = Projection::Perspective { fov_y: fov, near }
+        }
+    };
+    assert_eq!(
+        frame(&perspective(Angle::ZERO, Coord::ONE)),
+        Some(SetupError::BadFieldOfView)
+    );
+    assert_eq!(
+        frame(&perspective(Angle::from_degrees(180), Coord::ONE)),
+        Some(SetupError::BadFieldOfView)
+    );
+    assert_eq!(
+        frame(&perspective(Angle::from_degrees(40), Coord::ZERO)),
+        Some(SetupError::BadNear)
+    );
+    assert_eq!(
+        frame(&|s| s.depth_range = [Coord::from_num(4), Coord::from_num(2)]),
+        Some(SetupError::ReversedDepthRange)
+    );
+    assert!(frame(&|_| {}).is_none());
+}
+
+const P: i32 = 1 << 24;
+static POSITIONS: [Point; 3] = [
+    [ObjCoord::ZERO, ObjCoord::ZERO, ObjCoord::ZERO],
+    [ObjCoord::from_bits(P), ObjCoord::ZERO, ObjCoord::ZERO],
+    [ObjCoord::ZERO, ObjCoord::from_bits(P), ObjCoord::ZERO],
+];
+static NORMALS: [UnitVec; 3] = [[Unit::ZERO, Unit::ZERO, Unit::ONE]; 3];
+static MATERIAL: Material = Material::aluminium();
+
+fn object(triangles: &'static [[u16; 3]], normals: &'static [UnitVec]) -> Object<'static> {
+    Object {
+        mesh: Mesh {
+            positions: &POSITIONS,
+            normals,
+            triangles,
+        },
+        transform: Transform::IDENTITY,
+        material: &MATERIAL,
+        two_sided: false,
+    }
+}
+
+#[test]
+fn every_draw_error() {
+    let lights = [Light::default()];
+    let frame = Frame::new(&settings(&lights)).unwrap();
+    let (c5, c6, c8) = (
+        Compensation::new(Gamma::lit("2.2"), 31),
+        Compensation::new(Gamma::lit("2.2"), 63),
+        Compensation::new(Gamma::lit("2.2"), 255),
+    );
+    let codes = Compensations::rgb565(&c5, &c6);
+    let mut bytes = [0u8; 8 * 8 * 2];
+    let good = object(&[[0, 1, 2]], &NORMALS);
+
+    let fb = Framebuffer::<Rgb565Be>::new(&mut bytes, 8, 8).unwrap();
+    assert_eq!(
+        Canvas::new(fb, Compensations::uniform(&c8), None).err(),
+        Some(DrawError::CompensationMismatch)
+    );
+    let fb = Framebuffer::<Rgb565Be>::new(&mut bytes, 8, 8).unwrap();
+    let mut canvas = Canvas::new(fb, codes, None).unwrap();
+    assert_eq!(
+        canvas.draw::<Exact>(&frame, &object(&[[0, 1, 3]], &NORMALS), Shading::Phong),
+        Err(DrawError::IndexOutOfRange { triangle: 0 })
+    );
+    assert_eq!(
+        canvas.draw::<Fast>(&frame, &object(&[[0, 1, 2]], &[]), Shading::Gouraud),
+        Err(DrawError::MissingNormals)
+    );
+    // Faceted and Warnock need no vertex normals.
+    assert_eq!(
+        canvas.draw::<Fast>(&frame, &object(&[[0, 1, 2]], &[]), Shading::Faceted),
+        Ok(())
+    );
+    let mut two = [ViewVertex::EMPTY; 2];
+    let mut cached = canvas.with_vertex_cache(&mut two);
+    assert_eq!(
+        cached.draw::<Exact>(&frame, &good, Shading::Phong),
+        Err(DrawError::VertexCacheTooSmall { needed: 3 })
+    );
+
+    let fb = Framebuffer::<Rgb565Be>::new(&mut bytes, 8, 7).unwrap();
+    let mut short = Canvas::new(fb, codes, None).unwrap();
+    assert_eq!(
+        short.draw::<Exact>(&frame, &good, Shading::Phong),
+        Err(DrawError::SizeMismatch)
+    );
+    let fb = Framebuffer::<Rgb565Be>::new(&mut bytes, 8, 8).unwrap();
+    let mut z = [0u16; 8 * 7];
+    let depth = DepthBuffer::new(&mut z, 8, 7).unwrap();
+    let mut wrong_depth = Canvas::new(fb, codes, Some(depth)).unwrap();
+    assert_eq!(
+        wrong_depth.draw::<Exact>(&frame, &good, Shading::Phong),
+        Err(DrawError::SizeMismatch)
+    );
+    let fb = Framebuffer::<Rgb565Be>::new(&mut bytes, 8, 4).unwrap();
+    let mut below = Canvas::new(fb, codes, None).unwrap().band(8);
+    assert_eq!(
+        below.draw::<Exact>(&frame, &good, Shading::Phong),
+        Err(DrawError::BandOutsideFrame)
+    );
+}
+
+#[test]
+fn every_normals_and_buffer_error() {
+    let mut scratch = [[0i64; 3]; 3];
+    let mut out = [[Unit::ZERO; 3]; 3];
+    let tri: [u16; 3] = [0, 1, 2];
+    let bad: [u16; 3] = [0, 1, 9];
+    let two: [u16; 2] = [0, 1];
+    assert_eq!(
+        vertex_normals(
+            &POSITIONS,
+            [&tri[..]].into_iter(),
+            NormalMethod::Average,
+            &mut scratch[..2],
+            &mut out
+        ),
+        Err(NormalsError::SliceTooShort)
+    );
+    assert_eq!(
+        vertex_normals(
+            &POSITIONS,
+            [&tri[..], &bad[..]].into_iter(),
+            NormalMethod::Area,
+            &mut scratch,
+            &mut out
+        ),
+        Err(NormalsError::BadPolygon(1))
+    );
+    assert_eq!(
+        vertex_normals(
+            &POSITIONS,
+            [&two[..]].into_iter(),
+            NormalMethod::Average,
+            &mut scratch,
+            &mut out
+        ),
+        Err(NormalsError::BadPolygon(0))
+    );
+    let mut bytes = [0u8; 8 * 8 * 3 - 1];
+    assert_eq!(
+        Framebuffer::<Rgb888>::new(&mut bytes, 8, 8).err(),
+        Some(BufferTooSmall { needed: 192 })
+    );
+}
