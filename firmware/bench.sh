@@ -5,12 +5,17 @@
 #      image per pixel format (a Cortex-M0 image holding all three does not fit 256 KB), and
 #      one more per target with the 240 x 240 full frames (feature frame240: 230 KB of
 #      framebuffer and depth buffer; the Cortex-M0 one links for MPS2-AN385, which runs the
-#      same thumbv6m code with 4 MB of RAM), the RP2040 + ST7789 example (with and without
-#      its draw call, for the size of the core's draw code) and the host checker,
+#      same thumbv6m code with 4 MB of RAM; it also draws those frames in bands with the
+#      vertex cache), one Cortex-M0 image for the micro:bit (feature bands: the same frames
+#      drawn by phong::Bands in bands of bench_scene::BAND_ROWS lines, in 16 KB of RAM), the
+#      RP2040 + ST7789 example (with and without its draw call, for the size of the core's
+#      draw code) and the host checker,
 #   3. runs every image in QEMU with -icount shift=0 (instruction counting),
 #   4. checks every picture checksum (and the counters of the vertex cache's set-up cases,
-#      which draw nothing) against the host's render of the same code, and prints the table
-#      and the machine-readable BENCH lines (scope=span/frame/scene, scope=setup, size).
+#      which draw nothing) against the host's render of the same code (a banded picture
+#      against the whole frame's too), and prints the table and the machine-readable BENCH
+#      lines (scope=span/frame/scene, scope=setup, size), then the banded frames as ratios
+#      to the whole frame.
 # Any failure (install, build, QEMU, calibration, checksum, missing case) exits non-zero.
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -73,6 +78,11 @@ for t in m0 m4f; do
         || die "build of qemu-bench $t frame240 failed"
     cp "target/${TRIPLE[$t]}/release/qemu-bench" "$OUT/qemu-bench-$t-frame240.elf"
 done
+# The banded 240 x 240 frames on the micro:bit (Cortex-M0 only: 16 KB of RAM is its limit).
+cargo build --locked --release -p qemu-bench --target thumbv6m-none-eabi \
+    --no-default-features --features bands \
+    || die "build of qemu-bench m0 bands failed"
+cp target/thumbv6m-none-eabi/release/qemu-bench "$OUT/qemu-bench-m0-bands.elf"
 
 step "build: RP2040 + ST7789 example (both drawing paths; and without its draw call)"
 cargo build --locked --release -p rp2040-st7789 --target thumbv6m-none-eabi || die "rp2040 example build failed"
@@ -123,6 +133,18 @@ for t in m0 m4f; do
     [ "$rc" -eq 0 ] || { tail -5 "$log" >&2; die "QEMU run $t frame240 exited with $rc (124 = timeout)"; }
     if [ "$t" = m0 ]; then LOGS_m0="$LOGS_m0,$log"; else LOGS_m4f="$LOGS_m4f,$log"; fi
 done
+# The micro:bit's banded frames: its MEM line shows the RAM (bands, row index, stack); the
+# image fails the run itself when the stack reached the statics.
+log="$OUT/m0-bands.log"
+set +e
+timeout 300 qemu-system-arm -machine microbit -nographic -monitor none -serial none \
+    -semihosting-config enable=on,target=native -icount shift=0 \
+    -kernel "$OUT/qemu-bench-m0-bands.elf" > "$log" 2>&1
+rc=$?
+set -e
+grep -E '^(INFO|CAL|MEM|ERROR)' "$log" | sed "s/^/  m0 bands: /" || true
+[ "$rc" -eq 0 ] || { tail -5 "$log" >&2; die "QEMU run m0 bands exited with $rc (124 = timeout)"; }
+LOGS_m0="$LOGS_m0,$log"
 
 step "check against the host render, and the figures"
 target/host/host-check report "m0=$LOGS_m0" "m4f=$LOGS_m4f" | tee "$OUT/report.txt" \
@@ -130,6 +152,9 @@ target/host/host-check report "m0=$LOGS_m0" "m4f=$LOGS_m4f" | tee "$OUT/report.t
 # The set-up figures per unit (vertex, culled triangle, drawn triangle, span), six per target.
 n=$(grep -c '^BENCH target=[a-z0-9]* scope=setup what=[a-z_]* instr=[0-9]*$' "$OUT/report.txt" || true)
 [ "$n" -eq 12 ] || die "expected 12 scope=setup BENCH lines (6 per target) in the report, got $n"
+# The micro:bit's banded frames (issue 9), one line per scene.
+n=$(grep -c '^BENCH target=m0 model=phong tier=fast format=rgb565 scope=scene scene=[a-z0-9]* depth=on bands=[0-9]* instr_per_frame=[0-9]* ' "$OUT/report.txt" || true)
+[ "$n" -eq 2 ] || die "expected 2 banded micro:bit BENCH lines (sphere240, torus240) in the report, got $n"
 
 step "code size (rgb565 images: the core, both tiers, every model, the f32 competitor, harness)"
 size_line() { # target elf
@@ -167,5 +192,31 @@ for t in m0 m4f; do
     BENCH_SIZE="${BENCH_SIZE}BENCH target=$t size core_text=$((full - bare)) image_text=$image stack_peak=$peak"$'\n'
 done
 printf '%s' "$BENCH_SIZE" | tee -a "$OUT/report.txt"
+
+step "banded 240 x 240 frames (Phong fast, Rgb565, depth on), Cortex-M0 code, as ratios to the whole frame on mps2-an385"
+# From the scope=scene BENCH lines of this run: the whole frame, then each banded draw
+# (bands of K lines; vertex cache, the core's row index, or neither), with its machine.
+awk '
+    /^BENCH target=m0 model=phong tier=fast format=rgb565 scope=scene / {
+        delete f
+        for (i = 2; i <= NF; i++) { split($i, kv, "="); f[kv[1]] = kv[2] }
+        s = f["scene"]
+        if (!("bands" in f)) { whole[s] = f["instr_per_frame"]; next }
+        v = ("vertices" in f) ? f["vertices"] : "index"
+        n[s]++; what[s, n[s]] = sprintf("bands=%s %s", f["bands"], v)
+        mach[s, n[s]] = f["machine"]; instr[s, n[s]] = f["instr_per_frame"]
+    }
+    END {
+        printf "  %-10s %-20s %-11s %13s %8s\n", "scene", "drawing", "machine", "instr/frame", "x whole"
+        split("sphere240 torus240", order, " ")
+        for (k = 1; k <= 2; k++) {
+            s = order[k]
+            if (!(s in whole)) continue
+            printf "  %-10s %-20s %-11s %13d %8.3f\n", s, "whole frame", "mps2-an385", whole[s], 1
+            for (i = 1; i <= n[s]; i++)
+                printf "  %-10s %-20s %-11s %13d %8.3f\n", s, what[s, i], mach[s, i], instr[s, i], instr[s, i] / whole[s]
+        }
+    }' "$OUT/report.txt" | tee "$OUT/bands.txt"
+[ "$(wc -l < "$OUT/bands.txt")" -gt 1 ] || die "no banded frame figures in the report"
 
 step "done: every picture bit-identical to the host; logs and report in target/bench/"

@@ -1,27 +1,36 @@
 #!/usr/bin/env bash
 # Where a whole 240 x 240 frame's instructions go, by function (not per pixel: see
-# profile.sh for that). Builds the frame240 image with only the cases whose key contains
-# every token of FILTER, runs it on QEMU mps2-an385 (M0 code) or mps2-an386 (M4F) with an
-# execution trace, and sums the executed instructions per function (from llvm-nm). Manual,
-# not in CI: the trace of one torus240 frame is about 1.3 GB (deleted afterwards).
+# profile.sh for that). Builds the frame240 image (or, with IMAGE `bands`, the micro:bit's
+# banded one) with only the cases whose key contains every token of FILTER, runs it on QEMU
+# mps2-an385 (M0 code; `bands`: microbit) or mps2-an386 (M4F) with an execution trace, and
+# sums the executed instructions per function (from llvm-nm). Manual, not in CI: the trace
+# of one torus240 frame is about 1.3 GB per 76 M instructions (deleted afterwards).
 #   ./profile-frame.sh m0 "sphere240 model=phong tier=fast"
+#   ./profile-frame.sh m0 "torus240 vertices=cache"          # banded, with the vertex cache
+#   ./profile-frame.sh m0 "torus240 vertices=index" bands    # banded on the micro:bit
 set -euo pipefail
 cd "$(dirname "$0")"
-[ $# -eq 2 ] || { echo "usage: $0 m0|m4f FILTER" >&2; exit 2; }
+[ $# -eq 2 ] || [ $# -eq 3 ] || { echo "usage: $0 m0|m4f FILTER [frame240|bands]" >&2; exit 2; }
+image=${3:-frame240}
 case $1 in
     m0) triple=thumbv6m-none-eabi machine=mps2-an385 ;;
     m4f) triple=thumbv7em-none-eabihf machine=mps2-an386 ;;
     *) echo "target must be m0 or m4f" >&2; exit 2 ;;
 esac
-out=target/profile-frame/$1
+case $image in
+    frame240) ;;
+    bands) [ "$1" = m0 ] || { echo "the bands image is Cortex-M0 only" >&2; exit 2; }; machine=microbit ;;
+    *) echo "image must be frame240 or bands" >&2; exit 2 ;;
+esac
+out=target/profile-frame/$1-$image
 mkdir -p "$out"
 BENCH_ONLY="$2" cargo build --locked --release -p qemu-bench --target $triple \
-    --no-default-features --features frame240
+    --no-default-features --features "$image"
 cp target/$triple/release/qemu-bench "$out/image.elf"
 nm=$(ls "$(rustc --print sysroot)"/lib/rustlib/*/bin/llvm-nm 2>/dev/null | head -1 || true)
 [ -n "$nm" ] || nm=$(command -v llvm-nm)
 "$nm" -S --radix=d -C "$out/image.elf" > "$out/nm.txt"
-timeout 900 qemu-system-arm -machine $machine -nographic -monitor none -serial none \
+timeout 3600 qemu-system-arm -machine $machine -nographic -monitor none -serial none \
     -semihosting-config enable=on,target=native -icount shift=0 \
     -d in_asm,exec,nochain -D "$out/trace.log" -kernel "$out/image.elf" > "$out/stdout.log"
 grep '^CASE' "$out/stdout.log"

@@ -1,12 +1,17 @@
 //! Picks the QEMU machine's memory map by target: thumbv6m -> micro:bit (with feature
-//! `frame240`: MPS2-AN385, which runs the same ARMv6-M code with 4 MB of RAM), thumbv7em ->
-//! MPS2-AN386; and links with cortex-m-rt's link.x.
+//! `frame240`: MPS2-AN385, which runs the same ARMv6-M code with 4 MB of RAM; feature
+//! `bands` stays on the micro:bit), thumbv7em -> MPS2-AN386; and links with cortex-m-rt's
+//! link.x.
 
 use std::{env, fs, path::PathBuf};
 
 fn main() {
     let target = env::var("TARGET").unwrap_or_default();
     let frame240 = env::var_os("CARGO_FEATURE_FRAME240").is_some();
+    let bands = env::var_os("CARGO_FEATURE_BANDS").is_some();
+    if frame240 && bands {
+        panic!("features `frame240` and `bands` are two images: build one at a time");
+    }
     let memory: &[u8] = if target.starts_with("thumbv6m") && frame240 {
         include_bytes!("memory-an385.x")
     } else if target.starts_with("thumbv6m") {

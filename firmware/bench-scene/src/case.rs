@@ -3,6 +3,8 @@
 use crate::float;
 use crate::scene::{settings, Scene, COMP5, COMP6, COMP8, LIGHT};
 use core::fmt;
+#[cfg(feature = "frame240")]
+use phong::Bands;
 #[cfg(feature = "gray8")]
 use phong::Gray8;
 #[cfg(feature = "rgb565")]
@@ -121,6 +123,47 @@ impl Format {
     }
 }
 
+/// How a case's picture is drawn.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Drawing {
+    /// One `Canvas` draw per repeat into a framebuffer of the whole picture (or, for the 48 x
+    /// 48 frames on the micro:bit, the harness' own bands of repeated whole draws: see
+    /// [`run`]).
+    Whole,
+    /// The core's frame loop, [`phong::Bands`], in bands of `rows` lines: a band-sized
+    /// colour buffer and depth buffer, each finished band folded into the checksum.
+    Bands {
+        /// Band height, lines.
+        rows: u16,
+        /// Where each band's vertices come from.
+        vertices: BandVertices,
+    },
+}
+
+/// Where a banded draw's vertices come from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BandVertices {
+    /// No RAM: every band transforms the three corners of every triangle again.
+    Corners,
+    /// A vertex cache (56 bytes a vertex): transformed once, in the first band.
+    Cache,
+    /// The core's row index ([`phong::Bands::with_row_index`]: two bytes a vertex, a bit a
+    /// triangle): each vertex's screen line once a frame, then each band transforms the
+    /// corners of the triangles it draws only.
+    RowIndex,
+}
+
+impl BandVertices {
+    /// Log name.
+    pub fn name(self) -> &'static str {
+        match self {
+            BandVertices::Corners => "corners",
+            BandVertices::Cache => "cache",
+            BandVertices::RowIndex => "index",
+        }
+    }
+}
+
 /// One render.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Case {
@@ -134,10 +177,13 @@ pub struct Case {
     pub format: Format,
     /// Draws inside the timed region (the span benchmark repeats to gain resolution).
     pub repeats: u32,
+    /// Whole or in bands.
+    pub drawing: Drawing,
 }
 
 impl fmt::Display for Case {
-    /// `scene=.. model=.. tier=.. format=.. r=..`: the key the host matches on.
+    /// `scene=.. model=.. tier=.. format=.. r=..` (and `bands=.. vertices=..` for a banded
+    /// draw): the key the host matches on.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(
             f,
@@ -147,7 +193,13 @@ impl fmt::Display for Case {
             self.tier.name(),
             self.format.name(),
             self.repeats
-        )
+        )?;
+        match self.drawing {
+            Drawing::Whole => Ok(()),
+            Drawing::Bands { rows, vertices } => {
+                write!(f, " bands={rows} vertices={}", vertices.name())
+            }
+        }
     }
 }
 
@@ -185,6 +237,7 @@ pub fn cases() -> impl Iterator<Item = Case> {
                     tier,
                     format,
                     repeats,
+                    drawing: Drawing::Whole,
                 })
             })
         })
@@ -202,6 +255,7 @@ pub fn cases() -> impl Iterator<Item = Case> {
             tier: TierSel::F32,
             format,
             repeats: PATCH_REPEATS,
+            drawing: Drawing::Whole,
         })
     });
     // Set-up costs do not depend on the format: measured with the first one built in.
@@ -215,6 +269,7 @@ pub fn cases() -> impl Iterator<Item = Case> {
                     tier,
                     format: FORMATS[0],
                     repeats: 1,
+                    drawing: Drawing::Whole,
                 })
             })
         });
@@ -242,6 +297,7 @@ pub fn frame240_cases() -> impl Iterator<Item = Case> {
                 tier,
                 format: Format::Rgb565,
                 repeats: 1,
+                drawing: Drawing::Whole,
             })
         })
 }
@@ -265,7 +321,28 @@ pub fn frame240_setup_cases() -> impl Iterator<Item = Case> {
         tier: TierSel::Fast,
         format: Format::Rgb565,
         repeats: 1,
+        drawing: Drawing::Whole,
     })
+}
+
+/// The 240 x 240 frames of [`frame240_cases`] with Phong fast (sphere240, torus240; Rgb565,
+/// depth on) drawn by [`phong::Bands`] in bands of `rows` lines, with the vertices from
+/// `vertices`: [`BandVertices::RowIndex`] and [`BandVertices::Corners`] in the micro:bit's
+/// `bands` image (16 KB of RAM, [`crate::BAND_ROWS`] lines), [`BandVertices::Cache`] in the
+/// `frame240` images (that height and the RP2040 example's, [`crate::RP2040_BAND_ROWS`]).
+/// Their checksums must be those of the whole frames.
+#[cfg(feature = "frame240")]
+pub fn band_cases(rows: u16, vertices: BandVertices) -> impl Iterator<Item = Case> {
+    [Scene::Sphere240, Scene::Torus240]
+        .into_iter()
+        .map(move |scene| Case {
+            scene,
+            model: Model::Phong,
+            tier: TierSel::Fast,
+            format: Format::Rgb565,
+            repeats: 1,
+            drawing: Drawing::Bands { rows, vertices },
+        })
 }
 
 /// What a case measured.
@@ -284,7 +361,7 @@ impl fmt::Display for Outcome {
         let s = &self.stats;
         write!(
             f,
-            "ticks={} px={} spans={} verts={} tris={} drawn={} back={} off={} sum={:08x}",
+            "ticks={} px={} spans={} verts={} tris={} drawn={} back={} off={} band_out={} sum={:08x}",
             self.ticks,
             s.pixels,
             s.spans,
@@ -293,6 +370,7 @@ impl fmt::Display for Outcome {
             s.drawn,
             s.culled_back,
             s.culled_offscreen,
+            s.outside_band,
             self.checksum
         )
     }
@@ -313,14 +391,40 @@ pub fn codes_for<F: PixelFormat>() -> Compensations<'static> {
 /// ([`crate::scene::SceneDef::depth`]) are drawn whole: `buf` must hold the whole picture and
 /// `depth` at least one value per pixel; the depth buffer's clear is timed too (after
 /// `Frame::new`, before `Canvas::new`). Other scenes leave `depth` alone (it may be empty).
+/// A banded case ([`Drawing::Bands`], drawn by `render_bands`) needs `buf` and `depth` for
+/// one band only, `vertices` for the mesh with [`BandVertices::Cache`] and `index` with
+/// [`BandVertices::RowIndex`]; the others leave `index` alone (it may be empty).
 pub fn run(
     case: &Case,
     material: &Material,
     buf: &mut [u8],
     depth: &mut [u16],
     vertices: &mut [ViewVertex],
+    index: &mut [u16],
     clock: &mut impl Clock,
 ) -> Outcome {
+    #[cfg(feature = "frame240")]
+    if let Drawing::Bands {
+        rows,
+        vertices: from,
+    } = case.drawing
+    {
+        let from = match from {
+            BandVertices::Corners => VertexMemory::Corners,
+            BandVertices::Cache => VertexMemory::Cache(vertices),
+            BandVertices::RowIndex => VertexMemory::RowIndex(index),
+        };
+        // The core's band loop in Phong fast, Rgb565 only (the figure): one more
+        // copy of the back ends (for `Framebuffer` targets) is all it adds to an image.
+        return match (case.format, case.tier) {
+            (Format::Rgb565, TierSel::Fast) => {
+                render_bands::<Rgb565Be, Fast>(case, rows, material, buf, depth, from, clock)
+            }
+            _ => panic!("banded cases are Rgb565 fast only: {case}"),
+        };
+    }
+    #[cfg(not(feature = "frame240"))]
+    let _ = index;
     match (case.format, case.tier) {
         #[cfg(feature = "rgb565")]
         (Format::Rgb565, TierSel::Fast) => {
@@ -456,6 +560,82 @@ fn render<F: PixelFormat, Ti: Tier>(
     }
     out.checksum = hash.0;
     out
+}
+
+/// A banded draw's vertex memory.
+#[cfg(feature = "frame240")]
+enum VertexMemory<'m> {
+    Corners,
+    Cache(&'m mut [ViewVertex]),
+    RowIndex(&'m mut [u16]),
+}
+
+/// Draws `case` with the core's frame loop, [`phong::Bands`], in bands of `rows` lines:
+/// `buf` and `depth` hold one band, `from` the vertex cache or the row index (of the mesh's
+/// size) if any. Each finished band is folded into the checksum in order, so it is the
+/// whole frame's FNV-1a.
+///
+/// Timed, like a whole frame ([`render`]): `Frame::new`, then `Bands::draw`, which per band
+/// clears the band's colour and depth buffers, sets up a `Canvas` for the band and draws
+/// the object into it (with the cache: the vertices transformed into it in the first band;
+/// with the row index: each vertex's line in the first band, the drawn triangles' corners
+/// in every band; with neither: every triangle's corners in every band). Not timed: the
+/// checksum, inside the band handler between two clock reads (the reads are timed, a few
+/// dozen instructions a band). Unlike a whole frame, the colour clear is timed (the core's
+/// loop does it: 57 600 pixel stores a frame).
+#[cfg(feature = "frame240")]
+fn render_bands<F: PixelFormat, Ti: Tier>(
+    case: &Case,
+    rows: u16,
+    material: &Material,
+    buf: &mut [u8],
+    depth: &mut [u16],
+    from: VertexMemory<'_>,
+    clock: &mut impl Clock,
+) -> Outcome {
+    let def = case.scene.def();
+    let lights = [LIGHT];
+    let settings = settings(&def, &lights);
+    let objects = [Object {
+        mesh: def.mesh,
+        transform: def.transform,
+        material,
+        two_sided: false,
+    }];
+    let band_bytes = Framebuffer::<F>::bytes(def.width, rows);
+    let band_depth = def.width as usize * rows as usize;
+    let mut bands = Bands::<F>::new(codes_for::<F>(), rows, &mut buf[..band_bytes])
+        .with_background(F::background([0, 0, 0]));
+    if def.depth {
+        bands = bands.with_depth(&mut depth[..band_depth]);
+    }
+    bands = match from {
+        VertexMemory::Corners => bands,
+        VertexMemory::Cache(c) => bands.with_vertex_cache(c),
+        VertexMemory::RowIndex(ix) => {
+            let mesh = &def.mesh;
+            let len = Bands::<F>::row_index_len(mesh.positions.len(), mesh.triangles.len());
+            bands.with_row_index(&mut ix[..len])
+        }
+    };
+    let mut hash = Fnv::new();
+    let mut untimed = 0u64;
+    let t0 = clock.now();
+    let frame = Frame::new(&settings).expect("frame set-up");
+    let stats = bands
+        .draw::<Ti, ()>(&frame, &objects, case.model.shading(), |band| {
+            let t = clock.now();
+            hash.add(band.pixels);
+            untimed += clock.now() - t;
+            Ok(())
+        })
+        .expect("banded draw");
+    let t1 = clock.now();
+    Outcome {
+        ticks: t1 - t0 - untimed,
+        stats,
+        checksum: hash.0,
+    }
 }
 
 /// FNV-1a, fed in pieces.

@@ -3,14 +3,16 @@
 //! and their picture checksums can be compared bit for bit.
 //!
 //! 1. **Meshes** ([`mesh`]): a 16 x 8 lat-long sphere, Phong's 12-sided cone, a
-//!    two-triangle "patch" and (feature `frame240`) a 48 x 24 torus, built by `const fn`
-//!    integer code from [`phong::rom::sine`] into `static`s (so they sit in flash and cost
-//!    no RAM on a 16 KB Cortex-M0).
+//!    two-triangle "patch" and (feature `frame240`, which the `frame240` and `bands` images
+//!    of `qemu-bench` turn on) a 48 x 24 torus, built by `const fn` integer code from
+//!    [`phong::rom::sine`] into `static`s (so they sit in flash and cost no RAM on a 16 KB
+//!    Cortex-M0).
 //! 2. **Scenes** ([`scene`]): camera, light, material and frame size of each benchmark.
 //! 3. **Cases** ([`case`]): one render of one scene with one shading model, tier and pixel
 //!    format, timed by a caller-supplied [`Clock`] around `Frame::new` + `Canvas::new` +
 //!    `draw` (and the depth buffer's clear in the 240 x 240 frames), then checksummed
-//!    (FNV-1a of the framebuffer bytes).
+//!    (FNV-1a of the framebuffer bytes); or drawn by the core's band loop, `phong::Bands`
+//!    ([`Drawing::Bands`]), each band folded into the same checksum.
 //! 4. **The f32 competitor** ([`float`]): the same Phong formula in `f32` over the very spans
 //!    the core drew, for the fixed-point/float ratio.
 
@@ -24,9 +26,11 @@ pub mod float;
 pub mod mesh;
 pub mod scene;
 
-pub use case::{cases, run, Case, Clock, Format, Model, NoClock, Outcome, TierSel};
 #[cfg(feature = "frame240")]
-pub use case::{frame240_cases, frame240_setup_cases};
+pub use case::{band_cases, frame240_cases, frame240_setup_cases};
+pub use case::{
+    cases, run, BandVertices, Case, Clock, Drawing, Format, Model, NoClock, Outcome, TierSel,
+};
 
 /// Bytes of the one framebuffer every case renders into: the 96 x 6 span-benchmark patch
 /// whole, or 12-line bands of the 48 x 48 frames, at the widest pixel format built in (3, 2
@@ -40,6 +44,34 @@ pub const FULL_FRAME_BYTES: usize = 240 * 240 * 2;
 pub const FULL_DEPTH_LEN: usize = 240 * 240;
 /// Entries of their vertex cache: the torus' 1 152 vertices (56 bytes each).
 pub const FULL_VERTEX_LEN: usize = 1152;
+
+/// Lines of a band of the banded 240 x 240 frames ([`case::band_cases`]): as many as fit
+/// the micro:bit's 16 KB of RAM with the row index and the core's draw call. Budget (bytes;
+/// the `MEM` line of the `bands` image's log has the measured figures):
+///
+/// | what | bytes |
+/// |---|---|
+/// | colour band, Rgb565, 240 x K | 480 K = 2 880 |
+/// | depth band, `u16`, 240 x K | 480 K = 2 880 |
+/// | row index of the torus (1 152 vertices, 2 304 triangles) | 2 592 |
+/// | other statics (`.bss`) | 20 |
+/// | stack, deepest (`stack_peak`, the banded draw) | 7 496 |
+/// | free | 516 |
+/// | RAM | 16 384 |
+///
+/// K = 7 would need 960 bytes more than are free. Without the row index K could be 9.
+pub const BAND_ROWS: u16 = 6;
+/// The band height of the RP2040 example (`rp2040-st7789`), also measured with the vertex
+/// cache on the 4 MB machines.
+pub const RP2040_BAND_ROWS: u16 = 24;
+/// Bytes of one band's Rgb565 colour buffer.
+pub const BAND_FRAME_BYTES: usize = 240 * BAND_ROWS as usize * 2;
+/// Values of one band's depth buffer.
+pub const BAND_DEPTH_LEN: usize = 240 * BAND_ROWS as usize;
+/// Entries of the row index of the banded frames' largest mesh, the torus (2 592 bytes).
+#[cfg(feature = "frame240")]
+pub const BAND_INDEX_LEN: usize =
+    phong::Bands::<phong::Rgb565Be>::row_index_len(mesh::TORUS_VERTS, mesh::TORUS_TRIS);
 
 const FRAME_PIXEL_BYTES: usize = if cfg!(feature = "rgb888") {
     3

@@ -4,8 +4,9 @@
 //! - `host-check picture SCENE MODEL TIER FORMAT OUT.ppm`: one case's picture, as a PPM.
 //! - `host-check report m0=LOG[,LOG..] m4f=LOG[,LOG..]`: reads the QEMU logs, renders every
 //!   case they name on the host with the same code (`bench-scene`) and fails on any
-//!   checksum or counter mismatch, on a failed calibration or on a missing case; then turns
-//!   SysTick ticks into instructions and prints the table and the `BENCH` lines.
+//!   checksum or counter mismatch (a frame drawn in bands must also be the host's whole
+//!   frame), on a failed calibration or on a missing case; then turns SysTick ticks into
+//!   instructions and prints the table and the `BENCH` lines.
 //!
 //! Instructions per tick are `1e9 / f_cpu` (QEMU `-icount shift=0`: 1 ns per instruction),
 //! with the clock of each log's own machine: a target's logs may come from two (the M0 code
@@ -14,8 +15,8 @@
 use bench_scene::case::{Format, Model, TierSel, FORMATS, MODELS, PATCHES, TIERS};
 use bench_scene::scene::{material_for, Scene};
 use bench_scene::{
-    cases, frame240_cases, frame240_setup_cases, run, Case, NoClock, Outcome, FRAME_BYTES,
-    FULL_VERTEX_LEN,
+    band_cases, cases, frame240_cases, frame240_setup_cases, run, BandVertices, Case, Drawing,
+    NoClock, Outcome, BAND_INDEX_LEN, BAND_ROWS, FRAME_BYTES, FULL_VERTEX_LEN, RP2040_BAND_ROWS,
 };
 use phong::{Gray8, PixelFormat, Rgb565Be, Rgb888, ViewVertex};
 use std::collections::{BTreeMap, HashMap};
@@ -106,6 +107,18 @@ fn parse_case(line: &str) -> Result<Measured, String> {
         tier: tier_from(get("tier")?).ok_or_else(|| format!("unknown tier in: {line}"))?,
         format: format_from(get("format")?).ok_or_else(|| format!("unknown format in: {line}"))?,
         repeats: num("r")? as u32,
+        drawing: match f.get("bands") {
+            None => Drawing::Whole,
+            Some(_) => Drawing::Bands {
+                rows: num("bands")? as u16,
+                vertices: match get("vertices")? {
+                    "corners" => BandVertices::Corners,
+                    "cache" => BandVertices::Cache,
+                    "index" => BandVertices::RowIndex,
+                    v => return Err(format!("unknown vertices={v} in: {line}")),
+                },
+            },
+        },
     };
     let mut out = Outcome {
         ticks: num("ticks")?,
@@ -118,6 +131,7 @@ fn parse_case(line: &str) -> Result<Measured, String> {
     out.stats.drawn = num("drawn")? as u32;
     out.stats.culled_back = num("back")? as u32;
     out.stats.culled_offscreen = num("off")? as u32;
+    out.stats.outside_band = num("band_out")? as u32;
     out.checksum =
         u32::from_str_radix(get("sum")?, 16).map_err(|e| format!("sum: {e} in: {line}"))?;
     Ok(Measured {
@@ -226,7 +240,16 @@ impl Host {
             let m = material_for(case.scene);
             let (mut buf, mut depth) = buffers(case.scene, FRAME_BYTES);
             let mut verts = vec![ViewVertex::EMPTY; FULL_VERTEX_LEN];
-            run(case, &m, &mut buf, &mut depth, &mut verts, &mut NoClock)
+            let mut index = vec![0u16; BAND_INDEX_LEN];
+            run(
+                case,
+                &m,
+                &mut buf,
+                &mut depth,
+                &mut verts,
+                &mut index,
+                &mut NoClock,
+            )
         })
     }
 }
@@ -243,9 +266,28 @@ fn buffers(scene: Scene, bytes: usize) -> (Vec<u8>, Vec<u16>) {
     }
 }
 
+/// The cases every log set of `target` must hold: the small cases, the full frames, their
+/// set-up cases and the banded frames with the vertex cache (the `frame240` images, two band
+/// heights), and on `m0` the banded frames with the row index and with neither (the
+/// micro:bit's `bands` image).
+fn expected_cases(target: &str) -> impl Iterator<Item = Case> {
+    let microbit = (target == "m0").then(|| {
+        band_cases(BAND_ROWS, BandVertices::RowIndex)
+            .chain(band_cases(BAND_ROWS, BandVertices::Corners))
+    });
+    cases()
+        .chain(frame240_cases())
+        .chain(frame240_setup_cases())
+        .chain(band_cases(BAND_ROWS, BandVertices::Cache))
+        .chain(band_cases(RP2040_BAND_ROWS, BandVertices::Cache))
+        .chain(microbit.into_iter().flatten())
+}
+
 /// Compares every logged case with the host's render: the picture's checksum and every
 /// counter. The set-up cases ([`frame240_setup_cases`]) draw nothing (checked on both
-/// sides): only their counters are compared, and they are not counted as pictures.
+/// sides): only their counters are compared, and they are not counted as pictures. A
+/// banded case must match the host's banded render (checksum and counters) and its
+/// picture the host's whole-frame render of the same case (checksum and pixels).
 /// Returns (pictures matched, set-up cases matched).
 fn check(
     target: &str,
@@ -273,23 +315,36 @@ fn check(
             && a.triangles == b.triangles
             && a.drawn == b.drawn
             && a.culled_back == b.culled_back
-            && a.culled_offscreen == b.culled_offscreen;
+            && a.culled_offscreen == b.culled_offscreen
+            && a.outside_band == b.outside_band;
         if !same {
             errors.push(format!(
-                "{target}: MISMATCH {}: board sum={:08x} px={} spans={} verts={} tris={} drawn={} back={} off={}, host sum={:08x} px={} spans={} verts={} tris={} drawn={} back={} off={}",
-                m.case, m.out.checksum, a.pixels, a.spans, a.vertices, a.triangles, a.drawn, a.culled_back, a.culled_offscreen,
-                h.checksum, b.pixels, b.spans, b.vertices, b.triangles, b.drawn, b.culled_back, b.culled_offscreen
+                "{target}: MISMATCH {}: board sum={:08x} px={} spans={} verts={} tris={} drawn={} back={} off={} band_out={}, host sum={:08x} px={} spans={} verts={} tris={} drawn={} back={} off={} band_out={}",
+                m.case, m.out.checksum, a.pixels, a.spans, a.vertices, a.triangles, a.drawn, a.culled_back, a.culled_offscreen, a.outside_band,
+                h.checksum, b.pixels, b.spans, b.vertices, b.triangles, b.drawn, b.culled_back, b.culled_offscreen, b.outside_band
             ));
-        } else if setup {
+            continue;
+        }
+        if m.case.drawing != Drawing::Whole {
+            let whole = host.get(&Case {
+                drawing: Drawing::Whole,
+                ..m.case
+            });
+            if m.out.checksum != whole.checksum || a.pixels != whole.stats.pixels {
+                errors.push(format!(
+                    "{target}: MISMATCH {}: the bands put together (sum={:08x} px={}) are not the whole frame (host sum={:08x} px={})",
+                    m.case, m.out.checksum, a.pixels, whole.checksum, whole.stats.pixels
+                ));
+                continue;
+            }
+        }
+        if setup {
             setup_ok += 1;
         } else {
             ok += 1;
         }
     }
-    for c in cases()
-        .chain(frame240_cases())
-        .chain(frame240_setup_cases())
-    {
+    for c in expected_cases(target) {
         if !log.cases.iter().any(|m| m.case == c) {
             errors.push(format!("{target}: case missing from the logs: {c}"));
         }
@@ -388,7 +443,15 @@ fn compare_tiers(case: Case, other: TierSel) -> (u32, f64, f64) {
         // Room for the whole picture, so `run` draws it in one band.
         let (mut buf, mut depth) = buffers(c.scene, n * 3);
         let mut verts = vec![ViewVertex::EMPTY; FULL_VERTEX_LEN];
-        run(c, &m, &mut buf, &mut depth, &mut verts, &mut NoClock);
+        run(
+            c,
+            &m,
+            &mut buf,
+            &mut depth,
+            &mut verts,
+            &mut [],
+            &mut NoClock,
+        );
         match c.format {
             Format::Rgb565 => codes::<Rgb565Be>(&buf[..n * 2]),
             Format::Rgb888 => codes::<Rgb888>(&buf[..n * 3]),
@@ -566,6 +629,7 @@ fn report(args: &[String]) -> ExitCode {
             }
         }
         full_frames(target, &fig, &mut text, &mut bench);
+        banded_frames(target, &fig, &mut text, &mut bench, &mut errors);
         setup_lines(target, &fig, &triangle, &mut text, &mut bench, &mut errors);
         for m in &log.mem {
             let _ = writeln!(text, "   {m}");
@@ -602,6 +666,7 @@ fn report(args: &[String]) -> ExitCode {
                 } else {
                     1
                 },
+                drawing: Drawing::Whole,
             };
             let (worst, mean, pct) = compare_tiers(case, other);
             let _ = writeln!(
@@ -620,6 +685,7 @@ fn report(args: &[String]) -> ExitCode {
             tier: TierSel::Exact,
             format: Format::Rgb565,
             repeats: 1,
+            drawing: Drawing::Whole,
         };
         let (worst, mean, pct) = compare_tiers(case, TierSel::Fast);
         let _ = writeln!(
@@ -691,6 +757,118 @@ fn full_frames(target: &str, fig: &Figures, text: &mut String, bench: &mut Strin
             if c.scene.def().depth { "on" } else { "off" },
             s.pixels
         );
+    }
+}
+
+/// The 240 x 240 frames drawn in bands ([`band_cases`]) beside the whole frames of the same
+/// scene (Phong fast): table rows with their ratio to the whole frame (the `frame240`
+/// log's, on `mps2-an385` for the M0 code), and `scope=scene ... bands=K` BENCH lines. The
+/// line of the micro:bit's draw (with the row index) has the issue's form, `bands=K
+/// instr_per_frame=N`; the others say `bands=K vertices=cache|corners instr_per_frame=N`,
+/// so that a search for the first never finds them.
+fn banded_frames(
+    target: &str,
+    fig: &Figures,
+    text: &mut String,
+    bench: &mut String,
+    errors: &mut Vec<String>,
+) {
+    let machine = |m: &Measured| {
+        fig.log
+            .machines
+            .get(m.log)
+            .map_or("?".to_string(), |(n, _)| n.clone())
+    };
+    let _ = writeln!(
+        text,
+        "   240 x 240 frames in bands of K lines (phong::Bands; Phong fast, Rgb565, depth on), against the whole frame:"
+    );
+    let _ = writeln!(
+        text,
+        "   {:<10} {:<22} {:<11} {:>13} {:>8} {:>6} {:>7} {:>8} {:>6}",
+        "scene",
+        "drawing",
+        "machine",
+        "instr/frame",
+        "x whole",
+        "verts",
+        "tris",
+        "band_out",
+        "drawn"
+    );
+    for whole in frame240_cases().filter(|c| c.model == Model::Phong && c.tier == TierSel::Fast) {
+        let Some(w) = fig.log.cases.iter().find(|m| m.case == whole) else {
+            continue;
+        };
+        let base = fig.instr(w).round();
+        let banded = [
+            (BAND_ROWS, BandVertices::Cache),
+            (BAND_ROWS, BandVertices::RowIndex),
+            (BAND_ROWS, BandVertices::Corners),
+            (RP2040_BAND_ROWS, BandVertices::Cache),
+        ]
+        .into_iter()
+        .flat_map(|(rows, v)| band_cases(rows, v))
+        .filter(|c| c.scene == whole.scene);
+        let mut rows = vec![(w, "whole frame".to_string())];
+        for c in banded {
+            if let Some(m) = fig.log.cases.iter().find(|m| m.case == c) {
+                if let Drawing::Bands { rows: k, vertices } = c.drawing {
+                    rows.push((m, format!("bands={k} {}", vertices.name())));
+                }
+            }
+        }
+        for (m, what) in rows {
+            let instr = fig.instr(m).round();
+            let ratio = instr / base.max(1.0);
+            let s = &m.out.stats;
+            let _ = writeln!(
+                text,
+                "   {:<10} {:<22} {:<11} {:>13} {:>8.3} {:>6} {:>7} {:>8} {:>6}",
+                whole.scene.name(),
+                what,
+                machine(m),
+                instr as u64,
+                ratio,
+                s.vertices,
+                s.triangles,
+                s.outside_band,
+                s.drawn
+            );
+            let Drawing::Bands { rows: k, vertices } = m.case.drawing else {
+                continue;
+            };
+            let head = format!(
+                "BENCH target={target} model=phong tier=fast format=rgb565 scope=scene scene={} depth=on bands={k}",
+                whole.scene.name()
+            );
+            let tail = format!(
+                "pixels={} machine={} vs_whole={ratio:.3}",
+                s.pixels,
+                machine(m)
+            );
+            // The micro:bit's figure (with the row index) has the issue's form; the others
+            // name their vertex memory before the figure.
+            let _ = match vertices {
+                BandVertices::RowIndex => {
+                    writeln!(bench, "{head} instr_per_frame={} {tail}", instr as u64)
+                }
+                v => writeln!(
+                    bench,
+                    "{head} vertices={} instr_per_frame={} {tail}",
+                    v.name(),
+                    instr as u64
+                ),
+            };
+        }
+    }
+    if !fig
+        .log
+        .cases
+        .iter()
+        .any(|m| m.case.drawing != Drawing::Whole)
+    {
+        errors.push(format!("{target}: no banded case in the logs"));
     }
 }
 
@@ -805,6 +983,7 @@ fn picture(args: &[String]) -> Result<(), String> {
         tier: tier_from(tier).ok_or_else(|| format!("unknown tier {tier}"))?,
         format: format_from(format).ok_or_else(|| format!("unknown format {format}"))?,
         repeats: 1,
+        drawing: Drawing::Whole,
     };
     let def = case.scene.def();
     let (w, h) = (def.width as usize, def.height as usize);
@@ -816,6 +995,7 @@ fn picture(args: &[String]) -> Result<(), String> {
         &mut buf,
         &mut depth,
         &mut verts,
+        &mut [],
         &mut NoClock,
     );
     let pixels = match case.format {
@@ -832,10 +1012,7 @@ fn picture(args: &[String]) -> Result<(), String> {
 
 fn expect() -> ExitCode {
     let mut host = Host::default();
-    for c in cases()
-        .chain(frame240_cases())
-        .chain(frame240_setup_cases())
-    {
+    for c in expected_cases("m0") {
         println!("CASE {c} {}", host.get(&c));
     }
     let _ = PATCHES;

@@ -12,12 +12,22 @@
 //! (`bench_scene::frame240_cases`, then the set-up cases `frame240_setup_cases`), with a
 //! 115 200-byte framebuffer, a 115 200-byte depth buffer and a vertex cache for 1 152
 //! vertices; its thumbv6m build links for `mps2-an385` (a Cortex-M3 running the unchanged
-//! ARMv6-M code, 4 MB of RAM) instead of the micro:bit.
+//! ARMv6-M code, 4 MB of RAM) instead of the micro:bit. After them it draws the same frames
+//! (Phong fast) with the core's band loop, `phong::Bands`, with the vertex cache, in bands of
+//! `bench_scene::BAND_ROWS` and `RP2040_BAND_ROWS` lines (`bench_scene::band_cases`).
+//!
+//! With feature `bands` the image draws those banded frames without a vertex cache, on the
+//! micro:bit, in bands of `BAND_ROWS` lines: with the core's row index, then with neither
+//! (every band transforms every triangle's corners). One band of colour and depth and the
+//! row index in `.bss`, and the draw's stack, in 16 KB of RAM.
 
 #![no_std]
 #![no_main]
 
-#[cfg(not(feature = "frame240"))]
+#[cfg(all(feature = "frame240", feature = "bands"))]
+compile_error!("features `frame240` and `bands` are two images: build one at a time");
+
+#[cfg(not(any(feature = "frame240", feature = "bands")))]
 use bench_scene::case::{time_frame_setup, time_material};
 use bench_scene::{run, Case, Clock};
 use core::sync::atomic::{AtomicU32, Ordering};
@@ -171,7 +181,9 @@ fn stack_peak() -> (usize, usize) {
 }
 
 /// `BENCH_ONLY="tok tok .."` at build time runs only the cases whose log key contains every
-/// token, once each (no repeats), for `profile.sh`'s QEMU execution traces.
+/// token, once each (no repeats), for `profile.sh`'s QEMU execution traces. A banded case
+/// (key `.. bands=K vertices=..`) only when a token names `bands=` or `vertices=`, so that
+/// `"torus240 model=phong tier=fast"` still selects the whole frame alone.
 const ONLY: Option<&str> = option_env!("BENCH_ONLY");
 
 /// Called right before each case's `run`: `host-check profile` counts an execution trace
@@ -214,35 +226,64 @@ fn selected(case: &Case, only: &str) -> bool {
     };
     let _ = write!(key, "{case}");
     let key = core::str::from_utf8(&key.buf[..key.len]).unwrap_or("");
-    only.split_whitespace().all(|t| key.contains(t))
+    let banded = key.contains(" bands=");
+    let asks_banded = only
+        .split_whitespace()
+        .any(|t| t.starts_with("bands=") || t.starts_with("vertices="));
+    banded == asks_banded && only.split_whitespace().all(|t| key.contains(t))
 }
 
 /// Bytes of the framebuffer, values of the depth buffer, and the cases of this image.
-#[cfg(not(feature = "frame240"))]
+#[cfg(not(any(feature = "frame240", feature = "bands")))]
 mod image {
     pub use bench_scene::cases as image_cases;
     pub const FRAME_BYTES: usize = bench_scene::FRAME_BYTES;
     pub const DEPTH_LEN: usize = 0;
     pub const VERTEX_LEN: usize = 0;
+    pub const INDEX_LEN: usize = 0;
 }
 #[cfg(feature = "frame240")]
 mod image {
-    /// The full frames, then the set-up cases (vertex cache and culling, nothing drawn).
+    use bench_scene::{band_cases, BandVertices, BAND_ROWS, RP2040_BAND_ROWS};
+    /// The full frames, then the set-up cases (vertex cache and culling, nothing drawn),
+    /// then the banded frames with the vertex cache (the micro:bit's band height and the
+    /// RP2040 example's).
     pub fn image_cases() -> impl Iterator<Item = bench_scene::Case> {
-        bench_scene::frame240_cases().chain(bench_scene::frame240_setup_cases())
+        bench_scene::frame240_cases()
+            .chain(bench_scene::frame240_setup_cases())
+            .chain(band_cases(BAND_ROWS, BandVertices::Cache))
+            .chain(band_cases(RP2040_BAND_ROWS, BandVertices::Cache))
     }
     pub const FRAME_BYTES: usize = bench_scene::FULL_FRAME_BYTES;
     pub const DEPTH_LEN: usize = bench_scene::FULL_DEPTH_LEN;
     pub const VERTEX_LEN: usize = bench_scene::FULL_VERTEX_LEN;
+    pub const INDEX_LEN: usize = 0;
 }
-use image::{image_cases, DEPTH_LEN, FRAME_BYTES, VERTEX_LEN};
+/// One band of colour and depth and the row index, no vertex cache: what fits the micro:bit.
+#[cfg(feature = "bands")]
+mod image {
+    use bench_scene::{band_cases, BandVertices, BAND_ROWS};
+    /// The banded 240 x 240 frames with the row index, then without it (every band
+    /// transforms every triangle's corners again).
+    pub fn image_cases() -> impl Iterator<Item = bench_scene::Case> {
+        band_cases(BAND_ROWS, BandVertices::RowIndex)
+            .chain(band_cases(BAND_ROWS, BandVertices::Corners))
+    }
+    pub const FRAME_BYTES: usize = bench_scene::BAND_FRAME_BYTES;
+    pub const DEPTH_LEN: usize = bench_scene::BAND_DEPTH_LEN;
+    pub const VERTEX_LEN: usize = 0;
+    pub const INDEX_LEN: usize = bench_scene::BAND_INDEX_LEN;
+}
+use image::{image_cases, DEPTH_LEN, FRAME_BYTES, INDEX_LEN, VERTEX_LEN};
 
 /// The one framebuffer (in .bss).
 static mut FRAME: [u8; FRAME_BYTES] = [0; FRAME_BYTES];
-/// The one depth buffer (in .bss; empty but in the `frame240` image).
+/// The one depth buffer (in .bss; empty but in the `frame240` and `bands` images).
 static mut DEPTH: [u16; DEPTH_LEN] = [0; DEPTH_LEN];
 /// The vertex cache of the full frames (in .bss; empty but in the `frame240` image).
 static mut VERTICES: [phong::ViewVertex; VERTEX_LEN] = [phong::ViewVertex::EMPTY; VERTEX_LEN];
+/// The row index of the banded frames (in .bss; empty but in the `bands` image).
+static mut INDEX: [u16; INDEX_LEN] = [0; INDEX_LEN];
 
 #[entry]
 fn main() -> ! {
@@ -281,7 +322,7 @@ fn main() -> ! {
 
     // Set-up timings: in the images of the small cases only (the frame240 image runs on
     // another machine, whose clock the host would have to tell apart).
-    #[cfg(not(feature = "frame240"))]
+    #[cfg(not(any(feature = "frame240", feature = "bands")))]
     if ONLY.is_none() {
         const N: u32 = 8;
         hprintln!(
@@ -299,7 +340,7 @@ fn main() -> ! {
     // One material. The frame240 image rebuilds it (untimed) when a scene wants another
     // exponent; in the others every scene has `n` 8 and it stays the one built here, as
     // before the frame240 cases came (their images' code unchanged).
-    #[cfg_attr(not(feature = "frame240"), allow(unused_mut))]
+    #[cfg_attr(not(any(feature = "frame240", feature = "bands")), allow(unused_mut))]
     let mut material = bench_scene::scene::material();
     let frame_ptr = &raw mut FRAME;
     // SAFETY: the only reference to FRAME, taken once.
@@ -310,6 +351,9 @@ fn main() -> ! {
     let vertices_ptr = &raw mut VERTICES;
     // SAFETY: the only reference to VERTICES, taken once.
     let vertices: &mut [phong::ViewVertex] = unsafe { &mut *vertices_ptr };
+    let index_ptr = &raw mut INDEX;
+    // SAFETY: the only reference to INDEX, taken once.
+    let index: &mut [u16] = unsafe { &mut *index_ptr };
     for mut case in image_cases() {
         if let Some(only) = ONLY {
             if !selected(&case, only) {
@@ -317,12 +361,12 @@ fn main() -> ! {
             }
             case.repeats = 1;
         }
-        #[cfg(feature = "frame240")]
+        #[cfg(any(feature = "frame240", feature = "bands"))]
         if material.exponent != case.scene.exponent() {
             material = bench_scene::scene::material_for(case.scene);
         }
         bench_mark();
-        let out = run(&case, &material, buf, depth, vertices, &mut clock);
+        let out = run(&case, &material, buf, depth, vertices, index, &mut clock);
         bench_mark_end();
         hprintln!("CASE {} {}", case, out);
     }
@@ -331,11 +375,12 @@ fn main() -> ! {
     let bss = addr(&raw const __ebss) - addr(&raw const __sbss);
     let (peak, free) = stack_peak();
     hprintln!(
-        "MEM data={} bss={} frame={} depth={} stack_peak={} stack_free={}",
+        "MEM data={} bss={} frame={} depth={} index={} stack_peak={} stack_free={}",
         data,
         bss,
         FRAME_BYTES,
         DEPTH_LEN * 2,
+        INDEX_LEN * 2,
         peak,
         free
     );

@@ -1,13 +1,29 @@
 //! A rotating Phong-shaded cone on a Raspberry Pi Pico (RP2040, Cortex-M0+) with an ST7789
 //! 240 x 240 SPI panel, through `mipidsi` 0.10.
 //!
-//! Each frame is drawn by the core into a full-screen `phong::Framebuffer<Rgb565Be>` in RAM
-//! (240 x 240 x 2 = 115 200 bytes of the RP2040's 264 KB), big-endian as the panel takes it,
-//! then pushed with one `set_pixels` call: no flicker, and the SPI transfer is one long
-//! burst. (The other way, [`phong::DisplayTarget`] over the display, sends one
-//! `fill_contiguous` per span and needs no framebuffer, but each span costs an address-window
-//! command and the old picture has to be cleared on the panel first: build with
-//! `--features direct` to try it.)
+//! Each frame is drawn by the core's frame loop, [`phong::Bands`], 24 lines at a time: the
+//! core clears a band buffer of 240 x 24 big-endian Rgb565 pixels (11 520 bytes), draws the
+//! cone's triangles that reach those lines into it, and hands it to the handler here, which
+//! sends it to the panel's window of those lines with one `set_pixels` call. Ten bands make
+//! a frame; no 115 200-byte framebuffer, and the panel never shows a half-cleared picture
+//! (each band is sent whole, already drawn).
+//!
+//! - Two band buffers (23 KB): bands alternate between them, so a handler that starts a DMA
+//!   transfer can return at once and the core draws the next band into the other buffer
+//!   while the first is sent. `mipidsi`'s `set_pixels` is a blocking SPI write, so here the
+//!   transfer ends before the handler returns and the second buffer only pays once the send
+//!   is a DMA transfer; it is here to show the arrangement.
+//! - No depth buffer: the cone is convex and its back faces are culled, so no two drawn
+//!   triangles overlap. A mesh that can hide parts of itself needs
+//!   `.with_depth(&mut [u16; 240 * 24])`, 11 520 bytes more.
+//! - A vertex cache for the cone's 37 vertices (56 bytes each, 2 KB): the vertices are
+//!   transformed once a frame, in the first band, instead of once per band.
+//!
+//! The other way, [`phong::DisplayTarget`] over the display (`--features direct`), sends one
+//! `fill_contiguous` per span and needs no band buffer at all, but each span costs an
+//! address-window command and the old picture has to be cleared on the panel first.
+//! `--features no-draw` compiles the draw calls out (for `bench.sh`'s size of the core's draw
+//! code).
 //!
 //! Wiring (SPI0): SCK GP18, MOSI GP19, CS GP17, DC GP16, RST GP20, backlight GP21; 3V3 and
 //! GND. See ../README.md for flashing.
@@ -16,6 +32,8 @@
 #![no_main]
 
 use bench_scene::mesh::CONE;
+#[cfg(not(feature = "direct"))]
+use bench_scene::mesh::CONE_VERTS;
 use bench_scene::scene::{material, AMBIENT, COMP5, COMP6, LIGHT};
 use embedded_graphics_core::pixelcolor::Rgb565;
 use embedded_hal::digital::OutputPin;
@@ -29,10 +47,13 @@ use mipidsi::models::ST7789;
 use mipidsi::options::ColorInversion;
 use mipidsi::Builder;
 use panic_halt as _;
+#[cfg(feature = "direct")]
+use phong::Canvas;
 use phong::{
-    Angle, Camera, Canvas, Compensations, Coord, Frame, FrameSettings, Object, Projection,
-    Transform,
+    Angle, Camera, Compensations, Coord, Frame, FrameSettings, Object, Projection, Transform,
 };
+#[cfg(not(feature = "direct"))]
+use phong::{Band, Bands, BandsError, Rgb565Be, ViewVertex};
 use rp2040_hal as hal;
 
 /// The second-stage boot loader for the Pico's W25Q080 flash (first 256 bytes of flash).
@@ -47,15 +68,58 @@ const XTAL_FREQ_HZ: u32 = 12_000_000;
 const W: u16 = 240;
 const H: u16 = 240;
 
+/// Lines of a band (24: ten bands a frame), the height `bench.sh` also measures with the
+/// vertex cache (`bands=24 vertices=cache`).
 #[cfg(not(feature = "direct"))]
-static mut FRAME: [u8; W as usize * H as usize * 2] = [0; W as usize * H as usize * 2];
+const ROWS: u16 = bench_scene::RP2040_BAND_ROWS;
+/// Bytes of a band buffer (240 x 24 Rgb565).
+#[cfg(not(feature = "direct"))]
+const BAND_BYTES: usize = phong::Framebuffer::<Rgb565Be>::bytes(W, ROWS);
 
-/// The example's one draw call. With feature `no-draw` it is compiled out (its arguments
-/// are kept alive with `black_box`, so that everything else, `Frame::new`, `Material::new`,
-/// `Canvas::new` and the panel code, stays): the `.text` difference of the two builds is the
-/// code of the core's draw (`bench.sh` reports it as `core_text`).
+/// The two band buffers and the vertex cache (in `.bss`).
+#[cfg(not(feature = "direct"))]
+static mut BAND_A: [u8; BAND_BYTES] = [0; BAND_BYTES];
+#[cfg(not(feature = "direct"))]
+static mut BAND_B: [u8; BAND_BYTES] = [0; BAND_BYTES];
+#[cfg(not(feature = "direct"))]
+static mut CACHE: [ViewVertex; CONE_VERTS] = [ViewVertex::EMPTY; CONE_VERTS];
+
+/// The example's draw call: one frame, band by band, each band handed to `send`. With
+/// feature `no-draw` it is compiled out: its arguments are kept alive with `black_box` and
+/// `send` is called once with a band of no pixels, so that everything else (`Frame::new`,
+/// `Material::new`, the panel code) stays; the `.text` difference of the two builds is the
+/// code of the core's draw (the band loop and the draws; `bench.sh` reports it as
+/// `core_text`).
+#[cfg(not(feature = "direct"))]
 #[inline(always)]
-fn draw<F: phong::PixelFormat, T: phong::SpanTarget<F>>(
+fn draw_bands<E>(
+    bands: &mut Bands<'_, Rgb565Be>,
+    frame: &Frame,
+    objects: &[Object<'_>],
+    send: impl FnMut(Band<'_>) -> Result<(), E>,
+) -> Result<phong::Stats, BandsError<E>> {
+    #[cfg(not(feature = "no-draw"))]
+    return bands.draw::<phong::Fast, E>(frame, objects, phong::Shading::Phong, send);
+    #[cfg(feature = "no-draw")]
+    {
+        let mut send = send;
+        core::hint::black_box((bands, frame, objects));
+        let band = Band {
+            index: 0,
+            first_row: 0,
+            rows: 1,
+            width: W,
+            pixels: core::hint::black_box(&[]),
+        };
+        send(band).map_err(BandsError::Send)?;
+        Ok(phong::Stats::default())
+    }
+}
+
+/// The `direct` path's draw call (compiled out by `no-draw` like [`draw_bands`]).
+#[cfg(feature = "direct")]
+#[inline(always)]
+fn draw_direct<F: phong::PixelFormat, T: phong::SpanTarget<F>>(
     canvas: &mut Canvas<'_, F, T>,
     frame: &Frame,
     object: &Object<'_>,
@@ -143,10 +207,15 @@ fn main() -> ! {
     let mut turn: u32 = 0;
 
     #[cfg(not(feature = "direct"))]
-    let frame_ptr = &raw mut FRAME;
-    #[cfg(not(feature = "direct"))]
-    // SAFETY: the only reference to FRAME, taken once before the loop.
-    let buf: &mut [u8] = unsafe { &mut *frame_ptr };
+    let mut bands = {
+        let (a, b, cache) = (&raw mut BAND_A, &raw mut BAND_B, &raw mut CACHE);
+        // SAFETY: the only references to the band buffers and the cache, taken once before
+        // the loop.
+        let (a, b, cache) = unsafe { (&mut *a, &mut *b, &mut *cache) };
+        Bands::<Rgb565Be>::new(codes, ROWS, a)
+            .with_second_buffer(b)
+            .with_vertex_cache(cache)
+    };
 
     loop {
         let object = Object {
@@ -161,19 +230,18 @@ fn main() -> ! {
         };
 
         #[cfg(not(feature = "direct"))]
-        {
-            let mut fb = phong::Framebuffer::<phong::Rgb565Be>::new(buf, W, H).unwrap();
-            fb.clear(0);
-            let mut canvas = Canvas::new(fb, codes, None).unwrap();
-            draw(&mut canvas, &frame, &object);
-            let bytes = canvas.target.as_bytes();
-            let pixels = bytes.chunks_exact(2).map(|b| {
+        draw_bands(&mut bands, &frame, &[object], |band| {
+            // The band's lines of the panel; its bytes are already the panel's big-endian
+            // Rgb565.
+            let last = band.first_row + band.rows - 1;
+            let pixels = band.pixels.chunks_exact(2).map(|b| {
                 Rgb565::from(embedded_graphics_core::pixelcolor::raw::RawU16::new(
                     u16::from_be_bytes([b[0], b[1]]),
                 ))
             });
-            display.set_pixels(0, 0, W - 1, H - 1, pixels).unwrap();
-        }
+            display.set_pixels(0, band.first_row, band.width - 1, last, pixels)
+        })
+        .unwrap();
 
         #[cfg(feature = "direct")]
         {
@@ -182,7 +250,7 @@ fn main() -> ! {
             display.clear(Rgb565::BLACK).unwrap();
             let target = phong::DisplayTarget::<_, phong::Rgb565Be>::new(&mut display);
             let mut canvas = Canvas::new(target, codes, None).unwrap();
-            draw(&mut canvas, &frame, &object);
+            draw_direct(&mut canvas, &frame, &object);
         }
 
         turn = turn.wrapping_add(step);
