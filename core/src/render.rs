@@ -436,6 +436,20 @@ fn front_end(
                 continue;
             }
         }
+        if let (Some(c), true) = (cache, banded) {
+            // The band's bounds test on the cached screen coordinates, read in place: a
+            // triangle outside the band costs no copy, no polygon and no set-up. Triangles
+            // off the frame, or needing a clip, fall through to be counted as such.
+            let v = tri.map(|i| &c[i as usize]);
+            if v.iter().all(|v| v.inside) {
+                let ys = v.map(|v| v.y as i64);
+                let (lo, hi) = (ys[0].min(ys[1]).min(ys[2]), ys[0].max(ys[1]).max(ys[2]));
+                if (hi < band_top || lo >= band_end) && hi >= 0 && lo < (h as i64) << 8 {
+                    stats.outside_band += 1;
+                    continue;
+                }
+            }
+        }
         let corner: [ViewVertex; 3] = match cache {
             Some(c) => tri.map(|i| c[i as usize]),
             None => {
@@ -443,13 +457,10 @@ fn front_end(
                 tri.map(|i| ViewVertex::new(frame, &consts, &mesh.positions[i as usize], None))
             }
         };
-        let pos = corner.map(|v| v.pos);
-        let mut poly = Polygon::triangle(pos);
-        let mut was_clipped = false;
         let unclipped = corner.iter().all(|v| v.inside);
-        if unclipped && banded {
-            // The band's bounds test on the (cached) screen coordinates, before the polygon
-            // is even built. Triangles off the frame fall through to be counted as such.
+        if unclipped && banded && cache.is_none() {
+            // Without a cache (or row index) the corners had to be transformed first; the
+            // same bounds test, before the polygon is built.
             let ys = corner.map(|v| v.y as i64);
             let (lo, hi) = (ys[0].min(ys[1]).min(ys[2]), ys[0].max(ys[1]).max(ys[2]));
             if (hi < band_top || lo >= band_end) && hi >= 0 && lo < (h as i64) << 8 {
@@ -457,6 +468,9 @@ fn front_end(
                 continue;
             }
         }
+        let pos = corner.map(|v| v.pos);
+        let mut poly = Polygon::triangle(pos);
+        let mut was_clipped = false;
         for pl in planes[..n_planes].iter().filter(|_| !unclipped) {
             if !inside(&poly, pl) {
                 poly = clip(&poly, pl);
