@@ -10,10 +10,17 @@ struct Strict {
 }
 
 impl SpanTarget<Rgb565Le> for Strict {
+    type Error = core::convert::Infallible;
     fn size(&self) -> (u16, u16) {
         (self.w, self.h)
     }
-    fn fill_span<S: FnMut() -> u16>(&mut self, x: u16, y: u16, len: u16, mut shade: S) {
+    fn fill_span<S: FnMut() -> u16>(
+        &mut self,
+        x: u16,
+        y: u16,
+        len: u16,
+        mut shade: S,
+    ) -> Result<(), Self::Error> {
         assert!(y < self.h && x as u32 + len as u32 <= self.w as u32);
         for i in 0..len {
             let v = shade() as u64;
@@ -22,6 +29,7 @@ impl SpanTarget<Rgb565Le> for Strict {
                 .wrapping_mul(31)
                 .wrapping_add(v ^ ((x + i) as u64) << 16);
         }
+        Ok(())
     }
 }
 
@@ -166,13 +174,14 @@ fn errors_print_and_convert() {
         SetupError::BadNear,
         SetupError::ReversedDepthRange,
     ];
-    let draw = [
+    let draw: [DrawError<&str>; 7] = [
         DrawError::IndexOutOfRange { triangle: 7 },
         DrawError::MissingNormals,
         DrawError::SizeMismatch,
         DrawError::CompensationMismatch,
         DrawError::VertexCacheTooSmall { needed: 114 },
         DrawError::BandOutsideFrame,
+        DrawError::Target("spi bus"),
     ];
     let mut messages: Vec<String> = setup.iter().map(|e| e.to_string()).collect();
     messages.extend(draw.iter().map(|e| e.to_string()));

@@ -16,7 +16,9 @@ fn the_readme_shows_the_example_as_it_is() {
         .find("```rust\n//! The README's example")
         .expect("README: the example's code block");
     let body = &readme[start + "```rust\n".len()..];
-    let end = body.find("```\n").expect("README: the end of the example's block");
+    let end = body
+        .find("```\n")
+        .expect("README: the end of the example's block");
     assert_eq!(
         &body[..end],
         example,

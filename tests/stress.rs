@@ -51,10 +51,17 @@ struct Strict {
 }
 
 impl SpanTarget<Rgb565Le> for Strict {
+    type Error = core::convert::Infallible;
     fn size(&self) -> (u16, u16) {
         (self.w, self.h)
     }
-    fn fill_span<S: FnMut() -> u16>(&mut self, x: u16, y: u16, len: u16, mut shade: S) {
+    fn fill_span<S: FnMut() -> u16>(
+        &mut self,
+        x: u16,
+        y: u16,
+        len: u16,
+        mut shade: S,
+    ) -> Result<(), Self::Error> {
         assert!(
             y < self.h && x as u32 + len as u32 <= self.w as u32,
             "span {x}+{len} on line {y}"
@@ -63,6 +70,7 @@ impl SpanTarget<Rgb565Le> for Strict {
             shade();
         }
         self.written += len as u32;
+        Ok(())
     }
 }
 

@@ -33,7 +33,7 @@ impl fmt::Display for SetupError {
 
 impl core::error::Error for SetupError {}
 
-impl fmt::Display for DrawError {
+impl<E: fmt::Display> fmt::Display for DrawError<E> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             DrawError::IndexOutOfRange { triangle } => {
@@ -60,11 +60,12 @@ impl fmt::Display for DrawError {
             DrawError::BandOutsideFrame => {
                 f.write_str("the band starts at or below the frame's last line")
             }
+            DrawError::Target(e) => write!(f, "the display refused a span: {e}"),
         }
     }
 }
 
-impl core::error::Error for DrawError {}
+impl<E: fmt::Debug + fmt::Display> core::error::Error for DrawError<E> {}
 
 impl fmt::Display for NormalsError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {

@@ -94,8 +94,8 @@ pub use scene::{Camera, Light, Material, Mesh, Object, Projection, Reflectance, 
 pub use shade::{Compensations, Shading};
 pub use stats::Stats;
 pub use target::{
-    BufferTooSmall, DisplayTarget, Framebuffer, Gray8, PixelFormat, Rgb565Be, Rgb565Le, Rgb888,
-    SpanTarget,
+    BufferTooSmall, ColorFormat, DisplayTarget, Framebuffer, Gray8, PixelFormat, Rgb565Be,
+    Rgb565Le, Rgb888, SpanTarget,
 };
 pub use vertex::ViewVertex;
 

@@ -45,9 +45,11 @@ impl Tier for Fast {
     const EXACT: bool = false;
 }
 
-/// Why a draw was refused (nothing is drawn).
+/// Why a draw was refused (nothing is drawn), or the target's own error `E` (the draw
+/// stopped at the span the target refused; the spans before it were written).
+/// [`Framebuffer`](crate::Framebuffer)'s `E` is [`Infallible`](core::convert::Infallible).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum DrawError {
+pub enum DrawError<E = core::convert::Infallible> {
     /// This triangle names a vertex past the end of `positions`.
     IndexOutOfRange {
         /// The triangle's index.
@@ -69,6 +71,24 @@ pub enum DrawError {
     },
     /// The band ([`Canvas::band`]) starts at or below the frame's last line.
     BandOutsideFrame,
+    /// The target (a display's `DrawTarget`) returned this error; the draw stopped there.
+    Target(E),
+}
+
+impl DrawError {
+    /// The same refusal for a target whose error type is `E` (a refusal carries no target
+    /// error).
+    pub fn widen<E>(self) -> DrawError<E> {
+        match self {
+            DrawError::IndexOutOfRange { triangle } => DrawError::IndexOutOfRange { triangle },
+            DrawError::MissingNormals => DrawError::MissingNormals,
+            DrawError::SizeMismatch => DrawError::SizeMismatch,
+            DrawError::CompensationMismatch => DrawError::CompensationMismatch,
+            DrawError::VertexCacheTooSmall { needed } => DrawError::VertexCacheTooSmall { needed },
+            DrawError::BandOutsideFrame => DrawError::BandOutsideFrame,
+            DrawError::Target(never) => match never {},
+        }
+    }
 }
 
 /// A target, its optional depth buffer and compensation tables, and the draw statistics.
@@ -83,6 +103,8 @@ pub struct Canvas<'a, F: PixelFormat, T: SpanTarget<F>> {
     vertices: Option<&'a mut [ViewVertex]>,
     /// The frame line the target's first row shows, when drawing a band ([`Canvas::band`]).
     band: Option<u16>,
+    /// The target's error from the last draw's back end, handed back by `draw_from`.
+    failed: Option<T::Error>,
     _f: core::marker::PhantomData<F>,
 }
 
@@ -138,7 +160,7 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
         target: T,
         codes: Compensations<'a>,
         depth: Option<DepthBuffer<'a>>,
-    ) -> Result<Self, DrawError> {
+    ) -> Result<Self, DrawError<T::Error>> {
         if !codes.fits::<F>() {
             return Err(DrawError::CompensationMismatch);
         }
@@ -149,6 +171,7 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
             codes,
             vertices: None,
             band: None,
+            failed: None,
             _f: core::marker::PhantomData,
         })
     }
@@ -211,7 +234,7 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
         frame: &Frame,
         object: &Object<'_>,
         shading: Shading,
-    ) -> Result<(), DrawError> {
+    ) -> Result<(), DrawError<T::Error>> {
         self.draw_traced::<Ti, NoTrace>(frame, object, shading, &mut NoTrace)
     }
 
@@ -222,12 +245,12 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
         object: &Object<'_>,
         shading: Shading,
         trace: &mut Tr,
-    ) -> Result<(), DrawError> {
-        check_mesh(object, shading)?;
+    ) -> Result<(), DrawError<T::Error>> {
+        check_mesh(object, shading).map_err(DrawError::widen)?;
         let n = object.mesh.positions.len();
         let mut cache = self.vertices.take();
         let vertices = match cache.as_deref_mut() {
-            Some(c) if c.len() < n => Err(DrawError::VertexCacheTooSmall { needed: n }),
+            Some(c) if c.len() < n => Err(DrawError::VertexCacheTooSmall { needed: n }.widen()),
             Some(c) => Ok(Vertices::Fill(c)),
             None => Ok(Vertices::Corners),
         };
@@ -245,8 +268,8 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
         shading: Shading,
         trace: &mut Tr,
         vertices: Vertices<'_>,
-    ) -> Result<(), DrawError> {
-        let rows = self.rows(frame)?;
+    ) -> Result<(), DrawError<T::Error>> {
+        let rows = self.rows(frame).map_err(DrawError::widen)?;
         let smooth = matches!(shading, Shading::Gouraud | Shading::Phong);
         let codes = self.codes;
         let lighting = Lighting::new::<F>(frame, object.material, shading == Shading::Warnock);
@@ -303,7 +326,10 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
                 }
             }
         }
-        Ok(())
+        match self.failed.take() {
+            Some(e) => Err(DrawError::Target(e)),
+            None => Ok(()),
+        }
     }
 
     /// The monomorphised part of a draw: wraps `shader` with the target, the depth buffer
@@ -324,6 +350,7 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
             depth: self.depth.as_mut(),
             depth_plane: Plane::default(),
             stats: Stats::default(),
+            failed: None,
             trace,
             _f: core::marker::PhantomData,
         };
@@ -331,6 +358,7 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
         // The front end counts geometry, the back end spans and pixels: disjoint fields.
         self.stats += front;
         self.stats += back.stats;
+        self.failed = back.failed;
     }
 }
 
@@ -346,6 +374,8 @@ trait BackEnd {
     fn setup(&mut self, d: &Drawn, depth: Plane, tt: &TriangleTrace);
     /// One span of the current piece.
     fn span(&mut self, y: i32, x0: i32, x1: i32);
+    /// The target refused a span: the draw stops.
+    fn failed(&self) -> bool;
 }
 
 /// The span sink of the edge walk: forwards to the back end.
@@ -552,6 +582,9 @@ fn front_end(
             back.setup(&d, Plane::new(&basis, k.map(|j| sd[j])), &tt);
             scan(&basis, w, rows, &mut ToBack(back));
         }
+        if back.failed() {
+            break;
+        }
     }
     stats
 }
@@ -584,7 +617,7 @@ pub(crate) fn check_mesh(object: &Object<'_>, shading: Shading) -> Result<(), Dr
 }
 
 /// The back end of a draw: depth test, shading, writing (one per model, tier and format).
-struct Fill<'x, 'a, F: PixelFormat, T, Sh, Tr> {
+struct Fill<'x, 'a, F: PixelFormat, T: SpanTarget<F>, Sh, Tr> {
     shader: Sh,
     target: &'x mut T,
     /// The frame line of the target's (and the depth buffer's) first row.
@@ -593,6 +626,8 @@ struct Fill<'x, 'a, F: PixelFormat, T, Sh, Tr> {
     depth_plane: Plane,
     /// Drawn pieces, spans, pixels, hidden pixels.
     stats: Stats,
+    /// The target's error, once it refused a span (no span is written after it).
+    failed: Option<T::Error>,
     trace: &'x mut Tr,
     _f: core::marker::PhantomData<F>,
 }
@@ -600,6 +635,10 @@ struct Fill<'x, 'a, F: PixelFormat, T, Sh, Tr> {
 impl<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, Tr: Trace> BackEnd
     for Fill<'_, '_, F, T, Sh, Tr>
 {
+    fn failed(&self) -> bool {
+        self.failed.is_some()
+    }
+
     fn source(&mut self, src: &Source) {
         self.shader.source(src);
     }
@@ -619,13 +658,23 @@ impl<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, Tr: Trace> BackEnd
 impl<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, Tr: Trace> Fill<'_, '_, F, T, Sh, Tr> {
     #[inline]
     fn emit(&mut self, y: i32, x0: i32, x1: i32) {
-        self.stats.spans += 1;
-        self.stats.pixels += (x1 - x0) as u32;
+        if self.failed.is_some() {
+            return;
+        }
         self.shader.begin(x0, y);
         let shader = &mut self.shader;
         let row = (y - self.first_row) as u16;
-        self.target
+        let written = self
+            .target
             .fill_span(x0 as u16, row, (x1 - x0) as u16, || shader.next());
+        if let Err(e) = written {
+            // Not counted: the target refused the span (how much of it reached the display
+            // is the target's to say).
+            self.failed = Some(e);
+            return;
+        }
+        self.stats.spans += 1;
+        self.stats.pixels += (x1 - x0) as u32;
         for x in x0..x1 {
             self.trace.pixel(x as u16, y as u16);
         }

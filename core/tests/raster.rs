@@ -78,7 +78,8 @@ fn draw_mock_scaled(
         two_sided: false,
     };
     let stats = {
-        let target = DisplayTarget::<_, Rgb565Be>::new(&mut display);
+        // The format follows from the display's colour (Rgb565).
+        let target = DisplayTarget::new(&mut display);
         let mut canvas = Canvas::new(target, Compensations::rgb565(&c5, &c6), None).unwrap();
         canvas
             .draw::<Exact>(&frame, &object, Shading::Faceted)
@@ -215,14 +216,22 @@ struct Counter {
 }
 
 impl SpanTarget<Gray8> for Counter {
+    type Error = core::convert::Infallible;
     fn size(&self) -> (u16, u16) {
         (self.w, self.h)
     }
-    fn fill_span<S: FnMut() -> u8>(&mut self, x: u16, y: u16, len: u16, mut shade: S) {
+    fn fill_span<S: FnMut() -> u8>(
+        &mut self,
+        x: u16,
+        y: u16,
+        len: u16,
+        mut shade: S,
+    ) -> Result<(), Self::Error> {
         for i in 0..len {
             shade();
             self.hits[y as usize * self.w as usize + (x + i) as usize] += 1;
         }
+        Ok(())
     }
 }
 
@@ -306,4 +315,80 @@ proptest! {
             }
         }
     }
+}
+
+/// A display that refuses every write after the first `ok` spans.
+struct Flaky {
+    ok: u32,
+    spans: u32,
+    pixels: u32,
+}
+
+impl embedded_graphics::geometry::OriginDimensions for Flaky {
+    fn size(&self) -> embedded_graphics::geometry::Size {
+        embedded_graphics::geometry::Size::new(16, 16)
+    }
+}
+
+impl embedded_graphics::draw_target::DrawTarget for Flaky {
+    type Color = Rgb565;
+    type Error = &'static str;
+    fn draw_iter<I>(&mut self, pixels: I) -> Result<(), Self::Error>
+    where
+        I: IntoIterator<Item = embedded_graphics::Pixel<Rgb565>>,
+    {
+        if self.spans == self.ok {
+            return Err("bus fault");
+        }
+        self.spans += 1;
+        self.pixels += pixels.into_iter().count() as u32;
+        Ok(())
+    }
+}
+
+#[test]
+fn a_display_error_stops_the_draw_and_comes_back() {
+    let (w, h) = (16, 16);
+    let frame = pixel_frame(w, h);
+    let p = [
+        at(w, h, 1.0, 1.0),
+        at(w, h, 15.0, 1.0),
+        at(w, h, 15.0, 15.0),
+        at(w, h, 1.0, 15.0),
+    ];
+    let c5 = Compensation::new(Gamma::from_num(2.2), 31);
+    let c6 = Compensation::new(Gamma::from_num(2.2), 63);
+    let material = Material::default();
+    let object = Object {
+        mesh: Mesh {
+            positions: &p,
+            normals: &[],
+            triangles: &[[0, 3, 2], [0, 2, 1]],
+        },
+        transform: Transform::IDENTITY,
+        material: &material,
+        two_sided: false,
+    };
+    let mut display = Flaky {
+        ok: 5,
+        spans: 0,
+        pixels: 0,
+    };
+    let mut canvas = Canvas::new(
+        DisplayTarget::new(&mut display),
+        Compensations::rgb565(&c5, &c6),
+        None,
+    )
+    .unwrap();
+    let r = canvas.draw::<Exact>(&frame, &object, Shading::Faceted);
+    assert_eq!(r, Err(DrawError::Target("bus fault")));
+    // Only what the display took is counted; nothing was sent after the refusal.
+    let stats = canvas.stats;
+    assert_eq!(stats.spans, 5);
+    assert_eq!(display.spans, 5);
+    assert_eq!(stats.pixels, display.pixels);
+    assert_eq!(
+        DrawError::Target("bus fault").to_string(),
+        "the display refused a span: bus fault"
+    );
 }

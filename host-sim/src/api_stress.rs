@@ -397,10 +397,17 @@ struct Strict<F> {
 }
 
 impl<F: PixelFormat> SpanTarget<F> for Strict<F> {
+    type Error = core::convert::Infallible;
     fn size(&self) -> (u16, u16) {
         (self.w, self.h)
     }
-    fn fill_span<S: FnMut() -> F::Raw>(&mut self, x: u16, y: u16, len: u16, mut shade: S) {
+    fn fill_span<S: FnMut() -> F::Raw>(
+        &mut self,
+        x: u16,
+        y: u16,
+        len: u16,
+        mut shade: S,
+    ) -> Result<(), Self::Error> {
         assert!(
             y < self.h && x as u32 + len as u32 <= self.w as u32,
             "span at ({x}, {y}) of {len} px outside a {} x {} target",
@@ -421,6 +428,7 @@ impl<F: PixelFormat> SpanTarget<F> for Strict<F> {
                 self.hash = (self.hash ^ b as u64).wrapping_mul(0x100_0000_01b3);
             }
         }
+        Ok(())
     }
 }
 

@@ -46,16 +46,23 @@ struct Checked<T> {
 }
 
 impl<F: phong::PixelFormat, T: SpanTarget<F>> SpanTarget<F> for Checked<T> {
+    type Error = T::Error;
     fn size(&self) -> (u16, u16) {
         self.inner.size()
     }
-    fn fill_span<S: FnMut() -> F::Raw>(&mut self, x: u16, y: u16, len: u16, shade: S) {
+    fn fill_span<S: FnMut() -> F::Raw>(
+        &mut self,
+        x: u16,
+        y: u16,
+        len: u16,
+        shade: S,
+    ) -> Result<(), Self::Error> {
         let (w, h) = self.inner.size();
         if y >= h || x as u32 + len as u32 > w as u32 {
             self.out_of_bounds += 1;
-            return;
+            return Ok(());
         }
-        self.inner.fill_span(x, y, len, shade);
+        self.inner.fill_span(x, y, len, shade)
     }
 }
 

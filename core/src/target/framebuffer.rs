@@ -66,12 +66,20 @@ impl<'a, F: PixelFormat> Framebuffer<'a, F> {
 }
 
 impl<F: PixelFormat> SpanTarget<F> for Framebuffer<'_, F> {
+    type Error = core::convert::Infallible;
+
     fn size(&self) -> (u16, u16) {
         (self.width, self.height)
     }
 
     #[inline]
-    fn fill_span<S: FnMut() -> F::Raw>(&mut self, x: u16, y: u16, len: u16, mut shade: S) {
+    fn fill_span<S: FnMut() -> F::Raw>(
+        &mut self,
+        x: u16,
+        y: u16,
+        len: u16,
+        mut shade: S,
+    ) -> Result<(), Self::Error> {
         let start = (y as usize * self.width as usize + x as usize) * F::BYTES;
         let end = start + len as usize * F::BYTES;
         // The rasterizer keeps spans inside the image; `get_mut` keeps a wrong caller safe.
@@ -80,5 +88,6 @@ impl<F: PixelFormat> SpanTarget<F> for Framebuffer<'_, F> {
                 F::store(shade(), px);
             }
         }
+        Ok(())
     }
 }

@@ -154,11 +154,38 @@ impl PixelFormat for Gray8 {
     }
 }
 
-/// Something spans can be written to. One required method, like `DrawTarget`.
+/// Something spans can be written to, like a `DrawTarget` with its `Error`.
 pub trait SpanTarget<F: PixelFormat> {
+    /// What a refused write returns ([`Infallible`](core::convert::Infallible) for memory);
+    /// a draw stops at the first one and returns it as [`crate::DrawError::Target`].
+    type Error;
     /// Width and height in pixels.
     fn size(&self) -> (u16, u16);
     /// Writes `len` pixels of line `y` from `x` on, left to right, taking each from `shade`.
     /// The span lies inside [`SpanTarget::size`].
-    fn fill_span<S: FnMut() -> F::Raw>(&mut self, x: u16, y: u16, len: u16, shade: S);
+    fn fill_span<S: FnMut() -> F::Raw>(
+        &mut self,
+        x: u16,
+        y: u16,
+        len: u16,
+        shade: S,
+    ) -> Result<(), Self::Error>;
+}
+
+/// The pixel format a `DrawTarget`'s colour is shaded in, so that [`DisplayTarget`] takes its
+/// format from the display (`Rgb565` shades as Rgb565; the byte order of a colour is the
+/// driver's business).
+pub trait ColorFormat: PixelColor {
+    /// The format.
+    type Format: PixelFormat<Color = Self>;
+}
+
+impl ColorFormat for EgRgb565 {
+    type Format = Rgb565Le;
+}
+impl ColorFormat for EgRgb888 {
+    type Format = Rgb888;
+}
+impl ColorFormat for EgGray8 {
+    type Format = Gray8;
 }
