@@ -6,7 +6,7 @@
 //!
 //! ## The data flow
 //!
-//! 1. **Scene** ([`scene`]): caller-owned slices of object-space positions (Q8.24), vertex
+//! 1. **Scene** ([`Mesh`], [`Object`]): caller-owned slices of object-space positions (Q8.24), vertex
 //!    normals (Q2.30) and triangles, a [`Transform`] per object (angles through a sine table), a
 //!    [`Camera`], [`Light`]s and [`Material`]s. Vertex normals can be made in the core
 //!    ([`vertex_normals`]: average, area-weighted, or the thesis' eq. 4.3).
@@ -66,17 +66,17 @@
 mod bands;
 mod depth;
 mod error;
-pub mod format;
+mod format;
 mod frame;
 mod math;
 mod normals;
 mod raster;
 mod render;
 pub mod rom;
-pub mod scene;
+mod scene;
 mod shade;
 mod stats;
-pub mod target;
+mod target;
 pub mod trace;
 mod vertex;
 
@@ -84,13 +84,17 @@ pub use bands::{Band, Bands, BandsError};
 pub use depth::DepthBuffer;
 pub use format::{
     Angle, Coord, Depth, Gamma, ObjCoord, Point, Ratio, ScreenCoord, Unit, UnitVec, WorldPoint,
+    RATIO_ONE, SCREEN_LIMIT, SUBPIXEL_BITS, UNIT_ONE,
 };
 pub use frame::{Frame, FrameSettings, SetupError, MAX_LIGHTS};
-pub use math::normalize;
 pub use normals::{vertex_normals, NormalMethod, NormalsError};
 pub use render::{Canvas, DrawError, Exact, Fast, Tier};
 pub use rom::gamma::Compensation;
-pub use scene::{Camera, Light, Material, Mesh, Object, Projection, Reflectance, Transform};
+pub use scene::{
+    Camera, Light, Material, Mesh, Object, Projection, Reflectance, Transform, LUCKIESH_BLUE,
+    LUCKIESH_GREEN, LUCKIESH_ORANGE, LUCKIESH_RED, LUCKIESH_RED_PURPLE, LUCKIESH_VIOLET,
+    LUCKIESH_WHITE, LUCKIESH_YELLOW, LUCKIESH_YELLOW_GREEN,
+};
 pub use shade::{Compensations, Shading};
 pub use stats::Stats;
 pub use target::{

@@ -11,8 +11,8 @@
 
 use std::fmt::Write;
 
-use phong::format::{Angle, Gamma};
 use phong::rom::{gamma, pow, recip, reflect, rsqrt, sine};
+use phong::{Angle, Gamma};
 
 const Q30: f64 = 1_073_741_824.0;
 const Q15: f64 = 32_768.0;
