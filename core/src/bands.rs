@@ -16,11 +16,11 @@
 
 use crate::depth::DepthBuffer;
 use crate::frame::Frame;
+use crate::pixels::{BufferTooSmall, Framebuffer, PixelFormat};
 use crate::render::{check_mesh, Canvas, DrawError, RowIndex, Tier, Vertices};
 use crate::scene::Object;
 use crate::shade::{Compensations, Shading};
 use crate::stats::Stats;
-use crate::target::{BufferTooSmall, Framebuffer, PixelFormat};
 use crate::trace::NoTrace;
 use crate::vertex::ViewVertex;
 

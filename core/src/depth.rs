@@ -1,6 +1,6 @@
 //! The optional depth buffer, supplied by the caller.
 
-use crate::target::BufferTooSmall;
+use crate::pixels::BufferTooSmall;
 
 /// A 16-bit depth buffer, one value per pixel, row-major; 0 is nearest.
 ///

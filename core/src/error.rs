@@ -4,8 +4,8 @@
 
 use crate::frame::SetupError;
 use crate::normals::NormalsError;
+use crate::pixels::BufferTooSmall;
 use crate::render::DrawError;
-use crate::target::BufferTooSmall;
 use core::fmt;
 
 impl fmt::Display for SetupError {

@@ -4,7 +4,7 @@
 //! All shading happens in view space: x right, y up, z toward the eye (the camera looks down
 //! -z). The lights are rotated into it once; for the orthographic camera `V = (0, 0, 1)`.
 
-use crate::format::{Coord, Ratio, UNIT_ONE};
+use crate::fixed_point::{Coord, Ratio, UNIT_ONE};
 use crate::math::{cross, mat_vec, normalize, raw, Mat3, Raw3};
 use crate::rom::sine::{cos, sin};
 use crate::scene::{Camera, Light, Projection};
@@ -149,7 +149,7 @@ impl Frame {
                 Proj::Ortho { k: k as i64 }
             }
             Projection::Perspective { fov_y, near } => {
-                let half = crate::format::Angle(fov_y.0 / 2);
+                let half = crate::fixed_point::Angle(fov_y.0 / 2);
                 // fov in (0, 180) degrees: the half angle is in (0, 90) degrees.
                 if fov_y.0 == 0 || fov_y.0 >= 1 << 31 {
                     return Err(SetupError::BadFieldOfView);

@@ -66,28 +66,32 @@
 mod bands;
 mod depth;
 mod error;
-mod format;
+mod fixed_point;
 mod frame;
 mod math;
 mod normals;
+mod pixels;
 mod raster;
 mod render;
 pub mod rom;
 mod scene;
 mod shade;
 mod stats;
-mod target;
 pub mod trace;
 mod vertex;
 
 pub use bands::{Band, Bands, BandsError};
 pub use depth::DepthBuffer;
-pub use format::{
+pub use fixed_point::{
     Angle, Coord, Depth, Gamma, ObjCoord, Point, Ratio, ScreenCoord, Unit, UnitVec, WorldPoint,
     RATIO_ONE, SCREEN_LIMIT, SUBPIXEL_BITS, UNIT_ONE,
 };
 pub use frame::{Frame, FrameSettings, SetupError, MAX_LIGHTS};
 pub use normals::{vertex_normals, NormalMethod, NormalsError};
+pub use pixels::{
+    BufferTooSmall, ColorFormat, DisplayTarget, Framebuffer, Gray8, PixelFormat, Rgb565Be,
+    Rgb565Le, Rgb888, SpanTarget,
+};
 pub use render::{Canvas, DrawError, Exact, Fast, Tier};
 pub use rom::gamma::Compensation;
 pub use scene::{
@@ -97,10 +101,6 @@ pub use scene::{
 };
 pub use shade::{Compensations, Shading};
 pub use stats::Stats;
-pub use target::{
-    BufferTooSmall, ColorFormat, DisplayTarget, Framebuffer, Gray8, PixelFormat, Rgb565Be,
-    Rgb565Le, Rgb888, SpanTarget,
-};
 pub use vertex::ViewVertex;
 
 /// The names a drawing program uses, for `use phong::prelude::*;` next to

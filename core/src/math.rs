@@ -4,7 +4,7 @@
 //! sum of three such products could pass 2^63 the terms are bounded by construction (unit
 //! vectors) or shifted first, as each function says.
 
-use crate::format::{Unit, UnitVec, UNIT_ONE};
+use crate::fixed_point::{Unit, UnitVec, UNIT_ONE};
 use crate::rom::rsqrt::rsqrt;
 
 /// Raw Q2.30 bits of a unit vector.

@@ -4,7 +4,7 @@
 //! is its vector area, the sum of its fan cross products). Sums are accumulated in the
 //! caller's `i64` scratch slice and normalised at the end; a zero sum stays zero.
 
-use crate::format::{Point, UnitVec};
+use crate::fixed_point::{Point, UnitVec};
 use crate::math::{cross, normalize, raw};
 
 /// How vertex normals are made from the polygons around each vertex.

@@ -4,6 +4,7 @@
 use crate::depth::DepthBuffer;
 use crate::frame::Frame;
 use crate::math::Raw3;
+use crate::pixels::{PixelFormat, SpanTarget};
 use crate::raster::clip::{clip, inside, Polygon};
 use crate::raster::plane::{area2, Basis, Plane, G};
 use crate::raster::span::Linear;
@@ -14,7 +15,6 @@ use crate::shade::{
     Shading, Source,
 };
 use crate::stats::Stats;
-use crate::target::{PixelFormat, SpanTarget};
 use crate::trace::{NoTrace, Trace, TriangleTrace};
 use crate::vertex::{clip_planes, project, ObjectConsts, ViewVertex};
 

@@ -1,7 +1,7 @@
 //! Per-object constants and the per-vertex stage: object space to view space, vertex normals
 //! to view space by the inverse transpose, projection to the sub-pixel screen grid.
 
-use crate::format::{Point, UnitVec, SCREEN_LIMIT, SUBPIXEL_BITS};
+use crate::fixed_point::{Point, UnitVec, SCREEN_LIMIT, SUBPIXEL_BITS};
 use crate::frame::{Frame, Proj};
 use crate::math::{mat_mul, mul_wide, normalize, raw, Mat3, Raw3};
 use crate::scene::Transform;
@@ -134,7 +134,7 @@ impl ObjectConsts {
     }
 
     /// Object space to view space. Scaled coordinates saturate at +-32768 units (the range
-    /// of [`crate::format::Coord`]), so the rotation's sum stays inside an `i64`.
+    /// of [`crate::fixed_point::Coord`]), so the rotation's sum stays inside an `i64`.
     #[inline]
     pub fn position(&self, p: &Point) -> ViewPos {
         let q: [i64; 3] = core::array::from_fn(|j| {

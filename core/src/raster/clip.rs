@@ -7,7 +7,7 @@
 //! computed from the inside endpoint toward the outside one, so two triangles that share a
 //! cut edge get the same new vertex, bit for bit, and stay watertight.
 
-use crate::format::UNIT_ONE;
+use crate::fixed_point::UNIT_ONE;
 use crate::vertex::{plane_side, Plane, ViewPos};
 
 /// A polygon vertex during clipping.

@@ -36,7 +36,7 @@
 //! in flash when built in a `static` (`new` is a `const fn`), in RAM when built at run time.
 //! [`ROM_BYTES`] counts the shared log table that `new` reads when it runs on the target.
 
-use crate::format::{Gamma, RATIO_ONE};
+use crate::fixed_point::{Gamma, RATIO_ONE};
 
 use super::exact::{exp2_frac, log2_int};
 
@@ -117,7 +117,7 @@ impl Compensation {
         }
     }
 
-    /// The display code of the linear intensity `c` in [`crate::format::Ratio`] bits (1.0 =
+    /// The display code of the linear intensity `c` in [`crate::fixed_point::Ratio`] bits (1.0 =
     /// 2^24; anything at or above gives `max_code`): exactly
     /// `round_half_up((c / 2^24)^(1/gamma) * max_code)` (see the module docs for the limit
     /// of "exactly").

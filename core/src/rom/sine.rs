@@ -19,7 +19,7 @@
 //! Exact by construction: `sin(0) = 0`, `sin(QUARTER) = 1.0`, `sin(-a) = -sin(a)`,
 //! `cos(-a) = cos(a)`, `cos(a) = sin(a + QUARTER)`, `sin(a + HALF) = -sin(a)`.
 
-use crate::format::{Angle, Unit};
+use crate::fixed_point::{Angle, Unit};
 
 use super::exact::{sin_q62, PI_Q62};
 

@@ -1,6 +1,6 @@
 //! The camera.
 
-use crate::format::{Angle, Coord, WorldPoint};
+use crate::fixed_point::{Angle, Coord, WorldPoint};
 
 /// How view space maps to the screen.
 #[derive(Clone, Copy, Debug, PartialEq)]

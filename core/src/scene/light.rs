@@ -1,6 +1,6 @@
 //! Directional lights.
 
-use crate::format::{Coord, Ratio};
+use crate::fixed_point::{Coord, Ratio};
 
 /// A light at infinity (the thesis' assumption 1: parallel rays).
 #[derive(Clone, Copy, Debug, PartialEq)]

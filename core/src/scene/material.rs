@@ -1,6 +1,6 @@
 //! Materials: Phong's `Cp`, `W(i)` and `n`, with the thesis' values as presets.
 
-use crate::format::Ratio;
+use crate::fixed_point::Ratio;
 use crate::rom::pow::PowTable;
 
 /// The reflection curve `W(i)`, the ratio of specular to incident light as a function of the

@@ -1,7 +1,7 @@
 //! Meshes as caller-owned slices.
 
 use super::{Material, Transform};
-use crate::format::{Point, UnitVec};
+use crate::fixed_point::{Point, UnitVec};
 
 /// A triangle mesh in object space, borrowed from the caller.
 ///

@@ -1,6 +1,6 @@
 //! What the caller describes: meshes, transforms, the camera, lights and materials.
 //!
-//! Everything is a plain struct with public fields, in the formats of [`crate::format`];
+//! Everything is a plain struct with public fields, in the formats of [`crate::fixed_point`];
 //! nothing here allocates or holds more than borrowed slices.
 
 mod camera;

@@ -1,6 +1,6 @@
 //! Object transforms: scale, then rotate about X, Y, Z in that order, then translate.
 
-use crate::format::{Angle, Coord, UNIT_ONE};
+use crate::fixed_point::{Angle, Coord, UNIT_ONE};
 use crate::math::{mat_mul, Mat3};
 use crate::rom::sine::{cos, sin};
 

@@ -3,7 +3,7 @@
 
 use super::{encode, toward_eye, Compensations, Drawn, Lighting, Shader, Source};
 use crate::frame::{Frame, V_ORTHO};
-use crate::target::PixelFormat;
+use crate::pixels::PixelFormat;
 
 /// A shade per triangle, at its centroid, with its own normal.
 pub(crate) struct ConstantShader<'a, F: PixelFormat> {

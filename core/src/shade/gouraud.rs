@@ -4,9 +4,9 @@
 
 use super::{encode32, toward_eye, weigh, Compensations, Drawn, Lighting, Shader, Source};
 use crate::frame::{Frame, V_ORTHO};
+use crate::pixels::PixelFormat;
 use crate::raster::plane::{Plane, G};
 use crate::raster::span::Linear;
-use crate::target::PixelFormat;
 
 pub(crate) struct GouraudShader<'a, F: PixelFormat> {
     lighting: Lighting,

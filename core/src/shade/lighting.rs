@@ -3,13 +3,13 @@
 //! exact tier's per-pixel back end).
 
 use super::LUMA;
-use crate::format::UNIT_ONE;
+use crate::fixed_point::UNIT_ONE;
 use crate::frame::{Frame, MAX_LIGHTS, V_ORTHO};
 use crate::math::{dot30, Raw3};
+use crate::pixels::PixelFormat;
 use crate::rom::pow::pow_unit;
 use crate::rom::reflect::fresnel5;
 use crate::scene::{Material, Reflectance};
-use crate::target::PixelFormat;
 
 /// Which specular term a draw needs, decided once.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -22,9 +22,9 @@ pub(crate) use phong_exact::PhongExact;
 pub(crate) use phong_fast::PhongFast;
 
 use crate::math::Raw3;
+use crate::pixels::PixelFormat;
 use crate::raster::plane::Basis;
 use crate::rom::gamma::Compensation;
-use crate::target::PixelFormat;
 use crate::vertex::ViewPos;
 
 /// The four shading models of the contract.

@@ -12,10 +12,10 @@ use super::lighting::Lighting;
 use super::{encode, weigh, Compensations, Drawn, Shader, Source};
 use crate::frame::MAX_LIGHTS;
 use crate::math::{mul_wide, normalise_shift};
+use crate::pixels::PixelFormat;
 use crate::raster::plane::{Plane, G};
 use crate::raster::span::{dot_differences, Linear, Quadratic, SquareSteps};
 use crate::rom::rsqrt::rsqrt;
-use crate::target::PixelFormat;
 
 /// Largest per-pixel step a span of two or more pixels can need: a unit-vector component
 /// changes by at most 2 across the triangle. Steps are clamped to it (with `G` extra bits).
@@ -177,17 +177,17 @@ impl<F: PixelFormat, const PERSP: bool, const S: u8> Shader<F> for PhongExact<'_
                 // |N.V| <= 1 (Cauchy-Schwarz); beyond it only by rounding, or where `N.N` or
                 // `P.P` was stepped past a needle's end. Clamped here, so `2 ci nv` in
                 // `add_light` is below 2^61.
-                let one = crate::format::UNIT_ONE as i128;
+                let one = crate::fixed_point::UNIT_ONE as i128;
                 (cv.clamp(-one, one) as i64, (rp, hp))
             } else {
                 // |N.V| <= 1 but where `N.N` and `Nz` were stepped past a needle's end.
-                let one = crate::format::UNIT_ONE as i64;
+                let one = crate::fixed_point::UNIT_ONE as i64;
                 (unit(self.nv.v).clamp(-one, one), (0, 0))
             };
             for k in 0..l.n {
                 let lv = if PERSP {
                     // |L.V| <= 1 likewise.
-                    let one = crate::format::UNIT_ONE as i128;
+                    let one = crate::fixed_point::UNIT_ONE as i128;
                     (-((self.lp[k].v as i128 * pinv.0) >> (45 + pinv.1))).clamp(-one, one) as i64
                 } else {
                     l.lv[k] as i64

@@ -12,12 +12,12 @@ use super::phong_exact::NORMAL_STEP_LIMIT;
 use super::{encode32, weigh, Compensations, Drawn, Shader, Source};
 use crate::frame::MAX_LIGHTS;
 use crate::math::{mul_wide, normalise_shift};
+use crate::pixels::PixelFormat;
 use crate::raster::plane::{Plane, G};
 use crate::raster::span::{Linear, Quadratic, SquareSteps};
 use crate::rom::pow::PowTable;
 use crate::rom::reflect::fresnel5_fast;
 use crate::rom::rsqrt::rsqrt_fast;
-use crate::target::PixelFormat;
 
 /// Q.14 intensities saturate below 4.0 so that a Q.14 constant times a Q.16 cosine (at most
 /// 2^16) stays below 2^32.

@@ -2,10 +2,10 @@
 //! any `embedded-graphics` [`DrawTarget`](embedded_graphics_core::draw_target::DrawTarget)
 //! (one `fill_contiguous` per span, what display drivers such as `mipidsi` stream best).
 
-mod draw_target;
+mod display;
 mod framebuffer;
 
-pub use draw_target::DisplayTarget;
+pub use display::DisplayTarget;
 pub use framebuffer::{BufferTooSmall, Framebuffer};
 
 use embedded_graphics_core::pixelcolor::PixelColor;
