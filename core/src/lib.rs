@@ -41,6 +41,29 @@
 //!    the two-bytes-a-vertex [`Bands::with_row_index`]), and the bands put together are the
 //!    whole-frame picture, bit for bit.
 //!
+//! ## From a mesh to pixels on a panel
+//!
+//! A whole program (it is `examples/readme.rs`, and the README's example):
+//!
+//! 1. The mesh ([`Mesh`]: positions [`Point`] in Q8.24, vertex normals [`UnitVec`] in Q2.30,
+//!    `u16` triangles), the [`Material`] and the [`Compensation`] tables are `static`s: in
+//!    flash, built at compile time (`phong-sim bake` writes a mesh from an OBJ file).
+//! 2. [`Frame::new`] works out the per-frame constants from the camera and the lights, once
+//!    a frame.
+//! 3. [`Bands`] draws the frame 24 lines at a time into 23 KB of band buffers (colour and
+//!    depth) and hands each band to the closure, which sends it to the panel; or
+//!    [`Canvas`] draws into a whole-frame [`Framebuffer`], or straight into any
+//!    `embedded-graphics` `DrawTarget` through [`DisplayTarget`].
+//! 4. Every error implements `core::error::Error`, so `?` works in a `main` that returns
+//!    `Result<(), Box<dyn core::error::Error>>`; a display's own error comes back from the draw
+//!    ([`DrawError::Target`]).
+//!
+//! What each stage costs on Cortex-M0 and M4F (instructions per pixel, per span, per
+//! triangle, per vertex, per frame; stack and flash) is measured by `firmware/bench.sh` and
+//! tabled in the README.
+//!
+#![doc = concat!("```rust\n", include_str!("../examples/readme.rs"), "```\n")]
+//!
 //! ## Choices and their reasons
 //!
 //! - Generic only at the span: steps 3-5 are one non-generic front end for every model,
