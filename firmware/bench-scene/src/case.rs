@@ -665,15 +665,24 @@ struct Band<'a, F: PixelFormat> {
 }
 
 impl<F: PixelFormat> SpanTarget<F> for Band<'_, F> {
+    type Error = core::convert::Infallible;
+
     fn size(&self) -> (u16, u16) {
         self.size
     }
 
     #[inline]
-    fn fill_span<S: FnMut() -> F::Raw>(&mut self, x: u16, y: u16, len: u16, shade: S) {
+    fn fill_span<S: FnMut() -> F::Raw>(
+        &mut self,
+        x: u16,
+        y: u16,
+        len: u16,
+        shade: S,
+    ) -> Result<(), Self::Error> {
         if y >= self.y0 && y - self.y0 < self.rows {
-            self.fb.fill_span(x, y - self.y0, len, shade);
+            self.fb.fill_span(x, y - self.y0, len, shade)?;
         }
+        Ok(())
     }
 }
 

@@ -119,7 +119,7 @@ fn draw_bands<E>(
 /// The `direct` path's draw call (compiled out by `no-draw` like [`draw_bands`]).
 #[cfg(feature = "direct")]
 #[inline(always)]
-fn draw_direct<F: phong::PixelFormat, T: phong::SpanTarget<F>>(
+fn draw_direct<F: phong::PixelFormat, T: phong::SpanTarget<F, Error: core::fmt::Debug>>(
     canvas: &mut Canvas<'_, F, T>,
     frame: &Frame,
     object: &Object<'_>,
@@ -248,7 +248,8 @@ fn main() -> ! {
             use embedded_graphics_core::draw_target::DrawTarget;
             use embedded_graphics_core::pixelcolor::RgbColor;
             display.clear(Rgb565::BLACK).unwrap();
-            let target = phong::DisplayTarget::<_, phong::Rgb565Be>::new(&mut display);
+            // The pixel format follows from the display's colour (Rgb565).
+            let target = phong::DisplayTarget::new(&mut display);
             let mut canvas = Canvas::new(target, codes, None).unwrap();
             draw_direct(&mut canvas, &frame, &object);
         }
