@@ -1,23 +1,24 @@
-//! A rotating Phong-shaded cone on a Raspberry Pi Pico (RP2040, Cortex-M0+) with an ST7789
-//! 240 x 240 SPI panel, through `mipidsi` 0.10.
+//! A rotating Phong-shaded torus knot on a Raspberry Pi Pico (RP2040, Cortex-M0+) with an
+//! ST7789 240 x 240 SPI panel, through `mipidsi` 0.10. The model is in flash, baked from an
+//! OBJ file by `phong-sim bake` (`../models/torus_knot.rs`: 1 536 vertices, 3 072 triangles,
+//! 55 KB).
 //!
 //! Each frame is drawn by the core's frame loop, [`phong::Bands`], 24 lines at a time: the
-//! core clears a band buffer of 240 x 24 big-endian Rgb565 pixels (11 520 bytes), draws the
-//! cone's triangles that reach those lines into it, and hands it to the handler here, which
-//! sends it to the panel's window of those lines with one `set_pixels` call. Ten bands make
-//! a frame; no 115 200-byte framebuffer, and the panel never shows a half-cleared picture
-//! (each band is sent whole, already drawn).
+//! core clears a band buffer of 240 x 24 big-endian Rgb565 pixels (11 520 bytes) and its
+//! depth band, draws the knot's triangles that reach those lines into it, and hands it to the
+//! handler here, which sends it to the panel's window of those lines with one `set_pixels`
+//! call. Ten bands make a frame; no 115 200-byte framebuffer (nor a 115 200-byte depth
+//! buffer), and the panel never shows a half-cleared picture (each band is sent whole).
 //!
 //! - Two band buffers (23 KB): bands alternate between them, so a handler that starts a DMA
 //!   transfer can return at once and the core draws the next band into the other buffer
 //!   while the first is sent. `mipidsi`'s `set_pixels` is a blocking SPI write, so here the
 //!   transfer ends before the handler returns and the second buffer only pays once the send
 //!   is a DMA transfer; it is here to show the arrangement.
-//! - No depth buffer: the cone is convex and its back faces are culled, so no two drawn
-//!   triangles overlap. A mesh that can hide parts of itself needs
-//!   `.with_depth(&mut [u16; 240 * 24])`, 11 520 bytes more.
-//! - A vertex cache for the cone's 37 vertices (56 bytes each, 2 KB): the vertices are
-//!   transformed once a frame, in the first band, instead of once per band.
+//! - A depth band (240 x 24 `u16`, 11 520 bytes): the knot passes in front of itself.
+//! - A vertex cache for the knot's 1 536 vertices (56 bytes each, 86 KB of the RP2040's
+//!   264 KB): the vertices are transformed once a frame, in the first band, instead of once
+//!   per band. (A board without that RAM gives `Bands::with_row_index` 3.3 KB instead.)
 //!
 //! The other way, [`phong::DisplayTarget`] over the display (`--features direct`), sends one
 //! `fill_contiguous` per span and needs no band buffer at all, but each span costs an
@@ -31,9 +32,6 @@
 #![no_std]
 #![no_main]
 
-use bench_scene::mesh::CONE;
-#[cfg(not(feature = "direct"))]
-use bench_scene::mesh::CONE_VERTS;
 use bench_scene::scene::{material, AMBIENT, COMP5, COMP6, LIGHT};
 use embedded_graphics_core::pixelcolor::Rgb565;
 use embedded_hal::digital::OutputPin;
@@ -82,7 +80,19 @@ static mut BAND_A: [u8; BAND_BYTES] = [0; BAND_BYTES];
 #[cfg(not(feature = "direct"))]
 static mut BAND_B: [u8; BAND_BYTES] = [0; BAND_BYTES];
 #[cfg(not(feature = "direct"))]
-static mut CACHE: [ViewVertex; CONE_VERTS] = [ViewVertex::EMPTY; CONE_VERTS];
+static mut CACHE: [ViewVertex; MODEL_VERTS] = [ViewVertex::EMPTY; MODEL_VERTS];
+/// The depth band (the torus knot hides parts of itself).
+#[cfg(not(feature = "direct"))]
+static mut DEPTH_BAND: [u16; W as usize * ROWS as usize] = [0; W as usize * ROWS as usize];
+
+/// The model, baked from `host-sim/tests/data/models/torus-knot.obj` by `phong-sim bake`
+/// (the file's header has the command): 1 536 vertices and 3 072 triangles in flash.
+mod model {
+    include!("../../models/torus_knot.rs");
+}
+/// Vertices of the model (the vertex cache has one entry each: 56 bytes a vertex, 86 KB).
+#[cfg(not(feature = "direct"))]
+const MODEL_VERTS: usize = model::POSITIONS.len();
 
 /// The example's draw call: one frame, band by band, each band handed to `send`. With
 /// feature `no-draw` it is compiled out: its arguments are kept alive with `black_box` and
@@ -181,9 +191,11 @@ fn main() -> ! {
         .unwrap();
     backlight.set_high().unwrap();
 
+    // The knot reaches 1.62 from its centre (the bounds in the baked file's header): it fits
+    // a 3.6-unit view however it turns.
     const EYE_Z: Coord = Coord::lit("5");
-    const VIEW_HEIGHT: Coord = Coord::lit("2.6");
-    const DEPTH: [Coord; 2] = [Coord::lit("3.5"), Coord::lit("6.5")];
+    const VIEW_HEIGHT: Coord = Coord::lit("3.6");
+    const DEPTH: [Coord; 2] = [Coord::lit("3.2"), Coord::lit("6.8")];
     let material = material();
     let lights = [LIGHT];
     let settings = FrameSettings {
@@ -208,18 +220,24 @@ fn main() -> ! {
 
     #[cfg(not(feature = "direct"))]
     let mut bands = {
-        let (a, b, cache) = (&raw mut BAND_A, &raw mut BAND_B, &raw mut CACHE);
-        // SAFETY: the only references to the band buffers and the cache, taken once before
-        // the loop.
-        let (a, b, cache) = unsafe { (&mut *a, &mut *b, &mut *cache) };
+        let (a, b, cache, depth) = (
+            &raw mut BAND_A,
+            &raw mut BAND_B,
+            &raw mut CACHE,
+            &raw mut DEPTH_BAND,
+        );
+        // SAFETY: the only references to the band buffers, the cache and the depth band,
+        // taken once before the loop.
+        let (a, b, cache, depth) = unsafe { (&mut *a, &mut *b, &mut *cache, &mut *depth) };
         Bands::<Rgb565Be>::new(codes, ROWS, a)
             .with_second_buffer(b)
+            .with_depth(depth)
             .with_vertex_cache(cache)
     };
 
     loop {
         let object = Object {
-            mesh: CONE.mesh(),
+            mesh: model::MESH,
             transform: Transform {
                 scale: [Coord::ONE; 3],
                 rotate: [Angle::from_degrees(-25), Angle(turn), Angle::ZERO],
