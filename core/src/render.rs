@@ -286,12 +286,13 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
         match shading {
             Shading::Faceted | Shading::Warnock => {
                 let warnock = shading == Shading::Warnock;
-                self.run(
-                    ctx,
-                    ConstantShader::<F>::new(frame, lighting, codes, warnock),
-                )
+                self.run(ctx, move || {
+                    ConstantShader::<F>::new(frame, lighting, codes, warnock)
+                })
             }
-            Shading::Gouraud => self.run(ctx, GouraudShader::<F>::new(frame, lighting, codes)),
+            Shading::Gouraud => {
+                self.run(ctx, move || GouraudShader::<F>::new(frame, lighting, codes))
+            }
             Shading::Phong => {
                 let s = spec(&lighting);
                 if !Ti::EXACT && persp {
@@ -300,28 +301,46 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
                 if Ti::EXACT || persp {
                     match (persp, s) {
                         (false, 0) => {
-                            self.run(ctx, PhongExact::<F, false, 0>::new(lighting, codes))
+                            self.run(ctx, move || PhongExact::<F, false, 0>::new(lighting, codes))
                         }
                         (false, 1) => {
-                            self.run(ctx, PhongExact::<F, false, 1>::new(lighting, codes))
+                            self.run(ctx, move || PhongExact::<F, false, 1>::new(lighting, codes))
                         }
                         (false, _) => {
-                            self.run(ctx, PhongExact::<F, false, 2>::new(lighting, codes))
+                            self.run(ctx, move || PhongExact::<F, false, 2>::new(lighting, codes))
                         }
-                        (true, 0) => self.run(ctx, PhongExact::<F, true, 0>::new(lighting, codes)),
-                        (true, 1) => self.run(ctx, PhongExact::<F, true, 1>::new(lighting, codes)),
-                        (true, _) => self.run(ctx, PhongExact::<F, true, 2>::new(lighting, codes)),
+                        (true, 0) => {
+                            self.run(ctx, move || PhongExact::<F, true, 0>::new(lighting, codes))
+                        }
+                        (true, 1) => {
+                            self.run(ctx, move || PhongExact::<F, true, 1>::new(lighting, codes))
+                        }
+                        (true, _) => {
+                            self.run(ctx, move || PhongExact::<F, true, 2>::new(lighting, codes))
+                        }
                     }
                 } else {
                     let pow = &object.material.pow;
                     let l = &lighting;
                     match (s, lighting.n == 1) {
-                        (0, true) => self.run(ctx, PhongFast::<F, 0, true>::new(l, pow, codes)),
-                        (1, true) => self.run(ctx, PhongFast::<F, 1, true>::new(l, pow, codes)),
-                        (_, true) => self.run(ctx, PhongFast::<F, 2, true>::new(l, pow, codes)),
-                        (0, false) => self.run(ctx, PhongFast::<F, 0, false>::new(l, pow, codes)),
-                        (1, false) => self.run(ctx, PhongFast::<F, 1, false>::new(l, pow, codes)),
-                        (_, false) => self.run(ctx, PhongFast::<F, 2, false>::new(l, pow, codes)),
+                        (0, true) => {
+                            self.run(ctx, move || PhongFast::<F, 0, true>::new(l, pow, codes))
+                        }
+                        (1, true) => {
+                            self.run(ctx, move || PhongFast::<F, 1, true>::new(l, pow, codes))
+                        }
+                        (_, true) => {
+                            self.run(ctx, move || PhongFast::<F, 2, true>::new(l, pow, codes))
+                        }
+                        (0, false) => {
+                            self.run(ctx, move || PhongFast::<F, 0, false>::new(l, pow, codes))
+                        }
+                        (1, false) => {
+                            self.run(ctx, move || PhongFast::<F, 1, false>::new(l, pow, codes))
+                        }
+                        (_, false) => {
+                            self.run(ctx, move || PhongFast::<F, 2, false>::new(l, pow, codes))
+                        }
                     }
                 }
             }
@@ -334,7 +353,10 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
 
     /// The monomorphised part of a draw: wraps `shader` with the target, the depth buffer
     /// and the trace into a [`BackEnd`], and hands it to the one non-generic front end.
-    fn run<Sh: Shader<F>, Tr: Trace>(&mut self, ctx: Ctx<'_, '_, Tr>, shader: Sh) {
+    ///
+    /// The shader comes as its constructor, so that it is built in place in the back end
+    /// instead of on the caller's stack and then copied (a `PhongExact` is about 1 KB).
+    fn run<Sh: Shader<F>, Tr: Trace>(&mut self, ctx: Ctx<'_, '_, Tr>, shader: impl FnOnce() -> Sh) {
         let Ctx {
             frame,
             object,
@@ -344,7 +366,7 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
             trace,
         } = ctx;
         let mut back = Fill {
-            shader,
+            shader: shader(),
             target: &mut self.target,
             first_row: rows.first as i32,
             depth: self.depth.as_mut(),
