@@ -13,7 +13,31 @@ use heapless::Vec;
 /// The most lights a frame takes (each costs its own dot product per pixel).
 pub const MAX_LIGHTS: usize = 4;
 
-/// What a frame is drawn with.
+/// What a frame is drawn with: the input of [`Frame::new`].
+///
+/// A plain struct (72 bytes on a 32-bit target, 80 on a 64-bit host; the lights are
+/// borrowed), needed only while [`Frame::new`] runs.
+///
+/// ```
+/// use phong::prelude::*;
+/// let lights = [Light::new([Coord::from_num(-1), Coord::ONE, Coord::from_num(2)])];
+/// let settings = FrameSettings {
+///     width: 240,
+///     height: 240,
+///     camera: Camera {
+///         eye: [Coord::ZERO, Coord::ZERO, Coord::from_num(10)],
+///         target: [Coord::ZERO; 3],
+///         up: [Coord::ZERO, Coord::ONE, Coord::ZERO],
+///         projection: Projection::Orthographic { view_height: Coord::from_num(3) },
+///     },
+///     lights: &lights,
+///     ambient: Ratio::lit("0.1"),
+///     depth_range: [Coord::from_num(8), Coord::from_num(12)],
+/// };
+/// let frame = Frame::new(&settings)?;
+/// assert_eq!(frame.size(), (240, 240));
+/// # Ok::<(), SetupError>(())
+/// ```
 #[derive(Clone, Copy, Debug)]
 pub struct FrameSettings<'a> {
     /// Image width in pixels, 1..=4096.
@@ -34,7 +58,30 @@ pub struct FrameSettings<'a> {
     pub depth_range: [Coord; 2],
 }
 
-/// Why a frame could not be set up.
+/// Why a frame could not be set up ([`Frame::new`]); implements `core::error::Error`, so `?`
+/// takes it into `Box<dyn core::error::Error>`.
+///
+/// ```
+/// use phong::prelude::*;
+/// # let lights = [Light::default(); 5];
+/// # let mut settings = FrameSettings {
+/// #     width: 240,
+/// #     height: 240,
+/// #     camera: Camera {
+/// #         eye: [Coord::ZERO, Coord::ZERO, Coord::from_num(10)],
+/// #         target: [Coord::ZERO; 3],
+/// #         up: [Coord::ZERO, Coord::ONE, Coord::ZERO],
+/// #         projection: Projection::Orthographic { view_height: Coord::from_num(3) },
+/// #     },
+/// #     lights: &lights,
+/// #     ambient: Ratio::lit("0.1"),
+/// #     depth_range: [Coord::from_num(8), Coord::from_num(12)],
+/// # };
+/// // `settings` with five lights, one more than `MAX_LIGHTS`:
+/// assert_eq!(Frame::new(&settings).unwrap_err(), SetupError::TooManyLights);
+/// settings.width = 0;
+/// assert_eq!(Frame::new(&settings).unwrap_err(), SetupError::BadSize);
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum SetupError {
     /// Width or height outside 1..=4096.
@@ -75,7 +122,21 @@ pub(crate) enum Proj {
     Persp { f: i64, near: i64 },
 }
 
-/// The per-frame constants.
+/// The per-frame constants (thesis chapter V): the view basis, the lights in view space, the
+/// projection and the depth scale, worked out once by [`Frame::new`] and read by every draw of
+/// the frame.
+///
+/// 184 bytes on a 32-bit target (192 on a 64-bit host), whatever the number of lights (room
+/// for [`MAX_LIGHTS`]). [`Frame::new`] costs 10172 instructions on Cortex-M0 and 3105 on
+/// Cortex-M4F (`firmware/bench.sh`, `frame ... per call`, one light): normalising the camera
+/// basis and each light, and one 128-bit division for the projection, once a frame. See
+/// [`FrameSettings`] for an example.
+///
+/// ```
+/// # use phong::Frame;
+/// let bytes = if cfg!(target_pointer_width = "64") { 192 } else { 184 };
+/// assert_eq!(core::mem::size_of::<Frame>(), bytes);
+/// ```
 #[derive(Clone, Debug)]
 pub struct Frame {
     pub(crate) width: i32,

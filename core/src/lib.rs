@@ -58,9 +58,35 @@
 //!    `Result<(), Box<dyn core::error::Error>>`; a display's own error comes back from the draw
 //!    ([`DrawError::Target`]).
 //!
-//! What each stage costs on Cortex-M0 and M4F (instructions per pixel, per span, per
-//! triangle, per vertex, per frame; stack and flash) is measured by `firmware/bench.sh` and
-//! tabled in the README.
+//! ## What it costs
+//!
+//! Measured by `firmware/bench.sh`: instructions (not cycles) counted by QEMU
+//! (`-icount shift=0`), release, fat LTO, opt-level "s"; M0 is Cortex-M0
+//! (`thumbv6m-none-eabi`), M4F Cortex-M4F (`thumbv7em-none-eabihf`); one light, Rgb565 into a
+//! [`Framebuffer`], fast tier unless named. Each type's docs give its own figures; [`Shading`]
+//! has the span loops of every model, tier and format.
+//!
+//! | what | M0 | M4F |
+//! |---|---|---|
+//! | span loop, Phong fast, per pixel | 364.79 | 243.81 |
+//! | span loop, Phong exact, per pixel | 1319.87 | 534.83 |
+//! | span loop, Gouraud, per pixel | 91.77 | 56.53 |
+//! | span loop, faceted, per pixel | 5.98 | 3.01 |
+//! | per span, Phong / Gouraud | 2268 / 1513 | 1000 / 682 |
+//! | per drawn triangle beyond transform and cull, Phong / Gouraud | 25662 / 26694 | 11232 / 11657 |
+//! | per triangle culled off screen, without / with a vertex cache | 9299 / 2017 | 4235 / 1810 |
+//! | per vertex into the vertex cache | 4064 | 1320 |
+//! | [`Frame::new`] | 10172 | 3105 |
+//! | [`Material::new`] at run time (nothing as a `static`) | 227930 | 93610 |
+//! | 240 x 240 sphere (33659 px, 112 triangles drawn), depth on, a frame | 26302160 | 14185560 |
+//! | the same frame in [`Bands`] of 24 lines, with a vertex cache | 31370600 | 17082160 |
+//! | core draw code, flash (RP2040 example less the same without its draw) | 71548 bytes | 63388 bytes |
+//! | core ROM tables in the benchmark image (`rsqrt`, `pow`, `sine`) | 3340 bytes | 3340 bytes |
+//! | stack peak of the benchmark image (harness and draw) | 11152 bytes | 10512 bytes |
+//!
+//! RAM is the caller's: the target's pixels, 2 bytes a pixel of [`DepthBuffer`], 56 bytes a
+//! vertex of [`ViewVertex`] cache, 2052 bytes per [`Compensation`] table built at run time
+//! (in flash as a `static`).
 //!
 #![doc = concat!("```rust\n", include_str!("../examples/readme.rs"), "```\n")]
 //!
@@ -130,6 +156,21 @@ pub use vertex::ViewVertex;
 /// `use embedded_graphics::prelude::*;`: no name here is also in embedded-graphics' prelude.
 /// Left out for that reason, and named by path instead: [`crate::Point`] (an object-space
 /// point), [`crate::Angle`] (a binary angle) and [`crate::Transform`] (an object's placement).
+///
+/// Re-exports only: it costs nothing in flash or RAM.
+///
+/// ```
+/// use embedded_graphics::prelude::*;
+/// use phong::prelude::*;
+///
+/// let material = Material::polished_metal(); // phong's
+/// let centre = Point::new(120, 120); // embedded-graphics' `Point`
+/// let turn = phong::Transform {
+///     rotate: [phong::Angle::ZERO, phong::Angle::from_degrees(30), phong::Angle::ZERO],
+///     ..phong::Transform::IDENTITY
+/// };
+/// # let _ = (material, centre, turn);
+/// ```
 pub mod prelude {
     pub use crate::{
         vertex_normals, Band, Bands, BandsError, Camera, Canvas, Compensation, Compensations,

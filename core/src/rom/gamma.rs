@@ -53,6 +53,20 @@ const BUCKET_BITS: u32 = 15;
 const BUCKETS: usize = 1 << (24 - BUCKET_BITS);
 
 /// A compensation table for one display gamma and one code range (see the module docs).
+///
+/// 2052 bytes (the same on every target), in flash when it is a `static` (as below: built by
+/// the compiler, nothing at run time); built at run time it is 2052 bytes of RAM and one log2
+/// and one exp2 per code. `firmware/bench.sh`'s Cortex-M images hold two (5 and 6 bits for
+/// Rgb565, 4104 bytes of `.rodata`). A lookup ([`Compensation::code`]) is part of every span
+/// loop's per-pixel figure ([`crate::Shading`]).
+///
+/// ```
+/// use phong::{Compensation, Gamma};
+/// static C8: Compensation = Compensation::new(Gamma::lit("2.2"), 255);
+/// assert_eq!(C8.code(0), 0);
+/// assert_eq!(C8.code(1 << 24), 255); // 1.0 in Ratio bits
+/// assert_eq!(core::mem::size_of::<Compensation>(), 2052);
+/// ```
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Compensation {
     /// `thresh[k]` = the smallest `c` with `code(c) >= k`, for k in 1..=max_code;

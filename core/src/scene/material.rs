@@ -5,6 +5,17 @@ use crate::rom::pow::PowTable;
 
 /// The reflection curve `W(i)`, the ratio of specular to incident light as a function of the
 /// incident angle `i` (thesis section IV.3 and appendix II).
+///
+/// Chosen per material; the Phong span loops are specialised for it (and for a matte
+/// material), so neither curve costs a branch per pixel. The per-pixel figures of
+/// `firmware/bench.sh` ([`crate::Shading`]) are for `Constant`; `Fresnel` is not measured.
+///
+/// ```
+/// use phong::{Material, Ratio, Reflectance};
+/// static GLAZE: Material =
+///     Material::new([Ratio::lit("0.6"); 3], Ratio::lit("0.04"), 32, Reflectance::Fresnel);
+/// # let _ = &GLAZE;
+/// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum Reflectance {
     /// `W(i) = W`.
@@ -19,6 +30,16 @@ pub enum Reflectance {
 ///
 /// Build it with [`Material::new`] (or a preset), which also builds the fast tier's power
 /// table once, as the thesis computes its per-frame constants once.
+///
+/// 292 bytes on every target, power table included: in flash as a `static` (built by the
+/// compiler), or 227930 instructions on Cortex-M0 and 93610 on Cortex-M4F to build at run
+/// time (`firmware/bench.sh`, `material ... per call`).
+///
+/// ```
+/// use phong::Material;
+/// static METAL: Material = Material::polished_metal();
+/// assert_eq!((METAL.exponent, core::mem::size_of::<Material>()), (6, 292));
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct Material {
     /// `Cp` per channel, 0..=1.
@@ -45,8 +66,8 @@ impl Material {
     /// a message instead.
     ///
     /// A `const fn`: a material, power table and all, can be a `static` in flash and costs
-    /// nothing at run time (built at run time it costs about 228 000 instructions on
-    /// Cortex-M0, 94 000 on Cortex-M4F: the table's 385 powers).
+    /// nothing at run time (built at run time it costs 227930 instructions on Cortex-M0,
+    /// 93610 on Cortex-M4F, `firmware/bench.sh`: the table's 385 powers).
     ///
     /// ```
     /// use phong::{Material, Ratio, Reflectance};

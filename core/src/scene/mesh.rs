@@ -9,6 +9,26 @@ use crate::fixed_point::{Point, UnitVec};
 /// the caller's to fan. `normals` holds one vertex normal per position (any length: the core
 /// renormalises after the transform); it may be empty for the faceted and Warnock models,
 /// which use each triangle's own normal.
+///
+/// The struct is three slices (24 bytes on a 32-bit target, 48 on a 64-bit host); the data it
+/// borrows is 12 bytes a position ([`Point`]), 12 a normal ([`UnitVec`]) and 6 a triangle, in
+/// flash when they are `static`s (`phong-sim bake` writes them from an OBJ file). A draw
+/// transforms each position once with a vertex cache (4064 instructions a vertex on
+/// Cortex-M0, 1320 on Cortex-M4F, `firmware/bench.sh`, `what=vertex`), or each triangle's
+/// corners without one.
+///
+/// ```
+/// use phong::prelude::*;
+/// const ONE: ObjCoord = ObjCoord::ONE;
+/// const Z: ObjCoord = ObjCoord::ZERO;
+/// static POSITIONS: [phong::Point; 3] = [[Z, ONE, Z], [ObjCoord::NEG_ONE, Z, Z], [ONE, Z, Z]];
+/// static NORMALS: [UnitVec; 3] = [[Unit::ZERO, Unit::ZERO, Unit::ONE]; 3];
+/// static TRIANGLES: [[u16; 3]; 1] = [[0, 1, 2]]; // counter-clockwise from the front (+z)
+/// static MESH: Mesh<'static> =
+///     Mesh { positions: &POSITIONS, normals: &NORMALS, triangles: &TRIANGLES };
+/// assert_eq!(core::mem::size_of_val(&POSITIONS) + core::mem::size_of_val(&TRIANGLES), 42);
+/// # let _ = &MESH;
+/// ```
 #[derive(Clone, Copy, Debug)]
 pub struct Mesh<'a> {
     /// Vertex positions.
@@ -24,7 +44,28 @@ pub struct Mesh<'a> {
     pub triangles: &'a [[u16; 3]],
 }
 
-/// A mesh placed in the world with a material.
+/// A mesh placed in the world with a material: what [`crate::Canvas::draw`] draws (one
+/// object a call) and [`crate::Bands::draw`] takes a slice of.
+///
+/// 68 bytes on a 32-bit target (96 on a 64-bit host): the [`Mesh`]'s slices, a
+/// [`Transform`] and a reference to the [`Material`]; nothing is copied.
+///
+/// ```
+/// use phong::prelude::*;
+/// # static MESH: Mesh<'static> = Mesh { positions: &[], normals: &[], triangles: &[] };
+/// static METAL: Material = Material::polished_metal();
+/// let object = Object {
+///     mesh: MESH,
+///     transform: phong::Transform {
+///         rotate: [phong::Angle::from_degrees(-20), phong::Angle::from_degrees(30), phong::Angle::ZERO],
+///         ..phong::Transform::IDENTITY
+///     },
+///     material: &METAL,
+///     two_sided: false,
+/// };
+/// let bytes = if cfg!(target_pointer_width = "64") { 96 } else { 68 };
+/// assert_eq!(core::mem::size_of_val(&object), bytes);
+/// ```
 #[derive(Clone, Copy, Debug)]
 pub struct Object<'a> {
     /// The mesh.

@@ -5,6 +5,22 @@ use crate::math::{mat_mul, Mat3};
 use crate::rom::sine::{cos, sin};
 
 /// Object to world: `p_world = Rz * Ry * Rx * (scale * p) + translate`.
+///
+/// 36 bytes. Turned into matrices once per draw (six sine-table lookups and a few 3 x 3
+/// matrix products), then applied to every vertex: that work is in the per-vertex figure of
+/// [`crate::Mesh`].
+///
+/// ```
+/// use phong::{Angle, Coord, Transform};
+/// let placed = Transform {
+///     scale: [Coord::lit("0.5"); 3],
+///     rotate: [Angle::ZERO, Angle::from_degrees(45), Angle::ZERO],
+///     translate: [Coord::ONE, Coord::ZERO, Coord::ZERO],
+/// };
+/// let turned = Transform { rotate: [Angle::QUARTER, Angle::ZERO, Angle::ZERO], ..Transform::IDENTITY };
+/// assert_eq!(core::mem::size_of_val(&placed), 36);
+/// # let _ = turned;
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Transform {
     /// Per-axis scale (non-zero; negative mirrors).

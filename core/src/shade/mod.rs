@@ -28,6 +28,37 @@ use crate::rom::gamma::Compensation;
 use crate::vertex::ViewPos;
 
 /// The four shading models of the contract.
+///
+/// Chosen per draw ([`crate::Canvas::draw`], [`crate::Bands::draw`]); each model, tier and
+/// format has its own span loop, so the choice costs nothing per pixel. What a pixel costs in
+/// each loop, instructions a pixel (`firmware/bench.sh`, the `scope=span` lines: one light,
+/// into a [`crate::Framebuffer`], depth off; fast tier; Phong exact in its own row):
+///
+/// | model | M0 rgb565 | M0 rgb888 | M0 gray8 | M4F rgb565 | M4F rgb888 | M4F gray8 |
+/// |---|---|---|---|---|---|---|
+/// | `Faceted` | 5.98 | 8.97 | 0.03 | 3.01 | 6.00 | 0.00 |
+/// | `Warnock` | 5.98 | 9.00 | 0.06 | 2.99 | 5.98 | 0.00 |
+/// | `Gouraud` | 91.77 | 104.43 | 35.07 | 56.53 | 66.44 | 18.33 |
+/// | `Phong` (fast) | 364.79 | 384.85 | 280.21 | 243.81 | 255.59 | 195.51 |
+/// | `Phong` (exact) | 1319.87 | 1330.58 | 1110.29 | 534.83 | 544.22 | 423.98 |
+///
+/// The faceted and Warnock loops only store one colour (gray8 is a byte fill); the exact
+/// tier's faceted, Warnock and Gouraud loops measure within 0.06 instructions a pixel of the
+/// fast tier's. Per span and
+/// per drawn triangle (beyond transform and cull), Rgb565, fast:
+///
+/// | model | M0 per span | M0 per triangle | M4F per span | M4F per triangle |
+/// |---|---|---|---|---|
+/// | `Faceted` | 193 | 18901 | 148 | 8650 |
+/// | `Warnock` | 193 | 21969 | 150 | 10754 |
+/// | `Gouraud` | 1513 | 26694 | 682 | 11657 |
+/// | `Phong` | 2268 | 25662 | 1000 | 11232 |
+///
+/// ```
+/// use phong::Shading;
+/// assert_eq!(Shading::default(), Shading::Phong);
+/// assert_eq!(core::mem::size_of::<Shading>(), 1);
+/// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum Shading {
     /// One shade per triangle: its own normal, shaded at its centroid.
@@ -48,6 +79,23 @@ pub enum Shading {
 }
 
 /// The compensation tables for each channel of a pixel format (gray uses `r`).
+///
+/// Three references to [`Compensation`]s (12 bytes on a 32-bit target, 24 on a 64-bit host);
+/// the tables themselves are 2052 bytes each, in flash as `static`s. Rgb565 needs two (5 and
+/// 6 bits: 4104 bytes), Rgb888 and Gray8 one. Each channel of a pixel costs one lookup
+/// ([`Compensation::code`]), inside the span loop figures of [`Shading`].
+///
+/// ```
+/// use phong::prelude::*;
+/// static C5: Compensation = Compensation::new(Gamma::lit("2.2"), 31);
+/// static C6: Compensation = Compensation::new(Gamma::lit("2.2"), 63);
+/// static C8: Compensation = Compensation::new(Gamma::lit("2.2"), 255);
+/// let rgb565 = Compensations::rgb565(&C5, &C6);
+/// assert!(rgb565.fits::<Rgb565Be>() && !rgb565.fits::<Rgb888>());
+/// assert!(Compensations::uniform(&C8).fits::<Gray8>());
+/// let pointers = if cfg!(target_pointer_width = "64") { 24 } else { 12 };
+/// assert_eq!(core::mem::size_of::<Compensations<'_>>(), pointers);
+/// ```
 #[derive(Clone, Copy, Debug)]
 pub struct Compensations<'a> {
     /// Red (or gray).
