@@ -22,18 +22,24 @@ mod sealed {
     pub trait Sealed {}
 }
 
-/// An accuracy tier, chosen at compile time: [`Exact`] or [`Fast`].
+/// An accuracy tier, chosen at compile time: [`Exact`] or [`Fast`]
+/// (`canvas.draw::<Fast>(..)`). It changes only the Phong span loop: on Cortex-M0, Rgb565,
+/// 1319.87 instructions a pixel exact, 364.79 fast (`firmware/bench.sh`; every format in
+/// [`Shading`]'s docs).
 pub trait Tier: sealed::Sealed {
     /// True for the exact tier.
     const EXACT: bool;
 }
 
 /// Within 1 LSB of f64 at 8 bits for every exponent up to 256; 64-bit products.
+/// Phong, Rgb565: 1319.87 instructions a pixel on Cortex-M0, 534.83 on Cortex-M4F
+/// (`firmware/bench.sh`, span loop).
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Exact;
 /// Every per-pixel product fits 32 bits (orthographic Phong); within 1 LSB up to exponent 16.
 /// A perspective Phong draw in this tier runs the exact tier's loop (counted in
-/// [`Stats::fast_as_exact`]).
+/// [`Stats::fast_as_exact`]). Phong, Rgb565: 364.79 instructions a pixel on Cortex-M0, 243.81
+/// on Cortex-M4F (`firmware/bench.sh`, span loop).
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Fast;
 impl sealed::Sealed for Exact {}
@@ -92,6 +98,49 @@ impl DrawError {
 }
 
 /// A target, its optional depth buffer and compensation tables, and the draw statistics.
+///
+/// Holds no pixels of its own (with a [`Framebuffer`](crate::Framebuffer): 96 bytes on a
+/// 32-bit target, 144 on a 64-bit host): the RAM is the target's, plus 2 bytes a pixel of
+/// depth buffer and 56 bytes a vertex of cache if given. A 240 x 240 Phong fast frame of a
+/// sphere (33659 pixels, 112 triangles drawn, depth on) takes 26302160 instructions on
+/// Cortex-M0, 14185560 on Cortex-M4F (`firmware/bench.sh`, `sphere240`); the loops' own
+/// figures are in [`Shading`]'s docs.
+///
+/// ```
+/// use phong::prelude::*;
+/// # fn main() -> Result<(), Box<dyn core::error::Error>> {
+/// # static C5: Compensation = Compensation::new(Gamma::lit("2.2"), 31);
+/// # static C6: Compensation = Compensation::new(Gamma::lit("2.2"), 63);
+/// # static METAL: Material = Material::polished_metal();
+/// # let (one, z) = (ObjCoord::ONE, ObjCoord::ZERO);
+/// # let positions = [[z, one, z], [-one, -one, z], [one, -one, z]];
+/// # let normals = [[Unit::ZERO, Unit::ZERO, Unit::ONE]; 3];
+/// # let mesh = Mesh { positions: &positions, normals: &normals, triangles: &[[0, 1, 2]] };
+/// # let object = Object { mesh, transform: phong::Transform::IDENTITY, material: &METAL, two_sided: false };
+/// # let lights = [Light::default()];
+/// # let frame = Frame::new(&FrameSettings {
+/// #     width: 32,
+/// #     height: 32,
+/// #     camera: Camera {
+/// #         eye: [Coord::ZERO, Coord::ZERO, Coord::from_num(10)],
+/// #         target: [Coord::ZERO; 3],
+/// #         up: [Coord::ZERO, Coord::ONE, Coord::ZERO],
+/// #         projection: Projection::Orthographic { view_height: Coord::from_num(3) },
+/// #     },
+/// #     lights: &lights,
+/// #     ambient: Ratio::lit("0.1"),
+/// #     depth_range: [Coord::from_num(8), Coord::from_num(12)],
+/// # })?;
+/// let mut pixels = [0u8; Framebuffer::<Rgb565Be>::bytes(32, 32)];
+/// let mut depth = [0u16; 32 * 32];
+/// let target = Framebuffer::<Rgb565Be>::new(&mut pixels, 32, 32)?;
+/// let depth = DepthBuffer::new(&mut depth, 32, 32)?;
+/// let mut canvas = Canvas::new(target, Compensations::rgb565(&C5, &C6), Some(depth))?;
+/// canvas.draw::<Fast>(&frame, &object, Shading::Phong)?;
+/// assert!(canvas.stats.pixels > 0);
+/// # Ok(())
+/// # }
+/// ```
 pub struct Canvas<'a, F: PixelFormat, T: SpanTarget<F>> {
     /// Where pixels go.
     pub target: T,

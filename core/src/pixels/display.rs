@@ -10,6 +10,49 @@ use embedded_graphics_core::primitives::Rectangle;
 /// them (no span buffer). The pixel format follows from the display's colour
 /// ([`ColorFormat`]: `Rgb565`, `Rgb888`, `Gray8`), and the display's error comes back from
 /// the draw as [`crate::DrawError::Target`].
+///
+/// No RAM beyond the display's own (the adapter is a reference and a size): the RP2040
+/// example built with `--features direct`, drawing through it, has 4 bytes of `.bss` and
+/// 86876 of `.text`, against 25116 and 80320 with [`crate::Bands`] and its band buffers
+/// (`firmware/bench.sh`, size lines). Per pixel, the shading loop ([`crate::Shading`]) plus
+/// whatever the driver's `fill_contiguous` costs (not measured here).
+///
+/// ```
+/// use embedded_graphics::{mock_display::MockDisplay, pixelcolor::Rgb565};
+/// use phong::prelude::*;
+/// # fn main() -> Result<(), Box<dyn core::error::Error>> {
+/// # static C5: Compensation = Compensation::new(Gamma::lit("2.2"), 31);
+/// # static C6: Compensation = Compensation::new(Gamma::lit("2.2"), 63);
+/// # static METAL: Material = Material::polished_metal();
+/// # let (one, z) = (ObjCoord::ONE, ObjCoord::ZERO);
+/// # let positions = [[z, one, z], [-one, -one, z], [one, -one, z]];
+/// # let normals = [[Unit::ZERO, Unit::ZERO, Unit::ONE]; 3];
+/// # let mesh = Mesh { positions: &positions, normals: &normals, triangles: &[[0, 1, 2]] };
+/// # let object = Object { mesh, transform: phong::Transform::IDENTITY, material: &METAL, two_sided: false };
+/// # let lights = [Light::default()];
+/// # let frame = Frame::new(&FrameSettings {
+/// #     width: 32,
+/// #     height: 32,
+/// #     camera: Camera {
+/// #         eye: [Coord::ZERO, Coord::ZERO, Coord::from_num(10)],
+/// #         target: [Coord::ZERO; 3],
+/// #         up: [Coord::ZERO, Coord::ONE, Coord::ZERO],
+/// #         projection: Projection::Orthographic { view_height: Coord::from_num(3) },
+/// #     },
+/// #     lights: &lights,
+/// #     ambient: Ratio::lit("0.1"),
+/// #     depth_range: [Coord::from_num(8), Coord::from_num(12)],
+/// # })?;
+/// // MockDisplay is 64 x 64 (the frame is 32 x 32) and panics on a pixel drawn twice.
+/// let mut display = MockDisplay::<Rgb565>::new();
+/// let target = DisplayTarget::new(&mut display); // Rgb565: the format is Rgb565Le
+/// let mut canvas = Canvas::new(target, Compensations::rgb565(&C5, &C6), None)?;
+/// canvas.draw::<Fast>(&frame, &object, Shading::Phong)?;
+/// let pixels = canvas.stats.pixels;
+/// assert_eq!(display.affected_area().size.width > 0, pixels > 0);
+/// # Ok(())
+/// # }
+/// ```
 pub struct DisplayTarget<'a, D: DrawTarget> {
     display: &'a mut D,
     size: (u16, u16),

@@ -8,6 +8,23 @@ use core::marker::PhantomData;
 /// Spans are written straight into the row slice (no per-pixel bounds or clipping work, as
 /// `embedded_graphics::framebuffer::Framebuffer`'s `draw_iter` path does), and the bytes can
 /// go to a display as they are (use [`super::Rgb565Be`] for SPI panels).
+///
+/// RAM: [`Framebuffer::bytes`], `width * height * F::BYTES` (240 x 240 Rgb565: 115200
+/// bytes, as in `firmware/bench.sh`'s `frame240` image), caller-owned; the struct itself is
+/// a slice and a size (12 bytes on a 32-bit target, 24 on a 64-bit host). A pixel store is
+/// part of the span loop figures ([`crate::Shading`]: the faceted loop, 5.98 instructions a
+/// pixel on Cortex-M0 in Rgb565, is little more than the store).
+///
+/// ```
+/// use phong::prelude::*;
+/// let mut bytes = [0u8; Framebuffer::<Rgb565Be>::bytes(240, 24)]; // one 24-line band
+/// assert_eq!(bytes.len(), 11520);
+/// let mut fb = Framebuffer::<Rgb565Be>::new(&mut bytes, 240, 24)?;
+/// fb.clear(0xf800); // red, stored big-endian
+/// assert_eq!(fb.pixel(0, 0), Some(0xf800));
+/// assert_eq!(&fb.as_bytes()[..2], &[0xf8, 0x00]);
+/// # Ok::<(), phong::BufferTooSmall>(())
+/// ```
 pub struct Framebuffer<'a, F: PixelFormat> {
     buf: &'a mut [u8],
     width: u16,
@@ -16,6 +33,13 @@ pub struct Framebuffer<'a, F: PixelFormat> {
 }
 
 /// The buffer is too small for the size asked for.
+///
+/// ```
+/// use phong::{BufferTooSmall, Framebuffer, Rgb888};
+/// let mut bytes = [0u8; 10];
+/// let err = Framebuffer::<Rgb888>::new(&mut bytes, 4, 4).err();
+/// assert_eq!(err, Some(BufferTooSmall { needed: 48 }));
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct BufferTooSmall {
     /// Elements needed: bytes for a [`Framebuffer`] or a band buffer, `u16` values for a

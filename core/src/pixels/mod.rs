@@ -15,6 +15,22 @@ use embedded_graphics_core::pixelcolor::{
 
 /// A pixel format: how many channels are shaded, their display-code depths, and how codes
 /// are packed and stored.
+///
+/// A type parameter of the draw: each format has its own span loops, so it costs no branch
+/// per pixel. What a format costs, Phong fast, instructions a pixel (`firmware/bench.sh`,
+/// span loop): Cortex-M0 Rgb565 364.79, Rgb888 384.85, Gray8 280.21; Cortex-M4F 243.81,
+/// 255.59, 195.51 (every model in [`crate::Shading`]'s docs). Gray8 shades one channel
+/// instead of three.
+///
+/// ```
+/// use phong::{Gray8, PixelFormat, Rgb565Be, Rgb565Le, Rgb888};
+/// assert_eq!([Rgb565Be::BYTES, Rgb565Le::BYTES, Rgb888::BYTES, Gray8::BYTES], [2, 2, 3, 1]);
+/// let red = Rgb565Be::pack([31, 0, 0]);
+/// let mut out = [0u8; 2];
+/// Rgb565Be::store(red, &mut out);
+/// assert_eq!(out, [0xf8, 0x00]);
+/// assert_eq!(Rgb565Le::unpack(red), [31, 0, 0]);
+/// ```
 pub trait PixelFormat {
     /// A packed pixel.
     type Raw: Copy + Default + PartialEq + core::fmt::Debug;
@@ -41,15 +57,25 @@ pub trait PixelFormat {
 }
 
 /// 16-bit 5/6/5, stored big-endian: what SPI panels such as the ST7789 expect on the wire.
+///
+/// 2 bytes a pixel; compensation tables of 5 and 6 bits ([`crate::Compensations::rgb565`],
+/// 4104 bytes). Phong fast: 364.79 instructions a pixel on Cortex-M0, 243.81 on Cortex-M4F
+/// (`firmware/bench.sh`, span loop; the benchmark's Rgb565 figures are for this order).
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Rgb565Be;
-/// 16-bit 5/6/5, stored little-endian (native on Cortex-M).
+/// 16-bit 5/6/5, stored little-endian (native on Cortex-M), and the format a `DrawTarget`
+/// of `Rgb565` shades in ([`ColorFormat`]). 2 bytes a pixel, the same tables as
+/// [`Rgb565Be`]; its span loops are not measured separately.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Rgb565Le;
-/// 24-bit 8/8/8.
+/// 24-bit 8/8/8. 3 bytes a pixel, one 8-bit compensation table (2052 bytes). Phong fast:
+/// 384.85 instructions a pixel on Cortex-M0, 255.59 on Cortex-M4F (`firmware/bench.sh`, span
+/// loop).
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Rgb888;
 /// 8-bit luminance (`0.2126 R + 0.7152 G + 0.0722 B` of the unclamped shade).
+/// 1 byte a pixel, one 8-bit compensation table (2052 bytes). Phong fast: 280.21 instructions
+/// a pixel on Cortex-M0, 195.51 on Cortex-M4F (`firmware/bench.sh`, span loop).
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Gray8;
 
@@ -155,6 +181,32 @@ impl PixelFormat for Gray8 {
 }
 
 /// Something spans can be written to, like a `DrawTarget` with its `Error`.
+///
+/// Called once per span, never per pixel: `shade` yields the span's pixels left to right
+/// (that call is the span loop of [`crate::Shading`]). [`Framebuffer`] and [`DisplayTarget`]
+/// implement it; a driver with its own memory can too:
+///
+/// ```
+/// use phong::{Gray8, SpanTarget};
+/// /// Counts the pixels it is given (a stand-in for a panel's line writes).
+/// struct Count(u32);
+/// impl SpanTarget<Gray8> for Count {
+///     type Error = core::convert::Infallible;
+///     fn size(&self) -> (u16, u16) {
+///         (64, 64)
+///     }
+///     fn fill_span<S: FnMut() -> u8>(&mut self, _x: u16, _y: u16, len: u16, mut shade: S) -> Result<(), Self::Error> {
+///         for _ in 0..len {
+///             let _luma = shade();
+///             self.0 += 1;
+///         }
+///         Ok(())
+///     }
+/// }
+/// let mut count = Count(0);
+/// count.fill_span(0, 0, 5, || 128).unwrap();
+/// assert_eq!(count.0, 5);
+/// ```
 pub trait SpanTarget<F: PixelFormat> {
     /// What a refused write returns ([`Infallible`](core::convert::Infallible) for memory);
     /// a draw stops at the first one and returns it as [`crate::DrawError::Target`].
@@ -175,6 +227,15 @@ pub trait SpanTarget<F: PixelFormat> {
 /// The pixel format a `DrawTarget`'s colour is shaded in, so that [`DisplayTarget`] takes its
 /// format from the display (`Rgb565` shades as Rgb565; the byte order of a colour is the
 /// driver's business).
+///
+/// ```
+/// use embedded_graphics::pixelcolor::{Gray8, Rgb565};
+/// use phong::ColorFormat;
+/// fn bytes<C: ColorFormat>() -> usize {
+///     <C::Format as phong::PixelFormat>::BYTES
+/// }
+/// assert_eq!((bytes::<Rgb565>(), bytes::<Gray8>()), (2, 1));
+/// ```
 pub trait ColorFormat: PixelColor {
     /// The format.
     type Format: PixelFormat<Color = Self>;
