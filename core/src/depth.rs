@@ -8,6 +8,21 @@ use crate::pixels::BufferTooSmall;
 /// perspective cameras store `1/z` (65535 at infinity, 0 at the near plane), both
 /// interpolated in screen space as the contract says. A pixel changes only for a strictly
 /// nearer surface, so on a tie the triangle drawn first keeps it.
+///
+/// RAM: 2 bytes a pixel, caller-owned (240 x 240: 115200 bytes, as in `firmware/bench.sh`'s
+/// `frame240` image; a 240 x 24 band: 11520). [`DepthBuffer::clear`] is one store a pixel.
+/// The test runs a span at a time before shading, so a hidden pixel costs a compare and no
+/// shading (not measured separately: the whole-frame figures of [`crate::Canvas`] include it).
+///
+/// ```
+/// use phong::DepthBuffer;
+/// let mut values = [0u16; 240 * 24];
+/// let mut depth = DepthBuffer::new(&mut values, 240, 24)?; // cleared to the farthest
+/// assert_eq!(depth.size(), (240, 24));
+/// depth.clear(); // before each later frame
+/// assert!(DepthBuffer::new(&mut [0u16; 10], 4, 4).is_err());
+/// # Ok::<(), phong::BufferTooSmall>(())
+/// ```
 pub struct DepthBuffer<'a> {
     data: &'a mut [u16],
     width: u16,

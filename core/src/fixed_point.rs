@@ -19,6 +19,18 @@ pub type Unit = I2F30;
 /// Range [-32768, 32768) scene units, resolution 2^-16 (1.5e-5). Scene files describe objects
 /// of a few units seen from a few units away; 16 fraction bits put the rounding of a position
 /// far below a sub-pixel at 4096 px across a unit sphere.
+///
+/// Every fixed-point type here is 4 bytes (an [`Angle`] too); build them with `from_num` on
+/// integers, `lit` on decimal strings (both `const`), or `from_bits`:
+///
+/// ```
+/// use phong::{Coord, ObjCoord, Ratio, Unit};
+/// const HALF: Coord = Coord::lit("0.5");
+/// assert_eq!(Coord::from_num(3) + HALF, Coord::lit("3.5"));
+/// assert_eq!(ObjCoord::from_bits(1 << 24), ObjCoord::ONE);
+/// assert_eq!(Unit::ONE.to_bits(), phong::UNIT_ONE);
+/// assert_eq!(core::mem::size_of::<Ratio>(), 4);
+/// ```
 pub type Coord = I16F16;
 
 /// An object-space mesh coordinate: Q8.24 in an `i32`.
@@ -92,10 +104,12 @@ impl Angle {
     }
 }
 
-/// A vector of three [`Unit`]s: a normal, a light or view direction.
+/// A vector of three [`Unit`]s: a normal, a light or view direction. 12 bytes: a mesh's
+/// normals cost 12 bytes a vertex of flash.
 pub type UnitVec = [Unit; 3];
 
-/// A mesh vertex: three [`ObjCoord`]s.
+/// A mesh vertex: three [`ObjCoord`]s. 12 bytes: a mesh's positions cost 12 bytes a vertex
+/// of flash.
 pub type Point = [ObjCoord; 3];
 
 /// A world-space point: three [`Coord`]s.

@@ -45,6 +45,24 @@ fn sub(a: &[i64; 3], b: &[i64; 3]) -> [i64; 3] {
 /// `polygons` yields each polygon's vertex indices (counter-clockwise seen from the front);
 /// it is walked twice, so pass something cheap to clone (a slice iterator, or a closure's
 /// output). `scratch` holds one `i64` sum per vertex.
+///
+/// RAM: `scratch` is 24 bytes a vertex, `out` 12 (both the caller's, so the scratch can be
+/// reused afterwards). Work: one pass over the polygons to check them, one to sum, and one
+/// normalisation (128-bit arithmetic) per vertex; not measured by `firmware/bench.sh`. To
+/// put normals in flash instead, `phong-sim bake` computes them on the host.
+///
+/// ```
+/// use phong::prelude::*;
+/// let (one, z) = (ObjCoord::ONE, ObjCoord::ZERO);
+/// let positions = [[z, one, z], [-one, -one, z], [one, -one, z]];
+/// let triangles: [[u16; 3]; 1] = [[0, 1, 2]];
+/// let mut scratch = [[0i64; 3]; 3];
+/// let mut normals = [[Unit::ZERO; 3]; 3];
+/// let polygons = triangles.iter().map(|t| &t[..]);
+/// vertex_normals(&positions, polygons, NormalMethod::Area, &mut scratch, &mut normals)?;
+/// assert!(normals.iter().all(|n| n[2] > Unit::lit("0.99"))); // facing +z
+/// # Ok::<(), phong::NormalsError>(())
+/// ```
 pub fn vertex_normals<'p, I>(
     positions: &[Point],
     polygons: I,

@@ -1,6 +1,47 @@
 //! What a draw did and what it skipped, for benchmarks and for the curious.
 
 /// Counters, summed over the draws that share them.
+///
+/// 48 bytes. With the figures of `firmware/bench.sh` they estimate a draw's cost: on
+/// Cortex-M0, Phong fast, Rgb565, about `pixels` x 364.79 + `spans` x 2268 + `drawn` x 25662
+/// instructions, plus the vertex and culling work ([`crate::Shading`] has every model).
+///
+/// ```
+/// use phong::prelude::*;
+/// # fn main() -> Result<(), Box<dyn core::error::Error>> {
+/// # static C5: Compensation = Compensation::new(Gamma::lit("2.2"), 31);
+/// # static C6: Compensation = Compensation::new(Gamma::lit("2.2"), 63);
+/// # static METAL: Material = Material::polished_metal();
+/// # let (one, z) = (ObjCoord::ONE, ObjCoord::ZERO);
+/// # let positions = [[z, one, z], [-one, -one, z], [one, -one, z]];
+/// # let normals = [[Unit::ZERO, Unit::ZERO, Unit::ONE]; 3];
+/// # let mesh = Mesh { positions: &positions, normals: &normals, triangles: &[[0, 1, 2]] };
+/// # let object = Object { mesh, transform: phong::Transform::IDENTITY, material: &METAL, two_sided: false };
+/// # let lights = [Light::default()];
+/// # let frame = Frame::new(&FrameSettings {
+/// #     width: 32,
+/// #     height: 32,
+/// #     camera: Camera {
+/// #         eye: [Coord::ZERO, Coord::ZERO, Coord::from_num(10)],
+/// #         target: [Coord::ZERO; 3],
+/// #         up: [Coord::ZERO, Coord::ONE, Coord::ZERO],
+/// #         projection: Projection::Orthographic { view_height: Coord::from_num(3) },
+/// #     },
+/// #     lights: &lights,
+/// #     ambient: Ratio::lit("0.1"),
+/// #     depth_range: [Coord::from_num(8), Coord::from_num(12)],
+/// # })?;
+/// let mut pixels = [0u8; Framebuffer::<Rgb565Be>::bytes(32, 32)];
+/// let target = Framebuffer::<Rgb565Be>::new(&mut pixels, 32, 32)?;
+/// let mut canvas = Canvas::new(target, Compensations::rgb565(&C5, &C6), None)?;
+/// canvas.draw::<Fast>(&frame, &object, Shading::Phong)?;
+/// let s = canvas.stats;
+/// assert_eq!((s.triangles, s.drawn, s.vertices), (1, 1, 3)); // no cache: 3 corners
+/// assert!(s.pixels > 0 && s.spans > 0);
+/// assert_eq!(core::mem::size_of::<Stats>(), 48);
+/// # Ok(())
+/// # }
+/// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Stats {
     /// Vertices transformed (and normalised and projected): once per mesh vertex with a

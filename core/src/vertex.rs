@@ -26,6 +26,49 @@ pub(crate) struct ScreenPos {
 /// ([`crate::Canvas::with_vertex_cache`]), one per mesh position, so a vertex shared by six
 /// triangles is transformed, normalised and projected once instead of six times. Without a
 /// cache the draw works each triangle's three corners out afresh (same pictures, no RAM).
+///
+/// 56 bytes on both a 32-bit target and a 64-bit host. What the cache saves
+/// (`firmware/bench.sh`): 4064 instructions a vertex on Cortex-M0 (1320 on Cortex-M4F) to fill
+/// it, against 9299 (4235) per triangle culled off screen without it and 2017 (1810) with it;
+/// it keeps the 240 x 240 sphere frame drawn in 24-line bands at 1.193 times the whole
+/// frame's instructions on Cortex-M0 (see [`crate::Bands`]).
+///
+/// ```
+/// use phong::prelude::*;
+/// # fn main() -> Result<(), Box<dyn core::error::Error>> {
+/// # static C5: Compensation = Compensation::new(Gamma::lit("2.2"), 31);
+/// # static C6: Compensation = Compensation::new(Gamma::lit("2.2"), 63);
+/// # static METAL: Material = Material::polished_metal();
+/// # let (one, z) = (ObjCoord::ONE, ObjCoord::ZERO);
+/// # let positions = [[z, one, z], [-one, -one, z], [one, -one, z]];
+/// # let normals = [[Unit::ZERO, Unit::ZERO, Unit::ONE]; 3];
+/// # let mesh = Mesh { positions: &positions, normals: &normals, triangles: &[[0, 1, 2]] };
+/// # let object = Object { mesh, transform: phong::Transform::IDENTITY, material: &METAL, two_sided: false };
+/// # let lights = [Light::default()];
+/// # let frame = Frame::new(&FrameSettings {
+/// #     width: 32,
+/// #     height: 32,
+/// #     camera: Camera {
+/// #         eye: [Coord::ZERO, Coord::ZERO, Coord::from_num(10)],
+/// #         target: [Coord::ZERO; 3],
+/// #         up: [Coord::ZERO, Coord::ONE, Coord::ZERO],
+/// #         projection: Projection::Orthographic { view_height: Coord::from_num(3) },
+/// #     },
+/// #     lights: &lights,
+/// #     ambient: Ratio::lit("0.1"),
+/// #     depth_range: [Coord::from_num(8), Coord::from_num(12)],
+/// # })?;
+/// let mut cache = [ViewVertex::EMPTY; 3]; // one per position of the largest mesh
+/// assert_eq!(core::mem::size_of_val(&cache), 3 * 56);
+/// let mut pixels = [0u8; Framebuffer::<Rgb565Be>::bytes(32, 32)];
+/// let target = Framebuffer::<Rgb565Be>::new(&mut pixels, 32, 32)?;
+/// let mut canvas =
+///     Canvas::new(target, Compensations::rgb565(&C5, &C6), None)?.with_vertex_cache(&mut cache);
+/// canvas.draw::<Fast>(&frame, &object, Shading::Phong)?;
+/// assert_eq!(canvas.stats.vertices, 3); // each position once
+/// # Ok(())
+/// # }
+/// ```
 #[derive(Clone, Copy, Debug, Default)]
 pub struct ViewVertex {
     pub(crate) pos: ViewPos,
