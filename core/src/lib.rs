@@ -58,9 +58,12 @@
 //!    `Result<(), Box<dyn core::error::Error>>`; a display's own error comes back from the draw
 //!    ([`DrawError::Target`]).
 //!
+#![doc = concat!("```rust\n", include_str!("../examples/readme.rs"), "```\n")]
+//!
 //! ## What it costs
 //!
-//! Measured by `firmware/bench.sh`: instructions (not cycles) counted by QEMU
+//! Measured by `firmware/bench.sh` (one run; the README has the figures of the latest):
+//! instructions (not cycles) counted by QEMU
 //! (`-icount shift=0`), release, fat LTO, opt-level "s"; M0 is Cortex-M0
 //! (`thumbv6m-none-eabi`), M4F Cortex-M4F (`thumbv7em-none-eabihf`); one light, Rgb565 into a
 //! [`Framebuffer`], fast tier unless named. Each type's docs give its own figures; [`Shading`]
@@ -87,8 +90,6 @@
 //! RAM is the caller's: the target's pixels, 2 bytes a pixel of [`DepthBuffer`], 56 bytes a
 //! vertex of [`ViewVertex`] cache, 2052 bytes per [`Compensation`] table built at run time
 //! (in flash as a `static`).
-//!
-#![doc = concat!("```rust\n", include_str!("../examples/readme.rs"), "```\n")]
 //!
 //! ## Choices and their reasons
 //!
