@@ -670,25 +670,34 @@ impl<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, Tr: Trace> BackEnd
 }
 
 impl<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, Tr: Trace> Fill<'_, '_, F, T, Sh, Tr> {
-    #[inline]
+    /// One span's pixels. Out of line, with the shader's `next` forced inline into it
+    /// (`#[inline(always)]`), so each back end has exactly one copy of the pixel loop,
+    /// whatever the inliner's budget says: with `emit` inlined into both paths of `span`,
+    /// `next` was left a per-pixel call (about 40 instructions a pixel on Cortex-M0).
+    #[inline(never)]
     fn emit(&mut self, y: i32, x0: i32, x1: i32) {
         if self.failed.is_some() {
             return;
         }
+        // Counted before the pixel loop (taken back if the target refuses the span), so that
+        // nothing but the loop's own state is live across it.
+        let n = (x1 - x0) as u32;
+        self.stats.spans += 1;
+        self.stats.pixels += n;
         self.shader.begin(x0, y);
         let shader = &mut self.shader;
         let row = (y - self.first_row) as u16;
         let written = self
             .target
-            .fill_span(x0 as u16, row, (x1 - x0) as u16, || shader.next());
+            .fill_span(x0 as u16, row, n as u16, || shader.next());
         if let Err(e) = written {
             // Not counted: the target refused the span (how much of it reached the display
             // is the target's to say).
+            self.stats.spans -= 1;
+            self.stats.pixels -= n;
             self.failed = Some(e);
             return;
         }
-        self.stats.spans += 1;
-        self.stats.pixels += (x1 - x0) as u32;
         for x in x0..x1 {
             self.trace.pixel(x as u16, y as u16);
         }
@@ -699,39 +708,48 @@ impl<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, Tr: Trace> SpanSink
     for Fill<'_, '_, F, T, Sh, Tr>
 {
     fn span(&mut self, y: i32, x0: i32, x1: i32) {
-        let Some(depth) = self.depth.take() else {
-            self.emit(y, x0, x1);
-            return;
-        };
+        let mut depth = self.depth.take();
         // Depth first, a whole span at a time: each visible run is then shaded from its
         // own exact start, so hidden pixels cost a compare and no shading.
-        let p = &self.depth_plane;
-        let (px, py) = ((x0 as i64) * 256 + 128, (y as i64) * 256 + 128);
-        let start = p.at_fine(px, py).clamp(0, (u16::MAX as i128) << (16 + G)) as i64;
-        // Depth changes by at most its whole range (2^32 in Q16.16) a stepped pixel.
-        let mut z = Linear::new(start, p.step_x(1 << (32 + G)));
-        let row = depth.row(y - self.first_row);
+        let mut zrow = depth.as_deref_mut().map(|depth| {
+            let p = &self.depth_plane;
+            let (px, py) = ((x0 as i64) * 256 + 128, (y as i64) * 256 + 128);
+            let start = p.at_fine(px, py).clamp(0, (u16::MAX as i128) << (16 + G)) as i64;
+            // Depth changes by at most its whole range (2^32 in Q16.16) a stepped pixel.
+            let z = Linear::new(start, p.step_x(1 << (32 + G)));
+            (z, depth.row(y - self.first_row))
+        });
         let mut x = x0;
         while x < x1 {
-            while x < x1 && (z.v >> (16 + G)).clamp(0, 65535) as u16 >= row[x as usize] {
-                z.step();
-                x += 1;
-                self.stats.hidden += 1;
-            }
-            let run = x;
-            while x < x1 {
-                let d = (z.v >> (16 + G)).clamp(0, 65535) as u16;
-                if d >= row[x as usize] {
-                    break;
+            let run = match zrow.as_mut() {
+                None => {
+                    x = x1;
+                    x0
                 }
-                row[x as usize] = d;
-                z.step();
-                x += 1;
-            }
+                Some((z, row)) => {
+                    while x < x1 && (z.v >> (16 + G)).clamp(0, 65535) as u16 >= row[x as usize] {
+                        z.step();
+                        x += 1;
+                        self.stats.hidden += 1;
+                    }
+                    let run = x;
+                    while x < x1 {
+                        let d = (z.v >> (16 + G)).clamp(0, 65535) as u16;
+                        if d >= row[x as usize] {
+                            break;
+                        }
+                        row[x as usize] = d;
+                        z.step();
+                        x += 1;
+                    }
+                    run
+                }
+            };
+            // One call site of `emit`, with or without depth.
             if x > run {
                 self.emit(y, run, x);
             }
         }
-        self.depth = Some(depth);
+        self.depth = depth;
     }
 }

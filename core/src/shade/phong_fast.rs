@@ -125,7 +125,9 @@ impl<F: PixelFormat, const S: u8, const L1: bool> Shader<F> for PhongFast<'_, F,
         self.nv = Linear::new(sat32(n0[2] as i128), self.nv_step);
     }
 
-    #[inline]
+    // Always inline: it is called from one place per back end (`Fill::emit`'s pixel loop),
+    // and a call per pixel costs more than the pixel's shading spills.
+    #[inline(always)]
     fn next(&mut self) -> F::Raw {
         // The shade accumulates in Q.30 (no 64-bit products): a Q.14 constant times a Q.16
         // cosine is below 2^32, so no term is rounded before the final shift. (Accumulating
