@@ -439,6 +439,50 @@ struct Tables {
     c8: Compensation,
 }
 
+impl Tables {
+    fn new(gamma: Gamma) -> Tables {
+        Tables {
+            c5: Compensation::new(gamma, 31),
+            c6: Compensation::new(gamma, 63),
+            c8: Compensation::new(gamma, 255),
+        }
+    }
+}
+
+impl Case {
+    /// The case's frame settings.
+    fn settings(&self) -> FrameSettings<'_> {
+        FrameSettings {
+            width: self.size.0,
+            height: self.size.1,
+            camera: self.camera,
+            lights: &self.lights,
+            ambient: self.ambient,
+            depth_range: self.depth_range,
+        }
+    }
+
+    /// The case's material (its power table built here).
+    fn material(&self) -> Material {
+        let (color, specular, exponent, reflectance) = self.material;
+        Material::new(color, specular, exponent, reflectance)
+    }
+
+    /// The case's object, with `material`.
+    fn object<'a>(&'a self, material: &'a Material) -> Object<'a> {
+        Object {
+            mesh: Mesh {
+                positions: &self.positions,
+                normals: &self.normals,
+                triangles: &self.triangles,
+            },
+            transform: self.transform,
+            material,
+            two_sided: self.two_sided,
+        }
+    }
+}
+
 fn draw<F: PixelFormat>(
     case: &Case,
     frame: &Frame,
@@ -572,32 +616,10 @@ fn picture_as<F: PixelFormat>(
 /// The picture of `case` in the format's bytes, drawn as `layout` says (a depth buffer of
 /// the frame's size when the case has one), or the error.
 pub fn picture(case: &Case, layout: Layout) -> Result<Vec<u8>, String> {
-    let settings = FrameSettings {
-        width: case.size.0,
-        height: case.size.1,
-        camera: case.camera,
-        lights: &case.lights,
-        ambient: case.ambient,
-        depth_range: case.depth_range,
-    };
-    let frame = Frame::new(&settings).map_err(|e| format!("{e:?}"))?;
-    let (color, specular, exponent, reflectance) = case.material;
-    let material = Material::new(color, specular, exponent, reflectance);
-    let object = Object {
-        mesh: Mesh {
-            positions: &case.positions,
-            normals: &case.normals,
-            triangles: &case.triangles,
-        },
-        transform: case.transform,
-        material: &material,
-        two_sided: case.two_sided,
-    };
-    let t = Tables {
-        c5: Compensation::new(case.gamma, 31),
-        c6: Compensation::new(case.gamma, 63),
-        c8: Compensation::new(case.gamma, 255),
-    };
+    let frame = Frame::new(&case.settings()).map_err(|e| format!("{e:?}"))?;
+    let material = case.material();
+    let object = case.object(&material);
+    let t = Tables::new(case.gamma);
     let (c565, c8) = (
         Compensations::rgb565(&t.c5, &t.c6),
         Compensations::uniform(&t.c8),
@@ -612,35 +634,13 @@ pub fn picture(case: &Case, layout: Layout) -> Result<Vec<u8>, String> {
 
 /// Draws `case` once, with a vertex cache of `cache` entries or none.
 pub fn outcome(case: &Case, cache: Option<usize>) -> Outcome {
-    let settings = FrameSettings {
-        width: case.size.0,
-        height: case.size.1,
-        camera: case.camera,
-        lights: &case.lights,
-        ambient: case.ambient,
-        depth_range: case.depth_range,
-    };
-    let frame = match Frame::new(&settings) {
+    let frame = match Frame::new(&case.settings()) {
         Ok(f) => f,
         Err(err) => return Outcome::Setup(err),
     };
-    let (color, specular, exponent, reflectance) = case.material;
-    let material = Material::new(color, specular, exponent, reflectance);
-    let object = Object {
-        mesh: Mesh {
-            positions: &case.positions,
-            normals: &case.normals,
-            triangles: &case.triangles,
-        },
-        transform: case.transform,
-        material: &material,
-        two_sided: case.two_sided,
-    };
-    let tables = Tables {
-        c5: Compensation::new(case.gamma, 31),
-        c6: Compensation::new(case.gamma, 63),
-        c8: Compensation::new(case.gamma, 255),
-    };
+    let material = case.material();
+    let object = case.object(&material);
+    let tables = Tables::new(case.gamma);
     match case.format {
         Format::Rgb565Be => draw::<Rgb565Be>(case, &frame, &object, &tables, cache),
         Format::Rgb565Le => draw::<Rgb565Le>(case, &frame, &object, &tables, cache),
