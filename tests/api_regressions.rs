@@ -2,36 +2,8 @@
 
 use phong::*;
 
-/// A target that checks every span against its bounds and counts the pixels written.
-struct Strict {
-    w: u16,
-    h: u16,
-    sum: u64,
-}
-
-impl SpanTarget<Rgb565Le> for Strict {
-    type Error = core::convert::Infallible;
-    fn size(&self) -> (u16, u16) {
-        (self.w, self.h)
-    }
-    fn fill_span<S: FnMut() -> u16>(
-        &mut self,
-        x: u16,
-        y: u16,
-        len: u16,
-        mut shade: S,
-    ) -> Result<(), Self::Error> {
-        assert!(y < self.h && x as u32 + len as u32 <= self.w as u32);
-        for i in 0..len {
-            let v = shade() as u64;
-            self.sum = self
-                .sum
-                .wrapping_mul(31)
-                .wrapping_add(v ^ ((x + i) as u64) << 16);
-        }
-        Ok(())
-    }
-}
+mod common;
+use common::Strict;
 
 /// Issue 11: `2 * ci * nv` overflowed in the exact Phong loop under a perspective camera.
 /// The stepped `N.P` and `P.P` of a triangle at the edge of the coordinate range gave
@@ -93,12 +65,8 @@ fn perspective_nv_overflow() {
     let c5 = Compensation::new(Gamma::from_num(2.2), 31);
     let c6 = Compensation::new(Gamma::from_num(2.2), 63);
     for fast in [false, true] {
-        let mut canvas = Canvas::new(
-            Strict { w: 8, h: 8, sum: 0 },
-            Compensations::rgb565(&c5, &c6),
-            None,
-        )
-        .unwrap();
+        let mut canvas =
+            Canvas::new(Strict::new(8, 8), Compensations::rgb565(&c5, &c6), None).unwrap();
         if fast {
             canvas
                 .draw::<Fast>(&frame, &object, Shading::Phong)
@@ -114,21 +82,7 @@ fn perspective_nv_overflow() {
 }
 
 fn settings(lights: &[Light], depth_range: [Coord; 2]) -> FrameSettings<'_> {
-    FrameSettings {
-        width: 4,
-        height: 4,
-        camera: Camera {
-            eye: [Coord::ZERO, Coord::ZERO, Coord::from_num(3)],
-            target: [Coord::ZERO; 3],
-            up: [Coord::ZERO, Coord::ONE, Coord::ZERO],
-            projection: Projection::Orthographic {
-                view_height: Coord::from_num(3),
-            },
-        },
-        lights,
-        ambient: Ratio::lit("0.1"),
-        depth_range,
-    }
+    common::settings(lights, 4, depth_range)
 }
 
 /// A reversed depth range was once taken silently as a range of one LSB; now it is refused,

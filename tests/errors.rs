@@ -5,22 +5,10 @@
 
 use phong::*;
 
+mod common;
+
 fn settings(lights: &[Light]) -> FrameSettings<'_> {
-    FrameSettings {
-        width: 8,
-        height: 8,
-        camera: Camera {
-            eye: [Coord::ZERO, Coord::ZERO, Coord::from_num(3)],
-            target: [Coord::ZERO; 3],
-            up: [Coord::ZERO, Coord::ONE, Coord::ZERO],
-            projection: Projection::Orthographic {
-                view_height: Coord::from_num(3),
-            },
-        },
-        lights,
-        ambient: Ratio::lit("0.1"),
-        depth_range: [Coord::from_num(2), Coord::from_num(4)],
-    }
+    common::settings(lights, 8, [Coord::from_num(2), Coord::from_num(4)])
 }
 
 #[test]

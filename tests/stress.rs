@@ -43,36 +43,8 @@ fn regressions() {
     stress::run(4284, TierChoice::Fast).unwrap();
 }
 
-/// A target that fails on any write outside it.
-struct Strict {
-    w: u16,
-    h: u16,
-    written: u32,
-}
-
-impl SpanTarget<Rgb565Le> for Strict {
-    type Error = core::convert::Infallible;
-    fn size(&self) -> (u16, u16) {
-        (self.w, self.h)
-    }
-    fn fill_span<S: FnMut() -> u16>(
-        &mut self,
-        x: u16,
-        y: u16,
-        len: u16,
-        mut shade: S,
-    ) -> Result<(), Self::Error> {
-        assert!(
-            y < self.h && x as u32 + len as u32 <= self.w as u32,
-            "span {x}+{len} on line {y}"
-        );
-        for _ in 0..len {
-            shade();
-        }
-        self.written += len as u32;
-        Ok(())
-    }
-}
+mod common;
+use common::Strict;
 
 fn coord() -> impl Strategy<Value = f64> {
     prop_oneof![
@@ -231,11 +203,7 @@ fn extreme_case(
             let mut z = vec![0u16; size as usize * size as usize];
             let depth = DepthBuffer::new(&mut z, size, size).unwrap();
             let mut canvas = Canvas::new(
-                Strict {
-                    w: size,
-                    h: size,
-                    written: 0,
-                },
+                Strict::new(size, size),
                 Compensations::rgb565(&c5, &c6),
                 Some(depth),
             )
