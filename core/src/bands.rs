@@ -52,7 +52,9 @@ use crate::vertex::ViewVertex;
 /// ```
 pub struct Bands<'a, F: PixelFormat> {
     rows: u16,
-    buffers: [Option<&'a mut [u8]>; 2],
+    pixels: &'a mut [u8],
+    /// The second band buffer: the odd bands go there.
+    second: Option<&'a mut [u8]>,
     depth: Option<&'a mut [u16]>,
     cache: Option<&'a mut [ViewVertex]>,
     index: Option<&'a mut [u16]>,
@@ -102,7 +104,8 @@ impl<'a, F: PixelFormat> Bands<'a, F> {
     pub fn new(codes: Compensations<'a>, rows: u16, pixels: &'a mut [u8]) -> Self {
         Bands {
             rows,
-            buffers: [Some(pixels), None],
+            pixels,
+            second: None,
             depth: None,
             cache: None,
             index: None,
@@ -117,7 +120,7 @@ impl<'a, F: PixelFormat> Bands<'a, F> {
     /// call, wait for that transfer before starting the new one (and once more after
     /// [`Bands::draw`] returns).
     pub fn with_second_buffer(mut self, pixels: &'a mut [u8]) -> Self {
-        self.buffers[1] = Some(pixels);
+        self.second = Some(pixels);
         self
     }
 
@@ -176,10 +179,8 @@ impl<'a, F: PixelFormat> Bands<'a, F> {
             return Err(BandsError::NoRows);
         }
         let needed = Framebuffer::<F>::bytes(width, rows);
-        for b in self.buffers.iter().flatten() {
-            if b.len() < needed {
-                return Err(BandsError::Buffer(BufferTooSmall { needed }));
-            }
+        if self.pixels.len() < needed || self.second.as_ref().is_some_and(|b| b.len() < needed) {
+            return Err(BandsError::Buffer(BufferTooSmall { needed }));
         }
         let depth_needed = width as usize * rows as usize;
         if self.depth.as_ref().is_some_and(|d| d.len() < depth_needed) {
@@ -210,12 +211,9 @@ impl<'a, F: PixelFormat> Bands<'a, F> {
         let (mut first_row, mut index) = (0u16, 0u16);
         while first_row < height {
             let n = rows.min(height - first_row);
-            let slot = (index & 1) as usize;
-            let Some(buf) = (match self.buffers[slot] {
-                Some(_) => self.buffers[slot].as_deref_mut(),
-                None => self.buffers[0].as_deref_mut(),
-            }) else {
-                return Err(BandsError::Buffer(BufferTooSmall { needed }));
+            let buf: &mut [u8] = match self.second.as_deref_mut() {
+                Some(b) if index & 1 == 1 => b,
+                _ => &mut *self.pixels,
             };
             let mut target = Framebuffer::<F>::new(buf, width, n).map_err(BandsError::Buffer)?;
             target.clear(self.background);

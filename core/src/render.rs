@@ -512,6 +512,15 @@ fn front_end(
     // pixel centre on them.
     let (band_top, band_end) = ((rows.first as i64) << 8, (rows.end as i64) << 8);
     let banded = rows.first != 0 || rows.end as i32 != h;
+    // The band's bounds test on the screen lines of three unclipped corners: inside the
+    // frame but outside the band. (Triangles off the frame are left to be counted as such.)
+    let outside_band = |y: [i32; 3]| {
+        let (lo, hi) = (
+            y[0].min(y[1]).min(y[2]) as i64,
+            y[0].max(y[1]).max(y[2]) as i64,
+        );
+        banded && (hi < band_top || lo >= band_end) && hi >= 0 && lo < (h as i64) << 8
+    };
     // Marks a triangle culled for the later bands (with a row index).
     macro_rules! culled {
         ($t:expr) => {
@@ -537,18 +546,13 @@ fn front_end(
                 continue;
             }
         }
-        if let (Some(c), true) = (cache, banded) {
-            // The band's bounds test on the cached screen coordinates, read in place: a
-            // triangle outside the band costs no copy, no polygon and no set-up. Triangles
-            // off the frame, or needing a clip, fall through to be counted as such.
+        if let Some(c) = cache {
+            // With a cache the test reads it in place: a triangle outside the band costs no
+            // copy, no polygon and no set-up.
             let v = tri.map(|i| &c[i as usize]);
-            if v.iter().all(|v| v.inside) {
-                let ys = v.map(|v| v.y as i64);
-                let (lo, hi) = (ys[0].min(ys[1]).min(ys[2]), ys[0].max(ys[1]).max(ys[2]));
-                if (hi < band_top || lo >= band_end) && hi >= 0 && lo < (h as i64) << 8 {
-                    stats.outside_band += 1;
-                    continue;
-                }
+            if v.iter().all(|v| v.inside) && outside_band(v.map(|v| v.y)) {
+                stats.outside_band += 1;
+                continue;
             }
         }
         let corner: [ViewVertex; 3] = match cache {
@@ -559,15 +563,11 @@ fn front_end(
             }
         };
         let unclipped = corner.iter().all(|v| v.inside);
-        if unclipped && banded && cache.is_none() {
-            // Without a cache (or row index) the corners had to be transformed first; the
-            // same bounds test, before the polygon is built.
-            let ys = corner.map(|v| v.y as i64);
-            let (lo, hi) = (ys[0].min(ys[1]).min(ys[2]), ys[0].max(ys[1]).max(ys[2]));
-            if (hi < band_top || lo >= band_end) && hi >= 0 && lo < (h as i64) << 8 {
-                stats.outside_band += 1;
-                continue;
-            }
+        // Without a cache the corners had to be transformed first; the same test, before the
+        // polygon is built.
+        if cache.is_none() && unclipped && outside_band(corner.map(|v| v.y)) {
+            stats.outside_band += 1;
+            continue;
         }
         let pos = corner.map(|v| v.pos);
         let mut poly = Polygon::triangle(pos);
