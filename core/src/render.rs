@@ -514,12 +514,13 @@ fn front_end(
     let banded = rows.first != 0 || rows.end as i32 != h;
     // The band's bounds test on the screen lines of three unclipped corners: inside the
     // frame but outside the band. (Triangles off the frame are left to be counted as such.)
+    // Callers test `banded` first, so a whole-frame draw never pays for it.
     let outside_band = |y: [i32; 3]| {
         let (lo, hi) = (
             y[0].min(y[1]).min(y[2]) as i64,
             y[0].max(y[1]).max(y[2]) as i64,
         );
-        banded && (hi < band_top || lo >= band_end) && hi >= 0 && lo < (h as i64) << 8
+        (hi < band_top || lo >= band_end) && hi >= 0 && lo < (h as i64) << 8
     };
     // Marks a triangle culled for the later bands (with a row index).
     macro_rules! culled {
@@ -546,7 +547,7 @@ fn front_end(
                 continue;
             }
         }
-        if let Some(c) = cache {
+        if let (Some(c), true) = (cache, banded) {
             // With a cache the test reads it in place: a triangle outside the band costs no
             // copy, no polygon and no set-up.
             let v = tri.map(|i| &c[i as usize]);
@@ -565,7 +566,7 @@ fn front_end(
         let unclipped = corner.iter().all(|v| v.inside);
         // Without a cache the corners had to be transformed first; the same test, before the
         // polygon is built.
-        if cache.is_none() && unclipped && outside_band(corner.map(|v| v.y)) {
+        if banded && cache.is_none() && unclipped && outside_band(corner.map(|v| v.y)) {
             stats.outside_band += 1;
             continue;
         }
