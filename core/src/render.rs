@@ -6,7 +6,7 @@ use crate::frame::Frame;
 use crate::math::Raw3;
 use crate::pixels::{PixelFormat, SpanTarget};
 use crate::raster::clip::{clip, inside, Polygon};
-use crate::raster::plane::{area2, Basis, Plane, G};
+use crate::raster::plane::{area2, Basis, Cursor, Plane, Walk, G};
 use crate::raster::span::Linear;
 use crate::raster::{scan, Rows, SpanSink};
 use crate::scene::Object;
@@ -419,7 +419,9 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
             target: &mut self.target,
             first_row: rows.first as i32,
             depth: self.depth.as_mut(),
-            depth_plane: Plane::default(),
+            depth_plane: Walk::default(),
+            depth_step: 0,
+            cursor: Cursor::default(),
             stats: Stats::default(),
             failed: None,
             trace,
@@ -709,7 +711,13 @@ struct Fill<'x, 'a, F: PixelFormat, T: SpanTarget<F>, Sh, Tr> {
     /// The frame line of the target's (and the depth buffer's) first row.
     first_row: i32,
     depth: Option<&'x mut DepthBuffer<'a>>,
-    depth_plane: Plane,
+    /// The piece's depth plane (Q16.16 with `G` more fraction bits) at the cursor, and its
+    /// step per pixel.
+    depth_plane: Walk,
+    depth_step: i64,
+    /// The first pixel of the piece's last span: the shader's planes and the depth plane
+    /// follow it there by adds.
+    cursor: Cursor,
     /// Drawn pieces, spans, pixels, hidden pixels.
     stats: Stats,
     /// The target's error, once it refused a span (no span is written after it).
@@ -733,7 +741,13 @@ impl<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, Tr: Trace> BackEnd
         self.shader.setup(d);
         self.trace.triangle(tt);
         self.stats.drawn += 1;
-        self.depth_plane = depth;
+        let anchor = d.basis.anchor();
+        self.cursor = Cursor::new(anchor);
+        if self.depth.is_some() {
+            self.depth_plane = Walk::new(&depth, anchor);
+            // Depth changes by at most its whole range (2^32 in Q16.16) a stepped pixel.
+            self.depth_step = depth.step_x(1 << (32 + G));
+        }
     }
 
     fn span(&mut self, y: i32, x0: i32, x1: i32) {
@@ -747,7 +761,7 @@ impl<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, Tr: Trace> Fill<'_, '_, F,
     /// whatever the inliner's budget says: with `emit` inlined into both paths of `span`,
     /// `next` was left a per-pixel call (about 40 instructions a pixel on Cortex-M0).
     #[inline(never)]
-    fn emit(&mut self, y: i32, x0: i32, x1: i32) {
+    fn emit(&mut self, y: i32, x0: i32, x1: i32, span_start: i32) {
         if self.failed.is_some() {
             return;
         }
@@ -756,7 +770,7 @@ impl<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, Tr: Trace> Fill<'_, '_, F,
         let n = (x1 - x0) as u32;
         self.stats.spans += 1;
         self.stats.pixels += n;
-        self.shader.begin(x0, y);
+        self.shader.begin(x0 - span_start);
         let shader = &mut self.shader;
         let row = (y - self.first_row) as u16;
         let written = self
@@ -780,15 +794,19 @@ impl<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, Tr: Trace> SpanSink
     for Fill<'_, '_, F, T, Sh, Tr>
 {
     fn span(&mut self, y: i32, x0: i32, x1: i32) {
+        // Every plane of the piece to the span's first pixel, by adds.
+        let m = self.cursor.to(x0 as i64, y as i64);
+        self.shader.go(m);
         let mut depth = self.depth.take();
         // Depth first, a whole span at a time: each visible run is then shaded from its
         // own exact start, so hidden pixels cost a compare and no shading.
         let mut zrow = depth.as_deref_mut().map(|depth| {
-            let p = &self.depth_plane;
-            let (px, py) = ((x0 as i64) * 256 + 128, (y as i64) * 256 + 128);
-            let start = p.at_fine(px, py).clamp(0, (u16::MAX as i128) << (16 + G)) as i64;
-            // Depth changes by at most its whole range (2^32 in Q16.16) a stepped pixel.
-            let z = Linear::new(start, p.step_x(1 << (32 + G)));
+            self.depth_plane.go(m);
+            let start = self
+                .depth_plane
+                .fine(0)
+                .clamp(0, (u16::MAX as i64) << (16 + G));
+            let z = Linear::new(start, self.depth_step);
             (z, depth.row(y - self.first_row))
         });
         let mut x = x0;
@@ -819,7 +837,7 @@ impl<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, Tr: Trace> SpanSink
             };
             // One call site of `emit`, with or without depth.
             if x > run {
-                self.emit(y, run, x);
+                self.emit(y, run, x, x0);
             }
         }
         self.depth = depth;

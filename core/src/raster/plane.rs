@@ -117,10 +117,248 @@ impl Plane {
         ((self.a0 as i128) << G) + (t >> 8)
     }
 
-    /// The value at `(X, Y)`, rounded to the attribute's own bits and clamped to `[lo, hi]`.
-    #[inline]
+    /// The value at `(X, Y)`, rounded to the attribute's own bits and clamped to `[lo, hi]`
+    /// (what [`Walk::at`] computes by adds; kept for its test).
+    #[cfg(test)]
     pub fn at(&self, x: i64, y: i64, lo: i64, hi: i64) -> i64 {
         let v = (self.at_fine(x, y) + (1 << (G - 1))) >> G;
         v.clamp(lo as i128, hi as i128) as i64
+    }
+}
+
+/// Where a triangle's spans start: the pixel of the last span start, and the horizontal
+/// step between the last two, so that each plane reaches the next start by adds (issue 12,
+/// item 4: a span's set-up was three or four plane evaluations with 64 x 64 -> 128-bit
+/// products, the largest cost of a dense mesh's frame).
+///
+/// Every plane of the triangle starts at the same anchor pixel and follows the same moves,
+/// so the cursor decides once per span what each plane adds.
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct Cursor {
+    x: i64,
+    y: i64,
+    /// The `dx` that each [`Walk`]'s `row` increment is for.
+    slope: i64,
+}
+
+/// How the cursor moved to a span's first pixel.
+#[derive(Clone, Copy, Debug)]
+pub(crate) enum Move {
+    /// One line down and `slope + e` pixels across, `e` in `-1..=1`: the next line of the
+    /// same edge, whose integer step alternates between two neighbours (Bresenham), or is
+    /// held at the screen's left edge.
+    Row(i8),
+    /// One line down, with a new slope `dx` (the left edge changed at the middle vertex).
+    Slope(i64),
+    /// Anything else (the first span of a triangle, a band's first line).
+    Jump(i64, i64),
+}
+
+impl Cursor {
+    /// At the pixel `(x, y)` ([`Basis::anchor`]), with no slope yet.
+    pub fn new((x, y): (i64, i64)) -> Cursor {
+        Cursor { x, y, slope: 0 }
+    }
+
+    /// Moves to the pixel `(x, y)`.
+    #[inline]
+    pub fn to(&mut self, x: i64, y: i64) -> Move {
+        let (dx, dy) = (x - self.x, y - self.y);
+        (self.x, self.y) = (x, y);
+        if dy != 1 {
+            return Move::Jump(dx, dy);
+        }
+        match dx - self.slope {
+            -1 => Move::Row(-1),
+            0 => Move::Row(0),
+            1 => Move::Row(1),
+            _ => {
+                self.slope = dx;
+                Move::Slope(dx)
+            }
+        }
+    }
+}
+
+/// A plane's fine value ([`Plane::at_fine`]) at the [`Cursor`], carried by adds.
+///
+/// The arithmetic is modulo 2^64, on purpose, and exact: `at_fine` at pixel centres is
+/// `C + gx X + gy Y` for one integer `C` (the centres' offsets are multiples of 256, which
+/// the `>> 8` divides exactly), so the value after any moves is congruent to the true one.
+/// At a span's first pixel, inside the triangle, the true value is within the corner values
+/// (below 2^33 with `G` fraction bits: 2^57) plus the gradients' rounding (below 2^49), so
+/// the congruent `i64` is the value itself. Points the cursor passes outside the triangle
+/// (the anchor, empty lines) may wrap; nothing reads them.
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct Walk {
+    v: i64,
+    gx: i64,
+    gy: i64,
+    /// `gy + gx * slope`, modulo 2^64: the add of a [`Move::Row`].
+    row: i64,
+}
+
+impl Walk {
+    /// The plane `p` at the anchor pixel `(x, y)`: one evaluation per triangle.
+    pub fn new(p: &Plane, (x, y): (i64, i64)) -> Walk {
+        // The truncating casts are reductions modulo 2^64 (see above).
+        let v = p.at_fine(x * 256 + 128, y * 256 + 128) as i64;
+        let (gx, gy) = (p.gx as i64, p.gy as i64);
+        Walk { v, gx, gy, row: gy }
+    }
+
+    /// Follows the cursor's move.
+    #[inline(always)]
+    pub fn go(&mut self, m: Move) {
+        self.v = match m {
+            Move::Row(e) => {
+                let v = self.v.wrapping_add(self.row);
+                match e {
+                    -1 => v.wrapping_sub(self.gx),
+                    1 => v.wrapping_add(self.gx),
+                    _ => v,
+                }
+            }
+            Move::Slope(dx) => {
+                self.row = self.gy.wrapping_add(self.gx.wrapping_mul(dx));
+                self.v.wrapping_add(self.row)
+            }
+            Move::Jump(dx, dy) => self
+                .v
+                .wrapping_add(self.gx.wrapping_mul(dx))
+                .wrapping_add(self.gy.wrapping_mul(dy)),
+        };
+    }
+
+    /// The fine value `k >= 0` pixels right of the cursor, on a span inside the triangle:
+    /// `Plane::at_fine` there, exactly.
+    #[inline(always)]
+    pub fn fine(&self, k: i32) -> i64 {
+        if k == 0 {
+            self.v
+        } else {
+            self.v.wrapping_add(self.gx.wrapping_mul(k as i64))
+        }
+    }
+
+    /// [`Walk::fine`] rounded to the attribute's own bits and clamped to `[lo, hi]`:
+    /// `Plane::at` there, exactly.
+    #[inline(always)]
+    pub fn at(&self, k: i32, lo: i64, hi: i64) -> i64 {
+        // The fine value is below 2^58 in magnitude (see above): the rounding add cannot
+        // overflow.
+        ((self.fine(k) + (1 << (G - 1))) >> G).clamp(lo, hi)
+    }
+}
+
+impl Basis {
+    /// The pixel whose square holds the first vertex: where a triangle's [`Cursor`] and
+    /// [`Walk`]s start (inside the guard band, so `Plane::at_fine` is defined there).
+    pub fn anchor(&self) -> (i64, i64) {
+        (self.x[0] >> 8, self.y[0] >> 8)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::raster::{scan, Rows, SpanSink};
+
+    /// xorshift64*: a fixed-seed source for the triangles below.
+    struct Rand(u64);
+    impl Rand {
+        fn next(&mut self) -> u64 {
+            self.0 ^= self.0 >> 12;
+            self.0 ^= self.0 << 25;
+            self.0 ^= self.0 >> 27;
+            self.0.wrapping_mul(0x2545_f491_4f6c_dd1d)
+        }
+        fn range(&mut self, lo: i64, hi: i64) -> i64 {
+            lo + (self.next() % (hi - lo) as u64) as i64
+        }
+    }
+
+    /// Walks one plane over a triangle's spans as the back end does, checking every span's
+    /// first pixel and a few pixels into it against the plane equation.
+    struct Check<'a> {
+        plane: &'a Plane,
+        cursor: Cursor,
+        walk: Walk,
+        spans: u32,
+    }
+    impl SpanSink for Check<'_> {
+        fn span(&mut self, y: i32, x0: i32, x1: i32) {
+            let m = self.cursor.to(x0 as i64, y as i64);
+            self.walk.go(m);
+            // Pixels of the span only: outside the triangle the walk may wrap.
+            for k in [0, 1, (x1 - x0) / 2, x1 - x0 - 1]
+                .into_iter()
+                .filter(|&k| k < x1 - x0)
+            {
+                let (px, py) = ((x0 + k) as i64 * 256 + 128, y as i64 * 256 + 128);
+                let want = self.plane.at_fine(px, py);
+                assert_eq!(self.walk.fine(k) as i128, want, "span {y} {x0}..{x1} +{k}");
+                let (lo, hi) = (-(1 << 31), 1 << 31);
+                assert_eq!(self.walk.at(k, lo, hi), self.plane.at(px, py, lo, hi));
+            }
+            self.spans += 1;
+        }
+    }
+
+    /// The walked values equal the plane equation's on every span of random triangles:
+    /// ordinary ones, needles a sub-pixel wide (gradients past 2^63, so the walk wraps) and
+    /// ones reaching far into the guard band, with corner values over the whole range.
+    #[test]
+    fn walk_equals_plane_equation() {
+        let mut r = Rand(0x9e37_79b9_7f4a_7c15);
+        let mut spans = 0;
+        let mut wrapped = 0;
+        for case in 0..3000 {
+            let (w, h) = (240, 240);
+            let reach = match case % 3 {
+                0 => 240 << 8,
+                1 => 4000 << 8,
+                _ => 1 << 23,
+            };
+            let mut x = [0; 3];
+            let mut y = [0; 3];
+            for i in 0..3 {
+                x[i] = r.range(-reach, reach);
+                y[i] = r.range(-reach, reach);
+            }
+            if case % 4 == 3 {
+                // A needle: the third corner a sub-pixel off the line through the others.
+                x[2] = x[0] + (x[1] - x[0]) / 2 + r.range(-2, 3);
+                y[2] = y[0] + (y[1] - y[0]) / 2 + r.range(-2, 3);
+            }
+            if area2(x, y) == 0 {
+                continue;
+            }
+            let a = core::array::from_fn(|_| r.range(-(1 << 33) + 1, 1 << 33));
+            let basis = Basis::new(x, y);
+            let plane = Plane::new(&basis, a);
+            wrapped +=
+                (i64::try_from(plane.gx).is_err() || i64::try_from(plane.gy).is_err()) as u32;
+            let mut check = Check {
+                plane: &plane,
+                cursor: Cursor::new(basis.anchor()),
+                walk: Walk::new(&plane, basis.anchor()),
+                spans: 0,
+            };
+            let first = r.range(0, 200) as u16;
+            let rows = if case % 5 == 4 {
+                Rows {
+                    first,
+                    end: first + 24,
+                }
+            } else {
+                Rows { first: 0, end: h }
+            };
+            scan(&basis, w, rows, &mut check);
+            spans += check.spans;
+        }
+        // The cases reach what they are for: many spans, and gradients beyond 64 bits.
+        assert!(spans > 100_000, "{spans} spans");
+        assert!(wrapped > 50, "{wrapped} triangles with gradients past 2^63");
     }
 }

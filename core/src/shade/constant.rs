@@ -4,6 +4,7 @@
 use super::{encode, toward_eye, Compensations, Drawn, Lighting, Shader, Source};
 use crate::frame::{Frame, V_ORTHO};
 use crate::pixels::PixelFormat;
+use crate::raster::plane::Move;
 
 /// A shade per triangle, at its centroid, with its own normal.
 pub(crate) struct ConstantShader<'a, F: PixelFormat> {
@@ -50,7 +51,9 @@ impl<F: PixelFormat> Shader<F> for ConstantShader<'_, F> {
     fn setup(&mut self, _d: &Drawn) {}
 
     #[inline(always)]
-    fn begin(&mut self, _x: i32, _y: i32) {}
+    fn go(&mut self, _m: Move) {}
+
+    fn begin(&mut self, _k: i32) {}
 
     #[inline(always)]
     fn next(&mut self) -> F::Raw {

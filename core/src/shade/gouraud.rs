@@ -5,7 +5,7 @@
 use super::{encode32, toward_eye, weigh, Compensations, Drawn, Lighting, Shader, Source};
 use crate::frame::{Frame, V_ORTHO};
 use crate::pixels::PixelFormat;
-use crate::raster::plane::{Plane, G};
+use crate::raster::plane::{Move, Plane, Walk, G};
 use crate::raster::span::Linear;
 
 pub(crate) struct GouraudShader<'a, F: PixelFormat> {
@@ -14,7 +14,7 @@ pub(crate) struct GouraudShader<'a, F: PixelFormat> {
     perspective: bool,
     /// Clamped vertex shades of the source triangle, Q2.30, per channel.
     corner: [[i64; 3]; 3],
-    planes: [Plane; 3],
+    planes: [Walk; 3],
     /// Each channel's step per pixel, the same on every span of the triangle.
     step: [i32; 3],
     ch: [Linear<i32>; 3],
@@ -28,7 +28,7 @@ impl<'a, F: PixelFormat> GouraudShader<'a, F> {
             codes,
             perspective: frame.is_perspective(),
             corner: [[0; 3]; 3],
-            planes: [Plane::default(); 3],
+            planes: [Walk::default(); 3],
             step: [0; 3],
             ch: [Linear::default(); 3],
             _f: core::marker::PhantomData,
@@ -55,18 +55,24 @@ impl<F: PixelFormat> Shader<F> for GouraudShader<'_, F> {
     fn setup(&mut self, d: &Drawn) {
         for c in 0..F::CHANNELS {
             let a = core::array::from_fn(|j| weigh(&d.w[j], self.corner[c]));
-            self.planes[c] = Plane::new(&d.basis, a);
+            let p = Plane::new(&d.basis, a);
+            self.planes[c] = Walk::new(&p, d.basis.anchor());
             // A span of two or more pixels inside the triangle changes by at most 1.0 a pixel.
-            self.step[c] = (self.planes[c].step_x(1 << (30 + G)) >> G) as i32;
+            self.step[c] = (p.step_x(1 << (30 + G)) >> G) as i32;
         }
     }
 
     #[inline(always)]
-    fn begin(&mut self, x: i32, y: i32) {
-        let (px, py) = ((x as i64) * 256 + 128, (y as i64) * 256 + 128);
+    fn go(&mut self, m: Move) {
+        for p in &mut self.planes[..F::CHANNELS] {
+            p.go(m);
+        }
+    }
+
+    #[inline(always)]
+    fn begin(&mut self, k: i32) {
         for c in 0..F::CHANNELS {
-            let p = &self.planes[c];
-            let v = p.at(px, py, 0, 1 << 30) as i32;
+            let v = self.planes[c].at(k, 0, 1 << 30) as i32;
             self.ch[c] = Linear::new(v, self.step[c]);
         }
     }

@@ -23,7 +23,7 @@ pub(crate) use phong_fast::PhongFast;
 
 use crate::math::Raw3;
 use crate::pixels::PixelFormat;
-use crate::raster::plane::Basis;
+use crate::raster::plane::{Basis, Move};
 use crate::rom::gamma::Compensation;
 use crate::vertex::ViewPos;
 
@@ -150,10 +150,14 @@ pub(crate) struct Drawn {
 pub(crate) trait Shader<F: PixelFormat> {
     /// Once per source triangle.
     fn source(&mut self, src: &Source);
-    /// Once per drawn piece.
+    /// Once per drawn piece: its planes, each as a [`Walk`](crate::raster::plane::Walk)
+    /// from the basis' anchor pixel.
     fn setup(&mut self, d: &Drawn);
-    /// Positions at the centre of pixel `(x, y)`, from the exact plane values.
-    fn begin(&mut self, x: i32, y: i32);
+    /// The next span of the piece starts where the cursor moved: every plane follows.
+    fn go(&mut self, m: Move);
+    /// A run of pixels starts `k` pixels into the current span (after hidden ones): the
+    /// steppers from the planes' exact values at its first pixel centre.
+    fn begin(&mut self, k: i32);
     /// The current pixel, then one pixel right.
     fn next(&mut self) -> F::Raw;
 }

@@ -13,7 +13,7 @@ use super::{encode, weigh, Compensations, Drawn, Shader, Source};
 use crate::frame::MAX_LIGHTS;
 use crate::math::{mul_wide, normalise_shift};
 use crate::pixels::PixelFormat;
-use crate::raster::plane::{Plane, G};
+use crate::raster::plane::{Move, Plane, Walk, G};
 use crate::raster::span::{dot_differences, Linear, Quadratic, SquareSteps};
 use crate::rom::rsqrt::rsqrt;
 
@@ -46,11 +46,13 @@ pub(crate) struct PhongExact<'a, F: PixelFormat, const PERSP: bool, const S: u8>
     pub(crate) lighting: Lighting,
     codes: Compensations<'a>,
     corner_n: [[i64; 3]; 3],
-    n_planes: [Plane; 3],
-    p_planes: [Plane; 3],
+    n_planes: [Walk; 3],
+    p_planes: [Walk; 3],
     /// The triangle's per-pixel steps, the same for each of its spans: of `N` (and `N.N`),
     /// of `N.L` per light, and of `N.V` for the orthographic camera.
     dn: [i64; 3],
+    /// The position planes' steps (perspective).
+    dp: [i64; 3],
     nn_steps: SquareSteps,
     nl_step: [i64; MAX_LIGHTS],
     nv_step: i64,
@@ -73,9 +75,10 @@ impl<'a, F: PixelFormat, const PERSP: bool, const S: u8> PhongExact<'a, F, PERSP
             lighting,
             codes,
             corner_n: [[0; 3]; 3],
-            n_planes: [Plane::default(); 3],
-            p_planes: [Plane::default(); 3],
+            n_planes: [Walk::default(); 3],
+            p_planes: [Walk::default(); 3],
             dn: [0; 3],
+            dp: [0; 3],
             nn_steps: SquareSteps::default(),
             nl_step: [0; MAX_LIGHTS],
             nv_step: 0,
@@ -88,14 +91,6 @@ impl<'a, F: PixelFormat, const PERSP: bool, const S: u8> PhongExact<'a, F, PERSP
             _f: core::marker::PhantomData,
         }
     }
-}
-
-/// Plane values and steps of three planes at a pixel centre.
-#[inline(always)]
-fn start(planes: &[Plane; 3], px: i64, py: i64, lim: i64, step_lim: i64) -> ([i64; 3], [i64; 3]) {
-    let v = core::array::from_fn(|i| planes[i].at(px, py, -lim, lim));
-    let d = core::array::from_fn(|i| planes[i].step_x(step_lim));
-    (v, d)
 }
 
 /// `a . l` for a Q(f) vector and a Q2.30 direction, and the same for its step (G extra bits).
@@ -115,15 +110,19 @@ impl<F: PixelFormat, const PERSP: bool, const S: u8> Shader<F> for PhongExact<'_
 
     fn setup(&mut self, d: &Drawn) {
         let shift = if PERSP { position_scale(&d.pos) } else { 0 };
-        for c in 0..3 {
+        let anchor = d.basis.anchor();
+        let dn: [i64; 3] = core::array::from_fn(|c| {
             let n = core::array::from_fn(|j| weigh(&d.w[j], self.corner_n[c]));
-            self.n_planes[c] = Plane::new(&d.basis, n);
+            let pn = Plane::new(&d.basis, n);
+            self.n_planes[c] = Walk::new(&pn, anchor);
             if PERSP {
                 let p = core::array::from_fn(|j| d.pos[j][c] >> shift);
-                self.p_planes[c] = Plane::new(&d.basis, p);
+                let pp = Plane::new(&d.basis, p);
+                self.p_planes[c] = Walk::new(&pp, anchor);
+                self.dp[c] = pp.step_x(POSITION_STEP_LIMIT);
             }
-        }
-        let dn = core::array::from_fn(|i| self.n_planes[i].step_x(NORMAL_STEP_LIMIT));
+            pn.step_x(NORMAL_STEP_LIMIT)
+        });
         self.dn = dn;
         self.nn_steps = SquareSteps::new(dn);
         for k in 0..self.lighting.n {
@@ -133,10 +132,20 @@ impl<F: PixelFormat, const PERSP: bool, const S: u8> Shader<F> for PhongExact<'_
     }
 
     #[inline]
-    fn begin(&mut self, x: i32, y: i32) {
-        let (px, py) = ((x as i64) * 256 + 128, (y as i64) * 256 + 128);
-        let n0: [i64; 3] =
-            core::array::from_fn(|i| self.n_planes[i].at(px, py, -(1 << 31), 1 << 31));
+    fn go(&mut self, m: Move) {
+        for p in &mut self.n_planes {
+            p.go(m);
+        }
+        if PERSP {
+            for p in &mut self.p_planes {
+                p.go(m);
+            }
+        }
+    }
+
+    #[inline]
+    fn begin(&mut self, run: i32) {
+        let n0: [i64; 3] = core::array::from_fn(|i| self.n_planes[i].at(run, -(1 << 31), 1 << 31));
         let dn = self.dn;
         self.nn = self.nn_steps.at(&n0);
         for k in 0..self.lighting.n {
@@ -147,7 +156,9 @@ impl<F: PixelFormat, const PERSP: bool, const S: u8> Shader<F> for PhongExact<'_
             self.nl[k] = Linear::new(v, self.nl_step[k]);
         }
         if PERSP {
-            let (p0, dp) = start(&self.p_planes, px, py, POSITION_LIMIT, POSITION_STEP_LIMIT);
+            let lim = POSITION_LIMIT;
+            let p0: [i64; 3] = core::array::from_fn(|i| self.p_planes[i].at(run, -lim, lim));
+            let dp = self.dp;
             self.np = dot_differences(&n0, &dn, &p0, &dp, 0);
             self.pp = dot_differences(&p0, &dp, &p0, &dp, 0);
             for k in 0..self.lighting.n {

@@ -13,7 +13,7 @@ use super::{encode32, weigh, Compensations, Drawn, Shader, Source};
 use crate::frame::MAX_LIGHTS;
 use crate::math::{mul_wide, normalise_shift};
 use crate::pixels::PixelFormat;
-use crate::raster::plane::{Plane, G};
+use crate::raster::plane::{Move, Plane, Walk, G};
 use crate::raster::span::{Linear, Quadratic, SquareSteps};
 use crate::rom::pow::PowTable;
 use crate::rom::reflect::fresnel5_fast;
@@ -44,7 +44,7 @@ pub(crate) struct PhongFast<'a, F: PixelFormat, const S: u8, const L1: bool> {
     /// `Cp_c d` in Q.30, saturated to `u32` (see `next`).
     ambient: [u32; 3],
     corner_n: [[i64; 3]; 3],
-    planes: [Plane; 3],
+    planes: [Walk; 3],
     /// The triangle's per-pixel steps, the same for each of its spans: of `N` (for `N.N`),
     /// of `N.L` per light and of `N.V`.
     nn_steps: SquareSteps,
@@ -77,7 +77,7 @@ impl<'a, F: PixelFormat, const S: u8, const L1: bool> PhongFast<'a, F, S, L1> {
             lv: l.lv.map(|v| v >> 15),
             ambient: l.ambient.map(|a| (a << 6).min(u32::MAX as u64) as u32),
             corner_n: [[0; 3]; 3],
-            planes: [Plane::default(); 3],
+            planes: [Walk::default(); 3],
             nn_steps: SquareSteps::default(),
             nl_step: [0; MAX_LIGHTS],
             nv_step: 0,
@@ -97,11 +97,12 @@ impl<F: PixelFormat, const S: u8, const L1: bool> Shader<F> for PhongFast<'_, F,
     }
 
     fn setup(&mut self, d: &Drawn) {
-        for c in 0..3 {
+        let dn: [i64; 3] = core::array::from_fn(|c| {
             let n = core::array::from_fn(|j| weigh(&d.w[j], self.corner_n[c]));
-            self.planes[c] = Plane::new(&d.basis, n);
-        }
-        let dn: [i64; 3] = core::array::from_fn(|i| self.planes[i].step_x(NORMAL_STEP_LIMIT));
+            let p = Plane::new(&d.basis, n);
+            self.planes[c] = Walk::new(&p, d.basis.anchor());
+            p.step_x(NORMAL_STEP_LIMIT)
+        });
         self.nn_steps = SquareSteps::new(dn);
         for k in 0..self.n {
             let l = &self.dir[k];
@@ -112,9 +113,15 @@ impl<F: PixelFormat, const S: u8, const L1: bool> Shader<F> for PhongFast<'_, F,
     }
 
     #[inline]
-    fn begin(&mut self, x: i32, y: i32) {
-        let (px, py) = ((x as i64) * 256 + 128, (y as i64) * 256 + 128);
-        let n0: [i64; 3] = core::array::from_fn(|i| self.planes[i].at(px, py, -(1 << 31), 1 << 31));
+    fn go(&mut self, m: Move) {
+        for p in &mut self.planes {
+            p.go(m);
+        }
+    }
+
+    #[inline]
+    fn begin(&mut self, k: i32) {
+        let n0: [i64; 3] = core::array::from_fn(|i| self.planes[i].at(k, -(1 << 31), 1 << 31));
         self.nn = self.nn_steps.at(&n0);
         for k in 0..self.n {
             let l = &self.dir[k];
