@@ -5,14 +5,14 @@ use crate::depth::DepthBuffer;
 use crate::frame::Frame;
 use crate::math::Raw3;
 use crate::pixels::{PixelFormat, SpanTarget};
-use crate::raster::clip::{clip, inside, Polygon};
+use crate::raster::clip::{clip, inside, Polygon, MAX_POLY};
 use crate::raster::plane::{area2, Basis, Cursor, Plane, Walk, G};
 use crate::raster::span::Linear;
 use crate::raster::{scan, Rows, SpanSink};
 use crate::scene::Object;
 use crate::shade::{
     Compensations, ConstantShader, Drawn, GouraudShader, Lighting, PhongExact, PhongFast, Shader,
-    Shading, Source,
+    Shading, Source, IDENTITY,
 };
 use crate::stats::Stats;
 use crate::trace::{NoTrace, Trace, TriangleTrace};
@@ -573,38 +573,48 @@ fn front_end(
             continue;
         }
         let pos = corner.map(|v| v.pos);
-        let mut poly = Polygon::triangle(pos);
+        // Only a triangle reaching past the guard band (or the near plane) becomes a polygon:
+        // the others keep their corners, with no 300-byte polygon built and copied.
+        let mut poly = None;
         let mut was_clipped = false;
-        for pl in planes[..n_planes].iter().filter(|_| !unclipped) {
-            if !inside(&poly, pl) {
-                poly = clip(&poly, pl);
-                was_clipped = true;
-                if poly.n < 3 {
-                    break;
+        if !unclipped {
+            let mut p = Polygon::triangle(pos);
+            for pl in &planes[..n_planes] {
+                if !inside(&p, pl) {
+                    p = clip(&p, pl);
+                    was_clipped = true;
+                    if p.n < 3 {
+                        break;
+                    }
                 }
             }
+            poly = Some(p);
         }
-        if poly.n < 3 {
+        let n = poly.as_ref().map_or(3, |p| p.n);
+        if n < 3 {
             stats.culled_offscreen += 1;
             culled!(t);
             continue;
         }
         stats.clipped += was_clipped as u32;
-        let mut sx = [0i64; 8];
-        let mut sy = [0i64; 8];
-        let mut sd = [0i64; 8];
-        if unclipped {
-            for (i, v) in corner.iter().enumerate() {
-                (sx[i], sy[i], sd[i]) = (v.x as i64, v.y as i64, v.depth as i64);
+        let mut sx = [0i64; MAX_POLY];
+        let mut sy = [0i64; MAX_POLY];
+        let mut sd = [0i64; MAX_POLY];
+        match &poly {
+            None => {
+                for (i, v) in corner.iter().enumerate() {
+                    (sx[i], sy[i], sd[i]) = (v.x as i64, v.y as i64, v.depth as i64);
+                }
             }
-        } else {
-            for i in 0..poly.n {
-                let p = project(frame, &poly.v[i].pos);
-                (sx[i], sy[i], sd[i]) = (p.x, p.y, p.depth);
+            Some(p) => {
+                for i in 0..n {
+                    let q = project(frame, &p.v[i].pos);
+                    (sx[i], sy[i], sd[i]) = (q.x, q.y, q.depth);
+                }
             }
         }
-        let (minx, maxx) = (sx[..poly.n].iter().min(), sx[..poly.n].iter().max());
-        let (miny, maxy) = (sy[..poly.n].iter().min(), sy[..poly.n].iter().max());
+        let (minx, maxx) = (sx[..n].iter().min(), sx[..n].iter().max());
+        let (miny, maxy) = (sy[..n].iter().min(), sy[..n].iter().max());
         if let (Some(&x0), Some(&x1), Some(&y0), Some(&y1)) = (minx, maxx, miny, maxy) {
             if x1 < 0 || y1 < 0 || x0 >= (w as i64) << 8 || y0 >= (h as i64) << 8 {
                 stats.culled_offscreen += 1;
@@ -622,7 +632,7 @@ fn front_end(
         // counter-clockwise seen from the front, so on screen (y down) their doubled
         // signed area is negative; clockwise on screen (positive) faces away.
         // (No `Basis` here: its reciprocal is a 128-bit division, wasted on a culled face.)
-        let area: i128 = (1..poly.n - 1)
+        let area: i128 = (1..n - 1)
             .map(|i| area2([sx[0], sx[i], sx[i + 1]], [sy[0], sy[i], sy[i + 1]]) as i128)
             .sum();
         if area == 0 {
@@ -648,17 +658,27 @@ fn front_end(
             flip(consts.face_normal(tri.map(|i| &mesh.positions[i as usize])))
         };
         back.source(&Source { pos, normals, face });
-        for i in 1..poly.n - 1 {
+        for i in 1..n - 1 {
             let k = [0, i, i + 1];
             let (bx, by) = (k.map(|j| sx[j]), k.map(|j| sy[j]));
             if area2(bx, by) == 0 {
                 continue;
             }
             let basis = Basis::new(bx, by);
-            let d = Drawn {
-                basis,
-                w: k.map(|j| poly.v[j].w),
-                pos: k.map(|j| poly.v[j].pos),
+            let d = match &poly {
+                // Unclipped: the piece is the source triangle, its weights the identity.
+                None => Drawn {
+                    basis,
+                    w: IDENTITY,
+                    whole: true,
+                    pos,
+                },
+                Some(p) => Drawn {
+                    basis,
+                    w: k.map(|j| p.v[j].w),
+                    whole: false,
+                    pos: k.map(|j| p.v[j].pos),
+                },
             };
             let tt = TriangleTrace {
                 triangle: t as u32,

@@ -2,7 +2,7 @@
 //! linearly in screen space. The span loop steps one Q2.30 value per channel (2^-31 a step:
 //! a 4096-pixel span drifts by under 2^-19, far below an 8-bit code).
 
-use super::{encode32, toward_eye, weigh, Compensations, Drawn, Lighting, Shader, Source};
+use super::{encode32, toward_eye, Compensations, Drawn, Lighting, Shader, Source};
 use crate::frame::{Frame, V_ORTHO};
 use crate::pixels::PixelFormat;
 use crate::raster::plane::{Move, Plane, Walk, G};
@@ -54,7 +54,7 @@ impl<F: PixelFormat> Shader<F> for GouraudShader<'_, F> {
 
     fn setup(&mut self, d: &Drawn) {
         for c in 0..F::CHANNELS {
-            let a = core::array::from_fn(|j| weigh(&d.w[j], self.corner[c]));
+            let a = d.corners(self.corner[c]);
             let p = Plane::new(&d.basis, a);
             self.planes[c] = Walk::new(&p, d.basis.anchor());
             // A span of two or more pixels inside the triangle changes by at most 1.0 a pixel.

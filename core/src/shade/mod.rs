@@ -143,7 +143,29 @@ pub(crate) struct Drawn {
     pub basis: Basis,
     /// Each vertex's weights on the source corners, Q2.30.
     pub w: [[i32; 3]; 3],
+    /// The piece is the whole source triangle (unclipped): `w` is [`IDENTITY`].
+    pub whole: bool,
     pub pos: [ViewPos; 3],
+}
+
+/// The weights of an unclipped triangle's corners on themselves.
+pub(crate) const IDENTITY: [[i32; 3]; 3] = {
+    let one = crate::fixed_point::UNIT_ONE;
+    [[one, 0, 0], [0, one, 0], [0, 0, one]]
+};
+
+impl Drawn {
+    /// Per-corner values `v` of the source triangle at the piece's vertices. For a whole
+    /// triangle that is `v` itself, which [`weigh`] with the identity would also give,
+    /// exactly, after nine 64-bit products.
+    #[inline]
+    pub fn corners(&self, v: [i64; 3]) -> [i64; 3] {
+        if self.whole {
+            v
+        } else {
+            core::array::from_fn(|j| weigh(&self.w[j], v))
+        }
+    }
 }
 
 /// What every shading model provides to the span loop.

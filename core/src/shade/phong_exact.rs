@@ -9,7 +9,7 @@
 //! normalisation: the unit normal is never formed), then `R.V = 2 (N.L)(N.V) - L.V`.
 
 use super::lighting::Lighting;
-use super::{encode, weigh, Compensations, Drawn, Shader, Source};
+use super::{encode, Compensations, Drawn, Shader, Source};
 use crate::frame::MAX_LIGHTS;
 use crate::math::{mul_wide, normalise_shift};
 use crate::pixels::PixelFormat;
@@ -112,7 +112,7 @@ impl<F: PixelFormat, const PERSP: bool, const S: u8> Shader<F> for PhongExact<'_
         let shift = if PERSP { position_scale(&d.pos) } else { 0 };
         let anchor = d.basis.anchor();
         let dn: [i64; 3] = core::array::from_fn(|c| {
-            let n = core::array::from_fn(|j| weigh(&d.w[j], self.corner_n[c]));
+            let n = d.corners(self.corner_n[c]);
             let pn = Plane::new(&d.basis, n);
             self.n_planes[c] = Walk::new(&pn, anchor);
             if PERSP {

@@ -9,7 +9,7 @@
 
 use super::lighting::{Lighting, Spec};
 use super::phong_exact::NORMAL_STEP_LIMIT;
-use super::{encode32, weigh, Compensations, Drawn, Shader, Source};
+use super::{encode32, Compensations, Drawn, Shader, Source};
 use crate::frame::MAX_LIGHTS;
 use crate::math::{mul_wide, normalise_shift};
 use crate::pixels::PixelFormat;
@@ -98,7 +98,7 @@ impl<F: PixelFormat, const S: u8, const L1: bool> Shader<F> for PhongFast<'_, F,
 
     fn setup(&mut self, d: &Drawn) {
         let dn: [i64; 3] = core::array::from_fn(|c| {
-            let n = core::array::from_fn(|j| weigh(&d.w[j], self.corner_n[c]));
+            let n = d.corners(self.corner_n[c]);
             let p = Plane::new(&d.basis, n);
             self.planes[c] = Walk::new(&p, d.basis.anchor());
             p.step_x(NORMAL_STEP_LIMIT)
