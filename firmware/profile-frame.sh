@@ -8,6 +8,7 @@
 #   ./profile-frame.sh m0 "sphere240 model=phong tier=fast"
 #   ./profile-frame.sh m0 "torus240 vertices=cache"          # banded, with the vertex cache
 #   ./profile-frame.sh m0 "torus240 vertices=index" bands    # banded on the micro:bit
+#   CALLS=__aeabi_lmul ./profile-frame.sh m0 torus240          # and who calls a function
 set -euo pipefail
 cd "$(dirname "$0")"
 [ $# -eq 2 ] || [ $# -eq 3 ] || { echo "usage: $0 m0|m4f FILTER [frame240|bands]" >&2; exit 2; }
@@ -38,6 +39,10 @@ python3 - "$out" <<'PY'
 import bisect, collections, re, sys
 out = sys.argv[1]
 # Each translated block's instructions (in_asm), then one "Trace" line per execution (exec).
+# With CALLS set (a function name's prefix), also which functions enter it, and how often:
+# the block executed just before each entry from outside (a call's site).
+calls_of = __import__('os').environ.get('CALLS', '')
+order = []
 blocks, cur, runs = {}, None, collections.Counter()
 ins = re.compile(r'^0x([0-9a-f]{8}):')
 trace = re.compile(r'^Trace \d+: \S+ \[[0-9a-f]+/([0-9a-f]{8})/')
@@ -47,6 +52,8 @@ with open(f'{out}/trace.log') as f:
             m = trace.match(line)
             if m:
                 runs[int(m.group(1), 16)] += 1
+                if calls_of:
+                    order.append(int(m.group(1), 16))
             cur = None
         elif line.startswith('IN:'):
             cur = []
@@ -69,5 +76,15 @@ total = sum(per.values())
 print(f'{total} instructions in the whole run (start-up, stack painting and checksums included)')
 for fn, n in per.most_common(25):
     print(f'{n:>12} {100 * n / total:5.1f} %  {fn[:100]}')
+if calls_of:
+    entries, prev = collections.Counter(), '?'
+    for pc in order:
+        f = name(pc)
+        if f.startswith(calls_of) and not prev.startswith(calls_of):
+            entries[prev] += 1
+        prev = f
+    print(f'calls of {calls_of}*, by caller:')
+    for fn, n in entries.most_common(15):
+        print(f'{n:>12}  {fn[:100]}')
 PY
 rm -f "$out/trace.log"

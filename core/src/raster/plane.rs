@@ -42,13 +42,39 @@ pub(crate) fn area2(x: [i64; 3], y: [i64; 3]) -> i64 {
     (x[1] - x[0]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[1] - y[0])
 }
 
+/// `(floor(2^(62 + L) / a), L)` for `0 < a < 2^62` of bit length `L`: the quotient is in
+/// `[2^62, 2^63]`.
+///
+/// Binary long division, one quotient bit per step, in 64-bit words: the remainder stays
+/// below `a`, so its double fits. Exactly the `u128` division it replaces, which Cortex-M0
+/// ran as an inlined 128-bit loop of about 6 000 instructions per triangle (a quarter of a
+/// drawn triangle's set-up).
+fn reciprocal(a: u64) -> (u64, u32) {
+    debug_assert!(a > 0 && a < 1 << 62);
+    let bits = 64 - a.leading_zeros();
+    // The numerator's top bits, 2^L, give the first quotient digit: 1, or 2 for a power of
+    // two (2^L / a is in (1, 2]).
+    let mut q = if a << 1 == 1 << bits { 2 } else { 1 };
+    let mut r = (1u64 << bits) - q * a;
+    // Then 62 more bits, each from the doubled remainder.
+    for _ in 0..62 {
+        r <<= 1;
+        q <<= 1;
+        if r >= a {
+            r -= a;
+            q |= 1;
+        }
+    }
+    (q, bits)
+}
+
 impl Basis {
     pub fn new(x: [i64; 3], y: [i64; 3]) -> Basis {
         let area2 = area2(x, y);
-        // |area2| < 2^51 (coordinates within the guard band), so the shift is at most 114.
-        let a = area2.unsigned_abs().max(1) as u128;
-        let recip_shift = 62 + (128 - a.leading_zeros());
-        let recip = ((1u128 << recip_shift) / a) as i128;
+        // |area2| < 2^51 (coordinates within the guard band), so the shift is at most 113.
+        let a = area2.unsigned_abs().max(1);
+        let (recip, bits) = reciprocal(a);
+        let (recip, recip_shift) = (recip as i128, 62 + bits);
         Basis {
             x,
             y,
@@ -302,6 +328,34 @@ mod tests {
                 assert_eq!(self.walk.at(k, lo, hi), self.plane.at(px, py, lo, hi));
             }
             self.spans += 1;
+        }
+    }
+
+    /// The reciprocal equals the 128-bit division it replaces, at every bit length and at
+    /// the edges of each (powers of two, one either side, all ones), and on random values.
+    #[test]
+    fn reciprocal_is_the_division() {
+        let check = |a: u64| {
+            let (q, bits) = reciprocal(a);
+            assert_eq!(bits, 64 - a.leading_zeros(), "{a}");
+            assert_eq!(q as u128, (1u128 << (62 + bits)) / a as u128, "{a}");
+        };
+        for b in 0..62 {
+            let p = 1u64 << b;
+            for a in [
+                p,
+                p + 1,
+                p.saturating_sub(1).max(1),
+                (p << 1) - 1,
+                p | (p >> 1),
+            ] {
+                check(a);
+            }
+        }
+        let mut r = Rand(7);
+        for _ in 0..100_000 {
+            let a = r.next() >> (2 + r.next() % 62);
+            check(a.max(1));
         }
     }
 
