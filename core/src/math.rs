@@ -28,7 +28,7 @@ pub(crate) fn unit(v: Raw3) -> UnitVec {
 /// length at most 2 (every vector the core builds), so is the sum (Cauchy-Schwarz).
 #[inline]
 pub(crate) fn dot60(a: &Raw3, b: &Raw3) -> i64 {
-    (a[0] as i64 * b[0] as i64) + (a[1] as i64 * b[1] as i64) + (a[2] as i64 * b[2] as i64)
+    mul_i32(a[0], b[0]) + mul_i32(a[1], b[1]) + mul_i32(a[2], b[2])
 }
 
 /// `a . b` of two Q2.30 vectors, rounded to Q2.30.
@@ -37,39 +37,87 @@ pub(crate) fn dot30(a: &Raw3, b: &Raw3) -> i32 {
     round_shift(dot60(a, b), 30).clamp(i32::MIN as i64, i32::MAX as i64) as i32
 }
 
-/// `a * b`, exact, in 64-bit products where the operands allow: one when one operand is
-/// below 2^31 and the other below 2^32 (the product is then below 2^63), two
-/// ([`mul_31_64`]) when one is below 2^31, a 128-bit product otherwise. Nearly every product
-/// of the set-up takes one of the first two: a 64 x 64 -> 128 product is a library call on
-/// Cortex-M (`__multi3`). The test is two compares per operand: an earlier version counted
-/// bit lengths, and `leading_zeros` is itself a library call on ARMv6-M (`__clzsi2`, 4.1 M of
-/// a 28.7 M-instruction `sphere240` frame). (`checked_mul` is no help either: LLVM widens it
-/// to a 128-bit product on targets without a 64-bit multiply.)
+/// `a * b`, the exact 64-bit product of two 32-bit operands.
+///
+/// ARMv6-M (Cortex-M0/M0+) has no 32 x 32 -> 64 multiply, and LLVM lowers this product to
+/// `__aeabi_lmul`, a full 64 x 64 one: 37 instructions plus the call's moves, and in a
+/// `torus240` frame on Cortex-M0 the set-up's products made that way were 20 % of all
+/// instructions. Four 16 x 16 -> 32 `muls` inline take about 20. Targets with the
+/// instruction (`umull` on Cortex-M3 and up, every host) get the plain product. ARMv6-M is
+/// told apart as the ARM target without 32-bit atomics (no `ldrex`/`strex`; `cfg` has no
+/// stable name for the architecture): ARMv8-M Baseline, which has them but no `umull`
+/// either, gets the library call, which is as exact.
+#[inline(always)]
+pub(crate) fn mul_u32(a: u32, b: u32) -> u64 {
+    if cfg!(all(target_arch = "arm", not(target_has_atomic = "32"))) {
+        mul_u32_halves(a, b)
+    } else {
+        a as u64 * b as u64
+    }
+}
+
+/// [`mul_u32`] from 16-bit halves: what ARMv6-M runs (and the tests, on every target).
+#[inline(always)]
+fn mul_u32_halves(a: u32, b: u32) -> u64 {
+    let (a0, a1) = (a & 0xFFFF, a >> 16);
+    let (b0, b1) = (b & 0xFFFF, b >> 16);
+    // Each partial product is below 2^32; the middle two may carry out of their sum, and
+    // the low word out of its.
+    let (mid, carry) = (a0 * b1).overflowing_add(a1 * b0);
+    let (lo, c) = (a0 * b0).overflowing_add(mid << 16);
+    // The high word of a product below 2^64: no overflow.
+    let hi = a1 * b1 + (mid >> 16) + ((carry as u32) << 16) + c as u32;
+    ((hi as u64) << 32) | lo as u64
+}
+
+/// `a * b` of two `i32`, exact (see [`mul_u32`]).
+#[inline(always)]
+pub(crate) fn mul_i32(a: i32, b: i32) -> i64 {
+    let m = mul_u32(a.unsigned_abs(), b.unsigned_abs()) as i64;
+    // |a b| <= 2^62: the magnitude fits, and so does its negation.
+    if (a ^ b) < 0 {
+        -m
+    } else {
+        m
+    }
+}
+
+/// `a * b` for `a < 2^32` and any `b`: two 32-bit products.
+#[inline(always)]
+fn mul_u32_u64(a: u32, b: u64) -> u128 {
+    mul_u32(a, b as u32) as u128 + ((mul_u32(a, (b >> 32) as u32) as u128) << 32)
+}
+
+/// `a * b`, exact, from 32 x 32 -> 64-bit products ([`mul_u32`]) on the magnitudes: one when
+/// both are below 2^32, two when one is, four otherwise. Every set-up product goes through
+/// here or [`mul_i32`]: a 128-bit product written as such is expanded by LLVM into a chain
+/// of 64 x 64 library products on Cortex-M. The tests are on the magnitudes' high words, not
+/// bit lengths: `leading_zeros` is itself a library call on ARMv6-M (`__clzsi2`, 4.1 M of a
+/// 28.7 M-instruction `sphere240` frame once).
 #[inline]
 pub(crate) fn mul_wide(a: i64, b: i64) -> i128 {
     let (ua, ub) = (a.unsigned_abs(), b.unsigned_abs());
-    if ua < 1 << 31 {
-        if ub < 1 << 32 {
-            return (a * b) as i128;
-        }
-        return mul_31_64(a, b);
+    let m = match (ua >> 32 == 0, ub >> 32 == 0) {
+        (true, true) => mul_u32(ua as u32, ub as u32) as u128,
+        (true, false) => mul_u32_u64(ua as u32, ub),
+        (false, true) => mul_u32_u64(ub as u32, ua),
+        (false, false) => mul_u64(ua, ub),
+    };
+    // Below 2^126: the magnitude fits an i128, and so does its negation.
+    if (a ^ b) < 0 {
+        -(m as i128)
+    } else {
+        m as i128
     }
-    if ub < 1 << 31 {
-        if ua < 1 << 32 {
-            return (a * b) as i128;
-        }
-        return mul_31_64(b, a);
-    }
-    a as i128 * b as i128
 }
 
-/// `a * b` for `|a| <= 2^31` and any `b`, exact, as two 32 x 32 -> 64 products (`b` split in
-/// 32-bit halves: `|a * hi| <= 2^62`, `|a * lo| < 2^63`) instead of a 128-bit one.
+/// `a * b` of two `u64`, the exact 128-bit product, from four 32-bit ones.
 #[inline]
-pub(crate) fn mul_31_64(a: i64, b: i64) -> i128 {
-    debug_assert!(a.unsigned_abs() <= 1 << 31);
-    let (hi, lo) = (b >> 32, (b as u64 & 0xFFFF_FFFF) as i64);
-    (((a * hi) as i128) << 32) + (a * lo) as i128
+pub(crate) fn mul_u64(a: u64, b: u64) -> u128 {
+    let (a0, a1) = (a as u32, (a >> 32) as u32);
+    let (b0, b1) = (b as u32, (b >> 32) as u32);
+    let mid = mul_u32(a0, b1) as u128 + mul_u32(a1, b0) as u128;
+    ((mul_u32(a1, b1) as u128) << 64) + (mid << 32) + mul_u32(a0, b0) as u128
 }
 
 /// `x / 2^s`, rounded to nearest (halves up). `s` in 1..=62.
@@ -109,13 +157,14 @@ pub fn normalize(v: [i128; 3]) -> UnitVec {
         }
     });
     // |x| < 2^31: each square fits an i64, their sum (< 3 * 2^62) a u64.
-    let nn: u64 = c.iter().map(|&x| (x * x) as u64).sum();
+    let nn: u64 = c.iter().map(|&x| mul_i32(x as i32, x as i32) as u64).sum();
     let (m, half) = normalise_shift(nn);
     let r = rsqrt(m) as i64;
     // c_i / sqrt(nn) = c_i * r * 2^-(15 + half) in Q2.30 (see `normalise_shift`).
     let s = (15 + half) as u32;
     unit(core::array::from_fn(|i| {
-        round_shift(c[i] * r, s).clamp(-(2 * UNIT_ONE as i64), 2 * UNIT_ONE as i64 - 1) as i32
+        round_shift(mul_i32(c[i] as i32, r as i32), s)
+            .clamp(-(2 * UNIT_ONE as i64), 2 * UNIT_ONE as i64 - 1) as i32
     }))
 }
 
@@ -155,7 +204,8 @@ pub(crate) fn mat_vec(m: &Mat3, v: &Raw3) -> Raw3 {
 mod tests {
     use super::*;
 
-    /// `mul_wide` and `mul_31_64` are exact for operands at every edge of their paths.
+    /// The products are exact for operands at every edge of their paths, and on random
+    /// ones of every size.
     #[test]
     fn wide_products_are_exact() {
         let edges: [i64; 14] = [
@@ -174,13 +224,64 @@ mod tests {
             i64::MIN,
             i64::MIN + 1,
         ];
+        let check = |a: i64, b: i64| {
+            assert_eq!(mul_wide(a, b), a as i128 * b as i128, "{a} * {b}");
+            assert_eq!(
+                mul_u64(a as u64, b as u64),
+                a as u64 as u128 * b as u64 as u128,
+                "{a} * {b}"
+            );
+            let (a32, b32) = (a as i32, b as i32);
+            assert_eq!(mul_i32(a32, b32), a32 as i64 * b32 as i64, "{a32} * {b32}");
+            assert_eq!(
+                mul_u32(a as u32, b as u32),
+                a as u32 as u64 * b as u32 as u64,
+                "{a} * {b}"
+            );
+        };
         for &a in &edges {
             for &b in &edges {
-                assert_eq!(mul_wide(a, b), a as i128 * b as i128, "{a} * {b}");
-                if a.unsigned_abs() <= 1 << 31 {
-                    assert_eq!(mul_31_64(a, b), a as i128 * b as i128, "{a} * {b}");
-                }
+                check(a, b);
             }
+        }
+        let mut x = 0x2545_f491_4f6c_dd1d_u64;
+        let mut next = || {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            (x as i64) >> (x % 63)
+        };
+        for _ in 0..200_000 {
+            let (a, b) = (next(), next());
+            check(a, b);
+        }
+    }
+
+    /// The Cortex-M0 product, run on the host: every partial-product carry.
+    #[test]
+    fn split_product_is_exact() {
+        let edges = [
+            0,
+            1,
+            0xFFFF,
+            0x1_0000,
+            0x8000_0000,
+            0x7FFF_FFFF,
+            0xFFFF_0001,
+            u32::MAX,
+        ];
+        for a in edges {
+            for b in edges {
+                assert_eq!(mul_u32_halves(a, b), a as u64 * b as u64, "{a} * {b}");
+            }
+        }
+        let mut x = 0x9e37_79b9_u32;
+        for _ in 0..200_000 {
+            x ^= x << 13;
+            x ^= x >> 17;
+            x ^= x << 5;
+            let (a, b) = (x, x.rotate_left(11) ^ 0x5bd1_e995);
+            assert_eq!(mul_u32_halves(a, b), a as u64 * b as u64, "{a} * {b}");
         }
     }
 }

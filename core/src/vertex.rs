@@ -3,7 +3,7 @@
 
 use crate::fixed_point::{Point, UnitVec, SCREEN_LIMIT, SUBPIXEL_BITS};
 use crate::frame::{Frame, Proj};
-use crate::math::{mat_mul, mul_wide, normalize, raw, Mat3, Raw3};
+use crate::math::{mat_mul, mul_i32, mul_wide, normalize, raw, Mat3, Raw3};
 use crate::scene::Transform;
 
 /// A vertex in view space, Q.16 per component (can exceed `i32` far from the eye).
@@ -180,15 +180,15 @@ impl ObjectConsts {
     /// of [`crate::fixed_point::Coord`]), so the rotation's sum stays inside an `i64`.
     #[inline]
     pub fn position(&self, p: &Point) -> ViewPos {
-        let q: [i64; 3] = core::array::from_fn(|j| {
+        let q: [i32; 3] = core::array::from_fn(|j| {
             // Q16.16 scale times Q8.24 position: below 2^62, back to Q.16.
             let s = (self.scale[j] * p[j].to_bits() as i64) >> 24;
-            s.clamp(i32::MIN as i64, i32::MAX as i64)
+            s.clamp(i32::MIN as i64, i32::MAX as i64) as i32
         });
         core::array::from_fn(|i| {
-            let s = self.a[i][0] as i64 * q[0]
-                + self.a[i][1] as i64 * q[1]
-                + self.a[i][2] as i64 * q[2];
+            let s = mul_i32(self.a[i][0], q[0])
+                + mul_i32(self.a[i][1], q[1])
+                + mul_i32(self.a[i][2], q[2]);
             (s >> 30) + self.b[i]
         })
     }
@@ -199,9 +199,9 @@ impl ObjectConsts {
         let n = raw(n);
         // |nm_ij| <= 1 and |n_j| < 2: each sum is below 3 * 2^61.
         raw(&normalize(core::array::from_fn(|i| {
-            (self.nm[i][0] as i64 * n[0] as i64
-                + self.nm[i][1] as i64 * n[1] as i64
-                + self.nm[i][2] as i64 * n[2] as i64) as i128
+            (mul_i32(self.nm[i][0], n[0])
+                + mul_i32(self.nm[i][1], n[1])
+                + mul_i32(self.nm[i][2], n[2])) as i128
         })))
     }
 }

@@ -9,6 +9,8 @@
 //! two triangles sharing an edge compute the same boundary on every line: no cracks, no
 //! double writes.
 
+use crate::math::mul_wide;
+
 /// An edge being walked down the screen.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Edge {
@@ -42,13 +44,13 @@ fn ceil_div(n: i128, d: i128) -> (i64, i64) {
 impl Edge {
     /// The edge from `a` to `b` (`a.1 < b.1`), positioned at scan line `line`.
     pub fn new(a: (i64, i64), b: (i64, i64), line: i64) -> Edge {
-        let (dx, dy) = ((b.0 - a.0) as i128, (b.1 - a.1) as i128);
-        let den = 256 * dy;
-        let yc = (line * 256 + 128) as i128;
-        let n = (a.0 as i128 - 128) * dy + (yc - a.1 as i128) * dx;
+        let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+        let den = 256 * dy as i128;
+        let yc = line * 256 + 128;
+        let n = mul_wide(a.0 - 128, dy) + mul_wide(yc - a.1, dx);
         let (x, rem) = ceil_div(n, den);
         // One line down adds 256 dx to N.
-        let (qs, rs) = ceil_div(256 * dx, den);
+        let (qs, rs) = ceil_div(256 * dx as i128, den);
         Edge {
             x,
             rem,

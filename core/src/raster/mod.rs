@@ -5,6 +5,7 @@ pub(crate) mod edge;
 pub(crate) mod plane;
 pub(crate) mod span;
 
+use crate::math::mul_wide;
 use edge::{first_centre_at_or_after, Edge};
 use plane::Basis;
 
@@ -31,8 +32,7 @@ pub(crate) fn scan(b: &Basis, width: i32, rows: Rows, sink: &mut impl SpanSink) 
     v.sort_unstable_by_key(|p| p.1);
     let [t, m, bot] = v;
     // Mid vertex left of the long edge t -> bot?
-    let s =
-        (bot.0 - t.0) as i128 * (m.1 - t.1) as i128 - (m.0 - t.0) as i128 * (bot.1 - t.1) as i128;
+    let s = mul_wide(bot.0 - t.0, m.1 - t.1) - mul_wide(m.0 - t.0, bot.1 - t.1);
     if s == 0 {
         return;
     }

@@ -31,7 +31,7 @@ pub(crate) struct Basis {
     pub area2: i64,
     /// `2^recip_shift / |area2|` in [2^62, 2^63]: one division per triangle, so each plane
     /// costs two multiplies instead of two 128-bit divisions (which dominated the set-up).
-    recip: i128,
+    recip: u64,
     recip_shift: u32,
 }
 
@@ -74,7 +74,7 @@ impl Basis {
         // |area2| < 2^51 (coordinates within the guard band), so the shift is at most 113.
         let a = area2.unsigned_abs().max(1);
         let (recip, bits) = reciprocal(a);
-        let (recip, recip_shift) = (recip as i128, 62 + bits);
+        let recip_shift = 62 + bits;
         Basis {
             x,
             y,
@@ -89,7 +89,15 @@ impl Basis {
     /// below 2^-61.
     #[inline]
     fn per_pixel(&self, num: i128) -> i128 {
-        let q = (num * self.recip) >> (self.recip_shift - 8 - G);
+        // As magnitudes (|num| < 2^60, recip <= 2^63: one 64 x 64 -> 128 product), with the
+        // floor of a negative quotient kept: floor(-m / d) = -ceil(m / d).
+        let m = crate::math::mul_u64(num.unsigned_abs() as u64, self.recip);
+        let s = self.recip_shift - 8 - G;
+        let q = if num < 0 {
+            -(((m + (1 << s) - 1) >> s) as i128)
+        } else {
+            (m >> s) as i128
+        };
         if self.area2 < 0 {
             -q
         } else {

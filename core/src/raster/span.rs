@@ -117,7 +117,7 @@ impl SquareSteps {
     /// For the step `da` (raw bits with `G` extra fraction bits).
     pub fn new(da: [i64; 3]) -> SquareSteps {
         use super::plane::G;
-        let dd: i128 = da.iter().map(|&d| d as i128 * d as i128).sum();
+        let dd: i128 = da.iter().map(|&d| crate::math::mul_wide(d, d)).sum();
         SquareSteps {
             da,
             dd,
@@ -129,10 +129,10 @@ impl SquareSteps {
     #[inline]
     pub fn at(&self, a0: &[i64; 3]) -> Quadratic<i64> {
         use super::plane::G;
-        // Each square is below 2^62: the sum of three is formed in 128 bits.
-        let q0: i128 = a0.iter().map(|&c| (c * c) as i128).sum();
+        // Each square is at most 2^62: the sum of three is formed in 128 bits.
+        let q0: i128 = a0.iter().map(|&c| crate::math::mul_wide(c, c)).sum();
         let ad: i128 = (0..3)
-            .map(|i| crate::math::mul_31_64(a0[i], self.da[i]))
+            .map(|i| crate::math::mul_wide(a0[i], self.da[i]))
             .sum();
         let d1 = round_clamp(((2 * ad) << G) + self.dd, 2 * G);
         Quadratic::new(round_clamp(q0, 0), d1, self.d2)
