@@ -49,12 +49,15 @@ pub(crate) fn dot30(a: &Raw3, b: &Raw3) -> i32 {
 /// either, gets the library call, which is as exact.
 #[inline(always)]
 pub(crate) fn mul_u32(a: u32, b: u32) -> u64 {
-    if cfg!(all(target_arch = "arm", not(target_has_atomic = "32"))) {
+    if THUMB1 {
         mul_u32_halves(a, b)
     } else {
         a as u64 * b as u64
     }
 }
+
+/// ARMv6-M: no 32 x 32 -> 64 multiply (see [`mul_u32`]).
+const THUMB1: bool = cfg!(all(target_arch = "arm", not(target_has_atomic = "32")));
 
 /// [`mul_u32`] from 16-bit halves: what ARMv6-M runs (and the tests, on every target).
 #[inline(always)]
@@ -73,6 +76,10 @@ fn mul_u32_halves(a: u32, b: u32) -> u64 {
 /// `a * b` of two `i32`, exact (see [`mul_u32`]).
 #[inline(always)]
 pub(crate) fn mul_i32(a: i32, b: i32) -> i64 {
+    if !THUMB1 {
+        // One `smull`.
+        return a as i64 * b as i64;
+    }
     let m = mul_u32(a.unsigned_abs(), b.unsigned_abs()) as i64;
     // |a b| <= 2^62: the magnitude fits, and so does its negation.
     if (a ^ b) < 0 {
@@ -88,14 +95,24 @@ fn mul_u32_u64(a: u32, b: u64) -> u128 {
     mul_u32(a, b as u32) as u128 + ((mul_u32(a, (b >> 32) as u32) as u128) << 32)
 }
 
-/// `a * b`, exact, from 32 x 32 -> 64-bit products ([`mul_u32`]) on the magnitudes: one when
-/// both are below 2^32, two when one is, four otherwise. Every set-up product goes through
-/// here or [`mul_i32`]: a 128-bit product written as such is expanded by LLVM into a chain
-/// of 64 x 64 library products on Cortex-M. The tests are on the magnitudes' high words, not
-/// bit lengths: `leading_zeros` is itself a library call on ARMv6-M (`__clzsi2`, 4.1 M of a
-/// 28.7 M-instruction `sphere240` frame once).
+/// `a * b`, exact. Every set-up product goes through here or [`mul_i32`]: a 128-bit product
+/// written as such is expanded by LLVM into a chain of 64 x 64 library products on
+/// Cortex-M0. The tests are on magnitudes, not bit lengths: `leading_zeros` is itself a
+/// library call on ARMv6-M (`__clzsi2`, 4.1 M of a 28.7 M-instruction `sphere240` frame
+/// once).
 #[inline]
 pub(crate) fn mul_wide(a: i64, b: i64) -> i128 {
+    if THUMB1 {
+        mul_wide_halves(a, b)
+    } else {
+        mul_wide_native(a, b)
+    }
+}
+
+/// [`mul_wide`] from [`mul_u32`] products on the magnitudes: one when both are below 2^32,
+/// two when one is, four otherwise (Cortex-M0: each an inline 16-bit split).
+#[inline]
+fn mul_wide_halves(a: i64, b: i64) -> i128 {
     let (ua, ub) = (a.unsigned_abs(), b.unsigned_abs());
     let m = match (ua >> 32 == 0, ub >> 32 == 0) {
         (true, true) => mul_u32(ua as u32, ub as u32) as u128,
@@ -109,6 +126,36 @@ pub(crate) fn mul_wide(a: i64, b: i64) -> i128 {
     } else {
         m as i128
     }
+}
+
+/// [`mul_wide`] where a 32 x 32 -> 64 multiply is one instruction: one 64-bit product when
+/// one operand is below 2^31 and the other below 2^32 (the product is then below 2^63), two
+/// ([`mul_31_64`]) when one is below 2^31, a 128-bit product otherwise.
+#[inline]
+fn mul_wide_native(a: i64, b: i64) -> i128 {
+    let (ua, ub) = (a.unsigned_abs(), b.unsigned_abs());
+    if ua < 1 << 31 {
+        if ub < 1 << 32 {
+            return (a * b) as i128;
+        }
+        return mul_31_64(a, b);
+    }
+    if ub < 1 << 31 {
+        if ua < 1 << 32 {
+            return (a * b) as i128;
+        }
+        return mul_31_64(b, a);
+    }
+    a as i128 * b as i128
+}
+
+/// `a * b` for `|a| <= 2^31` and any `b`, exact, as two 32 x 32 -> 64 products (`b` split in
+/// 32-bit halves: `|a * hi| <= 2^62`, `|a * lo| < 2^63`) instead of a 128-bit one.
+#[inline]
+pub(crate) fn mul_31_64(a: i64, b: i64) -> i128 {
+    debug_assert!(a.unsigned_abs() <= 1 << 31);
+    let (hi, lo) = (b >> 32, (b as u64 & 0xFFFF_FFFF) as i64);
+    (((a * hi) as i128) << 32) + (a * lo) as i128
 }
 
 /// `a * b` of two `u64`, the exact 128-bit product, from four 32-bit ones.
@@ -226,6 +273,11 @@ mod tests {
         ];
         let check = |a: i64, b: i64| {
             assert_eq!(mul_wide(a, b), a as i128 * b as i128, "{a} * {b}");
+            assert_eq!(mul_wide_halves(a, b), a as i128 * b as i128, "{a} * {b}");
+            assert_eq!(mul_wide_native(a, b), a as i128 * b as i128, "{a} * {b}");
+            if a.unsigned_abs() <= 1 << 31 {
+                assert_eq!(mul_31_64(a, b), a as i128 * b as i128, "{a} * {b}");
+            }
             assert_eq!(
                 mul_u64(a as u64, b as u64),
                 a as u64 as u128 * b as u64 as u128,

@@ -130,9 +130,9 @@ impl SquareSteps {
     pub fn at(&self, a0: &[i64; 3]) -> Quadratic<i64> {
         use super::plane::G;
         // Each square is at most 2^62: the sum of three is formed in 128 bits.
-        let q0: i128 = a0.iter().map(|&c| crate::math::mul_wide(c, c)).sum();
+        let q0: i128 = a0.iter().map(|&c| (c * c) as i128).sum();
         let ad: i128 = (0..3)
-            .map(|i| crate::math::mul_wide(a0[i], self.da[i]))
+            .map(|i| crate::math::mul_31_64(a0[i], self.da[i]))
             .sum();
         let d1 = round_clamp(((2 * ad) << G) + self.dd, 2 * G);
         Quadratic::new(round_clamp(q0, 0), d1, self.d2)
