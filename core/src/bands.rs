@@ -30,9 +30,9 @@ use crate::vertex::ViewVertex;
 /// depth band of `2 * width * rows` bytes, and a vertex cache (56 bytes a vertex) or a row
 /// index (2 bytes a vertex and 1 bit a triangle). Instructions, as a ratio to the whole frame
 /// (`firmware/bench.sh`, Cortex-M0, Phong fast, Rgb565, depth on, 240 x 240): 24-line bands
-/// with a cache 1.193 (sphere) and 1.223 (torus); 6-line bands with a cache 1.723 and 1.885,
-/// with the row index 2.009 and 2.295, with neither 4.368 and 10.925. The micro:bit image
-/// (6-line bands, row index) runs in 8372 bytes of `.bss` with a stack peak of 7520 bytes.
+/// with a cache 1.180 (sphere) and 1.234 (torus); 6-line bands with a cache 1.664 and 1.926,
+/// with the row index 2.060 and 2.593, with neither 5.031 and 14.725. The micro:bit image
+/// (6-line bands, row index) runs in 8372 bytes of `.bss` with a stack peak of 7504 bytes.
 ///
 /// ```
 /// # use phong::*;

@@ -71,21 +71,21 @@
 //!
 //! | what | M0 | M4F |
 //! |---|---|---|
-//! | span loop, Phong fast, per pixel | 364.79 | 243.81 |
-//! | span loop, Phong exact, per pixel | 1319.87 | 534.83 |
-//! | span loop, Gouraud, per pixel | 91.77 | 56.53 |
+//! | span loop, Phong fast, per pixel | 323.57 | 253.81 |
+//! | span loop, Phong exact, per pixel | 1324.63 | 545.74 |
+//! | span loop, Gouraud, per pixel | 95.47 | 57.46 |
 //! | span loop, faceted, per pixel | 5.98 | 3.01 |
-//! | per span, Phong / Gouraud | 2268 / 1513 | 1000 / 682 |
-//! | per drawn triangle beyond transform and cull, Phong / Gouraud | 25662 / 26694 | 11232 / 11657 |
-//! | per triangle culled off screen, without / with a vertex cache | 9299 / 2017 | 4235 / 1810 |
-//! | per vertex into the vertex cache | 4064 | 1320 |
-//! | [`Frame::new`] | 10172 | 3105 |
-//! | [`Material::new`] at run time (nothing as a `static`) | 227930 | 93610 |
-//! | 240 x 240 sphere (33659 px, 112 triangles drawn), depth on, a frame | 26302160 | 14185560 |
-//! | the same frame in [`Bands`] of 24 lines, with a vertex cache | 31370600 | 17082160 |
-//! | core draw code, flash (RP2040 example less the same without its draw) | 71548 bytes | 63388 bytes |
+//! | per span, Phong / Gouraud | 1624 / 583 | 752 / 352 |
+//! | per drawn triangle beyond transform and cull, Phong / Gouraud | 16701 / 18252 | 7333 / 7719 |
+//! | per triangle culled off screen, without / with a vertex cache | 8042 / 1173 | 3120 / 1003 |
+//! | per vertex into the vertex cache | 3782 | 1204 |
+//! | [`Frame::new`] | 9727 | 3020 |
+//! | [`Material::new`] at run time (nothing as a `static`) | 227938 | 93610 |
+//! | 240 x 240 sphere (33659 px, 112 triangles drawn), depth on, a frame | 19410400 | 12357200 |
+//! | the same frame in [`Bands`] of 24 lines, with a vertex cache | 22907560 | 14251320 |
+//! | core draw code, flash (RP2040 example less the same without its draw) | 65448 bytes | 66496 bytes |
 //! | core ROM tables in the benchmark image (`rsqrt`, `pow`, `sine`) | 3340 bytes | 3340 bytes |
-//! | stack peak of the benchmark image (harness and draw) | 11152 bytes | 10512 bytes |
+//! | stack peak of the benchmark image (harness and draw) | 10360 bytes | 9616 bytes |
 //!
 //! RAM is the caller's: the target's pixels, 2 bytes a pixel of [`DepthBuffer`], 56 bytes a
 //! vertex of [`ViewVertex`] cache, 2052 bytes per [`Compensation`] table built at run time
@@ -95,12 +95,16 @@
 //!
 //! - Generic only at the span: steps 3-5 are one non-generic front end for every model,
 //!   tier and pixel format, handing each triangle and span to the draw's monomorphised
-//!   shader through one dynamic call (`render.rs`, `BackEnd`): one copy of the 128-bit set-up
-//!   in flash instead of one per shader variant (the Cortex-M0 benchmark image went from
-//!   182 KB to 117 KB of `.text` over the redesign, `firmware/README.md`).
-//! - Set-up products in 64 bits where the operands allow, checked by magnitude compares
-//!   (`math::mul_wide`): a 128-bit product or division is a long library call on Cortex-M,
-//!   and so is `leading_zeros` on ARMv6-M.
+//!   shader through one dynamic call (`render.rs`, `BackEnd`): one copy of the set-up in
+//!   flash instead of one per shader variant (the Cortex-M0 benchmark image went from 182 KB
+//!   to 108 KB of `.text` over the redesign, `firmware/README.md`).
+//! - A span's start values are walked, not evaluated: every plane of a triangle follows the
+//!   span starts down its left edge by one or two 64-bit adds (`raster::plane::Walk`), exact
+//!   because the arithmetic is modulo 2^64 and the true value at a covered pixel fits.
+//! - Set-up products from 32 x 32 -> 64-bit pieces on the magnitudes (`math::mul_wide`): a
+//!   128-bit product or division is a long library call on Cortex-M, and ARMv6-M has no
+//!   32 x 32 -> 64 multiply at all (there each piece is four 16-bit `muls`, inline), nor a
+//!   divide: the triangle's one reciprocal is a 64-bit long division (`Basis::new`).
 //! - Normals and cosines in Q2.30 and dot products in 64 bits: length errors are multiplied
 //!   by the exponent (`docs/numerics`: `e = 256` needs relative errors below 2^-19).
 //! - Deferred normalisation: `N.L` and `N.V` are scaled by `1/|N|` instead of forming the unit

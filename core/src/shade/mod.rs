@@ -36,11 +36,11 @@ use crate::vertex::ViewPos;
 ///
 /// | model | M0 rgb565 | M0 rgb888 | M0 gray8 | M4F rgb565 | M4F rgb888 | M4F gray8 |
 /// |---|---|---|---|---|---|---|
-/// | `Faceted` | 5.98 | 8.97 | 0.03 | 3.01 | 6.00 | 0.00 |
-/// | `Warnock` | 5.98 | 9.00 | 0.06 | 2.99 | 5.98 | 0.00 |
-/// | `Gouraud` | 91.77 | 104.43 | 35.07 | 56.53 | 66.44 | 18.33 |
-/// | `Phong` (fast) | 364.79 | 384.85 | 280.21 | 243.81 | 255.59 | 195.51 |
-/// | `Phong` (exact) | 1319.87 | 1330.58 | 1110.29 | 534.83 | 544.22 | 423.98 |
+/// | `Faceted` | 6.01 | 8.97 | 0.03 | 2.99 | 6.00 | 0.00 |
+/// | `Warnock` | 5.98 | 8.97 | 0.03 | 3.01 | 6.00 | 0.00 |
+/// | `Gouraud` | 95.47 | 99.85 | 35.04 | 57.46 | 69.36 | 18.33 |
+/// | `Phong` (fast) | 323.57 | 338.33 | 263.32 | 253.81 | 259.53 | 198.45 |
+/// | `Phong` (exact) | 1324.63 | 1337.36 | 1113.10 | 545.74 | 555.17 | 434.56 |
 ///
 /// The faceted and Warnock loops only store one colour (gray8 is a byte fill); the exact
 /// tier's faceted, Warnock and Gouraud loops measure within 0.06 instructions a pixel of the
@@ -49,10 +49,10 @@ use crate::vertex::ViewPos;
 ///
 /// | model | M0 per span | M0 per triangle | M4F per span | M4F per triangle |
 /// |---|---|---|---|---|
-/// | `Faceted` | 193 | 18901 | 148 | 8650 |
-/// | `Warnock` | 193 | 21969 | 150 | 10754 |
-/// | `Gouraud` | 1513 | 26694 | 682 | 11657 |
-/// | `Phong` | 2268 | 25662 | 1000 | 11232 |
+/// | `Faceted` | 273 | 13103 | 208 | 5442 |
+/// | `Warnock` | 276 | 16124 | 207 | 7547 |
+/// | `Gouraud` | 583 | 18252 | 352 | 7719 |
+/// | `Phong` | 1624 | 16701 | 752 | 7333 |
 ///
 /// ```
 /// use phong::Shading;
