@@ -149,13 +149,53 @@ fn mul_wide_native(a: i64, b: i64) -> i128 {
     a as i128 * b as i128
 }
 
+/// `a * b` for `|a| <= 2^31` and `|b| < 2^32`, exact (below 2^63): the span starts'
+/// products, inline (on ARMv6-M from [`mul_u32`] on the magnitudes: an out-of-line
+/// [`mul_wide`] there cost more than the library product it replaced).
+#[inline(always)]
+pub(crate) fn mul_31_32(a: i64, b: i64) -> i64 {
+    debug_assert!(a.unsigned_abs() <= 1 << 31 && b.unsigned_abs() < 1 << 32);
+    if THUMB1 {
+        mul_31_32_halves(a, b)
+    } else {
+        a * b
+    }
+}
+
+/// [`mul_31_32`] from [`mul_u32_halves`] on the magnitudes (ARMv6-M; tested everywhere).
+#[inline(always)]
+fn mul_31_32_halves(a: i64, b: i64) -> i64 {
+    let m = mul_u32_halves(a.unsigned_abs() as u32, b.unsigned_abs() as u32) as i64;
+    if (a ^ b) < 0 {
+        -m
+    } else {
+        m
+    }
+}
+
 /// `a * b` for `|a| <= 2^31` and any `b`, exact, as two 32 x 32 -> 64 products (`b` split in
 /// 32-bit halves: `|a * hi| <= 2^62`, `|a * lo| < 2^63`) instead of a 128-bit one.
-#[inline]
+#[inline(always)]
 pub(crate) fn mul_31_64(a: i64, b: i64) -> i128 {
     debug_assert!(a.unsigned_abs() <= 1 << 31);
+    if THUMB1 {
+        return mul_31_64_halves(a, b);
+    }
     let (hi, lo) = (b >> 32, (b as u64 & 0xFFFF_FFFF) as i64);
     (((a * hi) as i128) << 32) + (a * lo) as i128
+}
+
+/// [`mul_31_64`] from [`mul_u32_halves`] on the magnitudes (ARMv6-M; tested everywhere).
+#[inline(always)]
+fn mul_31_64_halves(a: i64, b: i64) -> i128 {
+    let (ua, ub) = (a.unsigned_abs() as u32, b.unsigned_abs());
+    let lo = mul_u32_halves(ua, ub as u32) as u128;
+    let m = lo + ((mul_u32_halves(ua, (ub >> 32) as u32) as u128) << 32);
+    if (a ^ b) < 0 {
+        -(m as i128)
+    } else {
+        m as i128
+    }
 }
 
 /// `a * b` of two `u64`, the exact 128-bit product, from four 32-bit ones.
@@ -277,6 +317,12 @@ mod tests {
             assert_eq!(mul_wide_native(a, b), a as i128 * b as i128, "{a} * {b}");
             if a.unsigned_abs() <= 1 << 31 {
                 assert_eq!(mul_31_64(a, b), a as i128 * b as i128, "{a} * {b}");
+                assert_eq!(mul_31_64_halves(a, b), a as i128 * b as i128, "{a} * {b}");
+                if b.unsigned_abs() < 1 << 32 {
+                    let want = a as i128 * b as i128;
+                    assert_eq!(mul_31_32(a, b) as i128, want, "{a} * {b}");
+                    assert_eq!(mul_31_32_halves(a, b) as i128, want, "{a} * {b}");
+                }
             }
             assert_eq!(
                 mul_u64(a as u64, b as u64),

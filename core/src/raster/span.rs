@@ -130,7 +130,10 @@ impl SquareSteps {
     pub fn at(&self, a0: &[i64; 3]) -> Quadratic<i64> {
         use super::plane::G;
         // Each square is at most 2^62: the sum of three is formed in 128 bits.
-        let q0: i128 = a0.iter().map(|&c| (c * c) as i128).sum();
+        let q0: i128 = a0
+            .iter()
+            .map(|&c| crate::math::mul_31_32(c, c) as i128)
+            .sum();
         let ad: i128 = (0..3)
             .map(|i| crate::math::mul_31_64(a0[i], self.da[i]))
             .sum();

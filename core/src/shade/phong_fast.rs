@@ -11,7 +11,7 @@ use super::lighting::{Lighting, Spec};
 use super::phong_exact::NORMAL_STEP_LIMIT;
 use super::{encode32, Compensations, Drawn, Shader, Source};
 use crate::frame::MAX_LIGHTS;
-use crate::math::{mul_wide, normalise_shift};
+use crate::math::{mul_31_32, mul_wide, normalise_shift};
 use crate::pixels::PixelFormat;
 use crate::raster::plane::{Move, Plane, Walk, G};
 use crate::raster::span::{Linear, Quadratic, SquareSteps};
@@ -126,7 +126,7 @@ impl<F: PixelFormat, const S: u8, const L1: bool> Shader<F> for PhongFast<'_, F,
         for k in 0..self.n {
             let l = &self.dir[k];
             // |n0_i|, |l_i| <= 2^31: each product below 2^62, the sum in 128 bits.
-            let v: i128 = (0..3).map(|i| (n0[i] * l[i] as i64) as i128).sum();
+            let v: i128 = (0..3).map(|i| mul_31_32(n0[i], l[i] as i64) as i128).sum();
             self.nl[k] = Linear::new(sat32(v >> 30), self.nl_step[k]);
         }
         self.nv = Linear::new(sat32(n0[2] as i128), self.nv_step);
