@@ -76,16 +76,16 @@ fn mul_u32_halves(a: u32, b: u32) -> u64 {
 /// `a * b` of two `i32`, exact (see [`mul_u32`]).
 #[inline(always)]
 pub(crate) fn mul_i32(a: i32, b: i32) -> i64 {
-    if !THUMB1 {
-        // One `smull`.
-        return a as i64 * b as i64;
-    }
-    let m = mul_u32(a.unsigned_abs(), b.unsigned_abs()) as i64;
-    // |a b| <= 2^62: the magnitude fits, and so does its negation.
+    mul_31_32(a as i64, b as i64)
+}
+
+/// The magnitude `m` of a product `a * b`, with the product's sign.
+#[inline(always)]
+fn signed(m: u128, a: i64, b: i64) -> i128 {
     if (a ^ b) < 0 {
-        -m
+        -(m as i128)
     } else {
-        m
+        m as i128
     }
 }
 
@@ -103,7 +103,7 @@ fn mul_u32_u64(a: u32, b: u64) -> u128 {
 #[inline]
 pub(crate) fn mul_wide(a: i64, b: i64) -> i128 {
     if THUMB1 {
-        mul_wide_halves(a, b)
+        mul_wide_pieces(a, b)
     } else {
         mul_wide_native(a, b)
     }
@@ -112,7 +112,7 @@ pub(crate) fn mul_wide(a: i64, b: i64) -> i128 {
 /// [`mul_wide`] from [`mul_u32`] products on the magnitudes: one when both are below 2^32,
 /// two when one is, four otherwise (Cortex-M0: each an inline 16-bit split).
 #[inline]
-fn mul_wide_halves(a: i64, b: i64) -> i128 {
+fn mul_wide_pieces(a: i64, b: i64) -> i128 {
     let (ua, ub) = (a.unsigned_abs(), b.unsigned_abs());
     let m = match (ua >> 32 == 0, ub >> 32 == 0) {
         (true, true) => mul_u32(ua as u32, ub as u32) as u128,
@@ -121,11 +121,7 @@ fn mul_wide_halves(a: i64, b: i64) -> i128 {
         (false, false) => mul_u64(ua, ub),
     };
     // Below 2^126: the magnitude fits an i128, and so does its negation.
-    if (a ^ b) < 0 {
-        -(m as i128)
-    } else {
-        m as i128
-    }
+    signed(m, a, b)
 }
 
 /// [`mul_wide`] where a 32 x 32 -> 64 multiply is one instruction: one 64-bit product when
@@ -156,16 +152,17 @@ fn mul_wide_native(a: i64, b: i64) -> i128 {
 pub(crate) fn mul_31_32(a: i64, b: i64) -> i64 {
     debug_assert!(a.unsigned_abs() <= 1 << 31 && b.unsigned_abs() < 1 << 32);
     if THUMB1 {
-        mul_31_32_halves(a, b)
+        mul_31_32_pieces(a, b)
     } else {
         a * b
     }
 }
 
-/// [`mul_31_32`] from [`mul_u32_halves`] on the magnitudes (ARMv6-M; tested everywhere).
+/// [`mul_31_32`] from one [`mul_u32`] on the magnitudes (ARMv6-M; tested everywhere).
 #[inline(always)]
-fn mul_31_32_halves(a: i64, b: i64) -> i64 {
-    let m = mul_u32_halves(a.unsigned_abs() as u32, b.unsigned_abs() as u32) as i64;
+fn mul_31_32_pieces(a: i64, b: i64) -> i64 {
+    // |a b| < 2^63: the magnitude fits an i64, and so does its negation.
+    let m = mul_u32(a.unsigned_abs() as u32, b.unsigned_abs() as u32) as i64;
     if (a ^ b) < 0 {
         -m
     } else {
@@ -179,23 +176,16 @@ fn mul_31_32_halves(a: i64, b: i64) -> i64 {
 pub(crate) fn mul_31_64(a: i64, b: i64) -> i128 {
     debug_assert!(a.unsigned_abs() <= 1 << 31);
     if THUMB1 {
-        return mul_31_64_halves(a, b);
+        return mul_31_64_pieces(a, b);
     }
     let (hi, lo) = (b >> 32, (b as u64 & 0xFFFF_FFFF) as i64);
     (((a * hi) as i128) << 32) + (a * lo) as i128
 }
 
-/// [`mul_31_64`] from [`mul_u32_halves`] on the magnitudes (ARMv6-M; tested everywhere).
+/// [`mul_31_64`] from two [`mul_u32`] on the magnitudes (ARMv6-M; tested everywhere).
 #[inline(always)]
-fn mul_31_64_halves(a: i64, b: i64) -> i128 {
-    let (ua, ub) = (a.unsigned_abs() as u32, b.unsigned_abs());
-    let lo = mul_u32_halves(ua, ub as u32) as u128;
-    let m = lo + ((mul_u32_halves(ua, (ub >> 32) as u32) as u128) << 32);
-    if (a ^ b) < 0 {
-        -(m as i128)
-    } else {
-        m as i128
-    }
+fn mul_31_64_pieces(a: i64, b: i64) -> i128 {
+    signed(mul_u32_u64(a.unsigned_abs() as u32, b.unsigned_abs()), a, b)
 }
 
 /// `a * b` of two `u64`, the exact 128-bit product, from four 32-bit ones.
@@ -313,15 +303,15 @@ mod tests {
         ];
         let check = |a: i64, b: i64| {
             assert_eq!(mul_wide(a, b), a as i128 * b as i128, "{a} * {b}");
-            assert_eq!(mul_wide_halves(a, b), a as i128 * b as i128, "{a} * {b}");
+            assert_eq!(mul_wide_pieces(a, b), a as i128 * b as i128, "{a} * {b}");
             assert_eq!(mul_wide_native(a, b), a as i128 * b as i128, "{a} * {b}");
             if a.unsigned_abs() <= 1 << 31 {
                 assert_eq!(mul_31_64(a, b), a as i128 * b as i128, "{a} * {b}");
-                assert_eq!(mul_31_64_halves(a, b), a as i128 * b as i128, "{a} * {b}");
+                assert_eq!(mul_31_64_pieces(a, b), a as i128 * b as i128, "{a} * {b}");
                 if b.unsigned_abs() < 1 << 32 {
                     let want = a as i128 * b as i128;
                     assert_eq!(mul_31_32(a, b) as i128, want, "{a} * {b}");
-                    assert_eq!(mul_31_32_halves(a, b) as i128, want, "{a} * {b}");
+                    assert_eq!(mul_31_32_pieces(a, b) as i128, want, "{a} * {b}");
                 }
             }
             assert_eq!(

@@ -84,6 +84,12 @@ impl Basis {
         }
     }
 
+    /// The pixel whose square holds the first vertex: where a triangle's [`Cursor`] and
+    /// [`Walk`]s start (inside the guard band, so `Plane::at_fine` is defined there).
+    pub fn anchor(&self) -> (i64, i64) {
+        (self.x[0] >> 8, self.y[0] >> 8)
+    }
+
     /// `num * 2^(8 + G) / area2`, rounded toward minus infinity; `|num| < 2^60`, so the
     /// product with the reciprocal (at most 2^63) stays inside an i128. Relative error
     /// below 2^-61.
@@ -282,14 +288,6 @@ impl Walk {
         // The fine value is below 2^58 in magnitude (see above): the rounding add cannot
         // overflow.
         ((self.fine(k) + (1 << (G - 1))) >> G).clamp(lo, hi)
-    }
-}
-
-impl Basis {
-    /// The pixel whose square holds the first vertex: where a triangle's [`Cursor`] and
-    /// [`Walk`]s start (inside the guard band, so `Plane::at_fine` is defined there).
-    pub fn anchor(&self) -> (i64, i64) {
-        (self.x[0] >> 8, self.y[0] >> 8)
     }
 }
 

@@ -53,6 +53,7 @@ impl<F: PixelFormat> Shader<F> for ConstantShader<'_, F> {
     #[inline(always)]
     fn go(&mut self, _m: Move) {}
 
+    #[inline(always)]
     fn begin(&mut self, _k: i32) {}
 
     #[inline(always)]

@@ -53,10 +53,11 @@ impl<F: PixelFormat> Shader<F> for GouraudShader<'_, F> {
     }
 
     fn setup(&mut self, d: &Drawn) {
+        let anchor = d.basis.anchor();
         for c in 0..F::CHANNELS {
             let a = d.corners(self.corner[c]);
             let p = Plane::new(&d.basis, a);
-            self.planes[c] = Walk::new(&p, d.basis.anchor());
+            self.planes[c] = Walk::new(&p, anchor);
             // A span of two or more pixels inside the triangle changes by at most 1.0 a pixel.
             self.step[c] = (p.step_x(1 << (30 + G)) >> G) as i32;
         }

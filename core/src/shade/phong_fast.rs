@@ -97,10 +97,11 @@ impl<F: PixelFormat, const S: u8, const L1: bool> Shader<F> for PhongFast<'_, F,
     }
 
     fn setup(&mut self, d: &Drawn) {
+        let anchor = d.basis.anchor();
         let dn: [i64; 3] = core::array::from_fn(|c| {
             let n = d.corners(self.corner_n[c]);
             let p = Plane::new(&d.basis, n);
-            self.planes[c] = Walk::new(&p, d.basis.anchor());
+            self.planes[c] = Walk::new(&p, anchor);
             p.step_x(NORMAL_STEP_LIMIT)
         });
         self.nn_steps = SquareSteps::new(dn);
