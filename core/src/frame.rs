@@ -127,7 +127,7 @@ pub(crate) enum Proj {
 /// the frame.
 ///
 /// 184 bytes on a 32-bit target (192 on a 64-bit host), whatever the number of lights (room
-/// for [`MAX_LIGHTS`]). [`Frame::new`] costs 9727 instructions on Cortex-M0 and 3020 on
+/// for [`MAX_LIGHTS`]). [`Frame::new`] costs 9750 instructions on Cortex-M0 and 3020 on
 /// Cortex-M4F (`firmware/bench.sh`, `frame ... per call`, one light): normalising the camera
 /// basis and each light, and one 128-bit division for the projection, once a frame. See
 /// [`FrameSettings`] for an example.

@@ -71,19 +71,19 @@
 //!
 //! | what | M0 | M4F |
 //! |---|---|---|
-//! | span loop, Phong fast, per pixel | 323.57 | 253.81 |
-//! | span loop, Phong exact, per pixel | 1324.63 | 545.74 |
-//! | span loop, Gouraud, per pixel | 95.47 | 57.46 |
+//! | span loop, Phong fast, per pixel | 323.60 | 253.81 |
+//! | span loop, Phong exact, per pixel | 1323.66 | 545.74 |
+//! | span loop, Gouraud, per pixel | 95.44 | 57.46 |
 //! | span loop, faceted, per pixel | 5.98 | 3.01 |
-//! | per span, Phong / Gouraud | 1624 / 583 | 752 / 352 |
-//! | per drawn triangle beyond transform and cull, Phong / Gouraud | 16701 / 18252 | 7333 / 7719 |
-//! | per triangle culled off screen, without / with a vertex cache | 8042 / 1173 | 3120 / 1003 |
-//! | per vertex into the vertex cache | 3782 | 1204 |
-//! | [`Frame::new`] | 9727 | 3020 |
+//! | per span, Phong / Gouraud | 1529 / 587 | 752 / 352 |
+//! | per drawn triangle beyond transform and cull, Phong / Gouraud | 16730 / 18304 | 7333 / 7719 |
+//! | per triangle culled off screen, without / with a vertex cache | 8069 / 1173 | 3120 / 1003 |
+//! | per vertex into the vertex cache | 3800 | 1204 |
+//! | [`Frame::new`] | 9750 | 3020 |
 //! | [`Material::new`] at run time (nothing as a `static`) | 227938 | 93610 |
-//! | 240 x 240 sphere (33659 px, 112 triangles drawn), depth on, a frame | 19410400 | 12357200 |
-//! | the same frame in [`Bands`] of 24 lines, with a vertex cache | 22907560 | 14251320 |
-//! | core draw code, flash (RP2040 example less the same without its draw) | 65448 bytes | 66496 bytes |
+//! | 240 x 240 sphere (33659 px, 112 triangles drawn), depth on, a frame | 19105800 | 12357200 |
+//! | the same frame in [`Bands`] of 24 lines, with a vertex cache | 22603680 | 14251320 |
+//! | core draw code, flash (RP2040 example less the same without its draw) | 62784 bytes | 66504 bytes |
 //! | core ROM tables in the benchmark image (`rsqrt`, `pow`, `sine`) | 3340 bytes | 3340 bytes |
 //! | stack peak of the benchmark image (harness and draw) | 10360 bytes | 9616 bytes |
 //!
@@ -97,7 +97,7 @@
 //!   tier and pixel format, handing each triangle and span to the draw's monomorphised
 //!   shader through one dynamic call (`render.rs`, `BackEnd`): one copy of the set-up in
 //!   flash instead of one per shader variant (the Cortex-M0 benchmark image went from 182 KB
-//!   to 108 KB of `.text` over the redesign, `firmware/README.md`).
+//!   to 107 KB of `.text` over the redesign, `firmware/README.md`).
 //! - A span's start values are walked, not evaluated: every plane of a triangle follows the
 //!   span starts down its left edge by one or two 64-bit adds (`raster::plane::Walk`), exact
 //!   because the arithmetic is modulo 2^64 and the true value at a covered pixel fits.
