@@ -826,6 +826,8 @@ impl<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, Tr: Trace> SpanSink
                 .depth_plane
                 .fine(0)
                 .clamp(0, (u16::MAX as i64) << (16 + G));
+            // A wrapping stepper (`raster::span::Accum`): at a covered pixel depth is within the frame's
+            // clip range, at most 2^(32 + G), far inside an `i64`.
             let z = Linear::new(start, self.depth_step);
             (z, depth.row(y - self.first_row))
         });

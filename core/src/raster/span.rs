@@ -5,22 +5,30 @@
 //! second-order forward difference, for quantities such as `N.N` that are exactly quadratic
 //! along a scan line (two adds a pixel instead of three squares).
 
-/// Something a stepper can carry: fixed-point bits. Steps saturate: the values the shaders
-/// read are bounded by construction (points inside the triangle), and the one step taken
-/// past a span's last pixel must not overflow either.
+/// Something a stepper can carry: fixed-point bits, stepped by wrapping adds.
+///
+/// Wrapping, not saturating, on purpose (one add per word on Cortex-M, no overflow test):
+/// - every value a shader reads is a value at a covered pixel: the plane through the
+///   triangle's corner values there, plus the steps' drift (the start is exact, each
+///   difference rounded by at most 1/2 LSB, over at most 4 096 pixels: below 2^12 LSB for a
+///   [`Linear`], 2^23 for a [`Quadratic`]); each shader's values there are bounded far inside
+///   the type (stated where the stepper is made), so no read value is ever a wrapped one, and
+///   a saturating add would give the same bits;
+/// - the one step taken past a span's last pixel may wrap, and is never read: the next span
+///   starts from its own exact value.
 pub(crate) trait Accum: Copy {
-    fn sat_add(self, other: Self) -> Self;
+    fn step_add(self, other: Self) -> Self;
 }
 impl Accum for i32 {
     #[inline(always)]
-    fn sat_add(self, o: i32) -> i32 {
-        self.saturating_add(o)
+    fn step_add(self, o: i32) -> i32 {
+        self.wrapping_add(o)
     }
 }
 impl Accum for i64 {
     #[inline(always)]
-    fn sat_add(self, o: i64) -> i64 {
-        self.saturating_add(o)
+    fn step_add(self, o: i64) -> i64 {
+        self.wrapping_add(o)
     }
 }
 
@@ -40,7 +48,7 @@ impl<T: Accum> Linear<T> {
     /// Moves one pixel right.
     #[inline(always)]
     pub fn step(&mut self) {
-        self.v = self.v.sat_add(self.d);
+        self.v = self.v.step_add(self.d);
     }
 }
 
@@ -61,8 +69,8 @@ impl<T: Accum> Quadratic<T> {
     /// Moves one pixel right.
     #[inline(always)]
     pub fn step(&mut self) {
-        self.v = self.v.sat_add(self.d1);
-        self.d1 = self.d1.sat_add(self.d2);
+        self.v = self.v.step_add(self.d1);
+        self.d1 = self.d1.step_add(self.d2);
     }
 }
 

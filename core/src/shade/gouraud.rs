@@ -17,6 +17,8 @@ pub(crate) struct GouraudShader<'a, F: PixelFormat> {
     planes: [Walk; 3],
     /// Each channel's step per pixel, the same on every span of the triangle.
     step: [i32; 3],
+    /// Wrapping steppers ([`crate::raster::span::Accum`]): at a covered pixel a channel is in
+    /// 0..=2^30, far inside an `i32`.
     ch: [Linear<i32>; 3],
     _f: core::marker::PhantomData<F>,
 }

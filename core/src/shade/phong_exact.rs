@@ -56,6 +56,9 @@ pub(crate) struct PhongExact<'a, F: PixelFormat, const PERSP: bool, const S: u8>
     nn_steps: SquareSteps,
     nl_step: [i64; MAX_LIGHTS],
     nv_step: i64,
+    /// The steppers wrap ([`crate::raster::span::Accum`]). At a covered pixel `|N| <= 1`,
+    /// so `N.N`, `N.L`, `N.V` in Q.60 are at most about 2^60, and with every position
+    /// component below [`POSITION_LIMIT`], `|N.P|` and `P.P` below 3 * 2^61: all inside `i64`.
     nn: Quadratic<i64>,
     nl: [Linear<i64>; MAX_LIGHTS],
     /// Orthographic: `N.V = Nz`, Q.60.

@@ -50,6 +50,9 @@ pub(crate) struct PhongFast<'a, F: PixelFormat, const S: u8, const L1: bool> {
     nn_steps: SquareSteps,
     nl_step: [i32; MAX_LIGHTS],
     nv_step: i32,
+    /// The steppers (wrapping: see [`crate::raster::span::Accum`]). At a covered pixel `N` is
+    /// a convex combination of unit vertex normals, so `N.N` in Q.60 is at most about 2^60
+    /// and `N.L`, `N.V` in Q.30 at most about 2^30: far inside their types.
     nn: Quadratic<i64>,
     nl: [Linear<i32>; MAX_LIGHTS],
     nv: Linear<i32>,
