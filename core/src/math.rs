@@ -158,6 +158,15 @@ pub(crate) fn mul_31_32(a: i64, b: i64) -> i64 {
     }
 }
 
+/// `a . l` for `a` within `+-2^31` a component (an attribute at a span's start) and `l` a
+/// unit vector in Q2.30 (`|l| <= 2^30 + 2`), exact in an `i64`: by Cauchy-Schwarz every
+/// partial sum is at most `|a| |l| <= sqrt(3) 2^31 (2^30 + 2) < 2^62`, so no 128-bit sum
+/// is needed (on ARMv6-M three inline products and 64-bit adds).
+#[inline(always)]
+pub(crate) fn dot_unit(a: &[i64; 3], l: &Raw3) -> i64 {
+    mul_31_32(a[0], l[0] as i64) + mul_31_32(a[1], l[1] as i64) + mul_31_32(a[2], l[2] as i64)
+}
+
 /// [`mul_31_32`] from one [`mul_u32`] on the magnitudes (ARMv6-M; tested everywhere).
 #[inline(always)]
 fn mul_31_32_pieces(a: i64, b: i64) -> i64 {
@@ -370,6 +379,45 @@ mod tests {
             x ^= x << 5;
             let (a, b) = (x, x.rotate_left(11) ^ 0x5bd1_e995);
             assert_eq!(mul_u32_halves(a, b), a as u64 * b as u64, "{a} * {b}");
+        }
+    }
+
+    /// `dot_unit` equals the 128-bit dot product at its bound's corners (every component at
+    /// +-2^31 against unit vectors along an axis, a diagonal and rounded up) and on seeded
+    /// vectors; the sum is where it would overflow if the bound were wrong.
+    #[test]
+    fn dot_unit_is_exact() {
+        let one = 1i32 << 30;
+        let d = 619_925_131; // 2^30 / sqrt(3), rounded up
+        let units: [Raw3; 6] = [
+            [one, 0, 0],
+            [0, -one, 0],
+            [d, d, d],
+            [-d, d, -d],
+            [one, 1, 1],
+            [0, 0, 0],
+        ];
+        let reference =
+            |a: &[i64; 3], l: &Raw3| -> i128 { (0..3).map(|i| a[i] as i128 * l[i] as i128).sum() };
+        let m = 1i64 << 31;
+        for sx in [-m, m, 0, m - 1] {
+            for sy in [-m, m, 1] {
+                for sz in [-m, m, -1] {
+                    let a = [sx, sy, sz];
+                    for l in &units {
+                        assert_eq!(dot_unit(&a, l) as i128, reference(&a, l), "{a:?} . {l:?}");
+                    }
+                }
+            }
+        }
+        let mut x = 0x2545_f491_4f6c_dd1d_u64;
+        for _ in 0..100_000 {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            let a = [0, 21, 42].map(|s| ((x >> s) as i64 % (m + 1)));
+            let l = units[(x % 5) as usize];
+            assert_eq!(dot_unit(&a, &l) as i128, reference(&a, &l), "{a:?} . {l:?}");
         }
     }
 }

@@ -9,7 +9,7 @@
 //! two triangles sharing an edge compute the same boundary on every line: no cracks, no
 //! double writes.
 
-use crate::math::mul_wide;
+use crate::math::mul_31_32;
 
 /// An edge being walked down the screen.
 #[derive(Clone, Copy, Debug)]
@@ -25,38 +25,51 @@ pub(crate) struct Edge {
     rs: i64,
 }
 
-/// `(ceil(n / d), ceil(n / d) d - n)` for `d > 0`. Within the guard band `|n| < 2^50` and
-/// `d < 2^34` (coordinates below 2^24 in 1/256 px), so one 64-bit division does it: a
-/// 128-bit one is a long library call on Cortex-M, and this runs three times per triangle.
-fn ceil_div(n: i128, d: i128) -> (i64, i64) {
-    const LIMIT: u128 = 1 << 62;
-    if n.unsigned_abs() < LIMIT && d.unsigned_abs() < LIMIT {
-        // |q d| <= |n| + d < 2^63: nothing below overflows.
-        let (n, d) = (n as i64, d as i64);
-        let (q, r) = (n.div_euclid(d), n.rem_euclid(d));
-        let q = q + (r != 0) as i64;
-        return (q, q * d - n);
+/// `(ceil(n / d), ceil(n / d) d - n)` for `d > 0`, by one division of the operands' own
+/// size: an edge's operands almost always fit 32 bits (see [`Edge::new`]), and on Cortex-M0,
+/// which has no divider, a 32-bit library division is several times shorter than a 64-bit
+/// one. The remainder comes from the division, not from a product.
+fn ceil_div(n: i64, d: i64) -> (i64, i64) {
+    debug_assert!(d > 0);
+    let (q, r) = match (i32::try_from(n), i32::try_from(d)) {
+        (Ok(n), Ok(d)) => (n.div_euclid(d) as i64, n.rem_euclid(d) as i64),
+        _ => (n.div_euclid(d), n.rem_euclid(d)),
+    };
+    // r in [0, d): the ceiling is one more unless the division is exact, and then
+    // q d - n = d - r.
+    if r == 0 {
+        (q, 0)
+    } else {
+        (q + 1, d - r)
     }
-    let q = n.div_euclid(d) + if n.rem_euclid(d) != 0 { 1 } else { 0 };
-    (q as i64, (q * d - n) as i64)
 }
 
 impl Edge {
     /// The edge from `a` to `b` (`a.1 < b.1`), positioned at scan line `line`.
     pub fn new(a: (i64, i64), b: (i64, i64), line: i64) -> Edge {
+        // Within the screen limit every coordinate difference is below 2^24 (1/256 px), so
+        // `den` < 2^32, and `yc - a.1` below 2^25.
         let (dx, dy) = (b.0 - a.0, b.1 - a.1);
-        let den = 256 * dy as i128;
+        let den = 256 * dy;
         let yc = line * 256 + 128;
-        let n = mul_wide(a.0 - 128, dy) + mul_wide(yc - a.1, dx);
-        let (x, rem) = ceil_div(n, den);
-        // One line down adds 256 dx to N.
-        let (qs, rs) = ceil_div(256 * dx as i128, den);
+        // N = (xA - 128) dy + (Yc - yA) dx, split as 256 ui dy + n2, with ui the whole pixels
+        // of xA - 128 and uf its fraction: ceil(N / D) = ui + ceil(n2 / D), with the same
+        // remainder. The edges start on the line just below a vertex (|Yc - yA| <= 256
+        // except on a band's first line), so n2 is below 2^8 (|dx| + |dy|): 32 bits for any
+        // edge shorter than 2^14 px. Both products are below 2^50: exact in an `i64`.
+        let u = a.0 - 128;
+        let (ui, uf) = (u >> 8, u & 0xFF);
+        let n2 = mul_31_32(uf, dy) + mul_31_32(yc - a.1, dx);
+        let (q, rem) = ceil_div(n2, den);
+        // One line down adds 256 dx to N: ceil(256 dx / 256 dy) = ceil(dx / dy), and the
+        // remainder scales by 256.
+        let (qs, r) = ceil_div(dx, dy);
         Edge {
-            x,
+            x: ui + q,
             rem,
-            den: den as i64,
+            den,
             qs,
-            rs,
+            rs: 256 * r,
         }
     }
 
@@ -77,4 +90,43 @@ impl Edge {
 #[inline]
 pub(crate) fn first_centre_at_or_after(v: i64) -> i64 {
     (v - 128 + 255).div_euclid(256)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The split numerator and the two-size division give exactly the 128-bit quotient and
+    /// remainder of the edge equation, on edges of every size up to the screen limit and on
+    /// every line from the top vertex down (a band's first line included).
+    #[test]
+    fn edge_start_is_the_exact_ceiling() {
+        let mut x = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut next = |lim: i64| {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            let bits = (x >> 58) as u32 % 24 + 1;
+            ((x >> 8) as i64 % (1 << bits)).clamp(-lim, lim)
+        };
+        let lim = 1i64 << 23;
+        for _ in 0..200_000 {
+            let a = (next(lim), next(lim));
+            let b = (next(lim), next(lim));
+            if a.1 >= b.1 {
+                continue;
+            }
+            let first = first_centre_at_or_after(a.1);
+            let line = first + next(64).abs();
+            let e = Edge::new(a, b, line);
+            let (dx, dy) = ((b.0 - a.0) as i128, (b.1 - a.1) as i128);
+            let den = 256 * dy;
+            let n = (a.0 as i128 - 128) * dy + (line as i128 * 256 + 128 - a.1 as i128) * dx;
+            let want = n.div_euclid(den) + (n.rem_euclid(den) != 0) as i128;
+            assert_eq!(e.x as i128, want, "{a:?} {b:?} line {line}");
+            assert_eq!(e.rem as i128, want * den - n, "{a:?} {b:?} line {line}");
+            let qs = (256 * dx).div_euclid(den) + ((256 * dx).rem_euclid(den) != 0) as i128;
+            assert_eq!((e.qs as i128, e.rs as i128), (qs, qs * den - 256 * dx));
+        }
+    }
 }

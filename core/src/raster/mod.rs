@@ -5,7 +5,7 @@ pub(crate) mod edge;
 pub(crate) mod plane;
 pub(crate) mod span;
 
-use crate::math::mul_wide;
+use crate::math::mul_31_32;
 use edge::{first_centre_at_or_after, Edge};
 use plane::Basis;
 
@@ -31,8 +31,9 @@ pub(crate) fn scan(b: &Basis, width: i32, rows: Rows, sink: &mut impl SpanSink) 
     let mut v = [(b.x[0], b.y[0]), (b.x[1], b.y[1]), (b.x[2], b.y[2])];
     v.sort_unstable_by_key(|p| p.1);
     let [t, m, bot] = v;
-    // Mid vertex left of the long edge t -> bot?
-    let s = mul_wide(bot.0 - t.0, m.1 - t.1) - mul_wide(m.0 - t.0, bot.1 - t.1);
+    // Mid vertex left of the long edge t -> bot? Coordinate differences are below 2^24
+    // (the screen limit): each product below 2^48, exact in an `i64`.
+    let s = mul_31_32(bot.0 - t.0, m.1 - t.1) - mul_31_32(m.0 - t.0, bot.1 - t.1);
     if s == 0 {
         return;
     }

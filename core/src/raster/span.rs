@@ -137,16 +137,19 @@ impl SquareSteps {
     #[inline]
     pub fn at(&self, a0: &[i64; 3]) -> Quadratic<i64> {
         use super::plane::G;
-        // Each square is at most 2^62: the sum of three is formed in 128 bits.
-        let q0: i128 = a0
+        // Each square is at most 2^62 (|c| <= 2^31): the sum of three fits a `u64`.
+        let q0: u64 = a0
             .iter()
-            .map(|&c| crate::math::mul_31_32(c, c) as i128)
+            .map(|&c| {
+                let m = c.unsigned_abs().min(1 << 31) as u32;
+                crate::math::mul_u32(m, m)
+            })
             .sum();
         let ad: i128 = (0..3)
             .map(|i| crate::math::mul_31_64(a0[i], self.da[i]))
             .sum();
         let d1 = round_clamp(((2 * ad) << G) + self.dd, 2 * G);
-        Quadratic::new(round_clamp(q0, 0), d1, self.d2)
+        Quadratic::new(q0.min(i64::MAX as u64) as i64, d1, self.d2)
     }
 }
 

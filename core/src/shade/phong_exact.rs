@@ -152,10 +152,7 @@ impl<F: PixelFormat, const PERSP: bool, const S: u8> Shader<F> for PhongExact<'_
         let dn = self.dn;
         self.nn = self.nn_steps.at(&n0);
         for k in 0..self.lighting.n {
-            // |n0_i|, |l_i| <= 2^31: each product below 2^62, the sum in 128 bits.
-            let l = &self.lighting.dir[k];
-            let v: i128 = (0..3).map(|i| (n0[i] * l[i] as i64) as i128).sum();
-            let v = v.clamp(i64::MIN as i128, i64::MAX as i128) as i64;
+            let v = crate::math::dot_unit(&n0, &self.lighting.dir[k]);
             self.nl[k] = Linear::new(v, self.nl_step[k]);
         }
         if PERSP {

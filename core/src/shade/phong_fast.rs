@@ -11,7 +11,7 @@ use super::lighting::{Lighting, Spec};
 use super::phong_exact::NORMAL_STEP_LIMIT;
 use super::{encode32, Compensations, Drawn, Shader, Source};
 use crate::frame::MAX_LIGHTS;
-use crate::math::{mul_31_32, mul_wide, normalise_shift};
+use crate::math::{dot_unit, mul_wide, normalise_shift};
 use crate::pixels::PixelFormat;
 use crate::raster::plane::{Move, Plane, Walk, G};
 use crate::raster::span::{Linear, Quadratic, SquareSteps};
@@ -128,12 +128,16 @@ impl<F: PixelFormat, const S: u8, const L1: bool> Shader<F> for PhongFast<'_, F,
         let n0: [i64; 3] = core::array::from_fn(|i| self.planes[i].at(k, -(1 << 31), 1 << 31));
         self.nn = self.nn_steps.at(&n0);
         for k in 0..self.n {
-            let l = &self.dir[k];
-            // |n0_i|, |l_i| <= 2^31: each product below 2^62, the sum in 128 bits.
-            let v: i128 = (0..3).map(|i| mul_31_32(n0[i], l[i] as i64) as i128).sum();
-            self.nl[k] = Linear::new(sat32(v >> 30), self.nl_step[k]);
+            let v = dot_unit(&n0, &self.dir[k]) >> 30;
+            self.nl[k] = Linear::new(
+                v.clamp(i32::MIN as i64, i32::MAX as i64) as i32,
+                self.nl_step[k],
+            );
         }
-        self.nv = Linear::new(sat32(n0[2] as i128), self.nv_step);
+        self.nv = Linear::new(
+            n0[2].clamp(i32::MIN as i64, i32::MAX as i64) as i32,
+            self.nv_step,
+        );
     }
 
     // Always inline: it is called from one place per back end (`Fill::emit`'s pixel loop),
@@ -164,15 +168,18 @@ impl<F: PixelFormat, const S: u8, const L1: bool> Shader<F> for PhongFast<'_, F,
             let r = rsqrt_fast(m);
             // x / |N| in Q.16 for x in Q.30: (x >> 14) * r >> 14 (below 2^16 * 2^14.5), with
             // the slow path's extra factor 2^up folded into the first shift.
-            let unit = |x: i32| -> i32 {
-                let xs = if up == 0 {
+            let shift_in = |x: i32| -> i32 {
+                if up == 0 {
                     x >> 14
                 } else if up <= 14 {
                     x >> (14 - up)
                 } else {
                     // |x| < 2^(30 - up) here (|N| < 2^-up), so the shift cannot overflow.
                     x << (up - 14).min(16)
-                };
+                }
+            };
+            let unit = |x: i32| -> i32 {
+                let xs = shift_in(x);
                 // |xs| is about |N.L| / |N| * 2^16 * sqrt(m) < 1.42 * 2^16; on magnitudes
                 // clamped to 2^17 the product with r (< 23171) is below 2^32 in a u32.
                 let mag = (xs.unsigned_abs().min(X_MAX) * r) >> 14;
@@ -182,6 +189,8 @@ impl<F: PixelFormat, const S: u8, const L1: bool> Shader<F> for PhongFast<'_, F,
                     mag as i32
                 }
             };
+            // The same for x > 0 (then xs >= 0): the magnitude alone.
+            let unit_pos = |x: i32| -> u32 { ((shift_in(x) as u32).min(X_MAX) * r) >> 14 };
             let cv = unit(self.nv.v).clamp(-Q16_MAX, Q16_MAX);
             for k in 0..lights {
                 // The contract adds the specular term wherever N.L > 0, and with the light
@@ -190,7 +199,7 @@ impl<F: PixelFormat, const S: u8, const L1: bool> Shader<F> for PhongFast<'_, F,
                 if self.nl[k].v <= 0 {
                     continue;
                 }
-                let ci = unit(self.nl[k].v).clamp(0, 1 << 16) as u32;
+                let ci = unit_pos(self.nl[k].v).min(1 << 16);
                 // Q.14 (< 2^16) times Q.16 (<= 2^16): below 2^32.
                 let di = self.di[k];
                 s0 = s0.saturating_add(di[0] * ci);
@@ -206,7 +215,8 @@ impl<F: PixelFormat, const S: u8, const L1: bool> Shader<F> for PhongFast<'_, F,
                 if rv <= 0 {
                     continue;
                 }
-                let p = self.pow.eval(rv.min(1 << 15) as u32);
+                // (The table takes anything at or above 1.0 as 1.0.)
+                let p = self.pow.eval(rv as u32);
                 let w = if S == Spec::Fresnel as u8 {
                     self.wi[k] + ((self.wi1[k] * fresnel5_fast(ci >> 1)) >> 15)
                 } else {
