@@ -191,6 +191,55 @@ pub(crate) fn mul_31_64(a: i64, b: i64) -> i128 {
     (((a * hi) as i128) << 32) + (a * lo) as i128
 }
 
+/// `a * b` for `|a| <= 2^31` and a product below 2^63 in magnitude (the caller's bound),
+/// exact: [`mul_31_64`] with an `i64` result, for the set-up's cross terms (a 34-bit
+/// attribute difference times a 25-bit coordinate difference), inline.
+#[inline(always)]
+pub(crate) fn mul_31_63(a: i64, b: i64) -> i64 {
+    debug_assert!(a.unsigned_abs() <= 1 << 31);
+    debug_assert!(a as i128 * b as i128 == (a as i128 * b as i128) as i64 as i128);
+    if THUMB1 {
+        mul_31_63_pieces(a, b)
+    } else {
+        a * b
+    }
+}
+
+/// `a * k` modulo 2^64 (a [`Walk`](crate::raster::plane::Walk)'s steps over `k` pixels):
+/// `wrapping_mul`, which ARMv6-M runs as a call to `__aeabi_lmul`, written as its pieces
+/// inline: one [`mul_u32`] and one 32-bit product.
+#[inline(always)]
+pub(crate) fn mul_lo(a: i64, k: u32) -> i64 {
+    if THUMB1 {
+        mul_lo_pieces(a, k)
+    } else {
+        a.wrapping_mul(k as i64)
+    }
+}
+
+/// [`mul_lo`] from its pieces (ARMv6-M; tested everywhere): `a = 2^32 hi + lo`, and modulo
+/// 2^64 only the low word of `hi * k` counts.
+#[inline(always)]
+fn mul_lo_pieces(a: i64, k: u32) -> i64 {
+    let lo = mul_u32(a as u32, k);
+    let hi = ((a >> 32) as u32).wrapping_mul(k);
+    lo.wrapping_add((hi as u64) << 32) as i64
+}
+
+/// [`mul_31_63`] from two [`mul_u32`] on the magnitudes (ARMv6-M; tested everywhere): the
+/// high piece's low word is all the product below 2^63 keeps of it.
+#[inline(always)]
+fn mul_31_63_pieces(a: i64, b: i64) -> i64 {
+    let (ua, ub) = (a.unsigned_abs() as u32, b.unsigned_abs());
+    let hi = ua.wrapping_mul((ub >> 32) as u32);
+    let m = mul_u32(ua, ub as u32).wrapping_add((hi as u64) << 32) as i64;
+    if (a ^ b) < 0 {
+        -m
+    } else {
+        m
+    }
+}
+
 /// [`mul_31_64`] from two [`mul_u32`] on the magnitudes (ARMv6-M; tested everywhere).
 #[inline(always)]
 fn mul_31_64_pieces(a: i64, b: i64) -> i128 {
@@ -317,6 +366,11 @@ mod tests {
             if a.unsigned_abs() <= 1 << 31 {
                 assert_eq!(mul_31_64(a, b), a as i128 * b as i128, "{a} * {b}");
                 assert_eq!(mul_31_64_pieces(a, b), a as i128 * b as i128, "{a} * {b}");
+                let want = a as i128 * b as i128;
+                if want.unsigned_abs() < 1 << 63 {
+                    assert_eq!(mul_31_63(a, b) as i128, want, "{a} * {b}");
+                    assert_eq!(mul_31_63_pieces(a, b) as i128, want, "{a} * {b}");
+                }
                 if b.unsigned_abs() < 1 << 32 {
                     let want = a as i128 * b as i128;
                     assert_eq!(mul_31_32(a, b) as i128, want, "{a} * {b}");
@@ -328,6 +382,12 @@ mod tests {
                 a as u64 as u128 * b as u64 as u128,
                 "{a} * {b}"
             );
+            assert_eq!(
+                mul_lo(a, b as u32),
+                a.wrapping_mul(b as u32 as i64),
+                "{a} * {b}"
+            );
+            assert_eq!(mul_lo_pieces(a, b as u32), a.wrapping_mul(b as u32 as i64));
             let (a32, b32) = (a as i32, b as i32);
             assert_eq!(mul_i32(a32, b32), a32 as i64 * b32 as i64, "{a32} * {b32}");
             assert_eq!(
@@ -415,7 +475,7 @@ mod tests {
             x ^= x << 13;
             x ^= x >> 7;
             x ^= x << 17;
-            let a = [0, 21, 42].map(|s| ((x >> s) as i64 % (m + 1)));
+            let a = [0, 21, 42].map(|s| (x >> s) as i64 % (m + 1));
             let l = units[(x % 5) as usize];
             assert_eq!(dot_unit(&a, &l) as i128, reference(&a, &l), "{a:?} . {l:?}");
         }

@@ -4,7 +4,7 @@
 //! exact value at its first pixel centre (rounded once) and a 4096-pixel span stepped with
 //! them drifts by less than 2^-12 of the attribute's LSB.
 
-use crate::math::mul_wide;
+use crate::math::{mul_31_63, mul_31_64};
 
 /// Extra fraction bits of a gradient: a 4096-pixel span stepped with them drifts by under
 /// 2^-(G - 13) of the attribute's LSB.
@@ -122,8 +122,9 @@ impl Plane {
         let (da1, da2) = (a[1] - a[0], a[2] - a[0]);
         let (dx1, dx2) = (b.x[1] - b.x[0], b.x[2] - b.x[0]);
         let (dy1, dy2) = (b.y[1] - b.y[0], b.y[2] - b.y[0]);
-        let gx = b.per_pixel(mul_wide(da1, dy2) - mul_wide(da2, dy1));
-        let gy = b.per_pixel(mul_wide(da2, dx1) - mul_wide(da1, dx2));
+        // Each cross term below 2^34 * 2^25, their difference below 2^60: exact in an `i64`.
+        let gx = b.per_pixel((mul_31_63(dy2, da1) - mul_31_63(dy1, da2)) as i128);
+        let gy = b.per_pixel((mul_31_63(dx1, da2) - mul_31_63(dx2, da1)) as i128);
         Plane {
             a0: a[0],
             x0: b.x[0],
@@ -147,11 +148,11 @@ impl Plane {
     #[inline]
     pub fn at_fine(&self, x: i64, y: i64) -> i128 {
         let (dx, dy) = (x - self.x0, y - self.y0);
-        // Gradients of ordinary triangles fit 64 bits: a 64 x 64 -> 128 product is one
-        // widening multiply, where a full 128-bit one is a library call. Needles take the
-        // long path.
+        // Gradients of ordinary triangles fit 64 bits, and the offsets are below 2^25 (the
+        // guard band): two 31 x 64-bit products each, inline, where a full 128-bit one is a
+        // library call. Needles take the long path.
         let t = match (i64::try_from(self.gx), i64::try_from(self.gy)) {
-            (Ok(gx), Ok(gy)) => mul_wide(gx, dx) + mul_wide(gy, dy),
+            (Ok(gx), Ok(gy)) => mul_31_64(dx, gx) + mul_31_64(dy, gy),
             _ => self.gx * dx as i128 + self.gy * dy as i128,
         };
         ((self.a0 as i128) << G) + (t >> 8)
@@ -277,7 +278,7 @@ impl Walk {
         if k == 0 {
             self.v
         } else {
-            self.v.wrapping_add(self.gx.wrapping_mul(k as i64))
+            self.v.wrapping_add(crate::math::mul_lo(self.gx, k as u32))
         }
     }
 

@@ -116,8 +116,9 @@ pub(crate) fn dot_differences(
 #[derive(Clone, Copy, Debug, Default)]
 pub(crate) struct SquareSteps {
     da: [i64; 3],
-    /// `da . da` (`2G` extra fraction bits).
-    dd: i128,
+    /// `floor(da . da / 2^G) + 2^(G - 1)`: the first difference's square term and its
+    /// rounding, brought to the cross term's scale once per triangle (see [`Self::at`]).
+    dd_round: i128,
     d2: i64,
 }
 
@@ -128,7 +129,7 @@ impl SquareSteps {
         let dd: i128 = da.iter().map(|&d| crate::math::mul_wide(d, d)).sum();
         SquareSteps {
             da,
-            dd,
+            dd_round: (dd >> G) + (1 << (G - 1)),
             d2: round_clamp(2 * dd, 2 * G),
         }
     }
@@ -148,8 +149,12 @@ impl SquareSteps {
         let ad: i128 = (0..3)
             .map(|i| crate::math::mul_31_64(a0[i], self.da[i]))
             .sum();
-        let d1 = round_clamp(((2 * ad) << G) + self.dd, 2 * G);
-        Quadratic::new(q0.min(i64::MAX as u64) as i64, d1, self.d2)
+        // dot_differences' d1 is round((2 ad 2^G + dd) / 2^(2G)). With dd = 2^G H + L,
+        // 0 <= L < 2^G, the numerator plus the rounding half is 2^G (2 ad + H + 2^(G - 1)) + L,
+        // and L cannot carry into the quotient: d1 = floor((2 ad + dd_round) / 2^G). One
+        // shift of the 128-bit sum instead of a shift, an add and a shift.
+        let d1 = ((2 * ad + self.dd_round) >> G).clamp(i64::MIN as i128, i64::MAX as i128);
+        Quadratic::new(q0.min(i64::MAX as u64) as i64, d1 as i64, self.d2)
     }
 }
 
@@ -162,4 +167,70 @@ fn round_clamp(v: i128, s: u32) -> i64 {
         (v + (1i128 << (s - 1))) >> s
     };
     r.clamp(i64::MIN as i128, i64::MAX as i128) as i64
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `SquareSteps` gives exactly `dot_differences(a0, da, a0, da, 0)`: the span start the
+    /// Phong shaders take from it must not differ from the general formula by a bit, for
+    /// starts anywhere in `+-2^31` and steps up to the shaders' limit (2^(32 + G)).
+    #[test]
+    fn square_steps_are_dot_differences() {
+        use super::super::plane::G;
+        let mut x = 0x2545_f491_4f6c_dd1d_u64;
+        let mut next = |bits: u32| {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            let b = (x >> 58) as u32 % bits + 1;
+            ((x >> 3) as i64 % (1 << b)).clamp(-(1 << (bits - 1)), 1 << (bits - 1))
+        };
+        let lim = 1i64 << (32 + G);
+        for _ in 0..200_000 {
+            let a0 = [next(32), next(32), next(32)];
+            let da = [next(33 + G), next(33 + G), next(33 + G)].map(|d| d.clamp(-lim, lim));
+            let want = dot_differences(&a0, &da, &a0, &da, 0);
+            let got = SquareSteps::new(da).at(&a0);
+            assert_eq!(
+                (got.v, got.d1, got.d2),
+                (want.v, want.d1, want.d2),
+                "{a0:?} {da:?}"
+            );
+        }
+        // Rounding ties, where an off-by-one in the rounding shows: 2^23 in two components
+        // makes da . da = 2^47, half of d1's LSB, and a0 moves the tie by whole LSB.
+        let h = 1i64 << 23;
+        for j in -8..=8 {
+            for da in [
+                [h, h, 0],
+                [h, -h, 0],
+                [0, h, -h],
+                [h + 1, h, 0],
+                [h, h - 1, 0],
+            ] {
+                let a0 = [j, -j, 3 * j];
+                let want = dot_differences(&a0, &da, &a0, &da, 0);
+                let got = SquareSteps::new(da).at(&a0);
+                assert_eq!(
+                    (got.v, got.d1, got.d2),
+                    (want.v, want.d1, want.d2),
+                    "{a0:?} {da:?}"
+                );
+            }
+        }
+        // The extremes: every component at its bound.
+        for s in [-1i64, 1] {
+            let a0 = [s << 31, -(s << 31), s << 31];
+            let da = [lim, s * lim, -lim];
+            let want = dot_differences(&a0, &da, &a0, &da, 0);
+            let got = SquareSteps::new(da).at(&a0);
+            assert_eq!(
+                (got.v, got.d1, got.d2),
+                (want.v, want.d1, want.d2),
+                "{a0:?} {da:?}"
+            );
+        }
+    }
 }

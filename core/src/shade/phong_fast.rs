@@ -127,12 +127,11 @@ impl<F: PixelFormat, const S: u8, const L1: bool> Shader<F> for PhongFast<'_, F,
     fn begin(&mut self, k: i32) {
         let n0: [i64; 3] = core::array::from_fn(|i| self.planes[i].at(k, -(1 << 31), 1 << 31));
         self.nn = self.nn_steps.at(&n0);
-        for k in 0..self.n {
-            let v = dot_unit(&n0, &self.dir[k]) >> 30;
-            self.nl[k] = Linear::new(
-                v.clamp(i32::MIN as i64, i32::MAX as i64) as i32,
-                self.nl_step[k],
-            );
+        let lights = if L1 { 1 } else { self.n };
+        let per_light = self.nl.iter_mut().zip(&self.dir).zip(&self.nl_step);
+        for ((nl, dir), &step) in per_light.take(lights) {
+            let v = dot_unit(&n0, dir) >> 30;
+            *nl = Linear::new(v.clamp(i32::MIN as i64, i32::MAX as i64) as i32, step);
         }
         self.nv = Linear::new(
             n0[2].clamp(i32::MIN as i64, i32::MAX as i64) as i32,
