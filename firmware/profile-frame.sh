@@ -9,6 +9,7 @@
 #   ./profile-frame.sh m0 "torus240 vertices=cache"          # banded, with the vertex cache
 #   ./profile-frame.sh m0 "torus240 vertices=index" bands    # banded on the micro:bit
 #   CALLS=__aeabi_lmul ./profile-frame.sh m0 torus240          # and who calls a function
+#   HOT=phong::render::front_end ./profile-frame.sh m0 torus240  # a function's source lines
 set -euo pipefail
 cd "$(dirname "$0")"
 [ $# -eq 2 ] || [ $# -eq 3 ] || { echo "usage: $0 m0|m4f FILTER [frame240|bands]" >&2; exit 2; }
@@ -30,6 +31,7 @@ BENCH_ONLY="$2" cargo build --locked --release -p qemu-bench --target $triple \
 cp target/$triple/release/qemu-bench "$out/image.elf"
 nm=$(ls "$(rustc --print sysroot)"/lib/rustlib/*/bin/llvm-nm 2>/dev/null | head -1 || true)
 [ -n "$nm" ] || nm=$(command -v llvm-nm)
+export OBJDUMP=${nm%llvm-nm}llvm-objdump
 "$nm" -S --radix=d -C "$out/image.elf" > "$out/nm.txt"
 timeout 3600 qemu-system-arm -machine $machine -nographic -monitor none -serial none \
     -semihosting-config enable=on,target=native -icount shift=0 \
@@ -76,6 +78,32 @@ total = sum(per.values())
 print(f'{total} instructions in the whole run (start-up, stack painting and checksums included)')
 for fn, n in per.most_common(25):
     print(f'{n:>12} {100 * n / total:5.1f} %  {fn[:100]}')
+hot = __import__('os').environ.get('HOT', '')
+if hot:
+    # Per source line of the functions whose name starts with HOT: the disassembly with
+    # line information (`llvm-objdump -l`, from the image's debug info), each instruction
+    # charged with its executions.
+    import subprocess
+    at = collections.Counter()
+    for pc, n in runs.items():
+        for a in blocks.get(pc, []):
+            if name(a).startswith(hot):
+                at[a] += n
+    fns = [s for s in syms if s[2].startswith(hot)]
+    lines, where = collections.Counter(), '?'
+    objdump = __import__('os').environ['OBJDUMP']
+    for lo, size, _ in fns:
+        dis = subprocess.run([objdump, '-d', '-l', '--no-show-raw-insn',
+                              f'--start-address={lo & ~1}', f'--stop-address={(lo & ~1) + size}',
+                              f'{out}/image.elf'], capture_output=True, text=True).stdout
+        for l in dis.splitlines():
+            if l.startswith('; ') and '.rs:' in l:
+                where = l[2:].split('/')[-2] + '/' + l[2:].split('/')[-1]
+            elif (m := re.match(r'^\s*([0-9a-f]+):', l)):
+                lines[where] += at.get(int(m.group(1), 16), 0)
+    print(f'{hot}*, by source line (instructions executed):')
+    for w, n in lines.most_common(40):
+        print(f'{n:>12}  {w}')
 if calls_of:
     entries, prev = collections.Counter(), '?'
     for pc in order:

@@ -11,18 +11,20 @@
 
 use crate::math::mul_31_32;
 
-/// An edge being walked down the screen.
+/// An edge being walked down the screen, in 32-bit words (one register each on Cortex-M0):
+/// within the screen limit the denominator is below 2^32, and the crossing stays within the
+/// edge's own extent (below 2^16 px) plus one step.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Edge {
     /// `ceil(N / D)` for the current line: the first pixel right of (or on) the edge.
-    pub x: i64,
+    pub x: i32,
     /// `x * D - N`, in [0, D).
-    rem: i64,
-    /// The denominator `256 (yB - yA)`.
-    den: i64,
-    /// Per line: `x += qs`, `rem += rs`, then one correction.
-    qs: i64,
-    rs: i64,
+    rem: u32,
+    /// Per line: `x += qs`, `rem += rs`, then one correction if `rem` reached `D`; tested
+    /// before the add, as `rem >= D - rs` (`carry_at`), so the sum never leaves the word.
+    qs: i32,
+    rs: u32,
+    carry_at: u32,
 }
 
 /// `(ceil(n / d), ceil(n / d) d - n)` for `d > 0`, by one division of the operands' own
@@ -64,24 +66,28 @@ impl Edge {
         // One line down adds 256 dx to N: ceil(256 dx / 256 dy) = ceil(dx / dy), and the
         // remainder scales by 256.
         let (qs, r) = ceil_div(dx, dy);
+        // den < 2^32, both remainders below it; |qs| <= |dx| < 2^24; x is within the edge's
+        // x extent (the line is within its y extent).
         Edge {
-            x: ui + q,
-            rem,
-            den,
-            qs,
-            rs: 256 * r,
+            x: (ui + q) as i32,
+            rem: rem as u32,
+            qs: qs as i32,
+            rs: (256 * r) as u32,
+            carry_at: (den - 256 * r) as u32,
         }
     }
 
     /// Moves to the next scan line.
     #[inline]
     pub fn step(&mut self) {
-        // rem' = x' D - N' = rem + rs with x' = x + qs; bring it back into [0, D).
-        self.x += self.qs;
-        self.rem += self.rs;
-        if self.rem >= self.den {
-            self.rem -= self.den;
-            self.x -= 1;
+        // rem' = x' D - N' = rem + rs with x' = x + qs; brought back into [0, D) by one
+        // subtraction of D (and x' one less) when rem + rs >= D.
+        if self.rem >= self.carry_at {
+            self.rem -= self.carry_at;
+            self.x += self.qs - 1;
+        } else {
+            self.rem += self.rs;
+            self.x += self.qs;
         }
     }
 }
@@ -127,6 +133,20 @@ mod tests {
             assert_eq!(e.rem as i128, want * den - n, "{a:?} {b:?} line {line}");
             let qs = (256 * dx).div_euclid(den) + ((256 * dx).rem_euclid(den) != 0) as i128;
             assert_eq!((e.qs as i128, e.rs as i128), (qs, qs * den - 256 * dx));
+            // And down the edge (a few lines past its end too: the walk's last step), each
+            // line's crossing is the ceiling on that line.
+            let mut e = e;
+            for k in 1..6i128 {
+                e.step();
+                let n = n + k * 256 * dx;
+                let want = n.div_euclid(den) + (n.rem_euclid(den) != 0) as i128;
+                assert_eq!(e.x as i128, want, "{a:?} {b:?} line {line} + {k}");
+                assert_eq!(
+                    e.rem as i128,
+                    want * den - n,
+                    "{a:?} {b:?} line {line} + {k}"
+                );
+            }
         }
     }
 }

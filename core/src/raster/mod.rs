@@ -46,17 +46,18 @@ pub(crate) fn scan(b: &Basis, width: i32, rows: Rows, sink: &mut impl SpanSink) 
         return;
     }
     let mut long = Edge::new(t, bot, j0);
-    let w = width as i64;
-    let mut run = |short: &mut Edge, long: &mut Edge, from: i64, to: i64| {
+    // Lines are within the frame (below 4 096): 32-bit from here on.
+    let (j0, j_mid, j_end) = (j0 as i32, j_mid as i32, j_end as i32);
+    let mut run = |short: &mut Edge, long: &mut Edge, from: i32, to: i32| {
         for j in from..to {
             let (l, r) = if mid_left {
                 (short.x, long.x)
             } else {
                 (long.x, short.x)
             };
-            let (l, r) = (l.max(0), r.min(w));
+            let (l, r) = (l.max(0), r.min(width));
             if l < r {
-                sink.span(j as i32, l as i32, r as i32);
+                sink.span(j, l, r);
             }
             short.step();
             long.step();
@@ -64,12 +65,12 @@ pub(crate) fn scan(b: &Basis, width: i32, rows: Rows, sink: &mut impl SpanSink) 
     };
     if j0 < j_mid {
         // Lines with centres in [t.y, m.y): t.y < m.y here.
-        let mut short = Edge::new(t, m, j0);
+        let mut short = Edge::new(t, m, j0 as i64);
         run(&mut short, &mut long, j0, j_mid.min(j_end));
     }
     let from = j_mid.max(j0);
     if from < j_end {
-        let mut short = Edge::new(m, bot, from);
+        let mut short = Edge::new(m, bot, from as i64);
         run(&mut short, &mut long, from, j_end);
     }
 }

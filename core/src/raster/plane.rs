@@ -52,6 +52,9 @@ pub(crate) fn area2(x: [i64; 3], y: [i64; 3]) -> i64 {
 fn reciprocal(a: u64) -> (u64, u32) {
     debug_assert!(a > 0 && a < 1 << 62);
     let bits = 64 - a.leading_zeros();
+    if let Ok(a) = u32::try_from(a) {
+        return (reciprocal32(a, bits), bits);
+    }
     // The numerator's top bits, 2^L, give the first quotient digit: 1, or 2 for a power of
     // two (2^L / a is in (1, 2]).
     let mut q = if a << 1 == 1 << bits { 2 } else { 1 };
@@ -66,6 +69,41 @@ fn reciprocal(a: u64) -> (u64, u32) {
         }
     }
     (q, bits)
+}
+
+/// [`reciprocal`]'s quotient for `a < 2^32` (of bit length `bits`): every triangle of up to
+/// 32 768 px^2, so nearly every one on a small screen. The same digits, in 32-bit words: the
+/// remainder stays below `a < 2^32`, and its doubling's carry out of the word says the
+/// digit is 1; the quotient's 63 bits are collected in two words. (In 64-bit words on
+/// Cortex-M0 the loop cost 1 460 instructions a triangle: a tenth of its set-up.)
+fn reciprocal32(a: u32, bits: u32) -> u64 {
+    // The first digit as in `reciprocal`: 2 for a power of two (remainder 0), else 1 with
+    // remainder 2^bits - a, below a.
+    let (mut q, mut r) = if a & (a - 1) == 0 {
+        (2u32, 0u32)
+    } else {
+        (1, ((1u64 << bits) - a as u64) as u32)
+    };
+    let digit = |r: &mut u32| -> u32 {
+        let carry = *r >> 31;
+        let t = *r << 1;
+        if carry != 0 || t >= a {
+            *r = t.wrapping_sub(a);
+            1
+        } else {
+            *r = t;
+            0
+        }
+    };
+    // 30 digits into the high word (q < 2^31 after them), then 32 into the low one.
+    for _ in 0..30 {
+        q = (q << 1) | digit(&mut r);
+    }
+    let mut lo = 0u32;
+    for _ in 0..32 {
+        lo = (lo << 1) | digit(&mut r);
+    }
+    ((q as u64) << 32) | lo as u64
 }
 
 impl Basis {
