@@ -126,15 +126,16 @@ pub(crate) enum Proj {
 /// projection and the depth scale, worked out once by [`Frame::new`] and read by every draw of
 /// the frame.
 ///
-/// 184 bytes on a 32-bit target (192 on a 64-bit host), whatever the number of lights (room
-/// for [`MAX_LIGHTS`]). [`Frame::new`] costs 9750 instructions on Cortex-M0 and 3020 on
+/// 200 bytes on a 32-bit target (208 on a 64-bit host), whatever the number of lights (room
+/// for [`MAX_LIGHTS`]). [`Frame::new`] costs 10 891 instructions on Cortex-M0 and 4 080 on
 /// Cortex-M4F (`firmware/bench.sh`, `frame ... per call`, one light): normalising the camera
-/// basis and each light, and one 128-bit division for the projection, once a frame. See
+/// basis and each light, one 128-bit division for the projection and the depth range's
+/// multiplier, once a frame. See
 /// [`FrameSettings`] for an example.
 ///
 /// ```
 /// # use phong::Frame;
-/// let bytes = if cfg!(target_pointer_width = "64") { 192 } else { 184 };
+/// let bytes = if cfg!(target_pointer_width = "64") { 208 } else { 200 };
 /// assert_eq!(core::mem::size_of::<Frame>(), bytes);
 /// ```
 #[derive(Clone, Debug)]
@@ -154,6 +155,10 @@ pub struct Frame {
     /// Depth range along the view axis, Q.16, `far > near`.
     pub(crate) depth_near: i64,
     pub(crate) depth_far: i64,
+    /// The orthographic depth's division by `depth_far - depth_near` as a product (see
+    /// [`crate::vertex::depth_multiplier`]), when the range is below 2^30 (16 384 units);
+    /// a multiplier of 0 (never a real one) when not.
+    pub(crate) depth_recip: (u64, u32),
 }
 
 fn coord3(p: &[Coord; 3]) -> [i64; 3] {
@@ -265,6 +270,7 @@ impl Frame {
             light_sum,
             depth_near,
             depth_far,
+            depth_recip: crate::vertex::depth_multiplier(depth_far - depth_near).unwrap_or((0, 0)),
         })
     }
 

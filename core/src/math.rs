@@ -48,7 +48,7 @@ pub(crate) fn dot30(a: &Raw3, b: &Raw3) -> i32 {
 /// stable name for the architecture): ARMv8-M Baseline, which has them but no `umull`
 /// either, gets the library call, which is as exact.
 #[inline(always)]
-pub(crate) fn mul_u32(a: u32, b: u32) -> u64 {
+pub(crate) const fn mul_u32(a: u32, b: u32) -> u64 {
     if THUMB1 {
         mul_u32_halves(a, b)
     } else {
@@ -61,7 +61,7 @@ const THUMB1: bool = cfg!(all(target_arch = "arm", not(target_has_atomic = "32")
 
 /// [`mul_u32`] from 16-bit halves: what ARMv6-M runs (and the tests, on every target).
 #[inline(always)]
-fn mul_u32_halves(a: u32, b: u32) -> u64 {
+const fn mul_u32_halves(a: u32, b: u32) -> u64 {
     let (a0, a1) = (a & 0xFFFF, a >> 16);
     let (b0, b1) = (b & 0xFFFF, b >> 16);
     // Each partial product is below 2^32; the middle two may carry out of their sum, and
@@ -149,7 +149,7 @@ fn mul_wide_native(a: i64, b: i64) -> i128 {
 /// products, inline (on ARMv6-M from [`mul_u32`] on the magnitudes: an out-of-line
 /// [`mul_wide`] there cost more than the library product it replaced).
 #[inline(always)]
-pub(crate) fn mul_31_32(a: i64, b: i64) -> i64 {
+pub(crate) const fn mul_31_32(a: i64, b: i64) -> i64 {
     debug_assert!(a.unsigned_abs() <= 1 << 31 && b.unsigned_abs() < 1 << 32);
     if THUMB1 {
         mul_31_32_pieces(a, b)
@@ -169,7 +169,7 @@ pub(crate) fn dot_unit(a: &[i64; 3], l: &Raw3) -> i64 {
 
 /// [`mul_31_32`] from one [`mul_u32`] on the magnitudes (ARMv6-M; tested everywhere).
 #[inline(always)]
-fn mul_31_32_pieces(a: i64, b: i64) -> i64 {
+const fn mul_31_32_pieces(a: i64, b: i64) -> i64 {
     // |a b| < 2^63: the magnitude fits an i64, and so does its negation.
     let m = mul_u32(a.unsigned_abs() as u32, b.unsigned_abs() as u32) as i64;
     if (a ^ b) < 0 {
@@ -278,19 +278,40 @@ pub(crate) fn cross(a: [i64; 3], b: [i64; 3]) -> [i128; 3] {
 /// an even shift into the reciprocal-square-root table's domain [1/2, 2), and one product per
 /// component scales it. Relative error: the table's bound plus 2^-30 rounding.
 pub fn normalize(v: [i128; 3]) -> UnitVec {
+    if let (Ok(x), Ok(y), Ok(z)) = (
+        i64::try_from(v[0]),
+        i64::try_from(v[1]),
+        i64::try_from(v[2]),
+    ) {
+        return normalize64([x, y, z]);
+    }
+    let big = v.iter().map(|c| c.unsigned_abs()).max().unwrap_or(0);
+    let bits = 128 - big.leading_zeros() as i32; // bit length of the largest component
+    let shift = bits - 31; // bring it into [2^30, 2^31): here bits > 64
+    normalize_top(v.map(|c| (c >> shift) as i64))
+}
+
+/// [`normalize`] of a vector whose components fit an `i64` (every vertex normal): the same
+/// shifts and products, without 128-bit words (on Cortex-M0 a `u128` bit length alone is
+/// four library calls).
+pub(crate) fn normalize64(v: [i64; 3]) -> UnitVec {
     let big = v.iter().map(|c| c.unsigned_abs()).max().unwrap_or(0);
     if big == 0 {
         return [Unit::ZERO; 3];
     }
-    let bits = 128 - big.leading_zeros() as i32; // bit length of the largest component
+    let bits = 64 - big.leading_zeros() as i32; // bit length of the largest component
     let shift = bits - 31; // bring it into [2^30, 2^31)
-    let c: [i64; 3] = core::array::from_fn(|i| {
+    normalize_top(v.map(|c| {
         if shift >= 0 {
-            (v[i] >> shift) as i64
+            c >> shift
         } else {
-            (v[i] << (-shift)) as i64
+            c << (-shift)
         }
-    });
+    }))
+}
+
+/// The unit vector of `c`, whose largest component is in [2^30, 2^31).
+fn normalize_top(c: [i64; 3]) -> UnitVec {
     // |x| < 2^31: each square fits an i64, their sum (< 3 * 2^62) a u64.
     let nn: u64 = c.iter().map(|&x| mul_i32(x as i32, x as i32) as u64).sum();
     let (m, half) = normalise_shift(nn);
@@ -479,5 +500,26 @@ mod tests {
             let l = units[(x % 5) as usize];
             assert_eq!(dot_unit(&a, &l) as i128, reference(&a, &l), "{a:?} . {l:?}");
         }
+    }
+
+    /// The 64-bit path of `normalize` and its 128-bit one agree: a vector scaled by 2^40
+    /// (past an `i64`) is shifted back to the very same top bits (a small one's are shifted
+    /// up by the 64-bit path), so its unit vector must be the same, for vectors of every size.
+    #[test]
+    fn normalize_paths_agree() {
+        let mut x = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut next = || {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            (x as i64) >> (x % 62)
+        };
+        for _ in 0..50_000 {
+            let v = [next(), next(), next()];
+            let wide = v.map(|c| (c as i128) << 40);
+            assert_eq!(normalize(wide), normalize64(v), "{v:?}");
+            assert_eq!(normalize(v.map(|c| c as i128)), normalize64(v), "{v:?}");
+        }
+        assert_eq!(normalize64([0; 3]), [Unit::ZERO; 3]);
     }
 }

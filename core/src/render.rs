@@ -558,11 +558,16 @@ fn front_end(
                 continue;
             }
         }
-        let corner: [ViewVertex; 3] = match cache {
-            Some(c) => tri.map(|i| c[i as usize]),
+        // Read in place from the cache (a copy of three 56-byte vertices was 5 % of a culled
+        // triangle's cost on Cortex-M0); made here without one.
+        let made: [ViewVertex; 3];
+        let corner: [&ViewVertex; 3] = match cache {
+            Some(c) => tri.map(|i| &c[i as usize]),
             None => {
                 stats.vertices += 3;
-                tri.map(|i| ViewVertex::new(frame, &consts, &mesh.positions[i as usize], None))
+                made =
+                    tri.map(|i| ViewVertex::new(frame, &consts, &mesh.positions[i as usize], None));
+                [&made[0], &made[1], &made[2]]
             }
         };
         let unclipped = corner.iter().all(|v| v.inside);

@@ -3,7 +3,7 @@
 
 use crate::fixed_point::{Point, UnitVec, SCREEN_LIMIT, SUBPIXEL_BITS};
 use crate::frame::{Frame, Proj};
-use crate::math::{mat_mul, mul_i32, mul_wide, normalize, raw, Mat3, Raw3};
+use crate::math::{mat_mul, mul_i32, mul_wide, normalize, normalize64, raw, Mat3, Raw3};
 use crate::scene::Transform;
 
 /// A vertex in view space, Q.16 per component (can exceed `i32` far from the eye).
@@ -101,16 +101,13 @@ impl ViewVertex {
         n: Option<&UnitVec>,
     ) -> Self {
         let pos = consts.position(p);
-        let inside = inside_all(frame, &pos);
-        let s = if inside {
-            project(frame, &pos)
-        } else {
-            ScreenPos {
-                x: 0,
-                y: 0,
-                depth: 0,
-            }
-        };
+        let s = inside_and_project(frame, &pos);
+        let inside = s.is_some();
+        let s = s.unwrap_or(ScreenPos {
+            x: 0,
+            y: 0,
+            depth: 0,
+        });
         ViewVertex {
             pos,
             normal: n.map_or([0; 3], |n| consts.normal(n)),
@@ -198,10 +195,10 @@ impl ObjectConsts {
     pub fn normal(&self, n: &UnitVec) -> Raw3 {
         let n = raw(n);
         // |nm_ij| <= 1 and |n_j| < 2: each sum is below 3 * 2^61.
-        raw(&normalize(core::array::from_fn(|i| {
-            (mul_i32(self.nm[i][0], n[0])
+        raw(&normalize64(core::array::from_fn(|i| {
+            mul_i32(self.nm[i][0], n[0])
                 + mul_i32(self.nm[i][1], n[1])
-                + mul_i32(self.nm[i][2], n[2])) as i128
+                + mul_i32(self.nm[i][2], n[2])
         })))
     }
 }
@@ -293,6 +290,23 @@ pub(crate) fn inside_all(frame: &Frame, p: &ViewPos) -> bool {
     }
 }
 
+/// [`project`] of `p` if [`inside_all`], with the orthographic products both need formed
+/// once.
+#[inline]
+fn inside_and_project(frame: &Frame, p: &ViewPos) -> Option<ScreenPos> {
+    match frame.proj {
+        Proj::Ortho { k } => {
+            let e = GUARD << 40;
+            let (kx, ky) = (mul_wide(p[0], k), mul_wide(p[1], k));
+            if kx.abs() > e || ky.abs() > e {
+                return None;
+            }
+            Some(project_ortho(frame, p, kx, ky))
+        }
+        Proj::Persp { .. } => inside_all(frame, p).then(|| project(frame, p)),
+    }
+}
+
 /// `plane . (p, 1)`.
 #[inline]
 pub(crate) fn plane_side(pl: &Plane, p: &ViewPos) -> i128 {
@@ -310,25 +324,67 @@ fn div_trunc(n: i128, d: i128) -> i128 {
     }
 }
 
+/// The orthographic depth scale, `DEPTH_MAX = 65535 * 2^16` (Q16.16 of the last code).
+const DEPTH_MAX: i128 = 65535 << 16;
+
+/// The multiplier and shift that divide by `range` (`1..=2^32`): for every `n < 2^62`,
+/// `n / range = (n * m) >> s`, exactly (floor). With `l` the bit length of `range`,
+/// `m = floor(2^(62 + l) / range) + 1` satisfies Granlund and Montgomery's condition
+/// `2^(62 + l) < m range <= 2^(62 + l) + 2^l`. A vertex's depth numerator is below
+/// `range * 2^32`, so this serves ranges below 2^30; `None` beyond (the division then).
+/// Once per frame: a 64-bit software division per vertex was a fifth of a vertex's cost on
+/// Cortex-M0.
+pub(crate) fn depth_multiplier(range: i64) -> Option<(u64, u32)> {
+    if !(1..1 << 30).contains(&range) {
+        return None;
+    }
+    let (q, bits) = crate::raster::plane::reciprocal(range as u64);
+    Some((q + 1, 62 + bits))
+}
+
+/// `trunc(dist * DEPTH_MAX / range)` clamped to `[0, DEPTH_MAX]`: outside `(0, range)` the
+/// clamp decides alone; inside, by the frame's multiplier when it has one.
+#[inline]
+fn depth_fraction(dist: i128, range: i128, recip: Option<(u64, u32)>) -> i128 {
+    if dist <= 0 {
+        return 0;
+    }
+    if dist >= range {
+        return DEPTH_MAX;
+    }
+    match recip {
+        // dist < range < 2^30: the numerator is below 2^62.
+        Some((m, s)) => {
+            let n = crate::math::mul_u32(dist as u32, DEPTH_MAX as u32);
+            (crate::math::mul_u64(n, m) >> s) as i128
+        }
+        None => div_trunc(dist * DEPTH_MAX, range),
+    }
+}
+
+/// [`project`] for the orthographic camera, given `p[0] k` and `p[1] k`.
+#[inline]
+fn project_ortho(frame: &Frame, p: &ViewPos, kx: i128, ky: i128) -> ScreenPos {
+    let cx = (frame.width as i64) << (SUBPIXEL_BITS - 1);
+    let cy = (frame.height as i64) << (SUBPIXEL_BITS - 1);
+    let range = (frame.depth_far - frame.depth_near) as i128;
+    // Nearer is larger z; depth grows with the distance -z along the view axis.
+    let dist = -(p[2] as i128) - frame.depth_near as i128;
+    let recip = Some(frame.depth_recip).filter(|r| r.0 != 0);
+    let depth = depth_fraction(dist, range, recip);
+    ScreenPos {
+        x: cx + (kx >> 40) as i64,
+        y: cy - (ky >> 40) as i64,
+        depth: depth as i64,
+    }
+}
+
 /// Projects a view-space point that is inside every clip plane.
 pub(crate) fn project(frame: &Frame, p: &ViewPos) -> ScreenPos {
     let cx = (frame.width as i64) << (SUBPIXEL_BITS - 1);
     let cy = (frame.height as i64) << (SUBPIXEL_BITS - 1);
-    let range = (frame.depth_far - frame.depth_near) as i128;
-    const DEPTH_MAX: i128 = 65535 << 16;
     match frame.proj {
-        Proj::Ortho { k } => {
-            let ox = mul_wide(p[0], k) >> 40;
-            let oy = mul_wide(p[1], k) >> 40;
-            // Nearer is larger z; depth grows with the distance -z along the view axis.
-            let dist = -(p[2] as i128) - frame.depth_near as i128;
-            let depth = div_trunc(dist * DEPTH_MAX, range).clamp(0, DEPTH_MAX);
-            ScreenPos {
-                x: cx + ox as i64,
-                y: cy - oy as i64,
-                depth: depth as i64,
-            }
-        }
+        Proj::Ortho { k } => project_ortho(frame, p, mul_wide(p[0], k), mul_wide(p[1], k)),
         Proj::Persp { f, near } => {
             let dist = (-(p[2] as i128)).max(1);
             let ox = div_trunc(mul_wide(p[0], f), dist) >> 24;
@@ -340,6 +396,56 @@ pub(crate) fn project(frame: &Frame, p: &ViewPos) -> ScreenPos {
                 y: cy - oy as i64,
                 depth: depth.clamp(0, DEPTH_MAX) as i64,
             }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The per-frame multiplier gives exactly the division's depth, for ranges at every bit
+    /// length up to its limit (and at the limit's edge, where it must decline) and depths
+    /// over the whole range, its ends included.
+    #[test]
+    fn depth_multiplier_is_the_division() {
+        assert_eq!(depth_multiplier(1 << 30), None);
+        assert_eq!(depth_multiplier(0), None);
+        let mut x = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut next = || {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            x
+        };
+        let check = |range: i64, dist: i128| {
+            let recip = depth_multiplier(range);
+            assert!(recip.is_some(), "{range}");
+            let r = range as i128;
+            let want = div_trunc(dist * DEPTH_MAX, r).clamp(0, DEPTH_MAX);
+            assert_eq!(
+                depth_fraction(dist, r, recip),
+                want,
+                "range {range}, dist {dist}"
+            );
+        };
+        for b in 0..30 {
+            for range in [1i64 << b, (1 << b) + 1, (2 << b) - 1] {
+                let r = range as i128;
+                for d in [-1, 0, 1, 2, r / 2, r - 2, r - 1, r, r + 1] {
+                    check(range, d);
+                }
+                for _ in 0..200 {
+                    check(range, (next() % range as u64) as i128);
+                }
+            }
+        }
+        for _ in 0..2000 {
+            let range = (next() % (1 << 30)).max(1) as i64;
+            for _ in 0..50 {
+                check(range, (next() % range as u64) as i128);
+            }
+            check(range, range as i128 - 1);
         }
     }
 }

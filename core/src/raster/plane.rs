@@ -49,7 +49,7 @@ pub(crate) fn area2(x: [i64; 3], y: [i64; 3]) -> i64 {
 /// below `a`, so its double fits. Exactly the `u128` division it replaces, which Cortex-M0
 /// ran as an inlined 128-bit loop of about 6 000 instructions per triangle (a quarter of a
 /// drawn triangle's set-up).
-fn reciprocal(a: u64) -> (u64, u32) {
+pub(crate) fn reciprocal(a: u64) -> (u64, u32) {
     debug_assert!(a > 0 && a < 1 << 62);
     let bits = 64 - a.leading_zeros();
     if let Ok(a) = u32::try_from(a) {

@@ -115,11 +115,7 @@ pub(crate) fn dot_differences(
 /// The results are exactly [`dot_differences`]'s.
 #[derive(Clone, Copy, Debug, Default)]
 pub(crate) struct SquareSteps {
-    /// The step `da` split as `2^30 hi + lo`, `0 <= lo < 2^30`: with `|da| <= 2^(32 + G)`,
-    /// `|hi| <= 2^26`, so each span's `a0 . da` is two sums of 32 x 32-bit products that fit
-    /// an `i64` (see [`Self::at`]).
-    da_hi: [i64; 3],
-    da_lo: [i64; 3],
+    da: [i64; 3],
     /// `floor(da . da / 2^G) + 2^(G - 1)`: the first difference's square term and its
     /// rounding, brought to the cross term's scale once per triangle (see [`Self::at`]).
     dd_round: i128,
@@ -134,8 +130,7 @@ impl SquareSteps {
         debug_assert!(da.iter().all(|d| d.unsigned_abs() <= 1 << (32 + G)));
         let dd: i128 = da.iter().map(|&d| crate::math::mul_wide(d, d)).sum();
         SquareSteps {
-            da_hi: da.map(|d| d >> 30),
-            da_lo: da.map(|d| d & ((1 << 30) - 1)),
+            da,
             dd_round: (dd >> G) + (1 << (G - 1)),
             d2: round_clamp(2 * dd, 2 * G),
         }
@@ -153,15 +148,11 @@ impl SquareSteps {
                 crate::math::mul_u32(m, m)
             })
             .sum();
-        // a0 . da = 2^30 (a0 . hi) + a0 . lo. With |a0_i| <= 2^31, each a0_i hi_i is at most
-        // 2^57 and each a0_i lo_i below 2^61: both sums of three fit an `i64`.
-        let mut hi = 0i64;
-        let mut lo = 0i64;
-        for i in 0..3 {
-            hi += crate::math::mul_31_32(a0[i], self.da_hi[i]);
-            lo += crate::math::mul_31_32(a0[i], self.da_lo[i]);
-        }
-        let ad = ((hi as i128) << 30) + lo as i128;
+        // (Splitting `da` at 2^30 so that both halves' sums fit an `i64` was tried: the same
+        // six 32 x 32-bit products, and 15 instructions a span slower on Cortex-M0.)
+        let ad: i128 = (0..3)
+            .map(|i| crate::math::mul_31_64(a0[i], self.da[i]))
+            .sum();
         // dot_differences' d1 is round((2 ad 2^G + dd) / 2^(2G)). With dd = 2^G H + L,
         // 0 <= L < 2^G, the numerator plus the rounding half is 2^G (2 ad + H + 2^(G - 1)) + L,
         // and L cannot carry into the quotient: d1 = floor((2 ad + dd_round) / 2^G). One

@@ -146,11 +146,13 @@ pub const fn rsqrt(m: u32) -> u32 {
     // base << 12 is Q2.30 (< 1.42 * 2^30); delta * frac is in 2^-34 units.
     let y = ((base << 12) - ((delta * frac) >> 4)) as u64;
     // y < 1.42 * 2^30: y * y < 2^62. y^2 is about 1/m <= 2, so m * y2 < 2^31 * 2^31.01.
-    let y2 = (y * y + (1 << 29)) >> 30;
-    let p = (m as u64 * y2 + (1 << 29)) >> 30;
+    // (The products as 32 x 32 -> 64 ones: inline on Cortex-M0, where a `u64` product is a
+    // call to `__aeabi_lmul`. y2 is below 2.02 * 2^30, so it fits the word.)
+    let y2 = (crate::math::mul_u32(y as u32, y as u32) + (1 << 29)) >> 30;
+    let p = (crate::math::mul_u32(m, y2 as u32) + (1 << 29)) >> 30;
     // 1 - m y^2 in Q.30: |e| < 2^30 * 2 * 2^-16.4, so y * e < 2^31 * 2^15 fits an i64.
     let e = (1i64 << 30) - p as i64;
-    let y1 = y as i64 + ((y as i64 * e + (1 << 30)) >> 31);
+    let y1 = y as i64 + ((crate::math::mul_31_32(e, y as i64) + (1 << 30)) >> 31);
     y1 as u32
 }
 
