@@ -180,7 +180,9 @@ done
 text_of() { "$LLVM_SIZE" -A "$1" | awk '$1 == ".text" { t = $2 } END { print t + 0 }'; }
 # core_text: the core's draw code as the RP2040 example links it (the example's .text minus
 # the no-draw build's); image_text: the rgb565 benchmark image's .text; stack_peak: the
-# deepest stack of that image's run (its MEM line: free RAM painted, scanned at the end).
+# deepest stack of that image's run (its MEM line: free RAM painted, scanned at the end);
+# stack_draw: the part of it below the stack pointer at the harness's call of a case (the
+# draw with its frame, canvas and shader, without the harness's own frames).
 for t in m0 m4f; do
     full=$(text_of "$OUT/rp2040-st7789-$t.elf")
     bare=$(text_of "$OUT/rp2040-st7789-$t-no-draw.elf")
@@ -188,8 +190,10 @@ for t in m0 m4f; do
     image=$(text_of "$OUT/qemu-bench-$t-rgb565.elf")
     peak=$(sed -n 's/^MEM .*stack_peak=\([0-9][0-9]*\).*/\1/p' "$OUT/$t-rgb565.log")
     [ -n "$peak" ] || die "no stack_peak in $OUT/$t-rgb565.log"
-    echo "  $t: core draw code $((full - bare)) (rp2040-st7789 $full - no-draw $bare), rgb565 image .text $image, stack peak $peak"
-    BENCH_SIZE="${BENCH_SIZE}BENCH target=$t size core_text=$((full - bare)) image_text=$image stack_peak=$peak"$'\n'
+    draw=$(sed -n 's/^MEM .*stack_draw=\([0-9][0-9]*\).*/\1/p' "$OUT/$t-rgb565.log")
+    [ -n "$draw" ] || die "no stack_draw in $OUT/$t-rgb565.log"
+    echo "  $t: core draw code $((full - bare)) (rp2040-st7789 $full - no-draw $bare), rgb565 image .text $image, stack peak $peak (of it below the case call: $draw)"
+    BENCH_SIZE="${BENCH_SIZE}BENCH target=$t size core_text=$((full - bare)) image_text=$image stack_peak=$peak stack_draw=$draw"$'\n'
 done
 printf '%s' "$BENCH_SIZE" | tee -a "$OUT/report.txt"
 

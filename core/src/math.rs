@@ -91,7 +91,7 @@ fn signed(m: u128, a: i64, b: i64) -> i128 {
 
 /// `a * b` for `a < 2^32` and any `b`: two 32-bit products.
 #[inline(always)]
-fn mul_u32_u64(a: u32, b: u64) -> u128 {
+pub(crate) fn mul_u32_u64(a: u32, b: u64) -> u128 {
     mul_u32(a, b as u32) as u128 + ((mul_u32(a, (b >> 32) as u32) as u128) << 32)
 }
 

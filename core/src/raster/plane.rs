@@ -72,38 +72,38 @@ pub(crate) fn reciprocal(a: u64) -> (u64, u32) {
 }
 
 /// [`reciprocal`]'s quotient for `a < 2^32` (of bit length `bits`): every triangle of up to
-/// 32 768 px^2, so nearly every one on a small screen. The same digits, in 32-bit words: the
-/// remainder stays below `a < 2^32`, and its doubling's carry out of the word says the
-/// digit is 1; the quotient's 63 bits are collected in two words. (In 64-bit words on
-/// Cortex-M0 the loop cost 1 460 instructions a triangle: a tenth of its set-up.)
+/// 32 768 px^2, so nearly every one on a small screen. With `an = a 2^(32 - bits)` in
+/// [2^31, 2^32) the quotient is `floor(2^94 / an)`: the ROM reciprocal's mantissa `y0`
+/// (`2^63 / an` within 1.26), one Newton step in 32 x 32-bit products, then the exact
+/// remainder, which moves the quotient by the few units the estimate is off. (The long
+/// division of [`reciprocal`], in 32-bit words, cost 1 000 instructions a triangle on
+/// Cortex-M0.)
 fn reciprocal32(a: u32, bits: u32) -> u64 {
-    // The first digit as in `reciprocal`: 2 for a power of two (remainder 0), else 1 with
-    // remainder 2^bits - a, below a.
-    let (mut q, mut r) = if a & (a - 1) == 0 {
-        (2u32, 0u32)
-    } else {
-        (1, ((1u64 << bits) - a as u64) as u32)
-    };
-    let digit = |r: &mut u32| -> u32 {
-        let carry = *r >> 31;
-        let t = *r << 1;
-        if carry != 0 || t >= a {
-            *r = t.wrapping_sub(a);
-            1
-        } else {
-            *r = t;
-            0
-        }
-    };
-    // 30 digits into the high word (q < 2^31 after them), then 32 into the low one.
-    for _ in 0..30 {
-        q = (q << 1) | digit(&mut r);
+    use crate::math::{mul_31_32, mul_u32, mul_u32_u64};
+    if a & (a - 1) == 0 {
+        // 2^(62 + L) / 2^(L - 1).
+        return 1 << 63;
     }
-    let mut lo = 0u32;
-    for _ in 0..32 {
-        lo = (lo << 1) | digit(&mut r);
+    let an = a << (32 - bits);
+    let (y0, _) = crate::rom::recip::recip(an);
+    // |2^63 / an - y0| <= 1.26, so e0 = 2^63 - y0 an is below 1.26 * 2^32 in magnitude.
+    let e0 = (1u64 << 63).wrapping_sub(mul_u32(y0, an)) as i64;
+    // 2^94 / an = 2^31 y0 + e0 2^31 / an, and 2^31 / an is y0 / 2^32 within 1.26 / 2^32:
+    // the step is off by a few units (the truncations and e0 * 1.26 / 2^32).
+    let step = mul_31_32(e0 >> 2, y0 as i64) >> 30;
+    let mut q = ((y0 as u64) << 31).wrapping_add(step as u64);
+    // The remainder 2^94 - q an is within a few an of 0: exact in an i64.
+    let mut r = ((1u128 << 94).wrapping_sub(mul_u32_u64(an, q))) as i64;
+    let an = an as i64;
+    while r < 0 {
+        q -= 1;
+        r += an;
     }
-    ((q as u64) << 32) | lo as u64
+    while r >= an {
+        q += 1;
+        r -= an;
+    }
+    q
 }
 
 impl Basis {

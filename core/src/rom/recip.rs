@@ -82,10 +82,13 @@ pub const fn recip(x: u32) -> (u32, u32) {
     let y1 = (y0 << 23).wrapping_add((y0 as i32 * (s >> 8)) as u32);
 
     // Newton 2 in u64: d * y1 < 2^64 is about 1.0 in Q1.63; |1 - d y1| < 2^-15.
-    let p2 = d as u64 * y1 as u64;
+    // (Both products as 32 x 32 -> 64 ones: inline on Cortex-M0, where a `u64` product is a
+    // call to `__aeabi_lmul`.)
+    let p2 = crate::math::mul_u32(d, y1);
     let s2 = (1u64 << 63).wrapping_sub(p2) as i64;
     // s2 >> 31 is Q.32 with magnitude below 2^17: the product is below 2^49.
-    let y2 = y1 as i64 + ((y1 as i64 * ((s2 + (1 << 30)) >> 31) + (1 << 31)) >> 32);
+    let y2 =
+        y1 as i64 + ((crate::math::mul_31_32((s2 + (1 << 30)) >> 31, y1 as i64) + (1 << 31)) >> 32);
     let m = if y2 < 1 << 31 {
         1 << 31
     } else if y2 > u32::MAX as i64 {

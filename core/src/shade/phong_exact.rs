@@ -11,7 +11,7 @@
 use super::lighting::Lighting;
 use super::{encode, Compensations, Drawn, Shader, Source};
 use crate::frame::MAX_LIGHTS;
-use crate::math::{mul_wide, normalise_shift};
+use crate::math::{mul_31_64, normalise_shift};
 use crate::pixels::PixelFormat;
 use crate::raster::plane::{Move, Plane, Walk, G};
 use crate::raster::span::{dot_differences, Linear, Quadratic, SquareSteps};
@@ -99,7 +99,8 @@ impl<'a, F: PixelFormat, const PERSP: bool, const S: u8> PhongExact<'a, F, PERSP
 /// `a . l` for a Q(f) vector and a Q2.30 direction, and the same for its step (G extra bits).
 #[inline(always)]
 fn dot_linear(v: &[i64; 3], d: &[i64; 3], l: &[i32; 3]) -> Linear<i64> {
-    let dot = |x: &[i64; 3]| -> i128 { (0..3).map(|i| mul_wide(x[i], l[i] as i64)).sum() };
+    // |l_i| <= 2^30: the 31 x 64-bit product, inline.
+    let dot = |x: &[i64; 3]| -> i128 { (0..3).map(|i| mul_31_64(l[i] as i64, x[i])).sum() };
     let sat = |x: i128| x.clamp(i64::MIN as i128, i64::MAX as i128) as i64;
     Linear::new(sat(dot(v)), sat(dot(d) >> G))
 }

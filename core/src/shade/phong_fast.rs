@@ -11,7 +11,7 @@ use super::lighting::{Lighting, Spec};
 use super::phong_exact::NORMAL_STEP_LIMIT;
 use super::{encode32, Compensations, Drawn, Shader, Source};
 use crate::frame::MAX_LIGHTS;
-use crate::math::{dot_unit, mul_wide, normalise_shift};
+use crate::math::{dot_unit, mul_31_64, normalise_shift};
 use crate::pixels::PixelFormat;
 use crate::raster::plane::{Move, Plane, Walk, G};
 use crate::raster::span::{Linear, Quadratic, SquareSteps};
@@ -110,7 +110,8 @@ impl<F: PixelFormat, const S: u8, const L1: bool> Shader<F> for PhongFast<'_, F,
         self.nn_steps = SquareSteps::new(dn);
         for k in 0..self.n {
             let l = &self.dir[k];
-            let d: i128 = (0..3).map(|i| mul_wide(dn[i], l[i] as i64)).sum();
+            // |l_i| <= 2^30: the 31 x 64-bit product, inline.
+            let d: i128 = (0..3).map(|i| mul_31_64(l[i] as i64, dn[i])).sum();
             self.nl_step[k] = sat32(d >> (30 + G));
         }
         self.nv_step = sat32((dn[2] >> G) as i128);

@@ -354,6 +354,9 @@ fn main() -> ! {
     let index_ptr = &raw mut INDEX;
     // SAFETY: the only reference to INDEX, taken once.
     let index: &mut [u16] = unsafe { &mut *index_ptr };
+    // The stack pointer at the cases' call: what is below it at the deepest is the draw's
+    // own stack (its frame, canvas, shader and geometry), without this harness's frames.
+    let mut case_sp = usize::MAX;
     for mut case in image_cases() {
         if let Some(only) = ONLY {
             if !selected(&case, only) {
@@ -365,6 +368,7 @@ fn main() -> ! {
         if material.exponent != case.scene.exponent() {
             material = bench_scene::scene::material_for(case.scene);
         }
+        case_sp = case_sp.min(cortex_m::register::msp::read() as usize);
         bench_mark();
         let out = run(&case, &material, buf, depth, vertices, index, &mut clock);
         bench_mark_end();
@@ -374,15 +378,17 @@ fn main() -> ! {
     let data = addr(&raw const __edata) - addr(&raw const __sdata);
     let bss = addr(&raw const __ebss) - addr(&raw const __sbss);
     let (peak, free) = stack_peak();
+    let lowest = addr(&raw const _stack_start) - peak;
     hprintln!(
-        "MEM data={} bss={} frame={} depth={} index={} stack_peak={} stack_free={}",
+        "MEM data={} bss={} frame={} depth={} index={} stack_peak={} stack_free={} stack_draw={}",
         data,
         bss,
         FRAME_BYTES,
         DEPTH_LEN * 2,
         INDEX_LEN * 2,
         peak,
-        free
+        free,
+        case_sp.saturating_sub(lowest)
     );
     if peak + 64 > free {
         // The stack reached the statics: the framebuffer (and the checksums) may be garbage.
