@@ -403,8 +403,11 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
     /// The monomorphised part of a draw: wraps `shader` with the target, the depth buffer
     /// and the trace into a [`BackEnd`], and hands it to the one non-generic front end.
     ///
-    /// The shader comes as its constructor, so that it is built in place in the back end
-    /// instead of on the caller's stack and then copied (a `PhongExact` is about 1 KB).
+    /// The shader comes as its constructor, so that it is built here, in this function's
+    /// frame, and only once (a `PhongExact` is about 900 bytes).
+    /// Out of line: inlined into the draw's match, every variant's back end took its own
+    /// stack slot in the one frame.
+    #[inline(never)]
     fn run<Sh: Shader<F>, Tr: Trace>(&mut self, ctx: Ctx<'_, '_, Tr>, shader: impl FnOnce() -> Sh) {
         let Ctx {
             frame,
@@ -414,8 +417,9 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
             vertices,
             trace,
         } = ctx;
+        let mut shader = shader();
         let mut back = Fill {
-            shader: shader(),
+            shader: &mut shader,
             target: &mut self.target,
             first_row: rows.first as i32,
             depth: self.depth.as_mut(),
@@ -444,7 +448,8 @@ trait BackEnd {
     /// Once per source triangle that survives culling.
     fn source(&mut self, src: &Source);
     /// Once per drawn piece: the shader's set-up, the depth plane, the trace.
-    fn setup(&mut self, d: &Drawn, depth: Plane, tt: &TriangleTrace);
+    /// (`tt` assembles the triangle's trace record, called only by a trace that reads it.)
+    fn setup(&mut self, d: &Drawn, depth: Plane, tt: &dyn Fn() -> TriangleTrace);
     /// One span of the current piece.
     fn span(&mut self, y: i32, x0: i32, x1: i32);
     /// The target refused a span: the draw stops.
@@ -474,7 +479,6 @@ fn front_end(
 ) -> Stats {
     let mut stats = Stats::default();
     let consts = ObjectConsts::new(frame, &object.transform);
-    let (planes, n_planes) = clip_planes(frame);
     let mesh = &object.mesh;
     let (w, h) = (frame.width, frame.height);
     // With a cache, every vertex once (normals too); without, each corner when its
@@ -583,17 +587,9 @@ fn front_end(
         let mut poly = None;
         let mut was_clipped = false;
         if !unclipped {
-            let mut p = Polygon::triangle(pos);
-            for pl in &planes[..n_planes] {
-                if !inside(&p, pl) {
-                    p = clip(&p, pl);
-                    was_clipped = true;
-                    if p.n < 3 {
-                        break;
-                    }
-                }
-            }
+            let (p, c) = clip_all(frame, pos);
             poly = Some(p);
+            was_clipped = c;
         }
         let n = poly.as_ref().map_or(3, |p| p.n);
         if n < 3 {
@@ -685,7 +681,7 @@ fn front_end(
                     pos: k.map(|j| p.v[j].pos),
                 },
             };
-            let tt = TriangleTrace {
+            let tt = || TriangleTrace {
                 triangle: t as u32,
                 corners: *tri,
                 screen: k.map(|j| [sx[j] as i32, sy[j] as i32]),
@@ -700,6 +696,27 @@ fn front_end(
         }
     }
     stats
+}
+
+/// A triangle reaching past a clip plane, as the polygon of its part inside them all (and
+/// whether any plane cut it). Out of line, with the planes worked out here, so that they and
+/// the working polygons (about 1.2 KB) take stack only while a triangle is clipped, not
+/// under every draw's deepest call (the triangle set-up).
+#[inline(never)]
+fn clip_all(frame: &Frame, pos: [crate::vertex::ViewPos; 3]) -> (Polygon, bool) {
+    let (planes, n_planes) = clip_planes(frame);
+    let mut p = Polygon::triangle(pos);
+    let mut was_clipped = false;
+    for pl in &planes[..n_planes] {
+        if !inside(&p, pl) {
+            p = clip(&p, pl);
+            was_clipped = true;
+            if p.n < 3 {
+                break;
+            }
+        }
+    }
+    (p, was_clipped)
 }
 
 struct Ctx<'f, 't, Tr> {
@@ -731,7 +748,9 @@ pub(crate) fn check_mesh(object: &Object<'_>, shading: Shading) -> Result<(), Dr
 
 /// The back end of a draw: depth test, shading, writing (one per model, tier and format).
 struct Fill<'x, 'a, F: PixelFormat, T: SpanTarget<F>, Sh, Tr> {
-    shader: Sh,
+    /// Borrowed from [`Canvas::run`]'s frame, where it was built: held by value here, it was
+    /// built there and then copied in (two copies of a 900-byte `PhongExact` on the stack).
+    shader: &'x mut Sh,
     target: &'x mut T,
     /// The frame line of the target's (and the depth buffer's) first row.
     first_row: i32,
@@ -762,9 +781,11 @@ impl<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, Tr: Trace> BackEnd
         self.shader.source(src);
     }
 
-    fn setup(&mut self, d: &Drawn, depth: Plane, tt: &TriangleTrace) {
+    fn setup(&mut self, d: &Drawn, depth: Plane, tt: &dyn Fn() -> TriangleTrace) {
         self.shader.setup(d);
-        self.trace.triangle(tt);
+        if Tr::ENABLED {
+            self.trace.triangle(&tt());
+        }
         self.stats.drawn += 1;
         let anchor = d.basis.anchor();
         self.cursor = Cursor::new(anchor);
@@ -796,7 +817,7 @@ impl<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, Tr: Trace> Fill<'_, '_, F,
         self.stats.spans += 1;
         self.stats.pixels += n;
         self.shader.begin(x0 - span_start);
-        let shader = &mut self.shader;
+        let shader = &mut *self.shader;
         let row = (y - self.first_row) as u16;
         let written = self
             .target

@@ -23,6 +23,9 @@ pub struct TriangleTrace {
 
 /// Receives what the rasterizer does. Every method has an empty default.
 pub trait Trace {
+    /// Whether this trace reads anything: when `false` the draw does not even assemble the
+    /// [`TriangleTrace`] records (80 bytes of stack and a copy per drawn triangle).
+    const ENABLED: bool = true;
     /// A triangle is about to be filled; the pixels that follow belong to it.
     #[inline(always)]
     fn triangle(&mut self, _tri: &TriangleTrace) {}
@@ -35,4 +38,6 @@ pub trait Trace {
 #[derive(Clone, Copy, Debug, Default)]
 pub struct NoTrace;
 
-impl Trace for NoTrace {}
+impl Trace for NoTrace {
+    const ENABLED: bool = false;
+}

@@ -136,31 +136,11 @@ impl Basis {
         // As magnitudes (|num| < 2^60, recip <= 2^63: one 64 x 64 -> 128 product), with the
         // floor of a negative quotient kept: floor(-m / d) = -ceil(m / d).
         let m = crate::math::mul_u64(num.unsigned_abs() as u64, self.recip);
-        let s = self.recip_shift - 8 - G; // 31 or more (recip_shift >= 63)
-                                          // floor(m / 2^s) and whether the division is exact, in 64-bit words when the
-                                          // quotient fits one (every ordinary triangle): a 128-bit shift by a variable amount
-                                          // is long on Cortex-M0.
-        let (hi, lo) = ((m >> 64) as u64, m as u64);
-        let words = if s >= 64 {
-            let t = s - 64;
-            Some((hi >> t, hi & ((1 << t) - 1) == 0 && lo == 0))
-        } else if hi >> s == 0 {
-            Some(((hi << (64 - s)) | (lo >> s), lo & ((1 << s) - 1) == 0))
+        let s = self.recip_shift - 8 - G;
+        let q = if num < 0 {
+            -(((m + (1 << s) - 1) >> s) as i128)
         } else {
-            None
-        };
-        let q = match words {
-            // floor(-m / d) = -ceil(m / d) = -(floor + (remainder != 0)).
-            Some((f, exact)) => {
-                let c = f as i128 + (num < 0 && !exact) as i128;
-                if num < 0 {
-                    -c
-                } else {
-                    c
-                }
-            }
-            None if num < 0 => -(((m + (1 << s) - 1) >> s) as i128),
-            None => (m >> s) as i128,
+            (m >> s) as i128
         };
         if self.area2 < 0 {
             -q
@@ -421,66 +401,6 @@ mod tests {
         for _ in 0..100_000 {
             let a = r.next() >> (2 + r.next() % 62);
             check(a.max(1));
-        }
-    }
-
-    /// `per_pixel`'s 64-bit words give the 128-bit quotient it replaced, bit for bit: both
-    /// signs of numerator and area, areas of every bit length (shifts below and past 64)
-    /// and numerators up to 2^60 (quotients past 64 bits take the 128-bit path).
-    #[test]
-    fn per_pixel_is_the_wide_quotient() {
-        let reference = |b: &Basis, num: i128| -> i128 {
-            let m = crate::math::mul_u64(num.unsigned_abs() as u64, b.recip);
-            let s = b.recip_shift - 8 - G;
-            let q = if num < 0 {
-                -(((m + (1 << s) - 1) >> s) as i128)
-            } else {
-                (m >> s) as i128
-            };
-            if b.area2 < 0 {
-                -q
-            } else {
-                q
-            }
-        };
-        let mut r = Rand(0x5bd1_e995);
-        for _ in 0..200_000 {
-            // A right triangle of area2 = w h (either orientation) with w, h of random sizes.
-            let w = 1 + (r.next() >> (r.next() % 63)) as i64 % (1 << 25);
-            let h = 1 + (r.next() >> (r.next() % 63)) as i64 % (1 << 25);
-            let b = if r.next() & 1 == 0 {
-                Basis::new([0, w, 0], [0, 0, h])
-            } else {
-                Basis::new([0, 0, w], [0, h, 0])
-            };
-            let mag = (r.next() >> (4 + r.next() % 60)) as i128;
-            let num = if r.next() & 1 == 0 { mag } else { -mag };
-            assert_eq!(b.per_pixel(num), reference(&b, num), "{num} / {}", b.area2);
-            // Exact quotients, where the rounding of a negative one shows.
-            let num = (b.area2 as i128) * (r.next() % 1024) as i128;
-            assert_eq!(
-                b.per_pixel(-num),
-                reference(&b, -num),
-                "-{num} / {}",
-                b.area2
-            );
-        }
-        // Powers of two throughout: the reciprocal is 2^63 and the division often exact, so
-        // both sides of the negative quotient's rounding are taken.
-        for i in 0..25 {
-            for j in [0, 7, 24] {
-                let b = Basis::new([0, 1 << i, 0], [0, 0, 1 << j]);
-                for k in 0..60 {
-                    for num in [
-                        1i128 << k,
-                        -(1i128 << k),
-                        -(1i128 << k) - 1,
-                        (3i128 << k) / 2,
-                    ] {
-                        assert_eq!(b.per_pixel(num), reference(&b, num), "{num} / {}", b.area2);
-                    }
-                }
-            }
         }
     }
 
