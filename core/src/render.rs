@@ -698,6 +698,23 @@ fn front_end(
     stats
 }
 
+/// One run of shaded pixels into the target: the pixel loop, with the shader's `next` forced
+/// inline. The shader and the target come as arguments of a function of their own, not as
+/// the back end's fields: only a call's reference arguments tell the compiler that the
+/// target's stores cannot change the shader's state. (Read through the back end's borrowed
+/// shader, the loop reloaded it after every store: 18 instructions a pixel more on
+/// Cortex-M0; inlined into `emit`, the same.)
+#[inline(never)]
+fn fill_run<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>>(
+    target: &mut T,
+    shader: &mut Sh,
+    x: u16,
+    row: u16,
+    n: u16,
+) -> Result<(), T::Error> {
+    target.fill_span(x, row, n, || shader.next())
+}
+
 /// A triangle reaching past a clip plane, as the polygon of its part inside them all (and
 /// whether any plane cut it). Out of line, with the planes worked out here, so that they and
 /// the working polygons (about 1.2 KB) take stack only while a triangle is clipped, not
@@ -816,12 +833,15 @@ impl<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, Tr: Trace> Fill<'_, '_, F,
         let n = (x1 - x0) as u32;
         self.stats.spans += 1;
         self.stats.pixels += n;
-        self.shader.begin(x0 - span_start);
-        let shader = &mut *self.shader;
+        self.shader.begin(x0 - span_start, n);
         let row = (y - self.first_row) as u16;
-        let written = self
-            .target
-            .fill_span(x0 as u16, row, n as u16, || shader.next());
+        let written = fill_run(
+            &mut *self.target,
+            &mut *self.shader,
+            x0 as u16,
+            row,
+            n as u16,
+        );
         if let Err(e) = written {
             // Not counted: the target refused the span (how much of it reached the display
             // is the target's to say).
@@ -852,11 +872,15 @@ impl<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, Tr: Trace> SpanSink
                 .depth_plane
                 .fine(0)
                 .clamp(0, (u16::MAX as i64) << (16 + G));
-            // A wrapping stepper (`raster::span::Accum`): at a covered pixel depth is within the frame's
-            // clip range, at most 2^(32 + G), far inside an `i64`.
+            // A wrapping stepper (`raster::span::Accum`): at a covered pixel depth is within
+            // the frame's clip range, at most 2^(32 + G), far inside an `i64`.
             let z = Linear::new(start, self.depth_step);
             (z, depth.row(y - self.first_row))
         });
+        // The depth code of a stepped value: `(v >> (16 + G))` clamped to 16 bits, in one
+        // 32-bit word (the same value: the shifts compose, and `v >> 32` fits an `i32`), where
+        // a 64-bit clamp per pixel was 20 instructions on Cortex-M0.
+        let code = |v: i64| (((v >> 32) as i32) >> (16 + G - 32)).clamp(0, 65535) as u16;
         let mut x = x0;
         while x < x1 {
             let run = match zrow.as_mut() {
@@ -865,14 +889,14 @@ impl<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, Tr: Trace> SpanSink
                     x0
                 }
                 Some((z, row)) => {
-                    while x < x1 && (z.v >> (16 + G)).clamp(0, 65535) as u16 >= row[x as usize] {
+                    while x < x1 && code(z.v) >= row[x as usize] {
                         z.step();
                         x += 1;
                         self.stats.hidden += 1;
                     }
                     let run = x;
                     while x < x1 {
-                        let d = (z.v >> (16 + G)).clamp(0, 65535) as u16;
+                        let d = code(z.v);
                         if d >= row[x as usize] {
                             break;
                         }

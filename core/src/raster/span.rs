@@ -136,9 +136,11 @@ impl SquareSteps {
         }
     }
 
-    /// The stepper from `a0` (components within `+-2^31`).
+    /// The stepper from `a0` (components within `+-2^31`) for a run of `n` pixels: for one
+    /// pixel, which is never stepped, only its value (the first difference's three 31 x
+    /// 64-bit products are two thirds of the cost, and a dense mesh has many one-pixel runs).
     #[inline]
-    pub fn at(&self, a0: &[i64; 3]) -> Quadratic<i64> {
+    pub fn at(&self, a0: &[i64; 3], n: u32) -> Quadratic<i64> {
         use super::plane::G;
         // Each square is at most 2^62 (|c| <= 2^31): the sum of three fits a `u64`.
         let q0: u64 = a0
@@ -148,6 +150,10 @@ impl SquareSteps {
                 crate::math::mul_u32(m, m)
             })
             .sum();
+        let q0 = q0.min(i64::MAX as u64) as i64;
+        if n < 2 {
+            return Quadratic::new(q0, 0, 0);
+        }
         // (Splitting `da` at 2^30 so that both halves' sums fit an `i64` was tried: the same
         // six 32 x 32-bit products, and 15 instructions a span slower on Cortex-M0.)
         let ad: i128 = (0..3)
@@ -158,7 +164,7 @@ impl SquareSteps {
         // and L cannot carry into the quotient: d1 = floor((2 ad + dd_round) / 2^G). One
         // shift of the 128-bit sum instead of a shift, an add and a shift.
         let d1 = ((2 * ad + self.dd_round) >> G).clamp(i64::MIN as i128, i64::MAX as i128);
-        Quadratic::new(q0.min(i64::MAX as u64) as i64, d1 as i64, self.d2)
+        Quadratic::new(q0, d1 as i64, self.d2)
     }
 }
 
@@ -196,12 +202,14 @@ mod tests {
             let a0 = [next(32), next(32), next(32)];
             let da = [next(33 + G), next(33 + G), next(33 + G)].map(|d| d.clamp(-lim, lim));
             let want = dot_differences(&a0, &da, &a0, &da, 0);
-            let got = SquareSteps::new(da).at(&a0);
+            let got = SquareSteps::new(da).at(&a0, 2);
             assert_eq!(
                 (got.v, got.d1, got.d2),
                 (want.v, want.d1, want.d2),
                 "{a0:?} {da:?}"
             );
+            // A one-pixel run: the same value (its steps are never read).
+            assert_eq!(SquareSteps::new(da).at(&a0, 1).v, want.v, "{a0:?} {da:?}");
         }
         // Rounding ties, where an off-by-one in the rounding shows: 2^23 in two components
         // makes da . da = 2^47, half of d1's LSB, and a0 moves the tie by whole LSB.
@@ -216,7 +224,7 @@ mod tests {
             ] {
                 let a0 = [j, -j, 3 * j];
                 let want = dot_differences(&a0, &da, &a0, &da, 0);
-                let got = SquareSteps::new(da).at(&a0);
+                let got = SquareSteps::new(da).at(&a0, 2);
                 assert_eq!(
                     (got.v, got.d1, got.d2),
                     (want.v, want.d1, want.d2),
@@ -229,7 +237,7 @@ mod tests {
             let a0 = [s << 31, -(s << 31), s << 31];
             let da = [lim, s * lim, -lim];
             let want = dot_differences(&a0, &da, &a0, &da, 0);
-            let got = SquareSteps::new(da).at(&a0);
+            let got = SquareSteps::new(da).at(&a0, 2);
             assert_eq!(
                 (got.v, got.d1, got.d2),
                 (want.v, want.d1, want.d2),

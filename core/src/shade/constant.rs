@@ -54,7 +54,7 @@ impl<F: PixelFormat> Shader<F> for ConstantShader<'_, F> {
     fn go(&mut self, _m: Move) {}
 
     #[inline(always)]
-    fn begin(&mut self, _k: i32) {}
+    fn begin(&mut self, _k: i32, _n: u32) {}
 
     #[inline(always)]
     fn next(&mut self) -> F::Raw {

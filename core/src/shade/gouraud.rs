@@ -73,7 +73,7 @@ impl<F: PixelFormat> Shader<F> for GouraudShader<'_, F> {
     }
 
     #[inline(always)]
-    fn begin(&mut self, k: i32) {
+    fn begin(&mut self, k: i32, _n: u32) {
         for c in 0..F::CHANNELS {
             let v = self.planes[c].at(k, 0, 1 << 30) as i32;
             self.ch[c] = Linear::new(v, self.step[c]);

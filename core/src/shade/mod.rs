@@ -177,9 +177,10 @@ pub(crate) trait Shader<F: PixelFormat> {
     fn setup(&mut self, d: &Drawn);
     /// The next span of the piece starts where the cursor moved: every plane follows.
     fn go(&mut self, m: Move);
-    /// A run of pixels starts `k` pixels into the current span (after hidden ones): the
-    /// steppers from the planes' exact values at its first pixel centre.
-    fn begin(&mut self, k: i32);
+    /// A run of `n >= 1` pixels starts `k` pixels into the current span (after hidden ones):
+    /// the steppers from the planes' exact values at its first pixel centre. (A one-pixel
+    /// run is never stepped: its steps need not be worked out.)
+    fn begin(&mut self, k: i32, n: u32);
     /// The current pixel, then one pixel right.
     fn next(&mut self) -> F::Raw;
 }

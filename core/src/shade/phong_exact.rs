@@ -148,10 +148,10 @@ impl<F: PixelFormat, const PERSP: bool, const S: u8> Shader<F> for PhongExact<'_
     }
 
     #[inline]
-    fn begin(&mut self, run: i32) {
+    fn begin(&mut self, run: i32, n: u32) {
         let n0: [i64; 3] = core::array::from_fn(|i| self.n_planes[i].at(run, -(1 << 31), 1 << 31));
         let dn = self.dn;
-        self.nn = self.nn_steps.at(&n0);
+        self.nn = self.nn_steps.at(&n0, n);
         for k in 0..self.lighting.n {
             let v = crate::math::dot_unit(&n0, &self.lighting.dir[k]);
             self.nl[k] = Linear::new(v, self.nl_step[k]);

@@ -125,9 +125,9 @@ impl<F: PixelFormat, const S: u8, const L1: bool> Shader<F> for PhongFast<'_, F,
     }
 
     #[inline]
-    fn begin(&mut self, k: i32) {
+    fn begin(&mut self, k: i32, n: u32) {
         let n0: [i64; 3] = core::array::from_fn(|i| self.planes[i].at(k, -(1 << 31), 1 << 31));
-        self.nn = self.nn_steps.at(&n0);
+        self.nn = self.nn_steps.at(&n0, n);
         let lights = if L1 { 1 } else { self.n };
         let per_light = self.nl.iter_mut().zip(&self.dir).zip(&self.nl_step);
         for ((nl, dir), &step) in per_light.take(lights) {
