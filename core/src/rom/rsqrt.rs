@@ -171,6 +171,14 @@ pub const fn rsqrt_fast(m: u32) -> u32 {
     } else {
         m
     };
+    rsqrt_fast_in(m)
+}
+
+/// [`rsqrt_fast`] for `m` already in its domain [2^13, 2^15) (the fast tier's pixel loop,
+/// whose `N.N` is brought there by construction): the same result, without the clamps.
+#[inline(always)]
+pub(crate) const fn rsqrt_fast_in(m: u32) -> u32 {
+    debug_assert!(m >= 1 << 13 && m < 1 << 15);
     let (base, delta, sh) = segment(m, 7, 14);
     // Q1.18 scaled by 2^sh (sh <= 8): base << sh < 2^27, delta * frac < 2^13 * 2^8.
     let frac = m & ((1 << sh) - 1);

@@ -17,7 +17,7 @@ use crate::raster::plane::{Move, Plane, Walk, G};
 use crate::raster::span::{Linear, Quadratic, SquareSteps};
 use crate::rom::pow::PowTable;
 use crate::rom::reflect::fresnel5_fast;
-use crate::rom::rsqrt::rsqrt_fast;
+use crate::rom::rsqrt::rsqrt_fast_in;
 
 /// Q.14 intensities saturate below 4.0 so that a Q.14 constant times a Q.16 cosine (at most
 /// 2^16) stays below 2^32.
@@ -41,7 +41,7 @@ pub(crate) struct PhongFast<'a, F: PixelFormat, const S: u8, const L1: bool> {
     wi: [u32; MAX_LIGHTS],
     wi1: [u32; MAX_LIGHTS],
     lv: [i32; MAX_LIGHTS],
-    /// `Cp_c d` in Q.30, saturated to `u32` (see `next`).
+    /// `Cp_c d` in Q.30 plus 32, the final rounding's half, saturated to `u32` (see `next`).
     ambient: [u32; 3],
     corner_n: [[i64; 3]; 3],
     planes: [Walk; 3],
@@ -78,7 +78,10 @@ impl<'a, F: PixelFormat, const S: u8, const L1: bool> PhongFast<'a, F, S, L1> {
             wi: l.wi.map(q14),
             wi1: l.wi1.map(q14),
             lv: l.lv.map(|v| v >> 15),
-            ambient: l.ambient.map(|a| (a << 6).min(u32::MAX as u64) as u32),
+            // With the final rounding's half (32) added once here (see `next`).
+            ambient: l
+                .ambient
+                .map(|a| ((a << 6) + 32).min(u32::MAX as u64) as u32),
             corner_n: [[0; 3]; 3],
             planes: [Walk::default(); 3],
             nn_steps: SquareSteps::default(),
@@ -165,7 +168,8 @@ impl<F: PixelFormat, const S: u8, const L1: bool> Shader<F> for PhongFast<'_, F,
         // One light: a constant trip count, so the loop unrolls and its state stays in locals.
         let lights = if L1 { 1 } else { self.n };
         if m != 0 {
-            let r = rsqrt_fast(m);
+            // m is in [2^13, 2^15) on both paths above: no clamp needed.
+            let r = rsqrt_fast_in(m);
             // x / |N| in Q.16 for x in Q.30: (x >> 14) * r >> 14 (below 2^16 * 2^14.5), with
             // the slow path's extra factor 2^up folded into the first shift.
             let shift_in = |x: i32| -> i32 {
@@ -178,20 +182,20 @@ impl<F: PixelFormat, const S: u8, const L1: bool> Shader<F> for PhongFast<'_, F,
                     x << (up - 14).min(16)
                 }
             };
-            let unit = |x: i32| -> i32 {
-                let xs = shift_in(x);
-                // |xs| is about |N.L| / |N| * 2^16 * sqrt(m) < 1.42 * 2^16; on magnitudes
-                // clamped to 2^17 the product with r (< 23171) is below 2^32 in a u32.
-                let mag = (xs.unsigned_abs().min(X_MAX) * r) >> 14;
+            // The cosine to the eye, clamped to +-Q16_MAX: |xs| is about |N.V| / |N| * 2^16 *
+            // sqrt(m) < 1.42 * 2^16; on magnitudes clamped to 2^17 the product with r
+            // (< 23171) is below 2^32 in a u32. (The clamp on the magnitude, before the sign.)
+            let cv = {
+                let xs = shift_in(self.nv.v);
+                let mag = (((xs.unsigned_abs().min(X_MAX) * r) >> 14) as i32).min(Q16_MAX);
                 if xs < 0 {
-                    -(mag as i32)
+                    -mag
                 } else {
-                    mag as i32
+                    mag
                 }
             };
             // The same for x > 0 (then xs >= 0): the magnitude alone.
             let unit_pos = |x: i32| -> u32 { ((shift_in(x) as u32).min(X_MAX) * r) >> 14 };
-            let cv = unit(self.nv.v).clamp(-Q16_MAX, Q16_MAX);
             for k in 0..lights {
                 // The contract adds the specular term wherever N.L > 0, and with the light
                 // behind the eye it does not vanish as N.L -> 0+: decide on the stepped Q.30
@@ -217,13 +221,14 @@ impl<F: PixelFormat, const S: u8, const L1: bool> Shader<F> for PhongFast<'_, F,
                 }
                 // (The table takes anything at or above 1.0 as 1.0.)
                 let p = self.pow.eval(rv as u32);
+                // Q.14, at most Q14_MAX (`wi` is, by `q14`; the Fresnel sum is clamped).
                 let w = if S == Spec::Fresnel as u8 {
-                    self.wi[k] + ((self.wi1[k] * fresnel5_fast(ci >> 1)) >> 15)
+                    (self.wi[k] + ((self.wi1[k] * fresnel5_fast(ci >> 1)) >> 15)).min(Q14_MAX)
                 } else {
                     self.wi[k]
                 };
                 // Q.14 (< 2^16) times Q.15 (<= 2^15) is below 2^31; doubled into Q.30.
-                let t = (w.min(Q14_MAX) * p) << 1;
+                let t = (w * p) << 1;
                 s0 = s0.saturating_add(t);
                 if F::CHANNELS == 3 {
                     s1 = s1.saturating_add(t);
@@ -236,8 +241,10 @@ impl<F: PixelFormat, const S: u8, const L1: bool> Shader<F> for PhongFast<'_, F,
             self.nl[k].step();
         }
         self.nv.step();
-        // Q.30 to Q.24, rounded: (s + 32) >> 6 without the add's overflow.
-        let q24 = |s: u32| (s >> 6) + ((s >> 5) & 1);
+        // Q.30 to Q.24, rounded: the sums started from the ambient term plus 32, so this is
+        // (s + 32) >> 6 of the shade s. Where the sum saturated, s + 32 >= 2^32 - 1 and so
+        // s >= 2^32 - 33: both ways at least 2^26 - 1, past 1.0 (2^24), the top code.
+        let q24 = |s: u32| s >> 6;
         encode32::<F>(&self.codes, q24(s0), q24(s1), q24(s2))
     }
 }
