@@ -30,9 +30,9 @@ use crate::vertex::ViewVertex;
 /// depth band of `2 * width * rows` bytes, and a vertex cache (56 bytes a vertex) or a row
 /// index (2 bytes a vertex and 1 bit a triangle). Instructions, as a ratio to the whole frame
 /// (`firmware/bench.sh`, Cortex-M0, Phong fast, Rgb565, depth on, 240 x 240): 24-line bands
-/// with a cache 1.183 (sphere) and 1.238 (torus); 6-line bands with a cache 1.675 and 1.941,
-/// with the row index 2.079 and 2.623, with neither 5.109 and 14.999. The micro:bit image
-/// (6-line bands, row index) runs in 8372 bytes of `.bss` with a stack peak of 7504 bytes.
+/// with a cache 1.193 (sphere) and 1.263 (torus); 6-line bands with a cache 1.679 and 2.026,
+/// with the row index 2.059 and 2.677, with neither 4.349 and 12.522. The micro:bit image
+/// (6-line bands, row index) runs in 8372 bytes of `.bss` with a stack peak of 6128 bytes.
 ///
 /// ```
 /// # use phong::*;

@@ -167,6 +167,29 @@ pub(crate) fn dot_unit(a: &[i64; 3], l: &Raw3) -> i64 {
     mul_31_32(a[0], l[0] as i64) + mul_31_32(a[1], l[1] as i64) + mul_31_32(a[2], l[2] as i64)
 }
 
+/// `a * b` for `|b| < 2^32` and a product below 2^63 (the caller's bound), exact: inline
+/// 32-bit pieces on ARMv6-M when `|a| <= 2^31` (the exact tier's per-pixel operands nearly
+/// always are), the library product otherwise.
+#[inline(always)]
+pub(crate) fn mul_small(a: i64, b: i64) -> i64 {
+    if THUMB1 && a.unsigned_abs() <= 1 << 31 {
+        mul_31_32(a, b)
+    } else {
+        a * b
+    }
+}
+
+/// `a * b` for `b < 2^32` and a product below 2^64 (the caller's bound), exact: one inline
+/// 32 x 32 -> 64 product on ARMv6-M when `a < 2^32`, the library product otherwise.
+#[inline(always)]
+pub(crate) const fn mul_u64_small(a: u64, b: u32) -> u64 {
+    if THUMB1 && a < 1 << 32 {
+        mul_u32(a as u32, b)
+    } else {
+        a * b as u64
+    }
+}
+
 /// [`mul_31_32`] from one [`mul_u32`] on the magnitudes (ARMv6-M; tested everywhere).
 #[inline(always)]
 const fn mul_31_32_pieces(a: i64, b: i64) -> i64 {
@@ -328,6 +351,11 @@ fn normalize_top(c: [i64; 3]) -> UnitVec {
 /// `r = rsqrt(m)` (raw Q2.30 bits), the Q2.30 bits of `x / sqrt(nn)` are `x * r * 2^-(15 + half)`.
 #[inline]
 pub(crate) fn normalise_shift(nn: u64) -> (u32, i32) {
+    // The common case, a length within [0.707, 1.41) in Q.60 (bit length 60 or 61): the
+    // even shift is 30, without counting bits (a library call on ARMv6-M).
+    if (1 << 59..1 << 61).contains(&nn) {
+        return ((nn >> 30) as u32, 15);
+    }
     let bits = 64 - nn.leading_zeros() as i32;
     // m must have bit length 30 or 31: shift by an even amount t with bits - t in {30, 31}.
     let mut t = bits - 31;
@@ -408,6 +436,13 @@ mod tests {
                 a.wrapping_mul(b as u32 as i64),
                 "{a} * {b}"
             );
+            if b.unsigned_abs() < 1 << 32 && (a as i128 * b as i128).unsigned_abs() < 1 << 63 {
+                assert_eq!(mul_small(a, b) as i128, a as i128 * b as i128, "{a} * {b}");
+            }
+            if (a as u64 as u128 * b as u32 as u128) < 1 << 64 {
+                let want = a as u64 as u128 * b as u32 as u128;
+                assert_eq!(mul_u64_small(a as u64, b as u32) as u128, want, "{a} * {b}");
+            }
             assert_eq!(mul_lo_pieces(a, b as u32), a.wrapping_mul(b as u32 as i64));
             let (a32, b32) = (a as i32, b as i32);
             assert_eq!(mul_i32(a32, b32), a32 as i64 * b32 as i64, "{a32} * {b32}");

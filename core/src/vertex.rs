@@ -28,9 +28,9 @@ pub(crate) struct ScreenPos {
 /// cache the draw works each triangle's three corners out afresh (same pictures, no RAM).
 ///
 /// 56 bytes on both a 32-bit target and a 64-bit host. What the cache saves
-/// (`firmware/bench.sh`): 3800 instructions a vertex on Cortex-M0 (1204 on Cortex-M4F) to fill
-/// it, against 8069 (3120) per triangle culled off screen without it and 1173 (1003) with it;
-/// it keeps the 240 x 240 sphere frame drawn in 24-line bands at 1.183 times the whole
+/// (`firmware/bench.sh`): 2655 instructions a vertex on Cortex-M0 (840 on Cortex-M4F) to fill
+/// it, against 4968 (2070) per triangle culled off screen without it and 769 (633) with it;
+/// it keeps the 240 x 240 sphere frame drawn in 24-line bands at 1.193 times the whole
 /// frame's instructions on Cortex-M0 (see [`crate::Bands`]).
 ///
 /// ```

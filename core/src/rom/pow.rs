@@ -132,7 +132,7 @@ const fn neg_log2(x: u32) -> u32 {
     let b = LOG2[j + 1];
     // (b - a) < 2^23 and f < 2^21: the product is below 2^44 (a mull).
     // v is log2(m) in Q1.31, below 2^31 + 2^11.
-    let v = a + (((b - a) as u64 * f as u64 + (1 << 20)) >> 21) as u32;
+    let v = a + ((crate::math::mul_u32(b - a, f) + (1 << 20)) >> 21) as u32;
     // log2 x = log2(m) - (lz - 1); the top node's offset may make the difference dip below
     // zero by 2^-22 just under x = 1: saturate.
     ((lz - 1) << 27).saturating_sub((v + 8) >> 4)
@@ -151,7 +151,8 @@ const fn exp2_neg(z: u64) -> u32 {
     let a = EXP2[i];
     let b = EXP2[i + 1];
     // (a - b) < 2^24 and r < 2^20: below 2^44 (a mull).
-    let y = a - (((a - b) as u64 * r as u64 + (1 << (26 - EXP_BITS))) >> (27 - EXP_BITS)) as u32;
+    let y =
+        a - ((crate::math::mul_u32(a - b, r) + (1 << (26 - EXP_BITS))) >> (27 - EXP_BITS)) as u32;
     ((y as u64 + (1 << k)) >> (k + 1)) as u32
 }
 

@@ -93,7 +93,7 @@ impl Lighting {
     #[inline(always)]
     pub fn w_of<const S: u8>(&self, k: usize, ci: i64) -> u64 {
         if S == Spec::Fresnel as u8 {
-            self.wi[k] + ((self.wi1[k] * fresnel5(ci as u32) as u64) >> 30)
+            self.wi[k] + (crate::math::mul_u64_small(self.wi1[k], fresnel5(ci as u32)) >> 30)
         } else if S == Spec::Constant as u8 {
             self.wi[k]
         } else {
@@ -149,18 +149,19 @@ impl Lighting {
         }
         let ci = ci.min(UNIT_ONE as i64);
         for (sc, di) in s.iter_mut().zip(self.di[k]).take(ch) {
-            *sc += (di * ci as u64) >> 30;
+            *sc += crate::math::mul_u64_small(di, ci as u32) >> 30;
         }
         if S == Spec::None as u8 {
             return;
         }
         debug_assert!(nv.abs() <= UNIT_ONE as i64 && lv.abs() <= UNIT_ONE as i64);
-        let rv = ((2 * ci * nv) >> 30) - lv;
+        // 2 ci <= 2^31 and |nv| <= 2^30: the 32-bit-piece product is exact.
+        let rv = (crate::math::mul_31_32(2 * ci, nv) >> 30) - lv;
         if rv <= 0 {
             return;
         }
         let p = pow_unit(rv.min(UNIT_ONE as i64) as u32, self.exponent) as u64;
-        let t = (self.w_of::<S>(k, ci) * p) >> 30;
+        let t = crate::math::mul_u64_small(self.w_of::<S>(k, ci), p as u32) >> 30;
         for sc in s.iter_mut().take(ch) {
             *sc += t;
         }

@@ -36,11 +36,11 @@ use crate::vertex::ViewPos;
 ///
 /// | model | M0 rgb565 | M0 rgb888 | M0 gray8 | M4F rgb565 | M4F rgb888 | M4F gray8 |
 /// |---|---|---|---|---|---|---|
-/// | `Faceted` | 5.98 | 9.00 | 0.03 | 2.99 | 6.00 | 0.00 |
-/// | `Warnock` | 6.01 | 8.97 | 0.06 | 3.01 | 6.00 | 0.00 |
-/// | `Gouraud` | 95.44 | 99.85 | 35.04 | 57.46 | 69.36 | 18.33 |
-/// | `Phong` (fast) | 323.60 | 338.33 | 263.32 | 253.81 | 259.53 | 198.45 |
-/// | `Phong` (exact) | 1323.66 | 1336.35 | 1113.10 | 545.74 | 555.17 | 434.56 |
+/// | `Faceted` | 6.04 | 9.06 | 0.12 | 2.99 | 6.00 | 0.00 |
+/// | `Warnock` | 6.04 | 9.06 | 0.09 | 3.01 | 6.00 | 0.00 |
+/// | `Gouraud` | 84.69 | 98.40 | 33.08 | 51.44 | 62.35 | 18.35 |
+/// | `Phong` (fast) | 247.40 | 258.82 | 192.50 | 205.95 | 217.18 | 157.78 |
+/// | `Phong` (exact) | 1210.29 | 1217.98 | 987.75 | 507.75 | 517.14 | 386.19 |
 ///
 /// The faceted and Warnock loops only store one colour (gray8 is a byte fill); the exact
 /// tier's faceted, Warnock and Gouraud loops measure within 0.06 instructions a pixel of the
@@ -49,10 +49,10 @@ use crate::vertex::ViewPos;
 ///
 /// | model | M0 per span | M0 per triangle | M4F per span | M4F per triangle |
 /// |---|---|---|---|---|
-/// | `Faceted` | 279 | 13123 | 208 | 5442 |
-/// | `Warnock` | 275 | 16139 | 207 | 7547 |
-/// | `Gouraud` | 587 | 18304 | 352 | 7719 |
-/// | `Phong` | 1529 | 16730 | 752 | 7333 |
+/// | `Faceted` | 194 | 9724 | 164 | 3667 |
+/// | `Warnock` | 194 | 12647 | 164 | 5855 |
+/// | `Gouraud` | 503 | 13788 | 326 | 5470 |
+/// | `Phong` | 1290 | 12011 | 657 | 4990 |
 ///
 /// ```
 /// use phong::Shading;

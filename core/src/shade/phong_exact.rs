@@ -180,7 +180,9 @@ impl<F: PixelFormat, const PERSP: bool, const S: u8> Shader<F> for PhongExact<'_
             let r = rsqrt(m) as i64;
             // x / |N| in Q2.30 = ((x >> (15 + half)) * r) >> 30 for x in Q.60 (see math.rs).
             let sh = (half + 15) as u32;
-            let unit = |x: i64| ((x >> sh) * r) >> 30;
+            // (|x >> sh| is about |x| / |N| * 2^15.5, within 2^31 but where a stepped value
+            // ran past a needle's end: `mul_small` is exact either way.)
+            let unit = |x: i64| crate::math::mul_small(x >> sh, r) >> 30;
             let (nv, pinv) = if PERSP {
                 let pp = self.pp.v.max(1) as u64;
                 let (mp, hp) = normalise_shift(pp);
