@@ -197,19 +197,20 @@ mod tests {
             let b = (x >> 58) as u32 % bits + 1;
             ((x >> 3) as i64 % (1 << b)).clamp(-(1 << (bits - 1)), 1 << (bits - 1))
         };
+        // The stepper against the general formula, for a run of two pixels (value and both
+        // differences) and of one (the value alone: its steps are never read).
+        let check = |a0: [i64; 3], da: [i64; 3]| {
+            let want = dot_differences(&a0, &da, &a0, &da, 0);
+            let got = SquareSteps::new(da).at(&a0, 2);
+            let got = (got.v, got.d1, got.d2);
+            assert_eq!(got, (want.v, want.d1, want.d2), "{a0:?} {da:?}");
+            assert_eq!(SquareSteps::new(da).at(&a0, 1).v, want.v, "{a0:?} {da:?}");
+        };
         let lim = 1i64 << (32 + G);
         for _ in 0..200_000 {
             let a0 = [next(32), next(32), next(32)];
             let da = [next(33 + G), next(33 + G), next(33 + G)].map(|d| d.clamp(-lim, lim));
-            let want = dot_differences(&a0, &da, &a0, &da, 0);
-            let got = SquareSteps::new(da).at(&a0, 2);
-            assert_eq!(
-                (got.v, got.d1, got.d2),
-                (want.v, want.d1, want.d2),
-                "{a0:?} {da:?}"
-            );
-            // A one-pixel run: the same value (its steps are never read).
-            assert_eq!(SquareSteps::new(da).at(&a0, 1).v, want.v, "{a0:?} {da:?}");
+            check(a0, da);
         }
         // Rounding ties, where an off-by-one in the rounding shows: 2^23 in two components
         // makes da . da = 2^47, half of d1's LSB, and a0 moves the tie by whole LSB.
@@ -222,27 +223,12 @@ mod tests {
                 [h + 1, h, 0],
                 [h, h - 1, 0],
             ] {
-                let a0 = [j, -j, 3 * j];
-                let want = dot_differences(&a0, &da, &a0, &da, 0);
-                let got = SquareSteps::new(da).at(&a0, 2);
-                assert_eq!(
-                    (got.v, got.d1, got.d2),
-                    (want.v, want.d1, want.d2),
-                    "{a0:?} {da:?}"
-                );
+                check([j, -j, 3 * j], da);
             }
         }
         // The extremes: every component at its bound.
         for s in [-1i64, 1] {
-            let a0 = [s << 31, -(s << 31), s << 31];
-            let da = [lim, s * lim, -lim];
-            let want = dot_differences(&a0, &da, &a0, &da, 0);
-            let got = SquareSteps::new(da).at(&a0, 2);
-            assert_eq!(
-                (got.v, got.d1, got.d2),
-                (want.v, want.d1, want.d2),
-                "{a0:?} {da:?}"
-            );
+            check([s << 31, -(s << 31), s << 31], [lim, s * lim, -lim]);
         }
     }
 }

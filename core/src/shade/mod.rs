@@ -36,11 +36,11 @@ use crate::vertex::ViewPos;
 ///
 /// | model | M0 rgb565 | M0 rgb888 | M0 gray8 | M4F rgb565 | M4F rgb888 | M4F gray8 |
 /// |---|---|---|---|---|---|---|
-/// | `Faceted` | 6.04 | 9.06 | 0.12 | 2.99 | 6.00 | 0.00 |
-/// | `Warnock` | 6.04 | 9.06 | 0.09 | 3.01 | 6.00 | 0.00 |
-/// | `Gouraud` | 84.69 | 98.40 | 33.08 | 51.44 | 62.35 | 18.35 |
-/// | `Phong` (fast) | 247.40 | 258.82 | 192.50 | 205.95 | 217.18 | 157.78 |
-/// | `Phong` (exact) | 1210.29 | 1217.98 | 987.75 | 507.75 | 517.14 | 386.19 |
+/// | `Faceted` | 6.04 | 9.03 | 0.12 | 3.01 | 6.00 | 0.00 |
+/// | `Warnock` | 6.07 | 9.06 | 0.09 | 3.01 | 6.00 | 0.00 |
+/// | `Gouraud` | 84.69 | 98.40 | 33.11 | 51.44 | 62.35 | 18.35 |
+/// | `Phong` (fast) | 247.40 | 258.82 | 192.53 | 205.97 | 217.16 | 157.78 |
+/// | `Phong` (exact) | 1001.98 | 1011.66 | 806.40 | 487.82 | 497.71 | 370.21 |
 ///
 /// The faceted and Warnock loops only store one colour (gray8 is a byte fill); the exact
 /// tier's faceted, Warnock and Gouraud loops measure within 0.06 instructions a pixel of the
@@ -49,10 +49,10 @@ use crate::vertex::ViewPos;
 ///
 /// | model | M0 per span | M0 per triangle | M4F per span | M4F per triangle |
 /// |---|---|---|---|---|
-/// | `Faceted` | 194 | 9724 | 164 | 3667 |
-/// | `Warnock` | 194 | 12647 | 164 | 5855 |
-/// | `Gouraud` | 503 | 13788 | 326 | 5470 |
-/// | `Phong` | 1290 | 12011 | 657 | 4990 |
+/// | `Faceted` | 198 | 9685 | 164 | 3670 |
+/// | `Warnock` | 194 | 12590 | 164 | 5858 |
+/// | `Gouraud` | 503 | 13688 | 326 | 5480 |
+/// | `Phong` | 1290 | 12052 | 657 | 5001 |
 ///
 /// ```
 /// use phong::Shading;
