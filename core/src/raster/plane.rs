@@ -4,7 +4,7 @@
 //! exact value at its first pixel centre (rounded once) and a 4096-pixel span stepped with
 //! them drifts by less than 2^-12 of the attribute's LSB.
 
-use crate::math::{mul_31_32, mul_31_63, mul_31_64};
+use crate::math::{mul_31_63, mul_31_64};
 
 /// Extra fraction bits of a gradient: a 4096-pixel span stepped with them drifts by under
 /// 2^-(G - 13) of the attribute's LSB.
@@ -36,11 +36,10 @@ pub(crate) struct Basis {
 }
 
 /// Twice the signed area of a screen triangle, in (1/256 px)^2: below 2^51 in magnitude for
-/// coordinates within the guard band (differences below 2^25, so each product is one of
-/// 32-bit pieces, inline on ARMv6-M: every triangle, culled ones too, pays for two).
+/// coordinates within the guard band (differences below 2^25).
 #[inline]
 pub(crate) fn area2(x: [i64; 3], y: [i64; 3]) -> i64 {
-    mul_31_32(x[1] - x[0], y[2] - y[0]) - mul_31_32(x[2] - x[0], y[1] - y[0])
+    (x[1] - x[0]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[1] - y[0])
 }
 
 /// `(floor(2^(62 + L) / a), L)` for `0 < a < 2^62` of bit length `L`: the quotient is in
