@@ -95,6 +95,95 @@ impl<'a, F: PixelFormat, const S: u8, const L1: bool> PhongFast<'a, F, S, L1> {
     }
 }
 
+impl<F: PixelFormat, const S: u8, const L1: bool> PhongFast<'_, F, S, L1> {
+    /// A normal whose `N.N` is outside [2^59, 2^61) (but positive): its table input by an even
+    /// shift, and the extra factor 2^up folded into the cosines' first shift.
+    #[inline(never)]
+    fn lit_slow(&self, nn: i64) -> [u32; 3] {
+        let (m30, half) = normalise_shift(nn as u64);
+        // m30 in [2^29, 2^31): m in [2^13, 2^15).
+        let (m, up) = (m30 >> 16, 15 - half);
+        let r = rsqrt_fast_in(m);
+        self.lit(r, |x: i32| -> i32 {
+            if up <= 14 {
+                x >> (14 - up)
+            } else {
+                // |x| < 2^(30 - up) here (|N| < 2^-up), so the shift cannot overflow.
+                x << (up - 14).min(16)
+            }
+        })
+    }
+
+    /// The shade in Q.30 (plus the rounding half, see `next`) for the reciprocal length `r`
+    /// (Q2.14) and the cosines' first shift `shift_in`: x / |N| in Q.16 for x in Q.30 is
+    /// `shift_in(x) * r >> 14` (below 2^16 * 2^14.5).
+    #[inline(always)]
+    fn lit(&self, r: u32, shift_in: impl Fn(i32) -> i32) -> [u32; 3] {
+        // The shade accumulates in Q.30 (no 64-bit products): a Q.14 constant times a Q.16
+        // cosine is below 2^32, so no term is rounded before the final shift. (Accumulating
+        // in Q.14 lost up to 4 codes near black at gamma 2.2.) The sums saturate at 2^32 - 1
+        // in a `u32`: anything at or above 2^30 (1.0) encodes as the top code either way, so
+        // the saturation changes no display code, and the accumulators stay in registers
+        // (a `[u64; 3]` on the stack cost about 80 instructions a pixel on Cortex-M0).
+        let [mut s0, mut s1, mut s2] = self.ambient;
+        let lights = if L1 { 1 } else { self.n };
+        // The cosine to the eye, clamped to +-Q16_MAX: |xs| is about |N.V| / |N| * 2^16 *
+        // sqrt(m) < 1.42 * 2^16; on magnitudes clamped to 2^17 the product with r
+        // (< 23171) is below 2^32 in a u32. (The clamp on the magnitude, before the sign.)
+        let cv = {
+            let xs = shift_in(self.nv.v);
+            let mag = (((xs.unsigned_abs().min(X_MAX) * r) >> 14) as i32).min(Q16_MAX);
+            if xs < 0 {
+                -mag
+            } else {
+                mag
+            }
+        };
+        // The same for x > 0 (then xs >= 0): the magnitude alone.
+        let unit_pos = |x: i32| -> u32 { ((shift_in(x) as u32).min(X_MAX) * r) >> 14 };
+        for k in 0..lights {
+            // The contract adds the specular term wherever N.L > 0, and with the light
+            // behind the eye it does not vanish as N.L -> 0+: decide on the stepped Q.30
+            // value, not on the Q.16 cosine, which rounds the terminator's last pixels to 0.
+            if self.nl[k].v <= 0 {
+                continue;
+            }
+            let ci = unit_pos(self.nl[k].v).min(1 << 16);
+            // Q.14 (< 2^16) times Q.16 (<= 2^16): below 2^32.
+            let di = self.di[k];
+            s0 = s0.saturating_add(di[0] * ci);
+            if F::CHANNELS == 3 {
+                s1 = s1.saturating_add(di[1] * ci);
+                s2 = s2.saturating_add(di[2] * ci);
+            }
+            if S == Spec::None as u8 {
+                continue;
+            }
+            // R.V = 2 ci cv - L.V in Q1.15; (ci / 2) * cv is below 2^31.
+            let rv = ((((ci >> 1) as i32) * cv) >> 15) - self.lv[k];
+            if rv <= 0 {
+                continue;
+            }
+            // (The table takes anything at or above 1.0 as 1.0.)
+            let p = self.pow.eval(rv as u32);
+            // Q.14, at most Q14_MAX (`wi` is, by `q14`; the Fresnel sum is clamped).
+            let w = if S == Spec::Fresnel as u8 {
+                (self.wi[k] + ((self.wi1[k] * fresnel5_fast(ci >> 1)) >> 15)).min(Q14_MAX)
+            } else {
+                self.wi[k]
+            };
+            // Q.14 (< 2^16) times Q.15 (<= 2^15) is below 2^31; doubled into Q.30.
+            let t = (w * p) << 1;
+            s0 = s0.saturating_add(t);
+            if F::CHANNELS == 3 {
+                s1 = s1.saturating_add(t);
+                s2 = s2.saturating_add(t);
+            }
+        }
+        [s0, s1, s2]
+    }
+}
+
 impl<F: PixelFormat, const S: u8, const L1: bool> Shader<F> for PhongFast<'_, F, S, L1> {
     fn source(&mut self, src: &Source) {
         for c in 0..3 {
@@ -147,95 +236,21 @@ impl<F: PixelFormat, const S: u8, const L1: bool> Shader<F> for PhongFast<'_, F,
     // and a call per pixel costs more than the pixel's shading spills.
     #[inline(always)]
     fn next(&mut self) -> F::Raw {
-        // The shade accumulates in Q.30 (no 64-bit products): a Q.14 constant times a Q.16
-        // cosine is below 2^32, so no term is rounded before the final shift. (Accumulating
-        // in Q.14 lost up to 4 codes near black at gamma 2.2.) The sums saturate at 2^32 - 1
-        // in a `u32`: anything at or above 2^30 (1.0) encodes as the top code either way, so
-        // the saturation changes no display code, and the accumulators stay in registers
-        // (a `[u64; 3]` on the stack cost about 80 instructions a pixel on Cortex-M0).
-        let [mut s0, mut s1, mut s2] = self.ambient;
         let nn = self.nn.v;
         // |N| in [0.707, 1.41): N.N in Q.60 is in [2^59, 2^61), the table's domain after one
-        // fixed shift. Only normals interpolated across more than 90 degrees leave it.
-        let (m, up) = if ((1 << 59)..(1 << 61)).contains(&nn) {
-            ((nn >> 46) as u32, 0)
+        // fixed shift (m in [2^13, 2^15), so no clamp is needed). Only normals interpolated
+        // across more than 90 degrees leave it: their shift is worked out out of line, so the
+        // common path's shift is a constant.
+        let [s0, s1, s2] = if ((1 << 59)..(1 << 61)).contains(&nn) {
+            let r = rsqrt_fast_in((nn >> 46) as u32);
+            self.lit(r, |x| x >> 14)
         } else if nn > 0 {
-            let (m30, half) = normalise_shift(nn as u64);
-            (m30 >> 16, 15 - half)
+            self.lit_slow(nn)
         } else {
-            (0, 0)
+            self.ambient
         };
         // One light: a constant trip count, so the loop unrolls and its state stays in locals.
         let lights = if L1 { 1 } else { self.n };
-        if m != 0 {
-            // m is in [2^13, 2^15) on both paths above: no clamp needed.
-            let r = rsqrt_fast_in(m);
-            // x / |N| in Q.16 for x in Q.30: (x >> 14) * r >> 14 (below 2^16 * 2^14.5), with
-            // the slow path's extra factor 2^up folded into the first shift.
-            let shift_in = |x: i32| -> i32 {
-                if up == 0 {
-                    x >> 14
-                } else if up <= 14 {
-                    x >> (14 - up)
-                } else {
-                    // |x| < 2^(30 - up) here (|N| < 2^-up), so the shift cannot overflow.
-                    x << (up - 14).min(16)
-                }
-            };
-            // The cosine to the eye, clamped to +-Q16_MAX: |xs| is about |N.V| / |N| * 2^16 *
-            // sqrt(m) < 1.42 * 2^16; on magnitudes clamped to 2^17 the product with r
-            // (< 23171) is below 2^32 in a u32. (The clamp on the magnitude, before the sign.)
-            let cv = {
-                let xs = shift_in(self.nv.v);
-                let mag = (((xs.unsigned_abs().min(X_MAX) * r) >> 14) as i32).min(Q16_MAX);
-                if xs < 0 {
-                    -mag
-                } else {
-                    mag
-                }
-            };
-            // The same for x > 0 (then xs >= 0): the magnitude alone.
-            let unit_pos = |x: i32| -> u32 { ((shift_in(x) as u32).min(X_MAX) * r) >> 14 };
-            for k in 0..lights {
-                // The contract adds the specular term wherever N.L > 0, and with the light
-                // behind the eye it does not vanish as N.L -> 0+: decide on the stepped Q.30
-                // value, not on the Q.16 cosine, which rounds the terminator's last pixels to 0.
-                if self.nl[k].v <= 0 {
-                    continue;
-                }
-                let ci = unit_pos(self.nl[k].v).min(1 << 16);
-                // Q.14 (< 2^16) times Q.16 (<= 2^16): below 2^32.
-                let di = self.di[k];
-                s0 = s0.saturating_add(di[0] * ci);
-                if F::CHANNELS == 3 {
-                    s1 = s1.saturating_add(di[1] * ci);
-                    s2 = s2.saturating_add(di[2] * ci);
-                }
-                if S == Spec::None as u8 {
-                    continue;
-                }
-                // R.V = 2 ci cv - L.V in Q1.15; (ci / 2) * cv is below 2^31.
-                let rv = ((((ci >> 1) as i32) * cv) >> 15) - self.lv[k];
-                if rv <= 0 {
-                    continue;
-                }
-                // (The table takes anything at or above 1.0 as 1.0.)
-                let p = self.pow.eval(rv as u32);
-                // Q.14, at most Q14_MAX (`wi` is, by `q14`; the Fresnel sum is clamped).
-                let w = if S == Spec::Fresnel as u8 {
-                    (self.wi[k] + ((self.wi1[k] * fresnel5_fast(ci >> 1)) >> 15)).min(Q14_MAX)
-                } else {
-                    self.wi[k]
-                };
-                // Q.14 (< 2^16) times Q.15 (<= 2^15) is below 2^31; doubled into Q.30.
-                let t = (w * p) << 1;
-                s0 = s0.saturating_add(t);
-                if F::CHANNELS == 3 {
-                    s1 = s1.saturating_add(t);
-                    s2 = s2.saturating_add(t);
-                }
-            }
-        }
         self.nn.step();
         for k in 0..lights {
             self.nl[k].step();
