@@ -71,19 +71,19 @@
 //!
 //! | what | M0 | M4F |
 //! |---|---|---|
-//! | span loop, Phong fast, per pixel | 247.40 | 205.97 |
-//! | span loop, Phong exact, per pixel | 1001.98 | 487.82 |
+//! | span loop, Phong fast, per pixel | 241.30 | 191.95 |
+//! | span loop, Phong exact, per pixel | 1001.95 | 487.84 |
 //! | span loop, Gouraud, per pixel | 84.69 | 51.44 |
-//! | span loop, faceted, per pixel | 6.04 | 3.01 |
-//! | per span, Phong / Gouraud | 1290 / 503 | 657 / 326 |
-//! | per drawn triangle beyond transform and cull, Phong / Gouraud | 12052 / 13688 | 5001 / 5480 |
-//! | per triangle culled off screen, without / with a vertex cache | 4966 / 769 | 2069 / 633 |
+//! | span loop, faceted, per pixel | 6.07 | 3.01 |
+//! | per span, Phong / Gouraud | 1286 / 503 | 656 / 328 |
+//! | per drawn triangle beyond transform and cull, Phong / Gouraud | 12052 / 13687 | 4998 / 5477 |
+//! | per triangle culled off screen, without / with a vertex cache | 4966 / 769 | 2070 / 633 |
 //! | per vertex into the vertex cache | 2669 | 843 |
 //! | [`Frame::new`] | 9289 | 3145 |
 //! | [`Material::new`] at run time (nothing as a `static`) | 220875 | 93610 |
-//! | 240 x 240 sphere (33659 px, 112 triangles drawn), depth on, a frame | 14295600 | 9762320 |
-//! | the same frame in [`Bands`] of 24 lines, with a vertex cache | 17055680 | 11184680 |
-//! | core draw code, flash (RP2040 example less the same without its draw) | 64828 bytes | 61764 bytes |
+//! | 240 x 240 sphere (33659 px, 112 triangles drawn), depth on, a frame | 13851520 | 9116920 |
+//! | the same frame in [`Bands`] of 24 lines, with a vertex cache | 16486920 | 10539200 |
+//! | core draw code, flash (RP2040 example less the same without its draw) | 67336 bytes | 64140 bytes |
 //! | core ROM tables in the benchmark image (`rsqrt`, `pow`, `recip`, `sine`) | 3597 bytes | 3597 bytes |
 //! | stack peak of the benchmark image (harness and draw) | 8296 bytes | 7820 bytes |
 //! | of it, below the harness's call of a draw (the draw, its frame and canvas) | 4896 bytes | 4732 bytes |

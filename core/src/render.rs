@@ -24,7 +24,7 @@ mod sealed {
 
 /// An accuracy tier, chosen at compile time: [`Exact`] or [`Fast`]
 /// (`canvas.draw::<Fast>(..)`). It changes only the Phong span loop: on Cortex-M0, Rgb565,
-/// 1001.98 instructions a pixel exact, 247.40 fast (`firmware/bench.sh`; every format in
+/// 1001.95 instructions a pixel exact, 241.30 fast (`firmware/bench.sh`; every format in
 /// [`Shading`]'s docs).
 pub trait Tier: sealed::Sealed {
     /// True for the exact tier.
@@ -32,13 +32,13 @@ pub trait Tier: sealed::Sealed {
 }
 
 /// Within 1 LSB of f64 at 8 bits for every exponent up to 256; 64-bit products.
-/// Phong, Rgb565: 1001.98 instructions a pixel on Cortex-M0, 487.82 on Cortex-M4F
+/// Phong, Rgb565: 1001.95 instructions a pixel on Cortex-M0, 487.84 on Cortex-M4F
 /// (`firmware/bench.sh`, span loop).
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Exact;
 /// Every per-pixel product fits 32 bits (orthographic Phong); within 1 LSB up to exponent 16.
 /// A perspective Phong draw in this tier runs the exact tier's loop (counted in
-/// [`Stats::fast_as_exact`]). Phong, Rgb565: 247.40 instructions a pixel on Cortex-M0, 205.97
+/// [`Stats::fast_as_exact`]). Phong, Rgb565: 241.30 instructions a pixel on Cortex-M0, 191.95
 /// on Cortex-M4F (`firmware/bench.sh`, span loop).
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Fast;
@@ -102,8 +102,8 @@ impl DrawError {
 /// Holds no pixels of its own (with a [`Framebuffer`](crate::Framebuffer): 96 bytes on a
 /// 32-bit target, 144 on a 64-bit host): the RAM is the target's, plus 2 bytes a pixel of
 /// depth buffer and 56 bytes a vertex of cache if given. A 240 x 240 Phong fast frame of a
-/// sphere (33659 pixels, 112 triangles drawn, depth on) takes 14295600 instructions on
-/// Cortex-M0, 9762320 on Cortex-M4F (`firmware/bench.sh`, `sphere240`); the loops' own
+/// sphere (33659 pixels, 112 triangles drawn, depth on) takes 13851520 instructions on
+/// Cortex-M0, 9116920 on Cortex-M4F (`firmware/bench.sh`, `sphere240`); the loops' own
 /// figures are in [`Shading`]'s docs.
 ///
 /// ```

@@ -29,8 +29,8 @@ pub(crate) struct ScreenPos {
 ///
 /// 56 bytes on both a 32-bit target and a 64-bit host. What the cache saves
 /// (`firmware/bench.sh`): 2669 instructions a vertex on Cortex-M0 (843 on Cortex-M4F) to fill
-/// it, against 4966 (2069) per triangle culled off screen without it and 769 (633) with it;
-/// it keeps the 240 x 240 sphere frame drawn in 24-line bands at 1.193 times the whole
+/// it, against 4966 (2070) per triangle culled off screen without it and 769 (633) with it;
+/// it keeps the 240 x 240 sphere frame drawn in 24-line bands at 1.190 times the whole
 /// frame's instructions on Cortex-M0 (see [`crate::Bands`]).
 ///
 /// ```
