@@ -24,8 +24,10 @@ pub(crate) fn unit(v: Raw3) -> UnitVec {
     ]
 }
 
-/// `a . b` of two Q2.30 vectors, in Q4.60. Each product is below 2^62 and, for vectors of
-/// length at most 2 (every vector the core builds), so is the sum (Cauchy-Schwarz).
+/// `a . b` of two `i32` vectors, exact, whenever `|a| |b| < 2^63` in raw bits (Cauchy-Schwarz
+/// then bounds every partial sum by it): two Q2.30 vectors of length at most 2 (every vector
+/// the core builds; the result in Q4.60), or a row of a Q2.30 matrix with entries at most 1
+/// and any `i32` vector (below 3 * 2^61).
 #[inline]
 pub(crate) fn dot60(a: &Raw3, b: &Raw3) -> i64 {
     mul_i32(a[0], b[0]) + mul_i32(a[1], b[1]) + mul_i32(a[2], b[2])
@@ -86,6 +88,16 @@ fn signed(m: u128, a: i64, b: i64) -> i128 {
         -(m as i128)
     } else {
         m as i128
+    }
+}
+
+/// [`signed`] for a product below 2^63 in magnitude: its `i64`.
+#[inline(always)]
+const fn signed64(m: u64, a: i64, b: i64) -> i64 {
+    if (a ^ b) < 0 {
+        -(m as i64)
+    } else {
+        m as i64
     }
 }
 
@@ -194,12 +206,11 @@ pub(crate) const fn mul_u64_small(a: u64, b: u32) -> u64 {
 #[inline(always)]
 const fn mul_31_32_pieces(a: i64, b: i64) -> i64 {
     // |a b| < 2^63: the magnitude fits an i64, and so does its negation.
-    let m = mul_u32(a.unsigned_abs() as u32, b.unsigned_abs() as u32) as i64;
-    if (a ^ b) < 0 {
-        -m
-    } else {
-        m
-    }
+    signed64(
+        mul_u32(a.unsigned_abs() as u32, b.unsigned_abs() as u32),
+        a,
+        b,
+    )
 }
 
 /// `a * b` for `|a| <= 2^31` and any `b`, exact, as two 32 x 32 -> 64 products (`b` split in
@@ -255,12 +266,7 @@ fn mul_lo_pieces(a: i64, k: u32) -> i64 {
 fn mul_31_63_pieces(a: i64, b: i64) -> i64 {
     let (ua, ub) = (a.unsigned_abs() as u32, b.unsigned_abs());
     let hi = ua.wrapping_mul((ub >> 32) as u32);
-    let m = mul_u32(ua, ub as u32).wrapping_add((hi as u64) << 32) as i64;
-    if (a ^ b) < 0 {
-        -m
-    } else {
-        m
-    }
+    signed64(mul_u32(ua, ub as u32).wrapping_add((hi as u64) << 32), a, b)
 }
 
 /// [`mul_31_64`] from two [`mul_u32`] on the magnitudes (ARMv6-M; tested everywhere).
@@ -384,6 +390,16 @@ pub(crate) fn mat_vec(m: &Mat3, v: &Raw3) -> Raw3 {
     core::array::from_fn(|i| dot30(&m[i], v))
 }
 
+/// The tests' seeded source: one step of Marsaglia's xorshift64 (13, 7, 17) on `state`, and
+/// the new state.
+#[cfg(test)]
+pub(crate) fn xorshift64(state: &mut u64) -> u64 {
+    *state ^= *state << 13;
+    *state ^= *state >> 7;
+    *state ^= *state << 17;
+    *state
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -459,9 +475,7 @@ mod tests {
         }
         let mut x = 0x2545_f491_4f6c_dd1d_u64;
         let mut next = || {
-            x ^= x << 13;
-            x ^= x >> 7;
-            x ^= x << 17;
+            let x = crate::math::xorshift64(&mut x);
             (x as i64) >> (x % 63)
         };
         for _ in 0..200_000 {
@@ -528,9 +542,7 @@ mod tests {
         }
         let mut x = 0x2545_f491_4f6c_dd1d_u64;
         for _ in 0..100_000 {
-            x ^= x << 13;
-            x ^= x >> 7;
-            x ^= x << 17;
+            let x = crate::math::xorshift64(&mut x);
             let a = [0, 21, 42].map(|s| (x >> s) as i64 % (m + 1));
             let l = units[(x % 5) as usize];
             assert_eq!(dot_unit(&a, &l) as i128, reference(&a, &l), "{a:?} . {l:?}");
@@ -544,9 +556,7 @@ mod tests {
     fn normalize_paths_agree() {
         let mut x = 0x9e37_79b9_7f4a_7c15_u64;
         let mut next = || {
-            x ^= x << 13;
-            x ^= x >> 7;
-            x ^= x << 17;
+            let x = crate::math::xorshift64(&mut x);
             (x as i64) >> (x % 62)
         };
         for _ in 0..50_000 {

@@ -584,13 +584,12 @@ fn front_end(
         let pos = corner.map(|v| v.pos);
         // Only a triangle reaching past the guard band (or the near plane) becomes a polygon:
         // the others keep their corners, with no 300-byte polygon built and copied.
-        let mut poly = None;
-        let mut was_clipped = false;
-        if !unclipped {
+        let (poly, was_clipped) = if unclipped {
+            (None, false)
+        } else {
             let (p, c) = clip_all(frame, pos);
-            poly = Some(p);
-            was_clipped = c;
-        }
+            (Some(p), c)
+        };
         let n = poly.as_ref().map_or(3, |p| p.n);
         if n < 3 {
             stats.culled_offscreen += 1;

@@ -3,7 +3,7 @@
 
 use crate::fixed_point::{Point, UnitVec, SCREEN_LIMIT, SUBPIXEL_BITS};
 use crate::frame::{Frame, Proj};
-use crate::math::{mat_mul, mul_i32, mul_wide, normalize, normalize64, raw, Mat3, Raw3};
+use crate::math::{dot60, mat_mul, mul_wide, normalize, normalize64, raw, Mat3, Raw3};
 use crate::scene::Transform;
 
 /// A vertex in view space, Q.16 per component (can exceed `i32` far from the eye).
@@ -183,9 +183,8 @@ impl ObjectConsts {
             s.clamp(i32::MIN as i64, i32::MAX as i64) as i32
         });
         core::array::from_fn(|i| {
-            let s = mul_i32(self.a[i][0], q[0])
-                + mul_i32(self.a[i][1], q[1])
-                + mul_i32(self.a[i][2], q[2]);
+            // A unit row times components below 2^31 (see `dot60`).
+            let s = dot60(&self.a[i], &q);
             (s >> 30) + self.b[i]
         })
     }
@@ -194,11 +193,9 @@ impl ObjectConsts {
     #[inline]
     pub fn normal(&self, n: &UnitVec) -> Raw3 {
         let n = raw(n);
-        // |nm_ij| <= 1 and |n_j| < 2: each sum is below 3 * 2^61.
+        // |nm_ij| <= 1 and |n_j| < 2: each sum is below 3 * 2^61 (see `dot60`).
         raw(&normalize64(core::array::from_fn(|i| {
-            mul_i32(self.nm[i][0], n[0])
-                + mul_i32(self.nm[i][1], n[1])
-                + mul_i32(self.nm[i][2], n[2])
+            dot60(&self.nm[i], &n)
         })))
     }
 }
@@ -267,31 +264,11 @@ pub(crate) fn clip_planes(frame: &Frame) -> ([Plane; 5], usize) {
     }
 }
 
-/// True when `p` is inside every plane of [`clip_planes`]: the same test as `plane_side >= 0`
-/// for each, with the products each plane shares formed once (2 or 3 products instead of 12
-/// or 15). Nearly every triangle passes it and skips the clipper.
-#[inline]
-pub(crate) fn inside_all(frame: &Frame, p: &ViewPos) -> bool {
-    match frame.proj {
-        Proj::Ortho { k } => {
-            let e = GUARD << 40;
-            let (kx, ky) = (mul_wide(p[0], k), mul_wide(p[1], k));
-            kx.abs() <= e && ky.abs() <= e
-        }
-        Proj::Persp { f, near } => {
-            let dist = -(p[2] as i128);
-            if dist - (near as i128) < 0 {
-                return false;
-            }
-            let g = (GUARD << 24) * dist;
-            let (fx, fy) = (mul_wide(f, p[0]), mul_wide(f, p[1]));
-            fx.abs() <= g && fy.abs() <= g
-        }
-    }
-}
-
-/// [`project`] of `p` if [`inside_all`], with the orthographic products both need formed
-/// once.
+/// [`project`] of `p` when `p` is inside every plane of [`clip_planes`], else `None`. The
+/// inside test is `plane_side >= 0` for each plane, with the products the planes share
+/// formed once (2 or 3 products instead of 12 or 15), and for the orthographic camera they
+/// are the projection's own. Nearly every vertex passes it and its triangles skip the
+/// clipper.
 #[inline]
 fn inside_and_project(frame: &Frame, p: &ViewPos) -> Option<ScreenPos> {
     match frame.proj {
@@ -303,7 +280,15 @@ fn inside_and_project(frame: &Frame, p: &ViewPos) -> Option<ScreenPos> {
             }
             Some(project_ortho(frame, p, kx, ky))
         }
-        Proj::Persp { .. } => inside_all(frame, p).then(|| project(frame, p)),
+        Proj::Persp { f, near } => {
+            let dist = -(p[2] as i128);
+            if dist - (near as i128) < 0 {
+                return None;
+            }
+            let g = (GUARD << 24) * dist;
+            let (fx, fy) = (mul_wide(f, p[0]), mul_wide(f, p[1]));
+            (fx.abs() <= g && fy.abs() <= g).then(|| project(frame, p))
+        }
     }
 }
 
@@ -412,12 +397,7 @@ mod tests {
         assert_eq!(depth_multiplier(1 << 30), None);
         assert_eq!(depth_multiplier(0), None);
         let mut x = 0x9e37_79b9_7f4a_7c15_u64;
-        let mut next = || {
-            x ^= x << 13;
-            x ^= x >> 7;
-            x ^= x << 17;
-            x
-        };
+        let mut next = || crate::math::xorshift64(&mut x);
         let check = |range: i64, dist: i128| {
             let recip = depth_multiplier(range);
             assert!(recip.is_some(), "{range}");

@@ -109,9 +109,7 @@ mod tests {
     fn edge_start_is_the_exact_ceiling() {
         let mut x = 0x9e37_79b9_7f4a_7c15_u64;
         let mut next = |lim: i64| {
-            x ^= x << 13;
-            x ^= x >> 7;
-            x ^= x << 17;
+            let x = crate::math::xorshift64(&mut x);
             let bits = (x >> 58) as u32 % 24 + 1;
             ((x >> 8) as i64 % (1 << bits)).clamp(-lim, lim)
         };

@@ -45,10 +45,11 @@ pub(crate) fn area2(x: [i64; 3], y: [i64; 3]) -> i64 {
 /// `(floor(2^(62 + L) / a), L)` for `0 < a < 2^62` of bit length `L`: the quotient is in
 /// `[2^62, 2^63]`.
 ///
-/// Binary long division, one quotient bit per step, in 64-bit words: the remainder stays
-/// below `a`, so its double fits. Exactly the `u128` division it replaces, which Cortex-M0
-/// ran as an inlined 128-bit loop of about 6 000 instructions per triangle (a quarter of a
-/// drawn triangle's set-up).
+/// Below 2^32 (nearly every triangle) by [`reciprocal32`]; above, by binary long division,
+/// one quotient bit per step, in 64-bit words: the remainder stays below `a`, so its double
+/// fits. Both are exactly the `u128` division they replace, which Cortex-M0 ran as an
+/// inlined 128-bit loop of about 6 000 instructions per triangle (a quarter of a drawn
+/// triangle's set-up).
 pub(crate) fn reciprocal(a: u64) -> (u64, u32) {
     debug_assert!(a > 0 && a < 1 << 62);
     let bits = 64 - a.leading_zeros();
@@ -132,10 +133,10 @@ impl Basis {
     /// product with the reciprocal (at most 2^63) stays inside an i128. Relative error
     /// below 2^-61.
     #[inline]
-    fn per_pixel(&self, num: i128) -> i128 {
+    fn per_pixel(&self, num: i64) -> i128 {
         // As magnitudes (|num| < 2^60, recip <= 2^63: one 64 x 64 -> 128 product), with the
         // floor of a negative quotient kept: floor(-m / d) = -ceil(m / d).
-        let m = crate::math::mul_u64(num.unsigned_abs() as u64, self.recip);
+        let m = crate::math::mul_u64(num.unsigned_abs(), self.recip);
         let s = self.recip_shift - 8 - G;
         let q = if num < 0 {
             -(((m + (1 << s) - 1) >> s) as i128)
@@ -161,8 +162,8 @@ impl Plane {
         let (dx1, dx2) = (b.x[1] - b.x[0], b.x[2] - b.x[0]);
         let (dy1, dy2) = (b.y[1] - b.y[0], b.y[2] - b.y[0]);
         // Each cross term below 2^34 * 2^25, their difference below 2^60: exact in an `i64`.
-        let gx = b.per_pixel((mul_31_63(dy2, da1) - mul_31_63(dy1, da2)) as i128);
-        let gy = b.per_pixel((mul_31_63(dx1, da2) - mul_31_63(dx2, da1)) as i128);
+        let gx = b.per_pixel(mul_31_63(dy2, da1) - mul_31_63(dy1, da2));
+        let gy = b.per_pixel(mul_31_63(dx1, da2) - mul_31_63(dx2, da1));
         Plane {
             a0: a[0],
             x0: b.x[0],

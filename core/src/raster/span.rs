@@ -191,9 +191,7 @@ mod tests {
         use super::super::plane::G;
         let mut x = 0x2545_f491_4f6c_dd1d_u64;
         let mut next = |bits: u32| {
-            x ^= x << 13;
-            x ^= x >> 7;
-            x ^= x << 17;
+            let x = crate::math::xorshift64(&mut x);
             let b = (x >> 58) as u32 % bits + 1;
             ((x >> 3) as i64 % (1 << b)).clamp(-(1 << (bits - 1)), 1 << (bits - 1))
         };
