@@ -584,12 +584,16 @@ fn front_end(
         let pos = corner.map(|v| v.pos);
         // Only a triangle reaching past the guard band (or the near plane) becomes a polygon:
         // the others keep their corners, with no 300-byte polygon built and copied.
-        let (poly, was_clipped) = if unclipped {
-            (None, false)
-        } else {
+        // (Assigned in place: built as a tuple with the flag, the 336-byte polygon was moved
+        // through a temporary for every triangle, culled ones too: 300 instructions each on
+        // Cortex-M0.)
+        let mut poly = None;
+        let mut was_clipped = false;
+        if !unclipped {
             let (p, c) = clip_all(frame, pos);
-            (Some(p), c)
-        };
+            poly = Some(p);
+            was_clipped = c;
+        }
         let n = poly.as_ref().map_or(3, |p| p.n);
         if n < 3 {
             stats.culled_offscreen += 1;
