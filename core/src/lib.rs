@@ -75,15 +75,15 @@
 //! | span loop, Phong exact, per pixel | 1001.95 | 487.84 |
 //! | span loop, Gouraud, per pixel | 84.69 | 51.44 |
 //! | span loop, faceted, per pixel | 6.07 | 3.01 |
-//! | per span, Phong / Gouraud | 1286 / 503 | 656 / 328 |
-//! | per drawn triangle beyond transform and cull, Phong / Gouraud | 12052 / 13687 | 4998 / 5477 |
+//! | per span, Phong / Gouraud | 1288 / 505 | 656 / 328 |
+//! | per drawn triangle beyond transform and cull, Phong / Gouraud | 11993 / 13636 | 4998 / 5477 |
 //! | per triangle culled off screen, without / with a vertex cache | 4966 / 769 | 2070 / 633 |
 //! | per vertex into the vertex cache | 2669 | 843 |
 //! | [`Frame::new`] | 9289 | 3145 |
 //! | [`Material::new`] at run time (nothing as a `static`) | 220875 | 93610 |
-//! | 240 x 240 sphere (33659 px, 112 triangles drawn), depth on, a frame | 13851520 | 9116920 |
-//! | the same frame in [`Bands`] of 24 lines, with a vertex cache | 16486920 | 10539200 |
-//! | core draw code, flash (RP2040 example less the same without its draw) | 67336 bytes | 64140 bytes |
+//! | 240 x 240 sphere (33659 px, 112 triangles drawn), depth on, a frame | 13845200 | 9116920 |
+//! | the same frame in [`Bands`] of 24 lines, with a vertex cache | 16471920 | 10539200 |
+//! | core draw code, flash (RP2040 example less the same without its draw) | 67312 bytes | 64140 bytes |
 //! | core ROM tables in the benchmark image (`rsqrt`, `pow`, `recip`, `sine`) | 3597 bytes | 3597 bytes |
 //! | stack peak of the benchmark image (harness and draw) | 8296 bytes | 7820 bytes |
 //! | of it, below the harness's call of a draw (the draw, its frame and canvas) | 4896 bytes | 4732 bytes |

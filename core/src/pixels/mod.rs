@@ -18,7 +18,7 @@ use embedded_graphics_core::pixelcolor::{
 ///
 /// A type parameter of the draw: each format has its own span loops, so it costs no branch
 /// per pixel. What a format costs, Phong fast, instructions a pixel (`firmware/bench.sh`,
-/// span loop): Cortex-M0 Rgb565 241.30, Rgb888 259.03, Gray8 177.85; Cortex-M4F 191.95,
+/// span loop): Cortex-M0 Rgb565 241.30, Rgb888 259.00, Gray8 177.85; Cortex-M4F 191.95,
 /// 211.16, 152.14 (every model in [`crate::Shading`]'s docs). Gray8 shades one channel
 /// instead of three.
 ///
@@ -69,7 +69,7 @@ pub struct Rgb565Be;
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Rgb565Le;
 /// 24-bit 8/8/8. 3 bytes a pixel, one 8-bit compensation table (2052 bytes). Phong fast:
-/// 259.03 instructions a pixel on Cortex-M0, 211.16 on Cortex-M4F (`firmware/bench.sh`, span
+/// 259.00 instructions a pixel on Cortex-M0, 211.16 on Cortex-M4F (`firmware/bench.sh`, span
 /// loop).
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Rgb888;

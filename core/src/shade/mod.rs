@@ -36,11 +36,11 @@ use crate::vertex::ViewPos;
 ///
 /// | model | M0 rgb565 | M0 rgb888 | M0 gray8 | M4F rgb565 | M4F rgb888 | M4F gray8 |
 /// |---|---|---|---|---|---|---|
-/// | `Faceted` | 6.07 | 9.08 | 0.09 | 3.01 | 6.00 | 0.00 |
-/// | `Warnock` | 6.04 | 9.06 | 0.09 | 2.99 | 6.00 | 0.00 |
-/// | `Gouraud` | 84.69 | 98.40 | 33.08 | 51.44 | 62.35 | 18.33 |
-/// | `Phong` (fast) | 241.30 | 259.03 | 177.85 | 191.95 | 211.16 | 152.14 |
-/// | `Phong` (exact) | 1001.95 | 1011.66 | 806.43 | 487.84 | 497.71 | 370.21 |
+/// | `Faceted` | 6.07 | 9.06 | 0.12 | 3.01 | 6.00 | 0.00 |
+/// | `Warnock` | 6.04 | 9.08 | 0.09 | 2.99 | 6.00 | 0.00 |
+/// | `Gouraud` | 84.69 | 98.40 | 33.11 | 51.44 | 62.35 | 18.33 |
+/// | `Phong` (fast) | 241.30 | 259.00 | 177.85 | 191.95 | 211.16 | 152.14 |
+/// | `Phong` (exact) | 1001.95 | 1011.63 | 806.40 | 487.84 | 497.71 | 370.21 |
 ///
 /// The faceted and Warnock loops only store one colour (gray8 is a byte fill); the exact
 /// tier's faceted, Warnock and Gouraud loops measure within 0.06 instructions a pixel of the
@@ -49,10 +49,10 @@ use crate::vertex::ViewPos;
 ///
 /// | model | M0 per span | M0 per triangle | M4F per span | M4F per triangle |
 /// |---|---|---|---|---|
-/// | `Faceted` | 191 | 9685 | 163 | 3670 |
-/// | `Warnock` | 195 | 12589 | 164 | 5858 |
-/// | `Gouraud` | 503 | 13687 | 328 | 5477 |
-/// | `Phong` | 1286 | 12052 | 656 | 4998 |
+/// | `Faceted` | 191 | 9669 | 163 | 3670 |
+/// | `Warnock` | 194 | 12574 | 164 | 5858 |
+/// | `Gouraud` | 505 | 13636 | 328 | 5477 |
+/// | `Phong` | 1288 | 11993 | 656 | 4998 |
 ///
 /// ```
 /// use phong::Shading;
