@@ -67,6 +67,7 @@ fn bands_give_the_whole_frame_picture() {
                             index: false,
                             bands: None,
                             two_buffers: false,
+                            loop_choice: true,
                         };
                         let (want, ws) = render_plain(&scene, &core, tier, whole).unwrap();
                         if depth {
@@ -81,6 +82,8 @@ fn bands_give_the_whole_frame_picture() {
                             index: case % 3 == 2,
                             bands: Some(heights[case % heights.len()]),
                             two_buffers: case.is_multiple_of(2),
+                            // Against the whole frame's draw with the loop choice on.
+                            loop_choice: case % 4 != 3,
                         };
                         let (got, bs) = render_plain(&scene, &core, tier, how).unwrap();
                         let label = format!("{name} {model:?} {format:?} {tier:?} {how:?}");
@@ -113,6 +116,7 @@ fn triangles_outside_a_band_are_skipped_and_counted() {
         index: false,
         bands,
         two_buffers: false,
+        loop_choice: true,
     };
     let (_, whole) = render_plain(&scene, &core, TierChoice::Fast, how(None)).unwrap();
     let (_, banded) = render_plain(&scene, &core, TierChoice::Fast, how(Some(24))).unwrap();

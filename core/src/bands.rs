@@ -61,6 +61,8 @@ pub struct Bands<'a, F: PixelFormat> {
     index: Option<&'a mut [u16]>,
     codes: Compensations<'a>,
     background: F::Raw,
+    /// [`Bands::loop_choice`].
+    choose: bool,
 }
 
 /// A finished band: `rows` lines of the frame from line `first_row`, `width` pixels each.
@@ -112,6 +114,7 @@ impl<'a, F: PixelFormat> Bands<'a, F> {
             index: None,
             codes,
             background: F::Raw::default(),
+            choose: true,
         }
     }
 
@@ -161,6 +164,12 @@ impl<'a, F: PixelFormat> Bands<'a, F> {
     /// The colour each band is cleared to before it is drawn.
     pub fn with_background(mut self, raw: F::Raw) -> Self {
         self.background = raw;
+        self
+    }
+
+    /// [`Canvas::loop_choice`] for every band's draws (on by default).
+    pub fn loop_choice(mut self, on: bool) -> Self {
+        self.choose = on;
         self
     }
 
@@ -227,7 +236,8 @@ impl<'a, F: PixelFormat> Bands<'a, F> {
             };
             let mut canvas = Canvas::new(target, self.codes, depth)
                 .map_err(BandsError::Draw)?
-                .band(first_row);
+                .band(first_row)
+                .loop_choice(self.choose);
             let mut offset = 0usize;
             // The index: every object's vertex lines, then every object's triangle bits
             // (each object's bits start on a new word).

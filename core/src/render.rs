@@ -154,6 +154,8 @@ pub struct Canvas<'a, F: PixelFormat, T: SpanTarget<F>> {
     band: Option<u16>,
     /// The target's error from the last draw's back end, handed back by `draw_from`.
     failed: Option<T::Error>,
+    /// [`Canvas::loop_choice`].
+    choose: bool,
     _f: core::marker::PhantomData<F>,
 }
 
@@ -221,6 +223,7 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
             vertices: None,
             band: None,
             failed: None,
+            choose: true,
             _f: core::marker::PhantomData,
         })
     }
@@ -274,6 +277,31 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
     /// are the same with and without it.
     pub fn with_vertex_cache(mut self, cache: &'a mut [ViewVertex]) -> Self {
         self.vertices = Some(cache);
+        self
+    }
+
+    /// Per drawn piece of a triangle, the cheapest loop that provably gives the same
+    /// pixels as the model's own loop: on by default (`on = false`: every piece runs the full
+    /// loop, for measuring). The pictures are the same either way, bit for bit (tested for
+    /// every model, tier and format, `tests/loop_choice.rs`); [`Stats::solid`] counts the
+    /// choices. Today's choice is one colour: a piece that provably has one display code
+    /// everywhere is filled with it (through [`SpanTarget::fill_solid`]: a `fill_solid` on a
+    /// `DrawTarget`), with no shading set-up, no span set-up and no shading per pixel; the
+    /// depth test still runs per pixel. Proven where
+    ///
+    /// - Phong (either tier): every light's `N.L` is at most `-2^-9` at each of the
+    ///   triangle's three vertex normals (tested in 16-bit products; the proof needs
+    ///   `-2^-10`). `N.L` at a pixel is the interpolation of those values, off by below
+    ///   `2^-17` through the planes' and steppers' rounding at any span length a frame
+    ///   allows, so the loop gives it no diffuse and no specular term: the ambient colour
+    ///   (every pixel of a triangle facing away from every light);
+    /// - Gouraud: the unclipped triangle's three clamped vertex shades are equal in every
+    ///   channel (the planes are then exactly constant): a triangle lit by nothing but the
+    ///   ambient term, or a flat one;
+    /// - Faceted and Warnock already shade one colour a piece, with their own 6-instruction
+    ///   loop.
+    pub fn loop_choice(mut self, on: bool) -> Self {
+        self.choose = on;
         self
     }
 
@@ -428,6 +456,8 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
             cursor: Cursor::default(),
             stats: Stats::default(),
             failed: None,
+            choose: self.choose,
+            solid: None,
             trace,
             _f: core::marker::PhantomData,
         };
@@ -786,6 +816,10 @@ struct Fill<'x, 'a, F: PixelFormat, T: SpanTarget<F>, Sh, Tr> {
     stats: Stats,
     /// The target's error, once it refused a span (no span is written after it).
     failed: Option<T::Error>,
+    /// Whether pieces may take a cheaper loop that gives the same pixels
+    /// ([`Canvas::loop_choice`]), and the current piece's one colour if it took one.
+    choose: bool,
+    solid: Option<F::Raw>,
     trace: &'x mut Tr,
     _f: core::marker::PhantomData<F>,
 }
@@ -802,7 +836,15 @@ impl<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, Tr: Trace> BackEnd
     }
 
     fn setup(&mut self, d: &Drawn, depth: Plane, tt: &dyn Fn() -> TriangleTrace) {
-        self.shader.setup(d);
+        self.solid = if self.choose {
+            self.shader.solid(d.whole)
+        } else {
+            None
+        };
+        match self.solid {
+            Some(_) => self.stats.solid += 1,
+            None => self.shader.setup(d),
+        }
         if Tr::ENABLED {
             self.trace.triangle(&tt());
         }
@@ -845,6 +887,27 @@ impl<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, Tr: Trace> Fill<'_, '_, F,
             row,
             n as u16,
         );
+        self.written(written, y, x0, x1);
+    }
+
+    /// [`Fill::emit`] for a piece of one colour ([`Canvas::loop_choice`]): no shader.
+    #[inline(never)]
+    fn emit_solid(&mut self, raw: F::Raw, y: i32, x0: i32, x1: i32) {
+        if self.failed.is_some() {
+            return;
+        }
+        let n = (x1 - x0) as u32;
+        self.stats.spans += 1;
+        self.stats.pixels += n;
+        let row = (y - self.first_row) as u16;
+        let written = self.target.fill_solid(x0 as u16, row, n as u16, raw);
+        self.written(written, y, x0, x1);
+    }
+
+    /// After a run of `x0..x1` on line `y` was handed to the target: its error, or the trace.
+    #[inline(always)]
+    fn written(&mut self, written: Result<(), T::Error>, y: i32, x0: i32, x1: i32) {
+        let n = (x1 - x0) as u32;
         if let Err(e) = written {
             // Not counted: the target refused the span (how much of it reached the display
             // is the target's to say).
@@ -865,7 +928,9 @@ impl<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, Tr: Trace> SpanSink
     fn span(&mut self, y: i32, x0: i32, x1: i32) {
         // Every plane of the piece to the span's first pixel, by adds.
         let m = self.cursor.to(x0 as i64, y as i64);
-        self.shader.go(m);
+        if self.solid.is_none() {
+            self.shader.go(m);
+        }
         let mut depth = self.depth.take();
         // Depth first, a whole span at a time: each visible run is then shaded from its
         // own exact start, so hidden pixels cost a compare and no shading.
@@ -912,7 +977,10 @@ impl<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, Tr: Trace> SpanSink
             };
             // One call site of `emit`, with or without depth.
             if x > run {
-                self.emit(y, run, x, x0);
+                match self.solid {
+                    None => self.emit(y, run, x, x0),
+                    Some(raw) => self.emit_solid(raw, y, run, x),
+                }
             }
         }
         self.depth = depth;

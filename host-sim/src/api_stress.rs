@@ -375,9 +375,15 @@ fn variant(e: &impl core::fmt::Debug) -> String {
 }
 
 impl Outcome {
-    /// The outcome's kind, for a run's summary: `picture`, `empty picture` or the error.
+    /// The outcome's kind, for a run's summary: `picture` (with or without one-colour
+    /// pieces), `empty picture` or the error.
     pub fn label(&self) -> String {
         match self {
+            // (Split by whether the loop choice filled a piece in one colour, so that a run
+            // shows how often `check` compared it with the full loops.)
+            Outcome::Picture { stats, .. } if stats.pixels > 0 && stats.solid > 0 => {
+                "picture, with one-colour pieces".into()
+            }
             Outcome::Picture { stats, .. } if stats.pixels > 0 => "picture".into(),
             Outcome::Picture { .. } => "empty picture".into(),
             Outcome::Setup(e) => format!("Frame::new: {}", variant(e)),
@@ -489,6 +495,7 @@ fn draw<F: PixelFormat>(
     object: &Object<'_>,
     t: &Tables,
     cache: Option<usize>,
+    choose: bool,
 ) -> Outcome {
     let fits = case.matching_tables;
     let codes = match (F::CHANNELS, F::MAX_CODES[0]) {
@@ -520,7 +527,8 @@ fn draw<F: PixelFormat>(
         Ok(c) if cache.is_some() => c.with_vertex_cache(&mut vertices),
         Ok(c) => c,
         Err(err) => return Outcome::Canvas(err),
-    };
+    }
+    .loop_choice(choose);
     let drawn = if case.exact {
         canvas.draw::<Exact>(frame, object, case.shading)
     } else {
@@ -632,8 +640,14 @@ pub fn picture(case: &Case, layout: Layout) -> Result<Vec<u8>, String> {
     }
 }
 
-/// Draws `case` once, with a vertex cache of `cache` entries or none.
+/// Draws `case` once, with a vertex cache of `cache` entries or none, with the per-piece
+/// loop choice on ([`Canvas::loop_choice`]).
 pub fn outcome(case: &Case, cache: Option<usize>) -> Outcome {
+    outcome_with(case, cache, true)
+}
+
+/// [`outcome`] with the loop choice on or off.
+pub fn outcome_with(case: &Case, cache: Option<usize>, choose: bool) -> Outcome {
     let frame = match Frame::new(&case.settings()) {
         Ok(f) => f,
         Err(err) => return Outcome::Setup(err),
@@ -642,20 +656,31 @@ pub fn outcome(case: &Case, cache: Option<usize>) -> Outcome {
     let object = case.object(&material);
     let tables = Tables::new(case.gamma);
     match case.format {
-        Format::Rgb565Be => draw::<Rgb565Be>(case, &frame, &object, &tables, cache),
-        Format::Rgb565Le => draw::<Rgb565Le>(case, &frame, &object, &tables, cache),
-        Format::Rgb888 => draw::<Rgb888>(case, &frame, &object, &tables, cache),
-        Format::Gray8 => draw::<Gray8>(case, &frame, &object, &tables, cache),
+        Format::Rgb565Be => draw::<Rgb565Be>(case, &frame, &object, &tables, cache, choose),
+        Format::Rgb565Le => draw::<Rgb565Le>(case, &frame, &object, &tables, cache, choose),
+        Format::Rgb888 => draw::<Rgb888>(case, &frame, &object, &tables, cache, choose),
+        Format::Gray8 => draw::<Gray8>(case, &frame, &object, &tables, cache, choose),
     }
 }
 
-/// Draws `case` twice without a vertex cache and once with one (and, when it has vertices,
-/// once with a cache one entry short): the outcome, or why the draws disagreed.
+/// Draws `case` twice without a vertex cache, the second time with the loop choice off, and
+/// once with one (and, when it has vertices, once with a cache one entry short): the
+/// outcome, or why the draws disagreed.
 pub fn check(case: &Case) -> Result<Outcome, String> {
     let a = outcome(case, None);
-    let b = outcome(case, None);
-    if a != b {
-        return Err(format!("two draws differ: {a:?} then {b:?}\n{case:?}"));
+    let b = outcome_with(case, None, false);
+    // The same picture and counters, but for the pieces the loop choice filled in one colour.
+    let unchosen = |o: &Outcome| match o {
+        Outcome::Picture { hash, stats } => Outcome::Picture {
+            hash: *hash,
+            stats: Stats { solid: 0, ..*stats },
+        },
+        o => o.clone(),
+    };
+    if unchosen(&a) != b {
+        return Err(format!(
+            "the draws with the loop choice on and off differ: {a:?} then {b:?}\n{case:?}"
+        ));
     }
     let n = case.positions.len();
     let cached = outcome(case, Some(n));

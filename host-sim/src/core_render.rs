@@ -158,6 +158,24 @@ pub struct Drawing {
     pub bands: Option<u16>,
     /// With bands, two band buffers alternating.
     pub two_buffers: bool,
+    /// With the core's per-piece loop choice ([`phong::Canvas::loop_choice`]; on in a plain
+    /// draw).
+    pub loop_choice: bool,
+}
+
+/// Whether [`render`] (and so `phong-sim render`, `check`, `budgets`, `stress`) draws with the
+/// core's per-piece loop choice ([`phong::Canvas::loop_choice`]): on unless the command line
+/// turned it off (`--loop-choice off`), for running the same measurements both ways.
+static LOOP_CHOICE: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(true);
+
+/// Sets [`render`]'s loop choice for the rest of the process (the CLI's `--loop-choice`).
+pub fn set_loop_choice(on: bool) {
+    LOOP_CHOICE.store(on, std::sync::atomic::Ordering::Relaxed);
+}
+
+/// [`render`]'s loop choice.
+pub fn loop_choice() -> bool {
+    LOOP_CHOICE.load(std::sync::atomic::Ordering::Relaxed)
 }
 
 /// The picture (display codes, row-major) and counters of `scene` drawn by the core as
@@ -217,7 +235,9 @@ fn plain<F: phong::PixelFormat, Ti: Tier>(
         } else {
             None
         };
-        let mut canvas = Canvas::new(fb, codes, depth).map_err(|e| err(&e))?;
+        let mut canvas = Canvas::new(fb, codes, depth)
+            .map_err(|e| err(&e))?
+            .loop_choice(how.loop_choice);
         if how.cache {
             canvas = canvas.with_vertex_cache(&mut vertices);
         }
@@ -227,7 +247,9 @@ fn plain<F: phong::PixelFormat, Ti: Tier>(
         unpack(&mut out, canvas.target.as_bytes());
         return Ok((out, canvas.stats));
     };
-    let mut bands = Bands::<F>::new(codes, rows, &mut bytes).with_background(background);
+    let mut bands = Bands::<F>::new(codes, rows, &mut bytes)
+        .with_background(background)
+        .loop_choice(how.loop_choice);
     if how.two_buffers {
         bands = bands.with_second_buffer(&mut second);
     }
@@ -283,7 +305,9 @@ fn render_as<F: phong::PixelFormat, Ti: Tier>(
         .iter()
         .map(|o| o.as_object().mesh.positions.len());
     let mut vertices = vec![phong::ViewVertex::EMPTY; largest.max().unwrap_or(0)];
-    let mut canvas = canvas.with_vertex_cache(&mut vertices);
+    let mut canvas = canvas
+        .with_vertex_cache(&mut vertices)
+        .loop_choice(loop_choice());
     let n = w as usize * h as usize;
     let mut rec = Recorder {
         object: 0,

@@ -18,6 +18,17 @@ use std::process::ExitCode;
 struct Cli {
     #[command(subcommand)]
     command: Option<Command>,
+    /// The core's per-piece loop choice (`phong::Canvas::loop_choice`): `off` draws every
+    /// piece with its model's full loop. The pictures are the same either way; this is for
+    /// running the same measurements both ways.
+    #[arg(long, global = true, value_enum, default_value = "on")]
+    loop_choice: Switch,
+}
+
+#[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum Switch {
+    On,
+    Off,
 }
 
 #[derive(Subcommand)]
@@ -239,6 +250,7 @@ fn demo() -> Result<(), String> {
 }
 
 fn run(cli: Cli) -> Result<(), String> {
+    core_render::set_loop_choice(cli.loop_choice == Switch::On);
     match cli.command {
         None => demo(),
         Some(Command::Render {

@@ -96,4 +96,18 @@ where
         let colors = (0..len).map(|_| <D::Color as ColorFormat>::Format::color(shade()));
         self.display.fill_contiguous(&area, colors)
     }
+
+    /// The display's own `fill_solid` (a driver can send one colour without a pixel
+    /// iterator).
+    fn fill_solid(
+        &mut self,
+        x: u16,
+        y: u16,
+        len: u16,
+        raw: <<D::Color as ColorFormat>::Format as PixelFormat>::Raw,
+    ) -> Result<(), D::Error> {
+        let area = Rectangle::new(Point::new(x as i32, y as i32), Size::new(len as u32, 1));
+        self.display
+            .fill_solid(&area, <D::Color as ColorFormat>::Format::color(raw))
+    }
 }

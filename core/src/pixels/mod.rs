@@ -222,6 +222,13 @@ pub trait SpanTarget<F: PixelFormat> {
         len: u16,
         shade: S,
     ) -> Result<(), Self::Error>;
+
+    /// Writes `len` pixels of line `y` from `x` on, all `raw` (a piece of one colour: see
+    /// [`crate::Canvas::loop_choice`]). The span lies inside [`SpanTarget::size`]. By
+    /// default [`SpanTarget::fill_span`] with a constant shade.
+    fn fill_solid(&mut self, x: u16, y: u16, len: u16, raw: F::Raw) -> Result<(), Self::Error> {
+        self.fill_span(x, y, len, || raw)
+    }
 }
 
 /// The pixel format a `DrawTarget`'s colour is shaded in, so that [`DisplayTarget`] takes its

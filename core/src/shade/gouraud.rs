@@ -54,6 +54,16 @@ impl<F: PixelFormat> Shader<F> for GouraudShader<'_, F> {
         }
     }
 
+    fn solid(&self, whole: bool) -> Option<F::Raw> {
+        // Equal corner values make exactly constant planes (zero gradients), so every pixel
+        // is the corners' shade. Only for the whole triangle: a clipped piece's corners are
+        // weighed from these, rounded, and may differ by an LSB.
+        let flat = |c: &[i64; 3]| c[0] == c[1] && c[0] == c[2];
+        let level = |c: usize| (self.corner[c][0] >> 6) as u32;
+        (whole && self.corner[..F::CHANNELS].iter().all(flat))
+            .then(|| encode32::<F>(&self.codes, level(0), level(1), level(2)))
+    }
+
     fn setup(&mut self, d: &Drawn) {
         let anchor = d.basis.anchor();
         for c in 0..F::CHANNELS {

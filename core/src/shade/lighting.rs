@@ -22,6 +22,38 @@ pub(crate) enum Spec {
     Fresnel,
 }
 
+/// The proof's margin: `N.L` at most `-2^-10` (Q.60) at every vertex normal of a triangle,
+/// for every light, proves that the Phong loops give no light term at any of its pixels
+/// ([`unlit`]).
+const UNLIT_BELOW: i64 = -(1 << 50);
+
+/// True when every light of `dir` provably misses every pixel of a triangle with the vertex
+/// normals `normals` (Q2.30), so that the Phong loops shade all of it with the ambient term
+/// alone ([`crate::Canvas::loop_choice`]).
+///
+/// Why the margin [`UNLIT_BELOW`] is enough: at a covered pixel each loop's `N.L` is the plane
+/// value of each normal component at the pixel centre rounded to Q.30 (within 1 LSB of the
+/// exact interpolation of the vertex values, which for a pixel inside the triangle is a
+/// convex combination of them), one rounding of the dot product, and in the fast tier a step
+/// rounded down by below 1 Q.30 LSB a pixel over at most 4 096 pixels: in all below 2^13
+/// Q.30 LSB, `2^-17`, against the margin's `2^-10`.
+///
+/// The test itself is sufficient, not exact, and cheap: 16 x 16-bit products (one `muls`
+/// each on Cortex-M0). With `n = 2^16 nh + nl`, `l = 2^16 lh + ll` (`0 <= nl, ll < 2^16`,
+/// `|nh|, |lh| <= 2^15` for any `i32`), `n.l - 2^32 sum(nh lh)` is below
+/// `3 (2 * 2^15 * 2^16 * 2^16 + 2^32) < 2^50`, so `sum(nh lh) <= -2^19` proves
+/// `n.l <= -2^50`: it takes every triangle whose vertices all have `N.L <= -2^-9`.
+pub(crate) fn unlit(dir: &[Raw3], normals: &[Raw3; 3]) -> bool {
+    const BELOW: i64 = (UNLIT_BELOW >> 32) - (1 << 18);
+    normals.iter().all(|n| {
+        dir.iter().all(|l| {
+            // Each product within +-2^30: an `i32`; their sum in an `i64`.
+            let term = |i: usize| ((n[i] >> 16) * (l[i] >> 16)) as i64;
+            term(0) + term(1) + term(2) <= BELOW
+        })
+    })
+}
+
 /// Per-draw constants: one object's material under the frame's lights.
 #[derive(Clone, Debug)]
 pub(crate) struct Lighting {
@@ -165,5 +197,53 @@ impl Lighting {
         for sc in s.iter_mut().take(ch) {
             *sc += t;
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `unlit`'s 16-bit test is sufficient for any `i32` vectors (not only unit ones): where
+    /// it says unlit, the exact `n.l` is at most the margin. Seeded vectors of every
+    /// magnitude, and unit-like ones with `n.l` near the test's threshold.
+    #[test]
+    fn unlit_implies_the_margin() {
+        let mut x = 0x9e37_79b9_7f4a_7c15_u64;
+        let exact = |n: &Raw3, l: &Raw3| -> i64 { (0..3).map(|i| n[i] as i64 * l[i] as i64).sum() };
+        let (mut taken, mut near) = (0, 0);
+        for k in 0..400_000 {
+            let mut word = || crate::math::xorshift64(&mut x);
+            let v = |w: u64, bits: u32| -> Raw3 {
+                core::array::from_fn(|i| ((w >> (21 * i)) as i32) >> (32 - bits))
+            };
+            let (n, l) = if k % 2 == 0 {
+                // Any magnitudes: 1 to 32 bits.
+                let b = (word() % 32) as u32 + 1;
+                (v(word(), b), v(word(), 32))
+            } else {
+                // Unit-like: components of Q2.30 vectors, n along -l plus a perturbation that
+                // puts n.l around -2^-9.
+                let l = v(word(), 31).map(|c| c >> 1);
+                let t = v(word(), 22);
+                (core::array::from_fn(|i| t[i] - (l[i] >> 9)), l)
+            };
+            if unlit(&[l], &[n; 3]) {
+                taken += 1;
+                assert!(
+                    exact(&n, &l) <= UNLIT_BELOW,
+                    "{n:?} {l:?}: {}",
+                    exact(&n, &l)
+                );
+                if exact(&n, &l) > 2 * UNLIT_BELOW {
+                    near += 1;
+                }
+            }
+        }
+        // Both kinds of case reach the test's yes, some within a factor 2 of the margin.
+        assert!(taken > 10_000 && near > 50, "{taken} {near}");
+        // No light: vacuously unlit; a zero normal has N.L = 0.
+        assert!(unlit(&[], &[[0; 3]; 3]));
+        assert!(!unlit(&[[0, 0, 1 << 30]], &[[0; 3]; 3]));
     }
 }

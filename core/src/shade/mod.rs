@@ -172,6 +172,14 @@ impl Drawn {
 pub(crate) trait Shader<F: PixelFormat> {
     /// Once per source triangle.
     fn source(&mut self, src: &Source);
+    /// After [`Shader::source`], for one drawn piece of the triangle (`whole`: the piece is
+    /// the unclipped triangle itself): the one colour that every pixel of the piece provably
+    /// gets from this shader's own loop, where the shader can prove it. The piece is then
+    /// filled with it, and [`Shader::setup`], `go`, `begin` and `next` are not called for it
+    /// ([`crate::Canvas::loop_choice`]). `None`: shade it.
+    fn solid(&self, _whole: bool) -> Option<F::Raw> {
+        None
+    }
     /// Once per drawn piece: its planes, each as a [`Walk`](crate::raster::plane::Walk)
     /// from the basis' anchor pixel.
     fn setup(&mut self, d: &Drawn);
@@ -183,6 +191,12 @@ pub(crate) trait Shader<F: PixelFormat> {
     fn begin(&mut self, k: i32, n: u32);
     /// The current pixel, then one pixel right.
     fn next(&mut self) -> F::Raw;
+}
+
+/// The vertex normals (Q2.30) back from the Phong shaders' per-component corner values
+/// (`corner_n[c][k]`: component `c` of corner `k`, widened from these `i32`s by `source`).
+pub(crate) fn vertex_normals(corner_n: &[[i64; 3]; 3]) -> [Raw3; 3] {
+    core::array::from_fn(|k| core::array::from_fn(|c| corner_n[c][k] as i32))
 }
 
 /// Interpolates per-corner values with Q2.30 weights.

@@ -112,6 +112,13 @@ impl<F: PixelFormat, const PERSP: bool, const S: u8> Shader<F> for PhongExact<'_
         }
     }
 
+    fn solid(&self, _whole: bool) -> Option<F::Raw> {
+        let (l, normals) = (&self.lighting, super::vertex_normals(&self.corner_n));
+        // What `next` gives where every `N.L <= 0`: the ambient sum alone.
+        super::lighting::unlit(&l.dir[..l.n], &normals)
+            .then(|| encode::<F>(&self.codes, &l.ambient))
+    }
+
     fn setup(&mut self, d: &Drawn) {
         let shift = if PERSP { position_scale(&d.pos) } else { 0 };
         let anchor = d.basis.anchor();

@@ -191,6 +191,15 @@ impl<F: PixelFormat, const S: u8, const L1: bool> Shader<F> for PhongFast<'_, F,
         }
     }
 
+    fn solid(&self, _whole: bool) -> Option<F::Raw> {
+        let normals = super::vertex_normals(&self.corner_n);
+        // What `next` gives where every `N.L <= 0`: the ambient sum alone, through its final
+        // shift.
+        let [a0, a1, a2] = self.ambient.map(|s| s >> 6);
+        super::lighting::unlit(&self.dir[..self.n], &normals)
+            .then(|| encode32::<F>(&self.codes, a0, a1, a2))
+    }
+
     fn setup(&mut self, d: &Drawn) {
         let anchor = d.basis.anchor();
         let dn: [i64; 3] = core::array::from_fn(|c| {

@@ -361,13 +361,14 @@ impl fmt::Display for Outcome {
         let s = &self.stats;
         write!(
             f,
-            "ticks={} px={} spans={} verts={} tris={} drawn={} back={} off={} band_out={} sum={:08x}",
+            "ticks={} px={} spans={} verts={} tris={} drawn={} solid={} back={} off={} band_out={} sum={:08x}",
             self.ticks,
             s.pixels,
             s.spans,
             s.vertices,
             s.triangles,
             s.drawn,
+            s.solid,
             s.culled_back,
             s.culled_offscreen,
             s.outside_band,
@@ -522,7 +523,12 @@ fn render<F: PixelFormat, Ti: Tier>(
         if let Some(z) = zbuf.as_mut() {
             z.clear();
         }
-        let canvas = Canvas::new(target, codes_for::<F>(), zbuf).expect("canvas");
+        // The per-unit scenes (48 x 48 frames, patches, set-up cases) measure each model's
+        // full loops, so the loop choice is off there; the 240 x 240 frames (the ones with a
+        // depth buffer) draw as a user's would, with it on.
+        let canvas = Canvas::new(target, codes_for::<F>(), zbuf)
+            .expect("canvas")
+            .loop_choice(with_depth);
         // The full frames (the ones with a depth buffer) draw with a vertex cache, as a board
         // with RAM to spare would; the micro:bit cases have no room for one.
         let mut canvas = if with_depth && vertices.len() >= object.mesh.positions.len() {
