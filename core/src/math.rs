@@ -287,7 +287,77 @@ pub(crate) fn mul_u64(a: u64, b: u64) -> u128 {
 /// `x / 2^s`, rounded to nearest (halves up). `s` in 1..=62.
 #[inline]
 pub(crate) const fn round_shift(x: i64, s: u32) -> i64 {
-    (x + (1 << (s - 1))) >> s
+    shr64(x + (1 << (s - 1)), s)
+}
+
+/// `x >> s` (arithmetic) for `s` in 0..64. On ARMv6-M a 64-bit shift by a variable amount
+/// is a call to `__aeabi_lasr`; there it is [`shr64_words`], 32-bit shifts inline.
+#[inline(always)]
+pub(crate) const fn shr64(x: i64, s: u32) -> i64 {
+    if THUMB1 {
+        shr64_words(x, s)
+    } else {
+        x >> s
+    }
+}
+
+/// [`shr64`] from 32-bit words (ARMv6-M; tested everywhere).
+#[inline(always)]
+const fn shr64_words(x: i64, s: u32) -> i64 {
+    let (hi, lo) = ((x >> 32) as i32, x as u32);
+    if s >= 32 {
+        (hi >> (s - 32)) as i64
+    } else if s == 0 {
+        x
+    } else {
+        (((hi >> s) as i64) << 32) | ((lo >> s) | ((hi as u32) << (32 - s))) as i64
+    }
+}
+
+/// `x >> s` (logical) for `s` in 0..64 (as [`shr64`]: `__aeabi_llsr` on ARMv6-M).
+#[inline(always)]
+pub(crate) const fn shr64u(x: u64, s: u32) -> u64 {
+    if THUMB1 {
+        shr64u_words(x, s)
+    } else {
+        x >> s
+    }
+}
+
+/// [`shr64u`] from 32-bit words (ARMv6-M; tested everywhere).
+#[inline(always)]
+const fn shr64u_words(x: u64, s: u32) -> u64 {
+    let (hi, lo) = ((x >> 32) as u32, x as u32);
+    if s >= 32 {
+        (hi >> (s - 32)) as u64
+    } else if s == 0 {
+        x
+    } else {
+        (((hi >> s) as u64) << 32) | ((lo >> s) | (hi << (32 - s))) as u64
+    }
+}
+
+/// `x << s` for `s` in 0..64, modulo 2^64 (as [`shr64`]: `__aeabi_llsl` on ARMv6-M).
+#[inline(always)]
+pub(crate) const fn shl64(x: u64, s: u32) -> u64 {
+    if THUMB1 {
+        shl64_words(x, s)
+    } else {
+        x << s
+    }
+}
+
+/// [`shl64`] from 32-bit words (ARMv6-M; tested everywhere).
+#[inline(always)]
+const fn shl64_words(x: u64, s: u32) -> u64 {
+    let (hi, lo) = ((x >> 32) as u32, x as u32);
+    if s >= 32 {
+        ((lo << (s - 32)) as u64) << 32
+    } else if s == 0 {
+        x
+    } else {
+        ((((hi << s) | (lo >> (32 - s))) as u64) << 32) | (lo << s) as u64
+    }
 }
 
 /// Cross product of two integer vectors whose components are below 2^31 in magnitude.
@@ -332,9 +402,9 @@ pub(crate) fn normalize64(v: [i64; 3]) -> UnitVec {
     let shift = bits - 31; // bring it into [2^30, 2^31)
     normalize_top(v.map(|c| {
         if shift >= 0 {
-            c >> shift
+            shr64(c, shift as u32)
         } else {
-            c << (-shift)
+            shl64(c as u64, (-shift) as u32) as i64
         }
     }))
 }
@@ -362,13 +432,22 @@ pub(crate) fn normalise_shift(nn: u64) -> (u32, i32) {
     if (1 << 59..1 << 61).contains(&nn) {
         return ((nn >> 30) as u32, 15);
     }
+    // Bit length 62 or 63 (the squared length of a vector brought into [2^30, 2^31) by
+    // `normalize64`): the even shift is 32.
+    if (1 << 61..1 << 63).contains(&nn) {
+        return ((nn >> 32) as u32, 16);
+    }
     let bits = 64 - nn.leading_zeros() as i32;
     // m must have bit length 30 or 31: shift by an even amount t with bits - t in {30, 31}.
     let mut t = bits - 31;
     if t & 1 != 0 {
         t += 1;
     }
-    let m = if t >= 0 { nn >> t } else { nn << (-t) } as u32;
+    let m = if t >= 0 {
+        shr64u(nn, t as u32)
+    } else {
+        shl64(nn, (-t) as u32)
+    } as u32;
     (m, t / 2)
 }
 
@@ -403,6 +482,51 @@ pub(crate) fn xorshift64(state: &mut u64) -> u64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// `normalise_shift`'s fast paths and word shifts give the plain formula's split, at
+    /// every bit length (the top one included: a `u64` at or above 2^63).
+    #[test]
+    fn normalise_shift_is_the_plain_split() {
+        let plain = |nn: u64| -> (u32, i32) {
+            let bits = 64 - nn.leading_zeros() as i32;
+            let t = (bits - 31 + 1) & !1;
+            let m = if t >= 0 { nn >> t } else { nn << -t };
+            (m as u32, t / 2)
+        };
+        let mut x = 0x7777_1234_fedc_ba98_u64;
+        for bits in 1..=64u32 {
+            for k in 0..2000 {
+                let top = 1u64 << (bits - 1);
+                let nn = match k {
+                    0 => top,
+                    1 => top | (top - 1),
+                    _ => top | (xorshift64(&mut x) & (top - 1)),
+                };
+                assert_eq!(normalise_shift(nn), plain(nn), "{nn:#x}");
+                let (m, _) = normalise_shift(nn);
+                assert!((1 << 29..1 << 31).contains(&m), "{nn:#x}: {m:#x}");
+            }
+        }
+    }
+
+    /// The word shifts are the native ones for every shift count, on seeded words.
+    #[test]
+    fn word_shifts_are_the_native_ones() {
+        let mut x = 0x0123_4567_89ab_cdef_u64;
+        for k in 0..20_000 {
+            let w = match k % 4 {
+                0 => xorshift64(&mut x),
+                1 => xorshift64(&mut x) >> (k % 64),
+                2 => (xorshift64(&mut x) as i64 >> (k % 64)) as u64,
+                _ => [0, 1, u64::MAX, 1 << 63, i64::MAX as u64][k % 5],
+            };
+            for s in 0..64 {
+                assert_eq!(shr64_words(w as i64, s), (w as i64) >> s, "{w:#x} >> {s}");
+                assert_eq!(shl64_words(w, s), w << s, "{w:#x} << {s}");
+                assert_eq!(shr64u_words(w, s), w >> s, "{w:#x} >>> {s}");
+            }
+        }
+    }
 
     /// The products are exact for operands at every edge of their paths, and on random
     /// ones of every size.

@@ -566,6 +566,12 @@ fn front_end(
             }
         };
     }
+    // The current triangle's (or polygon's) screen corners: only `..n` are read, each
+    // written for its triangle first. (Zeroed once here: zeroed for each triangle, even a
+    // culled one, they cost three `memclr` calls on Cortex-M0.)
+    let mut sx = [0i64; MAX_POLY];
+    let mut sy = [0i64; MAX_POLY];
+    let mut sd = [0i64; MAX_POLY];
     for (t, tri) in mesh.triangles.iter().enumerate() {
         stats.triangles += 1;
         if let Some(ix) = &index {
@@ -631,9 +637,6 @@ fn front_end(
             continue;
         }
         stats.clipped += was_clipped as u32;
-        let mut sx = [0i64; MAX_POLY];
-        let mut sy = [0i64; MAX_POLY];
-        let mut sd = [0i64; MAX_POLY];
         match &poly {
             None => {
                 for (i, v) in corner.iter().enumerate() {

@@ -178,8 +178,9 @@ impl ObjectConsts {
     #[inline]
     pub fn position(&self, p: &Point) -> ViewPos {
         let q: [i32; 3] = core::array::from_fn(|j| {
-            // Q16.16 scale times Q8.24 position: below 2^62, back to Q.16.
-            let s = (self.scale[j] * p[j].to_bits() as i64) >> 24;
+            // Q16.16 scale (an `i32`'s bits) times Q8.24 position: below 2^62, back to Q.16.
+            // (As 32-bit pieces: an `i64` product is a call to `__aeabi_lmul` on ARMv6-M.)
+            let s = crate::math::mul_i32(self.scale[j] as i32, p[j].to_bits()) >> 24;
             s.clamp(i32::MIN as i64, i32::MAX as i64) as i32
         });
         core::array::from_fn(|i| {
