@@ -78,7 +78,25 @@ const fn mul_u32_halves(a: u32, b: u32) -> u64 {
 /// `a * b` of two `i32`, exact (see [`mul_u32`]).
 #[inline(always)]
 pub(crate) fn mul_i32(a: i32, b: i32) -> i64 {
-    mul_31_32(a as i64, b as i64)
+    if THUMB1 {
+        mul_i32_halves(a, b)
+    } else {
+        a as i64 * b as i64
+    }
+}
+
+/// [`mul_i32`] from signed 16-bit halves (ARMv6-M; tested everywhere): `a = 2^16 ah + al`
+/// with `al` in `0..2^16` and `ah = a >> 16`, the same for `b`. The four partial products
+/// fit 32-bit words as they are (`|ah bl|`, `|al bh|` below 2^31, `|ah bh|` at most 2^30,
+/// `al bl` below 2^32 unsigned), so no magnitude is taken and no sign restored: the
+/// magnitudes' product and its sign were about 30 instructions, 18 times a vertex.
+#[inline(always)]
+const fn mul_i32_halves(a: i32, b: i32) -> i64 {
+    let (al, ah) = (a & 0xFFFF, a >> 16);
+    let (bl, bh) = (b & 0xFFFF, b >> 16);
+    let lo = (al as u32 * bl as u32) as i64;
+    let mid = (ah * bl) as i64 + (al * bh) as i64;
+    (((ah * bh) as i64) << 32) + (mid << 16) + lo
 }
 
 /// The magnitude `m` of a product `a * b`, with the product's sign.
@@ -506,6 +524,35 @@ mod tests {
                 let (m, _) = normalise_shift(nn);
                 assert!((1 << 29..1 << 31).contains(&m), "{nn:#x}: {m:#x}");
             }
+        }
+    }
+
+    /// The signed-halves product is the exact one, at every edge of the `i32` range and on
+    /// seeded operands of every size.
+    #[test]
+    fn signed_halves_product_is_exact() {
+        let edges = [
+            0,
+            1,
+            -1,
+            0xFFFF,
+            0x1_0000,
+            -0x1_0000,
+            -0xFFFF,
+            i32::MAX,
+            i32::MIN,
+            i32::MIN + 1,
+        ];
+        for &a in &edges {
+            for &b in &edges {
+                assert_eq!(mul_i32_halves(a, b), a as i64 * b as i64, "{a} * {b}");
+            }
+        }
+        let mut x = 0x1357_9bdf_2468_ace0_u64;
+        for k in 0..200_000 {
+            let a = (xorshift64(&mut x) as i32) >> (k % 32);
+            let b = (xorshift64(&mut x) as i32) >> ((k / 32) % 32);
+            assert_eq!(mul_i32_halves(a, b), a as i64 * b as i64, "{a} * {b}");
         }
     }
 
