@@ -7,7 +7,6 @@ use crate::math::Raw3;
 use crate::pixels::{PixelFormat, SpanTarget};
 use crate::raster::clip::{clip, inside, Polygon, MAX_POLY};
 use crate::raster::plane::{area2, Basis, Cursor, Plane, Walk, G};
-use crate::raster::span::Linear;
 use crate::raster::{scan, Rows, SpanSink};
 use crate::scene::Object;
 use crate::shade::{
@@ -937,55 +936,65 @@ impl<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, Tr: Trace> SpanSink
         let mut depth = self.depth.take();
         // Depth first, a whole span at a time: each visible run is then shaded from its
         // own exact start, so hidden pixels cost a compare and no shading.
-        let mut zrow = depth.as_deref_mut().map(|depth| {
+        let zrow = depth.as_deref_mut().map(|depth| {
             self.depth_plane.go(m);
             let start = self
                 .depth_plane
                 .fine(0)
                 .clamp(0, (u16::MAX as i64) << (16 + G));
-            // A wrapping stepper (`raster::span::Accum`): at a covered pixel depth is within
-            // the frame's clip range, at most 2^(32 + G), far inside an `i64`.
-            let z = Linear::new(start, self.depth_step);
-            (z, depth.row(y - self.first_row))
+            // The span's cells of its depth row, sliced once (no bounds check per pixel).
+            let row = depth.row(y - self.first_row);
+            (start, &mut row[x0 as usize..x1 as usize])
         });
         // The depth code of a stepped value: `(v >> (16 + G))` clamped to 16 bits, in one
         // 32-bit word (the same value: the shifts compose, and `v >> 32` fits an `i32`), where
         // a 64-bit clamp per pixel was 20 instructions on Cortex-M0.
         let code = |v: i64| (((v >> 32) as i32) >> (16 + G - 32)).clamp(0, 65535) as u16;
-        let mut x = x0;
-        while x < x1 {
-            let run = match zrow.as_mut() {
-                None => {
-                    x = x1;
-                    x0
-                }
-                Some((z, row)) => {
-                    while x < x1 && code(z.v) >= row[x as usize] {
-                        z.step();
-                        x += 1;
-                        self.stats.hidden += 1;
+        match zrow {
+            None if x1 > x0 => self.emit_run(y, x0, x1, x0),
+            None => {}
+            Some((start, cells)) => {
+                // A wrapping stepper (`raster::span::Accum`), a local: at a covered pixel
+                // depth is within the frame's clip range, at most 2^(32 + G), far inside an
+                // `i64`.
+                let (mut v, d) = (start, self.depth_step);
+                let n = cells.len();
+                let mut i = 0;
+                while i < n {
+                    let hidden_from = i;
+                    while i < n && code(v) >= cells[i] {
+                        v = v.wrapping_add(d);
+                        i += 1;
                     }
-                    let run = x;
-                    while x < x1 {
-                        let d = code(z.v);
-                        if d >= row[x as usize] {
+                    self.stats.hidden += (i - hidden_from) as u32;
+                    let run = i;
+                    while i < n {
+                        let c = code(v);
+                        if c >= cells[i] {
                             break;
                         }
-                        row[x as usize] = d;
-                        z.step();
-                        x += 1;
+                        cells[i] = c;
+                        v = v.wrapping_add(d);
+                        i += 1;
                     }
-                    run
-                }
-            };
-            // One call site of `emit`, with or without depth.
-            if x > run {
-                match self.solid {
-                    None => self.emit(y, run, x, x0),
-                    Some(raw) => self.emit_solid(raw, y, run, x),
+                    if i > run {
+                        self.emit_run(y, x0 + run as i32, x0 + i as i32, x0);
+                    }
                 }
             }
         }
         self.depth = depth;
+    }
+}
+
+impl<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, Tr: Trace> Fill<'_, '_, F, T, Sh, Tr> {
+    /// The pixels `x0..x1` of line `y` (after the depth test), in the piece's loop: the one
+    /// call site of each `emit`, with or without depth.
+    #[inline(always)]
+    fn emit_run(&mut self, y: i32, x0: i32, x1: i32, span_start: i32) {
+        match self.solid {
+            None => self.emit(y, x0, x1, span_start),
+            Some(raw) => self.emit_solid(raw, y, x0, x1),
+        }
     }
 }
