@@ -636,22 +636,35 @@ fn front_end(
             continue;
         }
         stats.clipped += was_clipped as u32;
-        match &poly {
+        // The screen corners and their bounds: an unclipped triangle's three written out
+        // (no loops over a run-time count), a polygon's projected.
+        let bounds = match &poly {
             None => {
                 for (i, v) in corner.iter().enumerate() {
                     (sx[i], sy[i], sd[i]) = (v.x as i64, v.y as i64, v.depth as i64);
                 }
+                let (x, y) = (corner.map(|v| v.x), corner.map(|v| v.y));
+                Some((
+                    x[0].min(x[1]).min(x[2]) as i64,
+                    x[0].max(x[1]).max(x[2]) as i64,
+                    y[0].min(y[1]).min(y[2]) as i64,
+                    y[0].max(y[1]).max(y[2]) as i64,
+                ))
             }
             Some(p) => {
                 for i in 0..n {
                     let q = project(frame, &p.v[i].pos);
                     (sx[i], sy[i], sd[i]) = (q.x, q.y, q.depth);
                 }
+                let (minx, maxx) = (sx[..n].iter().min(), sx[..n].iter().max());
+                let (miny, maxy) = (sy[..n].iter().min(), sy[..n].iter().max());
+                match (minx, maxx, miny, maxy) {
+                    (Some(&x0), Some(&x1), Some(&y0), Some(&y1)) => Some((x0, x1, y0, y1)),
+                    _ => None,
+                }
             }
-        }
-        let (minx, maxx) = (sx[..n].iter().min(), sx[..n].iter().max());
-        let (miny, maxy) = (sy[..n].iter().min(), sy[..n].iter().max());
-        if let (Some(&x0), Some(&x1), Some(&y0), Some(&y1)) = (minx, maxx, miny, maxy) {
+        };
+        if let Some((x0, x1, y0, y1)) = bounds {
             if x1 < 0 || y1 < 0 || x0 >= (w as i64) << 8 || y0 >= (h as i64) << 8 {
                 stats.culled_offscreen += 1;
                 culled!(t);

@@ -39,7 +39,14 @@ pub(crate) struct Basis {
 /// coordinates within the guard band (differences below 2^25).
 #[inline]
 pub(crate) fn area2(x: [i64; 3], y: [i64; 3]) -> i64 {
-    (x[1] - x[0]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[1] - y[0])
+    // The differences fit an `i32` (below 2^25): two 32 x 32 -> 64-bit products, inline
+    // pieces on ARMv6-M, where an `i64` product is a call to `__aeabi_lmul`.
+    let d = |a: i64, b: i64| -> i32 {
+        debug_assert!((a - b).unsigned_abs() < 1 << 25);
+        (a - b) as i32
+    };
+    crate::math::mul_i32(d(x[1], x[0]), d(y[2], y[0]))
+        - crate::math::mul_i32(d(x[2], x[0]), d(y[1], y[0]))
 }
 
 /// `(floor(2^(62 + L) / a), L)` for `0 < a < 2^62` of bit length `L`: the quotient is in
