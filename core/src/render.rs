@@ -616,7 +616,6 @@ fn front_end(
             stats.outside_band += 1;
             continue;
         }
-        let pos = corner.map(|v| v.pos);
         // Only a triangle reaching past the guard band (or the near plane) becomes a polygon:
         // the others keep their corners, with no 300-byte polygon built and copied.
         // (Assigned in place: built as a tuple with the flag, the 336-byte polygon was moved
@@ -625,7 +624,7 @@ fn front_end(
         let mut poly = None;
         let mut was_clipped = false;
         if !unclipped {
-            let (p, c) = clip_all(frame, pos);
+            let (p, c) = clip_all(frame, corner.map(|v| v.pos));
             poly = Some(p);
             was_clipped = c;
         }
@@ -636,13 +635,11 @@ fn front_end(
             continue;
         }
         stats.clipped += was_clipped as u32;
-        // The screen corners and their bounds: an unclipped triangle's three written out
-        // (no loops over a run-time count), a polygon's projected.
+        // The screen bounds: an unclipped triangle's from its three corners written out (no
+        // loops over a run-time count; its corners go into `sx`, `sy`, `sd` only once it has
+        // passed the culling tests), a polygon's from its projected corners.
         let bounds = match &poly {
             None => {
-                for (i, v) in corner.iter().enumerate() {
-                    (sx[i], sy[i], sd[i]) = (v.x as i64, v.y as i64, v.depth as i64);
-                }
                 let (x, y) = (corner.map(|v| v.x), corner.map(|v| v.y));
                 Some((
                     x[0].min(x[1]).min(x[2]) as i64,
@@ -681,9 +678,12 @@ fn front_end(
         // counter-clockwise seen from the front, so on screen (y down) their doubled
         // signed area is negative; clockwise on screen (positive) faces away.
         // (No `Basis` here: its reciprocal is a 128-bit division, wasted on a culled face.)
-        let area: i128 = (1..n - 1)
-            .map(|i| area2([sx[0], sx[i], sx[i + 1]], [sy[0], sy[i], sy[i + 1]]) as i128)
-            .sum();
+        let area: i128 = match &poly {
+            None => area2(corner.map(|v| v.x as i64), corner.map(|v| v.y as i64)) as i128,
+            Some(_) => (1..n - 1)
+                .map(|i| area2([sx[0], sx[i], sx[i + 1]], [sy[0], sy[i], sy[i + 1]]) as i128)
+                .sum(),
+        };
         if area == 0 {
             stats.degenerate += 1;
             culled!(t);
@@ -695,6 +695,12 @@ fn front_end(
             culled!(t);
             continue;
         }
+        if poly.is_none() {
+            for (i, v) in corner.iter().enumerate() {
+                (sx[i], sy[i], sd[i]) = (v.x as i64, v.y as i64, v.depth as i64);
+            }
+        }
+        let pos = corner.map(|v| v.pos);
         let flip = |v: Raw3| if back_facing { v.map(|c| -c) } else { v };
         let normals = match (smooth, cache) {
             (false, _) => [[0; 3]; 3],
