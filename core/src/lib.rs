@@ -40,6 +40,12 @@
 //!    band cost a bounds test on cached screen coordinates ([`Canvas::with_vertex_cache`], or
 //!    the two-bytes-a-vertex [`Bands::with_row_index`]), and the bands put together are the
 //!    whole-frame picture, bit for bit.
+//! 9. **Per piece, the cheapest loop that gives the same pixels** ([`Canvas::loop_choice`],
+//!    on by default): a piece proven to have one display code everywhere (a Phong triangle
+//!    every light misses, a Gouraud triangle with three equal vertex shades) skips steps 4's
+//!    shading set-up and 6's span set-up and shading, and is filled through
+//!    [`SpanTarget::fill_solid`]; [`Stats::solid`] counts them. The pictures are the same with
+//!    the choice on and off.
 //!
 //! ## From a mesh to pixels on a panel
 //!
@@ -71,22 +77,22 @@
 //!
 //! | what | M0 | M4F |
 //! |---|---|---|
-//! | span loop, Phong fast, per pixel | 241.30 | 191.95 |
-//! | span loop, Phong exact, per pixel | 1001.95 | 487.84 |
+//! | span loop, Phong fast, per pixel | 241.33 | 191.97 |
+//! | span loop, Phong exact, per pixel | 1001.92 | 487.82 |
 //! | span loop, Gouraud, per pixel | 84.69 | 51.44 |
-//! | span loop, faceted, per pixel | 6.07 | 3.01 |
-//! | per span, Phong / Gouraud | 1288 / 505 | 656 / 328 |
-//! | per drawn triangle beyond transform and cull, Phong / Gouraud | 11993 / 13636 | 4998 / 5477 |
-//! | per triangle culled off screen, without / with a vertex cache | 4966 / 769 | 2070 / 633 |
-//! | per vertex into the vertex cache | 2669 | 843 |
-//! | [`Frame::new`] | 9289 | 3145 |
-//! | [`Material::new`] at run time (nothing as a `static`) | 220875 | 93610 |
-//! | 240 x 240 sphere (33659 px, 112 triangles drawn), depth on, a frame | 13845200 | 9116920 |
-//! | the same frame in [`Bands`] of 24 lines, with a vertex cache | 16471920 | 10539200 |
-//! | core draw code, flash (RP2040 example less the same without its draw) | 67312 bytes | 64140 bytes |
+//! | span loop, faceted, per pixel | 6.04 | 2.99 |
+//! | per span, Phong / Gouraud | 1281 / 497 | 651 / 325 |
+//! | per drawn triangle beyond transform and cull, Phong / Gouraud | 11256 / 12652 | 5161 / 5642 |
+//! | per triangle culled off screen, without / with a vertex cache | 4056 / 284 | 1637 / 227 |
+//! | per vertex into the vertex cache | 2233 | 812 |
+//! | [`Frame::new`] | 8766 | 3145 |
+//! | [`Material::new`] at run time (nothing as a `static`) | 220875 | 93605 |
+//! | 240 x 240 sphere (33659 px, 112 triangles drawn, 28 of them one colour), depth on, a frame | 12687640 | 8532120 |
+//! | the same frame in [`Bands`] of 24 lines, with a vertex cache | 15112560 | 9850960 |
+//! | core draw code, flash (RP2040 example less the same without its draw) | 69716 bytes | 66908 bytes |
 //! | core ROM tables in the benchmark image (`rsqrt`, `pow`, `recip`, `sine`) | 3597 bytes | 3597 bytes |
-//! | stack peak of the benchmark image (harness and draw) | 8296 bytes | 7820 bytes |
-//! | of it, below the harness's call of a draw (the draw, its frame and canvas) | 4896 bytes | 4732 bytes |
+//! | stack peak of the benchmark image (harness and draw) | 8384 bytes | 7860 bytes |
+//! | of it, below the harness's call of a draw (the draw, its frame and canvas) | 4968 bytes | 4756 bytes |
 //!
 //! RAM is the caller's: the target's pixels, 2 bytes a pixel of [`DepthBuffer`], 56 bytes a
 //! vertex of [`ViewVertex`] cache, 2052 bytes per [`Compensation`] table built at run time

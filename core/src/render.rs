@@ -101,8 +101,9 @@ impl DrawError {
 /// Holds no pixels of its own (with a [`Framebuffer`](crate::Framebuffer): 96 bytes on a
 /// 32-bit target, 144 on a 64-bit host): the RAM is the target's, plus 2 bytes a pixel of
 /// depth buffer and 56 bytes a vertex of cache if given. A 240 x 240 Phong fast frame of a
-/// sphere (33659 pixels, 112 triangles drawn, depth on) takes 13845200 instructions on
-/// Cortex-M0, 9116920 on Cortex-M4F (`firmware/bench.sh`, `sphere240`); the loops' own
+/// sphere (33659 pixels, 112 triangles drawn, 28 of them in one colour, depth on) takes
+/// 12687640 instructions on Cortex-M0, 8532120 on Cortex-M4F (`firmware/bench.sh`,
+/// `sphere240`); the loops' own
 /// figures are in [`Shading`]'s docs.
 ///
 /// ```

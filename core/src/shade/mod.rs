@@ -49,10 +49,10 @@ use crate::vertex::ViewPos;
 ///
 /// | model | M0 per span | M0 per triangle | M4F per span | M4F per triangle |
 /// |---|---|---|---|---|
-/// | `Faceted` | 191 | 9669 | 163 | 3670 |
-/// | `Warnock` | 194 | 12574 | 164 | 5858 |
-/// | `Gouraud` | 505 | 13636 | 328 | 5477 |
-/// | `Phong` | 1288 | 11993 | 656 | 4998 |
+/// | `Faceted` | 184 | 9210 | 152 | 3840 |
+/// | `Warnock` | 180 | 12171 | 152 | 6028 |
+/// | `Gouraud` | 497 | 12652 | 325 | 5642 |
+/// | `Phong` | 1281 | 11256 | 651 | 5161 |
 ///
 /// ```
 /// use phong::Shading;
