@@ -3,6 +3,9 @@
 //! on and off; and triangles whose vertex normals sit on either side of the unlit margin, on
 //! spans as long as a frame allows, where the rounding the margin covers is largest.
 
+mod common;
+
+use common::Strict;
 use phong::*;
 use phong_sim::builtin::{self, MODELS};
 use phong_sim::convert::CoreScene;
@@ -56,37 +59,11 @@ fn the_choice_changes_no_pixel_of_any_builtin_scene() {
     assert_eq!(solid[at(Model::Faceted)] + solid[at(Model::Warnock)], 0);
 }
 
-/// A target that keeps every pixel.
-struct Keep {
-    w: u16,
-    h: u16,
-    px: Vec<u16>,
-}
-
-impl SpanTarget<Rgb565Le> for Keep {
-    type Error = core::convert::Infallible;
-    fn size(&self) -> (u16, u16) {
-        (self.w, self.h)
-    }
-    fn fill_span<S: FnMut() -> u16>(
-        &mut self,
-        x: u16,
-        y: u16,
-        len: u16,
-        mut shade: S,
-    ) -> Result<(), Self::Error> {
-        let at = y as usize * self.w as usize + x as usize;
-        for p in &mut self.px[at..at + len as usize] {
-            *p = shade();
-        }
-        Ok(())
-    }
-}
-
 /// One triangle across a `w x 8` frame (spans of up to `w` pixels), under one light along +z,
-/// its vertex normals at `N.L = t` and azimuths 120 degrees apart: the picture and counters
-/// with the loop choice on, and with it off.
-fn threshold_case(t: f64, w: u16, shading: Shading, fast: bool) -> [(Vec<u16>, Stats); 2] {
+/// its vertex normals at `N.L = t` and azimuths 120 degrees apart: the picture (pixels
+/// written and their hash, in drawing order) and counters with the loop choice on, and with
+/// it off.
+fn threshold_case(t: f64, w: u16, shading: Shading, fast: bool) -> [((u32, u64), Stats); 2] {
     let h = 8u16;
     // The view is 0.25 high and up to 128 wide (object coordinates stay within +-128): the
     // corners a little outside the frame's top and bottom, and its left and right ends.
@@ -153,12 +130,7 @@ fn threshold_case(t: f64, w: u16, shading: Shading, fast: bool) -> [(Vec<u16>, S
     let c5 = Compensation::new(Gamma::lit("2.2"), 31);
     let c6 = Compensation::new(Gamma::lit("2.2"), 63);
     let draw = |choose: bool| {
-        let target = Keep {
-            w,
-            h,
-            px: vec![0; w as usize * h as usize],
-        };
-        let mut canvas = Canvas::new(target, Compensations::rgb565(&c5, &c6), None)
+        let mut canvas = Canvas::new(Strict::new(w, h), Compensations::rgb565(&c5, &c6), None)
             .unwrap()
             .loop_choice(choose);
         if fast {
@@ -166,7 +138,7 @@ fn threshold_case(t: f64, w: u16, shading: Shading, fast: bool) -> [(Vec<u16>, S
         } else {
             canvas.draw::<Exact>(&frame, &object, shading).unwrap();
         }
-        (canvas.target.px, canvas.stats)
+        ((canvas.target.written, canvas.target.sum), canvas.stats)
     };
     [draw(true), draw(false)]
 }
