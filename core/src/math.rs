@@ -77,7 +77,7 @@ const fn mul_u32_halves(a: u32, b: u32) -> u64 {
 
 /// `a * b` of two `i32`, exact (see [`mul_u32`]).
 #[inline(always)]
-pub(crate) fn mul_i32(a: i32, b: i32) -> i64 {
+pub(crate) const fn mul_i32(a: i32, b: i32) -> i64 {
     if THUMB1 {
         mul_i32_halves(a, b)
     } else {
@@ -188,13 +188,13 @@ pub(crate) const fn mul_31_32(a: i64, b: i64) -> i64 {
     }
 }
 
-/// `a . l` for `a` within `+-2^31` a component (an attribute at a span's start) and `l` a
-/// unit vector in Q2.30 (`|l| <= 2^30 + 2`), exact in an `i64`: by Cauchy-Schwarz every
-/// partial sum is at most `|a| |l| <= sqrt(3) 2^31 (2^30 + 2) < 2^62`, so no 128-bit sum
-/// is needed (on ARMv6-M three inline products and 64-bit adds).
+/// `a . l` for `a` an `i32` vector (an attribute at a span's start) and `l` a unit vector in
+/// Q2.30 (`|l| <= 2^30 + 2`), exact in an `i64`: by Cauchy-Schwarz every partial sum is at
+/// most `|a| |l| <= sqrt(3) 2^31 (2^30 + 2) < 2^62`, so no 128-bit sum is needed (on
+/// ARMv6-M three inline signed-halves products and 64-bit adds).
 #[inline(always)]
-pub(crate) fn dot_unit(a: &[i64; 3], l: &Raw3) -> i64 {
-    mul_31_32(a[0], l[0] as i64) + mul_31_32(a[1], l[1] as i64) + mul_31_32(a[2], l[2] as i64)
+pub(crate) fn dot_unit(a: &[i32; 3], l: &Raw3) -> i64 {
+    mul_i32(a[0], l[0]) + mul_i32(a[1], l[1]) + mul_i32(a[2], l[2])
 }
 
 /// `a * b` for `|b| < 2^32` and a product below 2^63 (the caller's bound), exact: inline
@@ -684,7 +684,7 @@ mod tests {
     }
 
     /// `dot_unit` equals the 128-bit dot product at its bound's corners (every component at
-    /// +-2^31 against unit vectors along an axis, a diagonal and rounded up) and on seeded
+    /// the ends of `i32` against unit vectors along an axis, a diagonal and rounded up) and on seeded
     /// vectors; the sum is where it would overflow if the bound were wrong.
     #[test]
     fn dot_unit_is_exact() {
@@ -699,11 +699,11 @@ mod tests {
             [0, 0, 0],
         ];
         let reference =
-            |a: &[i64; 3], l: &Raw3| -> i128 { (0..3).map(|i| a[i] as i128 * l[i] as i128).sum() };
-        let m = 1i64 << 31;
-        for sx in [-m, m, 0, m - 1] {
-            for sy in [-m, m, 1] {
-                for sz in [-m, m, -1] {
+            |a: &[i32; 3], l: &Raw3| -> i128 { (0..3).map(|i| a[i] as i128 * l[i] as i128).sum() };
+        let (lo, hi) = (i32::MIN, i32::MAX);
+        for sx in [lo, hi, 0, hi - 1] {
+            for sy in [lo, hi, 1] {
+                for sz in [lo, hi, -1] {
                     let a = [sx, sy, sz];
                     for l in &units {
                         assert_eq!(dot_unit(&a, l) as i128, reference(&a, l), "{a:?} . {l:?}");
@@ -714,7 +714,7 @@ mod tests {
         let mut x = 0x2545_f491_4f6c_dd1d_u64;
         for _ in 0..100_000 {
             let x = crate::math::xorshift64(&mut x);
-            let a = [0, 21, 42].map(|s| (x >> s) as i64 % (m + 1));
+            let a = [0, 21, 42].map(|s| (x >> s) as i32);
             let l = units[(x % 5) as usize];
             assert_eq!(dot_unit(&a, &l) as i128, reference(&a, &l), "{a:?} . {l:?}");
         }

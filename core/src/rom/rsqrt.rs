@@ -150,9 +150,10 @@ pub const fn rsqrt(m: u32) -> u32 {
     // call to `__aeabi_lmul`. y2 is below 2.02 * 2^30, so it fits the word.)
     let y2 = (crate::math::mul_u32(y as u32, y as u32) + (1 << 29)) >> 30;
     let p = (crate::math::mul_u32(m, y2 as u32) + (1 << 29)) >> 30;
-    // 1 - m y^2 in Q.30: |e| < 2^30 * 2 * 2^-16.4, so y * e < 2^31 * 2^15 fits an i64.
+    // 1 - m y^2 in Q.30: |e| < 2^30 * 2 * 2^-16.4, so y * e < 2^31 * 2^15 fits an i64. Both
+    // fit an `i32` (y < 1.42 * 2^30): the signed-halves product.
     let e = (1i64 << 30) - p as i64;
-    let y1 = y as i64 + ((crate::math::mul_31_32(e, y as i64) + (1 << 30)) >> 31);
+    let y1 = y as i64 + ((crate::math::mul_i32(e as i32, y as i32) + (1 << 30)) >> 31);
     y1 as u32
 }
 

@@ -156,11 +156,14 @@ impl<F: PixelFormat, const PERSP: bool, const S: u8> Shader<F> for PhongExact<'_
 
     #[inline]
     fn begin(&mut self, run: i32, n: u32) {
-        let n0: [i64; 3] = core::array::from_fn(|i| self.n_planes[i].at(run, -(1 << 31), 1 << 31));
+        // (The clamp never binds at a covered pixel, where a component is an interpolation of
+        // unit vertex normals' and so within about 2^30: it only keeps the value an `i32`.)
+        let n0: [i64; 3] =
+            core::array::from_fn(|i| self.n_planes[i].at(run, i32::MIN as i64, i32::MAX as i64));
         let dn = self.dn;
         self.nn = self.nn_steps.at(&n0, n);
         for k in 0..self.lighting.n {
-            let v = crate::math::dot_unit(&n0, &self.lighting.dir[k]);
+            let v = crate::math::dot_unit(&n0.map(|c| c as i32), &self.lighting.dir[k]);
             self.nl[k] = Linear::new(v, self.nl_step[k]);
         }
         if PERSP {

@@ -227,12 +227,15 @@ impl<F: PixelFormat, const S: u8, const L1: bool> Shader<F> for PhongFast<'_, F,
 
     #[inline]
     fn begin(&mut self, k: i32, n: u32) {
-        let n0: [i64; 3] = core::array::from_fn(|i| self.planes[i].at(k, -(1 << 31), 1 << 31));
+        // (The clamp never binds at a covered pixel, where a component is an interpolation of
+        // unit vertex normals' and so within about 2^30: it only keeps the value an `i32`.)
+        let n0: [i64; 3] =
+            core::array::from_fn(|i| self.planes[i].at(k, i32::MIN as i64, i32::MAX as i64));
         self.nn = self.nn_steps.at(&n0, n);
         let lights = if L1 { 1 } else { self.n };
         let per_light = self.nl.iter_mut().zip(&self.dir).zip(&self.nl_step);
         for ((nl, dir), &step) in per_light.take(lights) {
-            let v = dot_unit(&n0, dir) >> 30;
+            let v = dot_unit(&n0.map(|c| c as i32), dir) >> 30;
             *nl = Linear::new(v.clamp(i32::MIN as i64, i32::MAX as i64) as i32, step);
         }
         self.nv = Linear::new(
