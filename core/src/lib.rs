@@ -77,22 +77,22 @@
 //!
 //! | what | M0 | M4F |
 //! |---|---|---|
-//! | span loop, Phong fast, per pixel | 241.33 | 191.97 |
-//! | span loop, Phong exact, per pixel | 1001.92 | 487.82 |
+//! | span loop, Phong fast, per pixel | 241.30 | 191.95 |
+//! | span loop, Phong exact, per pixel | 984.38 | 485.83 |
 //! | span loop, Gouraud, per pixel | 84.69 | 51.44 |
 //! | span loop, faceted, per pixel | 6.04 | 2.99 |
-//! | per span, Phong / Gouraud | 1281 / 497 | 651 / 325 |
-//! | per drawn triangle beyond transform and cull, Phong / Gouraud | 11256 / 12652 | 5161 / 5642 |
-//! | per triangle culled off screen, without / with a vertex cache | 4056 / 284 | 1637 / 227 |
-//! | per vertex into the vertex cache | 2233 | 812 |
-//! | [`Frame::new`] | 8766 | 3145 |
+//! | per span, Phong / Gouraud | 1264 / 497 | 640 / 323 |
+//! | per drawn triangle beyond transform and cull, Phong / Gouraud | 11201 / 12597 | 5154 / 5635 |
+//! | per triangle culled off screen, without / with a vertex cache | 4055 / 284 | 1637 / 227 |
+//! | per vertex into the vertex cache | 2214 | 810 |
+//! | [`Frame::new`] | 8695 | 3140 |
 //! | [`Material::new`] at run time (nothing as a `static`) | 220875 | 93605 |
-//! | 240 x 240 sphere (33659 px, 112 triangles drawn, 28 of them one colour), depth on, a frame | 12687640 | 8532120 |
-//! | the same frame in [`Bands`] of 24 lines, with a vertex cache | 15112560 | 9850960 |
-//! | core draw code, flash (RP2040 example less the same without its draw) | 69716 bytes | 66908 bytes |
+//! | 240 x 240 sphere (33659 px, 112 triangles drawn, 28 of them one colour), depth on, a frame | 12629800 | 8497520 |
+//! | the same frame in [`Bands`] of 24 lines, with a vertex cache | 15054640 | 9816480 |
+//! | core draw code, flash (RP2040 example less the same without its draw) | 69048 bytes | 66508 bytes |
 //! | core ROM tables in the benchmark image (`rsqrt`, `pow`, `recip`, `sine`) | 3597 bytes | 3597 bytes |
-//! | stack peak of the benchmark image (harness and draw) | 8384 bytes | 7860 bytes |
-//! | of it, below the harness's call of a draw (the draw, its frame and canvas) | 4968 bytes | 4756 bytes |
+//! | stack peak of the benchmark image (harness and draw) | 8376 bytes | 7860 bytes |
+//! | of it, below the harness's call of a draw (the draw, its frame and canvas) | 4960 bytes | 4756 bytes |
 //!
 //! RAM is the caller's: the target's pixels, 2 bytes a pixel of [`DepthBuffer`], 56 bytes a
 //! vertex of [`ViewVertex`] cache, 2052 bytes per [`Compensation`] table built at run time

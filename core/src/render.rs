@@ -23,7 +23,7 @@ mod sealed {
 
 /// An accuracy tier, chosen at compile time: [`Exact`] or [`Fast`]
 /// (`canvas.draw::<Fast>(..)`). It changes only the Phong span loop: on Cortex-M0, Rgb565,
-/// 1001.95 instructions a pixel exact, 241.30 fast (`firmware/bench.sh`; every format in
+/// 984.38 instructions a pixel exact, 241.30 fast (`firmware/bench.sh`; every format in
 /// [`Shading`]'s docs).
 pub trait Tier: sealed::Sealed {
     /// True for the exact tier.
@@ -31,7 +31,7 @@ pub trait Tier: sealed::Sealed {
 }
 
 /// Within 1 LSB of f64 at 8 bits for every exponent up to 256; 64-bit products.
-/// Phong, Rgb565: 1001.95 instructions a pixel on Cortex-M0, 487.84 on Cortex-M4F
+/// Phong, Rgb565: 984.38 instructions a pixel on Cortex-M0, 485.83 on Cortex-M4F
 /// (`firmware/bench.sh`, span loop).
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Exact;
@@ -102,7 +102,7 @@ impl DrawError {
 /// 32-bit target, 144 on a 64-bit host): the RAM is the target's, plus 2 bytes a pixel of
 /// depth buffer and 56 bytes a vertex of cache if given. A 240 x 240 Phong fast frame of a
 /// sphere (33659 pixels, 112 triangles drawn, 28 of them in one colour, depth on) takes
-/// 12687640 instructions on Cortex-M0, 8532120 on Cortex-M4F (`firmware/bench.sh`,
+/// 12629800 instructions on Cortex-M0, 8497520 on Cortex-M4F (`firmware/bench.sh`,
 /// `sphere240`); the loops' own
 /// figures are in [`Shading`]'s docs.
 ///

@@ -40,7 +40,7 @@ use crate::vertex::ViewPos;
 /// | `Warnock` | 6.04 | 9.08 | 0.09 | 2.99 | 6.00 | 0.00 |
 /// | `Gouraud` | 84.69 | 98.40 | 33.11 | 51.44 | 62.35 | 18.33 |
 /// | `Phong` (fast) | 241.30 | 259.00 | 177.85 | 191.95 | 211.16 | 152.14 |
-/// | `Phong` (exact) | 1001.95 | 1011.63 | 806.40 | 487.84 | 497.71 | 370.21 |
+/// | `Phong` (exact) | 984.38 | 994.08 | 788.80 | 485.83 | 495.70 | 371.21 |
 ///
 /// The faceted and Warnock loops only store one colour (gray8 is a byte fill); the exact
 /// tier's faceted, Warnock and Gouraud loops measure within 0.06 instructions a pixel of the
@@ -49,10 +49,10 @@ use crate::vertex::ViewPos;
 ///
 /// | model | M0 per span | M0 per triangle | M4F per span | M4F per triangle |
 /// |---|---|---|---|---|
-/// | `Faceted` | 184 | 9210 | 152 | 3840 |
-/// | `Warnock` | 180 | 12171 | 152 | 6028 |
-/// | `Gouraud` | 497 | 12652 | 325 | 5642 |
-/// | `Phong` | 1281 | 11256 | 651 | 5161 |
+/// | `Faceted` | 184 | 9175 | 152 | 3835 |
+/// | `Warnock` | 182 | 12134 | 150 | 6023 |
+/// | `Gouraud` | 497 | 12597 | 323 | 5635 |
+/// | `Phong` | 1264 | 11201 | 640 | 5154 |
 ///
 /// ```
 /// use phong::Shading;
