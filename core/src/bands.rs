@@ -30,10 +30,10 @@ use crate::vertex::ViewVertex;
 /// depth band of `2 * width * rows` bytes, and a vertex cache (56 bytes a vertex) or a row
 /// index (2 bytes a vertex and 1 bit a triangle). Instructions, as a ratio to the whole frame
 /// (`firmware/bench.sh`, Cortex-M0, Phong fast, Rgb565, depth on, 240 x 240): 24-line bands
-/// with a cache 1.190 (sphere) and 1.261 (torus); 7-line bands with a cache 1.596 and 1.894,
-/// with the row index 1.944 and 2.510, with neither 4.007 and 11.198. The
+/// with a cache 1.192 (sphere) and 1.269 (torus); 7-line bands with a cache 1.603 and 1.919,
+/// with the row index 1.931 and 2.479, with neither 3.945 and 10.858. The
 /// micro:bit image (7-line bands, row index) runs in 9332 bytes of `.bss` with a stack peak
-/// of 6128 bytes.
+/// of 6192 bytes.
 ///
 /// ```
 /// # use phong::*;

@@ -127,7 +127,7 @@ pub(crate) enum Proj {
 /// the frame.
 ///
 /// 200 bytes on a 32-bit target (208 on a 64-bit host), whatever the number of lights (room
-/// for [`MAX_LIGHTS`]). [`Frame::new`] costs 9 289 instructions on Cortex-M0 and 3 145 on
+/// for [`MAX_LIGHTS`]). [`Frame::new`] costs 8 695 instructions on Cortex-M0 and 3 140 on
 /// Cortex-M4F (`firmware/bench.sh`, `frame ... per call`, one light): normalising the camera
 /// basis and each light, one 128-bit division for the projection and the depth range's
 /// multiplier, once a frame. See

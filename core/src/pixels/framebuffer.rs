@@ -12,7 +12,7 @@ use core::marker::PhantomData;
 /// RAM: [`Framebuffer::bytes`], `width * height * F::BYTES` (240 x 240 Rgb565: 115200
 /// bytes, as in `firmware/bench.sh`'s `frame240` image), caller-owned; the struct itself is
 /// a slice and a size (12 bytes on a 32-bit target, 24 on a 64-bit host). A pixel store is
-/// part of the span loop figures ([`crate::Shading`]: the faceted loop, 6.07 instructions a
+/// part of the span loop figures ([`crate::Shading`]: the faceted loop, 6.04 instructions a
 /// pixel on Cortex-M0 in Rgb565, is little more than the store).
 ///
 /// ```

@@ -32,7 +32,7 @@ pub enum Reflectance {
 /// table once, as the thesis computes its per-frame constants once.
 ///
 /// 292 bytes on every target, power table included: in flash as a `static` (built by the
-/// compiler), or 220875 instructions on Cortex-M0 and 93610 on Cortex-M4F to build at run
+/// compiler), or 220875 instructions on Cortex-M0 and 93605 on Cortex-M4F to build at run
 /// time (`firmware/bench.sh`, `material ... per call`).
 ///
 /// ```
@@ -67,7 +67,7 @@ impl Material {
     ///
     /// A `const fn`: a material, power table and all, can be a `static` in flash and costs
     /// nothing at run time (built at run time it costs 220875 instructions on Cortex-M0,
-    /// 93610 on Cortex-M4F, `firmware/bench.sh`: the table's 385 powers).
+    /// 93605 on Cortex-M4F, `firmware/bench.sh`: the table's 385 powers).
     ///
     /// ```
     /// use phong::{Material, Ratio, Reflectance};
