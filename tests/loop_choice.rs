@@ -16,6 +16,8 @@ use phong_sim::scene::PixelFormat as Format;
 fn the_choice_changes_no_pixel_of_any_builtin_scene() {
     let mut failures = Vec::new();
     let mut solid = [0u32; 4];
+    let mut plain = [0u32; 4];
+    use phong_sim::scene::Shading as Model;
     for (name, base) in builtin::scenes() {
         for (m, model) in MODELS.into_iter().enumerate() {
             for format in [Format::Rgb888, Format::Rgb565, Format::Gray8] {
@@ -40,10 +42,19 @@ fn the_choice_changes_no_pixel_of_any_builtin_scene() {
                             let first = on.iter().zip(&off).position(|(a, b)| a != b);
                             failures.push(format!("{label}: first differing pixel {first:?}"));
                         }
-                        if (Stats { solid: 0, ..son }) != soff || soff.solid != 0 {
+                        let unchosen = Stats {
+                            solid: 0,
+                            plain: 0,
+                            ..son
+                        };
+                        if unchosen != soff || soff.solid != 0 || soff.plain != 0 {
                             failures.push(format!("{label}: counters {son:?} vs {soff:?}"));
                         }
                         solid[m] += son.solid;
+                        plain[m] += son.plain;
+                        if son.plain > 0 && !(model == Model::Phong && tier == TierChoice::Fast) {
+                            failures.push(format!("{label}: a plain loop outside fast Phong"));
+                        }
                     }
                 }
             }
@@ -53,8 +64,10 @@ fn the_choice_changes_no_pixel_of_any_builtin_scene() {
     // The matrix exercises the choice in both smooth models (and faceted and Warnock, which
     // shade one colour a piece anyway, never take it).
     let at = |model| MODELS.iter().position(|&m| m == model).unwrap();
-    use phong_sim::scene::Shading as Model;
     assert!(solid[at(Model::Phong)] > 100, "{solid:?}");
+    // And the plain loop (fast Phong only) in many pieces.
+    println!("solid {solid:?}, plain {plain:?}");
+    assert!(plain[at(Model::Phong)] > 200, "{plain:?}");
     assert!(solid[at(Model::Gouraud)] > 100, "{solid:?}");
     assert_eq!(solid[at(Model::Faceted)] + solid[at(Model::Warnock)], 0);
 }
@@ -64,6 +77,30 @@ fn the_choice_changes_no_pixel_of_any_builtin_scene() {
 /// written and their hash, in drawing order) and counters with the loop choice on, and with
 /// it off.
 fn threshold_case(t: f64, w: u16, shading: Shading, fast: bool) -> [((u32, u64), Stats); 2] {
+    let s = (1.0 - t * t).sqrt();
+    let normals = core::array::from_fn(|k| {
+        let a = (k as f64 * 120.0 + 10.0).to_radians();
+        [s * a.cos(), s * a.sin(), t]
+    });
+    let material = Material::new(
+        [Ratio::lit("0.8"); 3],
+        Ratio::lit("0.5"),
+        8,
+        Reflectance::Constant,
+    );
+    one_triangle(normals, &material, w, shading, fast)
+}
+
+/// One triangle across a `w x 8` frame (spans of up to `w` pixels) with the vertex normals
+/// `normals` and the material `material`, under one light along +z (orthographic, so `L =
+/// V`): the picture and counters with the loop choice on, and with it off.
+fn one_triangle(
+    normals: [[f64; 3]; 3],
+    material: &Material,
+    w: u16,
+    shading: Shading,
+    fast: bool,
+) -> [((u32, u64), Stats); 2] {
     let h = 8u16;
     // The view is 0.25 high and up to 128 wide (object coordinates stay within +-128): the
     // corners a little outside the frame's top and bottom, and its left and right ends.
@@ -79,17 +116,7 @@ fn threshold_case(t: f64, w: u16, shading: Shading, fast: bool) -> [((u32, u64),
             ]
         })
         .collect();
-    let s = (1.0 - t * t).sqrt();
-    let normals: Vec<UnitVec> = (0..3)
-        .map(|k| {
-            let a = (k as f64 * 120.0 + 10.0).to_radians();
-            [
-                Unit::from_num(s * a.cos()),
-                Unit::from_num(s * a.sin()),
-                Unit::from_num(t),
-            ]
-        })
-        .collect();
+    let normals: Vec<UnitVec> = normals.iter().map(|n| n.map(Unit::from_num)).collect();
     let triangles = [[0u16, 1, 2]];
     let lights = [Light {
         direction: [Coord::ZERO, Coord::ZERO, Coord::ONE],
@@ -111,12 +138,6 @@ fn threshold_case(t: f64, w: u16, shading: Shading, fast: bool) -> [((u32, u64),
         depth_range: [Coord::ZERO, Coord::from_num(10)],
     })
     .unwrap();
-    let material = Material::new(
-        [Ratio::lit("0.8"); 3],
-        Ratio::lit("0.5"),
-        8,
-        Reflectance::Constant,
-    );
     let object = Object {
         mesh: Mesh {
             positions: &positions,
@@ -124,7 +145,7 @@ fn threshold_case(t: f64, w: u16, shading: Shading, fast: bool) -> [((u32, u64),
             triangles: &triangles,
         },
         transform: Transform::IDENTITY,
-        material: &material,
+        material,
         two_sided: false,
     };
     let c5 = Compensation::new(Gamma::lit("2.2"), 31);
@@ -175,4 +196,88 @@ fn triangles_at_the_unlit_margin() {
         assert_eq!(on, off, "Gouraud, N.L {t:e}");
         assert_eq!(son.solid, solid as u32, "Gouraud, N.L {t:e}");
     }
+}
+
+/// The plain loop (fast Phong without its specular term) is taken where the highlight is
+/// provably absent and the picture is the same: triangles whose largest `R.V` (worked out in
+/// f64 over the triangle) sits on either side of the proof's bound `T = (cut - 2^8) / 2^15`
+/// for the power table's cut-off, flat and curved, for both specular kinds, on spans of 64
+/// and 4 096 pixels. Below `T - 2^-8` it must be taken; at or above `T`, never.
+#[test]
+fn triangles_at_the_highlight_bound() {
+    let unit = |v: [f64; 3]| {
+        let l = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+        v.map(|c| c / l)
+    };
+    // With L = V = +z, R.V = 2 z^2 - 1 for a unit normal of z component z.
+    let max_rv = |n: &[[f64; 3]; 3]| {
+        let mut worst = f64::MIN;
+        let steps = 32;
+        for i in 0..=steps {
+            for j in 0..=steps - i {
+                let w = [i as f64, j as f64, (steps - i - j) as f64];
+                let v = unit(core::array::from_fn(|c| {
+                    (0..3).map(|k| w[k] * n[k][c]).sum()
+                }));
+                worst = worst.max(2.0 * v[2] * v[2] - 1.0);
+            }
+        }
+        worst
+    };
+    let (mut taken, mut refused) = (0, 0);
+    for (exponent, reflectance) in [
+        (8, Reflectance::Constant),
+        (24, Reflectance::Fresnel),
+        (3, Reflectance::Constant),
+    ] {
+        let material = Material::new(
+            [Ratio::lit("0.8"); 3],
+            Ratio::lit("0.5"),
+            exponent,
+            reflectance,
+        );
+        let cut = phong::rom::pow::PowTable::new(exponent as u32).cut();
+        let t = (cut as f64 - 256.0) / 32768.0;
+        for d in [-0.02, -0.005, -0.0045, -0.003, 0.0, 0.001, 0.01] {
+            // The z component where R.V = T + d.
+            let z = ((1.0 + t + d) / 2.0).sqrt();
+            let tilted = |z: f64, a: f64| {
+                let s = (1.0 - z * z).sqrt();
+                [s * a.to_radians().cos(), s * a.to_radians().sin(), z]
+            };
+            for spread in [0.0, 0.02, 0.08] {
+                // One vertex at z, the others tilted away from the light (smaller z), a little
+                // to either side: the largest R.V is at or near the first vertex.
+                let normals = [
+                    tilted(z, 0.0),
+                    tilted(z - spread, -10.0 * spread),
+                    tilted(z - spread / 2.0, 10.0 * spread),
+                ];
+                let worst = max_rv(&normals);
+                for w in [64u16, 4096] {
+                    let [(on, son), (off, soff)] =
+                        one_triangle(normals, &material, w, Shading::Phong, true);
+                    let label = format!(
+                        "n {exponent} {reflectance:?}, R.V up to T {:+e}, spread {spread}, width {w}",
+                        worst - t
+                    );
+                    assert!(son.pixels > 0, "{label}: nothing drawn");
+                    assert_eq!(on, off, "{label}: pictures differ");
+                    assert_eq!(soff.plain, 0, "{label}");
+                    if worst < t - 2f64.powi(-8) {
+                        assert_eq!(son.plain, 1, "{label}: not taken");
+                        taken += 1;
+                    } else if worst >= t {
+                        assert_eq!(son.plain, 0, "{label}: taken");
+                        refused += 1;
+                    }
+                    // The exact tier has no plain loop.
+                    let [(_, exact), _] =
+                        one_triangle(normals, &material, w, Shading::Phong, false);
+                    assert_eq!(exact.plain, 0, "{label}: exact");
+                }
+            }
+        }
+    }
+    assert!(taken >= 30 && refused >= 30, "{taken} {refused}");
 }

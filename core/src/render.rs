@@ -770,6 +770,20 @@ fn fill_run<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>>(
     target.fill_span(x, row, n, || shader.next())
 }
 
+/// [`fill_run`] in the shader's plain loop ([`Shader::next_plain`]), for a piece that
+/// proved it gives the same pixels. A function of its own: as a second loop in `fill_run`
+/// it changed the full loop's registers (5 instructions a pixel more on Cortex-M4F).
+#[inline(never)]
+fn fill_run_plain<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>>(
+    target: &mut T,
+    shader: &mut Sh,
+    x: u16,
+    row: u16,
+    n: u16,
+) -> Result<(), T::Error> {
+    target.fill_span(x, row, n, || shader.next_plain())
+}
+
 /// A triangle reaching past a clip plane, as the polygon of its part inside them all (and
 /// whether any plane cut it). Out of line, with the planes worked out here, so that they and
 /// the working polygons (about 1.2 KB) take stack only while a triangle is clipped, not
@@ -865,7 +879,12 @@ impl<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, Tr: Trace> BackEnd
         };
         match self.solid {
             Some(_) => self.stats.solid += 1,
-            None => self.shader.setup(d),
+            None => {
+                self.shader.setup(d);
+                if self.choose && self.shader.choose_plain() {
+                    self.stats.plain += 1;
+                }
+            }
         }
         if Tr::ENABLED {
             self.trace.triangle(&tt());
@@ -902,13 +921,24 @@ impl<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, Tr: Trace> Fill<'_, '_, F,
         self.stats.pixels += n;
         self.shader.begin(x0 - span_start, n);
         let row = (y - self.first_row) as u16;
-        let written = fill_run(
-            &mut *self.target,
-            &mut *self.shader,
-            x0 as u16,
-            row,
-            n as u16,
-        );
+        // (For the shaders without a plain loop `plain` is a constant `false`.)
+        let written = if self.shader.plain() {
+            fill_run_plain(
+                &mut *self.target,
+                &mut *self.shader,
+                x0 as u16,
+                row,
+                n as u16,
+            )
+        } else {
+            fill_run(
+                &mut *self.target,
+                &mut *self.shader,
+                x0 as u16,
+                row,
+                n as u16,
+            )
+        };
         self.written(written, y, x0, x1);
     }
 

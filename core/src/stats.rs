@@ -2,7 +2,7 @@
 
 /// Counters, summed over the draws that share them.
 ///
-/// 52 bytes. With the figures of `firmware/bench.sh` they estimate a draw's cost: on
+/// 56 bytes. With the figures of `firmware/bench.sh` they estimate a draw's cost: on
 /// Cortex-M0, Phong fast, Rgb565, about `pixels` x 241.30 + `spans` x 1264 + `drawn` x 11201
 /// instructions, plus the vertex and culling work ([`crate::Shading`] has every model).
 ///
@@ -38,7 +38,7 @@
 /// let s = canvas.stats;
 /// assert_eq!((s.triangles, s.drawn, s.vertices), (1, 1, 3)); // no cache: 3 corners
 /// assert!(s.pixels > 0 && s.spans > 0);
-/// assert_eq!(core::mem::size_of::<Stats>(), 52);
+/// assert_eq!(core::mem::size_of::<Stats>(), 56);
 /// # Ok(())
 /// # }
 /// ```
@@ -72,6 +72,10 @@ pub struct Stats {
     /// [`crate::Canvas::loop_choice`]): no shading set-up, no span set-up, no shading per
     /// pixel. Their spans and pixels are counted in `spans` and `pixels` too.
     pub solid: u32,
+    /// Drawn pieces shaded in the fast Phong loop without its specular term, where the term
+    /// was proven to be exactly 0 at every pixel of them (see [`crate::Canvas::loop_choice`]):
+    /// the same pixels for about 40 fewer instructions each on Cortex-M0.
+    pub plain: u32,
     /// Pixels covered but hidden by the depth test.
     pub hidden: u32,
     /// Phong draws asked for in the [`crate::Fast`] tier with a perspective camera, which ran
@@ -94,6 +98,7 @@ impl core::ops::AddAssign for Stats {
         self.spans = self.spans.saturating_add(o.spans);
         self.pixels = self.pixels.saturating_add(o.pixels);
         self.solid = self.solid.saturating_add(o.solid);
+        self.plain = self.plain.saturating_add(o.plain);
         self.hidden = self.hidden.saturating_add(o.hidden);
         self.fast_as_exact = self.fast_as_exact.saturating_add(o.fast_as_exact);
     }

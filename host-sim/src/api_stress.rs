@@ -669,11 +669,16 @@ pub fn outcome_with(case: &Case, cache: Option<usize>, choose: bool) -> Outcome 
 pub fn check(case: &Case) -> Result<Outcome, String> {
     let a = outcome(case, None);
     let b = outcome_with(case, None, false);
-    // The same picture and counters, but for the pieces the loop choice filled in one colour.
+    // The same picture and counters, but for the pieces the loop choice filled in one colour
+    // or shaded in the plain loop.
     let unchosen = |o: &Outcome| match o {
         Outcome::Picture { hash, stats } => Outcome::Picture {
             hash: *hash,
-            stats: Stats { solid: 0, ..*stats },
+            stats: Stats {
+                solid: 0,
+                plain: 0,
+                ..*stats
+            },
         },
         o => o.clone(),
     };

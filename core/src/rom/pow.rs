@@ -297,6 +297,11 @@ impl PowTable {
         self.n as u32
     }
 
+    /// The cut-off `x_lo` (Q1.15): [`PowTable::eval`] gives exactly 0 below it.
+    pub const fn cut(&self) -> u32 {
+        self.x_lo as u32
+    }
+
     /// `x^n` for x in Q1.15 [0, 2^15] (values above 2^15 are taken as 1.0), in Q1.15
     /// [0, 2^15]. Error at most [`POW_TABLE_MAX_ERR_8BIT`] 8-bit LSB; monotone. 2 mul.
     #[inline]
@@ -325,6 +330,18 @@ mod tests {
     use super::*;
 
     const Q30: f64 = 1073741824.0;
+
+    /// `cut` is where `eval` stops being 0, for every exponent: 0 at every input below it
+    /// (what the fast loop's plain variant relies on), and the cut itself within the table.
+    #[test]
+    fn eval_is_zero_below_the_cut() {
+        for n in 1..=1024 {
+            let t = PowTable::new(n);
+            let cut = t.cut();
+            assert!((2..1 << 15).contains(&cut), "n = {n}: {cut}");
+            assert!((0..cut).all(|x| t.eval(x) == 0), "n = {n}");
+        }
+    }
 
     /// Worst error of `pow_unit` in 8-bit LSB over a sweep for exponent n, asserting
     /// monotonicity along it: 4097 points uniform in [0, 1], then 8192 points on the curve

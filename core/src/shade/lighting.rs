@@ -54,6 +54,95 @@ pub(crate) fn unlit(dir: &[Raw3], normals: &[Raw3; 3]) -> bool {
     })
 }
 
+/// How far below the fast tier's power-table cut-off (Q1.15 LSB: `2^-7`) the proven bound on
+/// `R.V` stays in [`no_highlight`]: the fast loop's own `R.V` is off the exact one by at
+/// most about 30 Q1.15 LSB (its table-only `1 / |N|`, within 2^-13.9, enters twice; the
+/// truncations of `cos i`, `cos v`, their product and `L.V`; the stepped normal's drift).
+pub(crate) const PLAIN_MARGIN: i32 = 1 << 8;
+
+/// A unit vector (Q2.30) in Q.14, floored, where it is one: every component within +-1 and
+/// the squared length within 2^-10 of 1 (a floored unit vector's is within 2^-12.2). `None`
+/// for anything else (a zero normal): [`no_highlight`]'s error bound holds for unit vectors.
+pub(crate) fn unit_q14(v: &Raw3) -> Option<[i32; 3]> {
+    let q = v.map(|c| c >> 16);
+    if q.iter().any(|c| c.unsigned_abs() > 1 << 14) {
+        return None;
+    }
+    // Each square at most 2^28: the sum fits an `i32`.
+    let len2 = q[0] * q[0] + q[1] * q[1] + q[2] * q[2];
+    ((len2 - (1 << 28)).unsigned_abs() <= 1 << 18).then_some(q)
+}
+
+/// One light's part of [`no_highlight`]: its direction in Q.14 ([`unit_q14`]) and
+/// `c = floor(L.V 2^14) + floor(T 2^14)` for the bound `T` to prove on `R.V`, Q.14, `|c| <=
+/// 2^15`.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct HighlightLimit {
+    pub l: [i32; 3],
+    pub c: i32,
+}
+
+impl HighlightLimit {
+    /// For the unit light direction `dir` (Q2.30), `L.V` (Q2.30, clamped to +-1) and the
+    /// power table's cut-off `cut` (Q1.15: below it the table gives 0): the bound `T =
+    /// (cut - PLAIN_MARGIN) 2^-15`. `None` when `dir` is not a unit vector.
+    pub fn new(dir: &Raw3, lv: i32, cut: u32) -> Option<HighlightLimit> {
+        let l = unit_q14(dir)?;
+        let t = (cut.min(1 << 15) as i32 - PLAIN_MARGIN) >> 1;
+        Some(HighlightLimit {
+            l,
+            c: (lv.clamp(-UNIT_ONE, UNIT_ONE) >> 16) + t,
+        })
+    }
+}
+
+/// True when `R.V < T` (the light's [`HighlightLimit`] bound) at every normal interpolated
+/// between the unit vertex normals `normals` (Q2.30), with the
+/// orthographic view vector `V = (0, 0, 1)`: the fast loop's specular term is then exactly 0
+/// at every pixel of the triangle, and the loop without it gives the same pixels
+/// ([`crate::Canvas::loop_choice`]).
+///
+/// Why it holds. For `N = sum w_i n_i` (the interpolated normal, `w_i >= 0`, not all 0),
+/// `R.V - T = B(N, N) / |N|^2` with the bilinear form `B(x, y) = (x.L)(y.V) + (y.L)(x.V) -
+/// (L.V + T)(x.y)`, so `B(N, N) = sum_ij w_i w_j B(n_i, n_j)`: if all six `B(n_i, n_j)` are
+/// negative, so is `B(N, N)` for every convex combination, whatever the weights. Each is
+/// worked out from Q.14 truncations in 32-bit products, off the exact value by below
+/// `20 * 2^-14` for unit vectors (two products of cosines within `4.5 * 2^-14` and `2^-14`,
+/// and `|c| <= 2` times a cosine within `4.5 * 2^-14`); the test asks for `-2^-9`
+/// (`32 * 2^-14`). The vertex normals must also be within 60 degrees of each other
+/// (`n_i.n_j >= 1/2`), so that `|N| >= 0.8` and the loop's own rounding of `N` (absolute,
+/// about 2^-17) stays a small relative error. Sufficient, not exact; 39 `muls`, about 200
+/// instructions on Cortex-M0.
+pub(crate) fn no_highlight(lim: &HighlightLimit, normals: &[Raw3; 3]) -> bool {
+    const BELOW: i32 = -(1 << 19);
+    // Unit vectors by construction (the vertex stage normalises them; a zero normal gives
+    // `B(n, n) = 0` and is refused below), so every Q.14 component is within +-2^14.
+    let q = |v: &Raw3| [v[0] >> 16, v[1] >> 16, v[2] >> 16];
+    let (n0, n1, n2) = (q(&normals[0]), q(&normals[1]), q(&normals[2]));
+    debug_assert!([n0, n1, n2]
+        .iter()
+        .flatten()
+        .all(|c| c.unsigned_abs() <= 1 << 14));
+    // Dot products of Q.14 vectors: each product at most 2^28, the sum below 2^30 (and
+    // within +-2^28 and a bit for unit vectors), floored to Q.14.
+    let dot = |a: &[i32; 3], b: &[i32; 3]| (a[0] * b[0] + a[1] * b[1] + a[2] * b[2]) >> 14;
+    let (a0, a1, a2) = (dot(&n0, &lim.l), dot(&n1, &lim.l), dot(&n2, &lim.l));
+    let (b0, b1, b2) = (n0[2], n1[2], n2[2]);
+    let c = lim.c;
+    // Q.28: two products within 2^28 (and a bit) and `|c| <= 2^15` times a cosine: within
+    // about 2^30. The vertices first: a piece near the highlight fails there.
+    let b_ii = |a: i32, b: i32, n: &[i32; 3]| 2 * a * b - c * dot(n, n) <= BELOW;
+    if !(b_ii(a0, b0, &n0) && b_ii(a1, b1, &n1) && b_ii(a2, b2, &n2)) {
+        return false;
+    }
+    let b_ij = |ai: i32, bj: i32, aj: i32, bi: i32, g: i32| {
+        g >= 1 << 13 && ai * bj + aj * bi - c * g <= BELOW
+    };
+    b_ij(a0, b1, a1, b0, dot(&n0, &n1))
+        && b_ij(a0, b2, a2, b0, dot(&n0, &n2))
+        && b_ij(a1, b2, a2, b1, dot(&n1, &n2))
+}
+
 /// Per-draw constants: one object's material under the frame's lights.
 #[derive(Clone, Debug)]
 pub(crate) struct Lighting {
@@ -203,6 +292,87 @@ impl Lighting {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// `no_highlight` is sufficient: where it says yes, `R.V` stays below the limit's bound
+    /// `T` (by the margin its error analysis leaves) at every normal interpolated between the
+    /// vertex normals, checked in f64 on a barycentric grid of each triangle (vertices, edges
+    /// and inside). Seeded triangles of unit normals, from tiny to 60 degrees across, around
+    /// the highlight and far from it, lights anywhere; and where it says no, some are within
+    /// a few 1/100 of the bound (the test is not needlessly weak).
+    #[test]
+    #[allow(clippy::float_arithmetic, reason = "f64 is the reference")]
+    fn no_highlight_implies_the_bound() {
+        let mut x = 0x2545_f491_4f6c_dd1d_u64;
+        let mut uniform = || (crate::math::xorshift64(&mut x) >> 11) as f64 / (1u64 << 53) as f64;
+        let q30 = |v: [f64; 3]| -> Raw3 {
+            let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+            v.map(|c| (c / n * (1u64 << 30) as f64).round() as i32)
+        };
+        let back = |v: &Raw3| v.map(|c| c as f64 / (1u64 << 30) as f64);
+        let (mut taken, mut near, mut close_no) = (0, 0, 0);
+        for k in 0..20_000 {
+            let mut dir = || {
+                let z: f64 = 2.0 * uniform() - 1.0;
+                let a = 2.0 * core::f64::consts::PI * uniform();
+                let r = (1.0 - z * z).sqrt();
+                [r * a.cos(), r * a.sin(), z]
+            };
+            let l = q30(dir());
+            // The centre near the light's highlight direction for half the cases.
+            let lf = back(&l);
+            let h = [lf[0], lf[1], lf[2] + 1.0];
+            let c = if k % 2 == 0 { h } else { dir() };
+            let spread = [0.001, 0.05, 0.2, 0.5][k % 4];
+            let normals: [Raw3; 3] = core::array::from_fn(|_| {
+                let d = dir();
+                q30(core::array::from_fn(|i| c[i] / 2.0 + spread * d[i]))
+            });
+            let cut = [2u32, 256, 9_700, 21_850, 32_000][k % 5];
+            let lv = l[2];
+            let Some(lim) = HighlightLimit::new(&l, lv, cut) else {
+                panic!("a unit light is taken: {l:?}");
+            };
+            let t = (cut as f64 - PLAIN_MARGIN as f64) / 32768.0;
+            // The exact R.V over the triangle's interpolated normals.
+            let nf = normals.map(|n| back(&n));
+            let mut worst = f64::MIN;
+            let steps = 24;
+            for i in 0..=steps {
+                for j in 0..=steps - i {
+                    let w = [i as f64, j as f64, (steps - i - j) as f64];
+                    let n: [f64; 3] =
+                        core::array::from_fn(|c| (0..3).map(|v| w[v] * nf[v][c]).sum());
+                    let len2: f64 = n.iter().map(|c| c * c).sum();
+                    let nl: f64 = (0..3).map(|c| n[c] * lf[c]).sum();
+                    let rv = 2.0 * nl * n[2] / len2 - lf[2];
+                    worst = worst.max(rv);
+                }
+            }
+            if no_highlight(&lim, &normals) {
+                taken += 1;
+                assert!(worst < t, "{normals:?} {l:?} cut {cut}: R.V {worst} vs {t}");
+                if worst > t - 0.02 {
+                    near += 1;
+                }
+            } else if worst < t - 0.05 && spread < 0.1 {
+                close_no += 1;
+            }
+        }
+        // Many taken, some of them within 1/50 of the bound; small triangles well below it
+        // are taken (few refused).
+        assert!(
+            taken > 3_000 && near > 30 && close_no < 20,
+            "{taken} {near} {close_no}"
+        );
+        // A zero normal, or normals more than 60 degrees apart, are never taken.
+        let lim = HighlightLimit::new(&[0, 0, 1 << 30], 1 << 30, 32_000).unwrap();
+        let down = [0, -(1 << 30), 0];
+        assert!(!no_highlight(&lim, &[[0; 3], down, down]));
+        let side = [1 << 30, 0, 0];
+        assert!(no_highlight(&lim, &[down, down, down]));
+        assert!(!no_highlight(&lim, &[down, down, side]));
+        assert!(HighlightLimit::new(&[0, 0, 0], 0, 32_000).is_none());
+    }
 
     /// `unlit`'s 16-bit test is sufficient for any `i32` vectors (not only unit ones): where
     /// it says unlit, the exact `n.l` is at most the margin. Seeded vectors of every

@@ -191,6 +191,22 @@ pub(crate) trait Shader<F: PixelFormat> {
     fn begin(&mut self, k: i32, n: u32);
     /// The current pixel, then one pixel right.
     fn next(&mut self) -> F::Raw;
+    /// After [`Shader::setup`], when pieces may take a cheaper loop
+    /// ([`crate::Canvas::loop_choice`]): whether this piece provably gives the same pixels
+    /// in the shader's plain loop ([`Shader::next_plain`]: the fast Phong loop without its
+    /// specular term), which it then runs. `setup` turns it off again.
+    fn choose_plain(&mut self) -> bool {
+        false
+    }
+    /// Whether the current piece runs the plain loop.
+    fn plain(&self) -> bool {
+        false
+    }
+    /// [`Shader::next`] in the plain loop: the same pixel, where [`Shader::choose_plain`]
+    /// said so.
+    fn next_plain(&mut self) -> F::Raw {
+        self.next()
+    }
 }
 
 /// The vertex normals (Q2.30) back from the Phong shaders' per-component corner values

@@ -7,7 +7,7 @@
 //! square root, the material's own power table, intensities in Q.14. Within 1 LSB of f64 at
 //! 8 bits for exponents up to 16; see the error budgets for beyond.
 
-use super::lighting::{Lighting, Spec};
+use super::lighting::{no_highlight, HighlightLimit, Lighting, Spec};
 use super::phong_exact::NORMAL_STEP_LIMIT;
 use super::{encode32, Compensations, Drawn, Shader, Source};
 use crate::frame::MAX_LIGHTS;
@@ -41,6 +41,13 @@ pub(crate) struct PhongFast<'a, F: PixelFormat, const S: u8, const L1: bool> {
     wi: [u32; MAX_LIGHTS],
     wi1: [u32; MAX_LIGHTS],
     lv: [i32; MAX_LIGHTS],
+    /// What proves a piece free of the one light's highlight ([`no_highlight`]); `None`
+    /// where the draw has no specular term to skip, more than one light, or a light that is
+    /// not a unit vector.
+    highlight: Option<HighlightLimit>,
+    /// The current piece provably has no specular term at any pixel: it runs the loop
+    /// without it ([`Shader::plain`]).
+    plain: bool,
     /// `Cp_c d` in Q.30 plus 32, the final rounding's half, saturated to `u32` (see `next`).
     ambient: [u32; 3],
     corner_n: [[i64; 3]; 3],
@@ -78,6 +85,10 @@ impl<'a, F: PixelFormat, const S: u8, const L1: bool> PhongFast<'a, F, S, L1> {
             wi: l.wi.map(q14),
             wi1: l.wi1.map(q14),
             lv: l.lv.map(|v| v >> 15),
+            highlight: (S != Spec::None as u8 && L1 && l.n == 1)
+                .then(|| HighlightLimit::new(&l.dir[0], l.lv[0], pow.cut()))
+                .flatten(),
+            plain: false,
             // With the final rounding's half (32) added once here (see `next`).
             ambient: l
                 .ambient
@@ -99,12 +110,12 @@ impl<F: PixelFormat, const S: u8, const L1: bool> PhongFast<'_, F, S, L1> {
     /// A normal whose `N.N` is outside [2^59, 2^61) (but positive): its table input by an even
     /// shift, and the extra factor 2^up folded into the cosines' first shift.
     #[inline(never)]
-    fn lit_slow(&self, nn: i64) -> [u32; 3] {
+    fn lit_slow<const SPEC: bool>(&self, nn: i64) -> [u32; 3] {
         let (m30, half) = normalise_shift(nn as u64);
         // m30 in [2^29, 2^31): m in [2^13, 2^15).
         let (m, up) = (m30 >> 16, 15 - half);
         let r = rsqrt_fast_in(m);
-        self.lit(r, |x: i32| -> i32 {
+        self.lit::<SPEC>(r, |x: i32| -> i32 {
             if up <= 14 {
                 x >> (14 - up)
             } else {
@@ -116,9 +127,10 @@ impl<F: PixelFormat, const S: u8, const L1: bool> PhongFast<'_, F, S, L1> {
 
     /// The shade in Q.30 (plus the rounding half, see `next`) for the reciprocal length `r`
     /// (Q2.14) and the cosines' first shift `shift_in`: x / |N| in Q.16 for x in Q.30 is
-    /// `shift_in(x) * r >> 14` (below 2^16 * 2^14.5).
+    /// `shift_in(x) * r >> 14` (below 2^16 * 2^14.5). `SPEC`: with the specular term (the
+    /// plain loop, for pieces proven to have none, leaves it out).
     #[inline(always)]
-    fn lit(&self, r: u32, shift_in: impl Fn(i32) -> i32) -> [u32; 3] {
+    fn lit<const SPEC: bool>(&self, r: u32, shift_in: impl Fn(i32) -> i32) -> [u32; 3] {
         // The shade accumulates in Q.30 (no 64-bit products): a Q.14 constant times a Q.16
         // cosine is below 2^32, so no term is rounded before the final shift. (Accumulating
         // in Q.14 lost up to 4 codes near black at gamma 2.2.) The sums saturate at 2^32 - 1
@@ -156,7 +168,7 @@ impl<F: PixelFormat, const S: u8, const L1: bool> PhongFast<'_, F, S, L1> {
                 s1 = s1.saturating_add(di[1] * ci);
                 s2 = s2.saturating_add(di[2] * ci);
             }
-            if S == Spec::None as u8 {
+            if S == Spec::None as u8 || !SPEC {
                 continue;
             }
             // R.V = 2 ci cv - L.V in Q1.15; (ci / 2) * cv is below 2^31.
@@ -191,6 +203,17 @@ impl<F: PixelFormat, const S: u8, const L1: bool> Shader<F> for PhongFast<'_, F,
         }
     }
 
+    // One light only: with more, the pieces free of every highlight are fewer, and each
+    // plain loop is another copy of the pixel loop in flash.
+    fn choose_plain(&mut self) -> bool {
+        self.plain = L1
+            && self
+                .highlight
+                .as_ref()
+                .is_some_and(|lim| no_highlight(lim, &super::vertex_normals(&self.corner_n)));
+        self.plain
+    }
+
     fn solid(&self, _whole: bool) -> Option<F::Raw> {
         let normals = super::vertex_normals(&self.corner_n);
         // What `next` gives where every `N.L <= 0`: the ambient sum alone, through its final
@@ -201,6 +224,7 @@ impl<F: PixelFormat, const S: u8, const L1: bool> Shader<F> for PhongFast<'_, F,
     }
 
     fn setup(&mut self, d: &Drawn) {
+        self.plain = false;
         let anchor = d.basis.anchor();
         let dn: [i64; 3] = core::array::from_fn(|c| {
             let n = d.corners(self.corner_n[c]);
@@ -244,10 +268,30 @@ impl<F: PixelFormat, const S: u8, const L1: bool> Shader<F> for PhongFast<'_, F,
         );
     }
 
-    // Always inline: it is called from one place per back end (`Fill::emit`'s pixel loop),
+    // Always inline: each is called from one place per back end (`fill_run`'s pixel loops),
     // and a call per pixel costs more than the pixel's shading spills.
     #[inline(always)]
     fn next(&mut self) -> F::Raw {
+        self.shade::<true>()
+    }
+
+    fn plain(&self) -> bool {
+        // A constant `false` where there is no plain loop (no specular term, or several
+        // lights), so that `fill_run` has one loop there.
+        S != Spec::None as u8 && L1 && self.plain
+    }
+
+    #[inline(always)]
+    fn next_plain(&mut self) -> F::Raw {
+        self.shade::<false>()
+    }
+}
+
+impl<F: PixelFormat, const S: u8, const L1: bool> PhongFast<'_, F, S, L1> {
+    /// The current pixel (with the specular term, or, `SPEC` false, without it: the plain
+    /// loop), then one pixel right.
+    #[inline(always)]
+    fn shade<const SPEC: bool>(&mut self) -> F::Raw {
         let nn = self.nn.v;
         // |N| in [0.707, 1.41): N.N in Q.60 is in [2^59, 2^61), the table's domain after one
         // fixed shift (m in [2^13, 2^15), so no clamp is needed). Only normals interpolated
@@ -255,9 +299,9 @@ impl<F: PixelFormat, const S: u8, const L1: bool> Shader<F> for PhongFast<'_, F,
         // common path's shift is a constant.
         let [s0, s1, s2] = if ((1 << 59)..(1 << 61)).contains(&nn) {
             let r = rsqrt_fast_in((nn >> 46) as u32);
-            self.lit(r, |x| x >> 14)
+            self.lit::<SPEC>(r, |x| x >> 14)
         } else if nn > 0 {
-            self.lit_slow(nn)
+            self.lit_slow::<SPEC>(nn)
         } else {
             self.ambient
         };

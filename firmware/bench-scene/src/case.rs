@@ -361,7 +361,7 @@ impl fmt::Display for Outcome {
         let s = &self.stats;
         write!(
             f,
-            "ticks={} px={} spans={} verts={} tris={} drawn={} solid={} back={} off={} band_out={} sum={:08x}",
+            "ticks={} px={} spans={} verts={} tris={} drawn={} solid={} plain={} back={} off={} band_out={} sum={:08x}",
             self.ticks,
             s.pixels,
             s.spans,
@@ -369,6 +369,7 @@ impl fmt::Display for Outcome {
             s.triangles,
             s.drawn,
             s.solid,
+            s.plain,
             s.culled_back,
             s.culled_offscreen,
             s.outside_band,

@@ -130,6 +130,7 @@ fn parse_case(line: &str) -> Result<Measured, String> {
     out.stats.triangles = num("tris")? as u32;
     out.stats.drawn = num("drawn")? as u32;
     out.stats.solid = num("solid")? as u32;
+    out.stats.plain = num("plain")? as u32;
     out.stats.culled_back = num("back")? as u32;
     out.stats.culled_offscreen = num("off")? as u32;
     out.stats.outside_band = num("band_out")? as u32;
@@ -316,14 +317,15 @@ fn check(
             && a.triangles == b.triangles
             && a.drawn == b.drawn
             && a.solid == b.solid
+            && a.plain == b.plain
             && a.culled_back == b.culled_back
             && a.culled_offscreen == b.culled_offscreen
             && a.outside_band == b.outside_band;
         if !same {
             errors.push(format!(
-                "{target}: MISMATCH {}: board sum={:08x} px={} spans={} verts={} tris={} drawn={} solid={} back={} off={} band_out={}, host sum={:08x} px={} spans={} verts={} tris={} drawn={} solid={} back={} off={} band_out={}",
-                m.case, m.out.checksum, a.pixels, a.spans, a.vertices, a.triangles, a.drawn, a.solid, a.culled_back, a.culled_offscreen, a.outside_band,
-                h.checksum, b.pixels, b.spans, b.vertices, b.triangles, b.drawn, b.solid, b.culled_back, b.culled_offscreen, b.outside_band
+                "{target}: MISMATCH {}: board sum={:08x} px={} spans={} verts={} tris={} drawn={} solid={} plain={} back={} off={} band_out={}, host sum={:08x} px={} spans={} verts={} tris={} drawn={} solid={} plain={} back={} off={} band_out={}",
+                m.case, m.out.checksum, a.pixels, a.spans, a.vertices, a.triangles, a.drawn, a.solid, a.plain, a.culled_back, a.culled_offscreen, a.outside_band,
+                h.checksum, b.pixels, b.spans, b.vertices, b.triangles, b.drawn, b.solid, b.plain, b.culled_back, b.culled_offscreen, b.outside_band
             ));
             continue;
         }
@@ -715,7 +717,8 @@ fn report(args: &[String]) -> ExitCode {
 
 /// The 240 x 240 full frames with a depth buffer: table rows and `scope=scene` BENCH lines,
 /// whole-frame instructions (`Frame::new` + depth clear + `Canvas::new` + `draw`), with the
-/// split of drawn pieces by loop (`solid`: filled in one colour by the loop choice).
+/// split of drawn pieces by loop (`solid`: filled in one colour by the loop choice; `plain`:
+/// shaded in the fast Phong loop without its specular term).
 fn full_frames(target: &str, fig: &Figures, text: &mut String, bench: &mut String) {
     let _ = writeln!(
         text,
@@ -723,8 +726,8 @@ fn full_frames(target: &str, fig: &Figures, text: &mut String, bench: &mut Strin
     );
     let _ = writeln!(
         text,
-        "   {:<10} {:<8} {:<6} {:<11} {:>13} {:>7} {:>9} {:>6} {:>6} {:>6}",
-        "scene", "model", "tier", "machine", "instr/frame", "pixels", "instr/px", "drawn", "solid", "spans"
+        "   {:<10} {:<8} {:<6} {:<11} {:>13} {:>7} {:>9} {:>6} {:>6} {:>6} {:>6}",
+        "scene", "model", "tier", "machine", "instr/frame", "pixels", "instr/px", "drawn", "solid", "plain", "spans"
     );
     for c in frame240_cases() {
         let Some(m) = fig.log.cases.iter().find(|m| m.case == c) else {
@@ -739,7 +742,7 @@ fn full_frames(target: &str, fig: &Figures, text: &mut String, bench: &mut Strin
             .map_or("?", |(name, _)| name.as_str());
         let _ = writeln!(
             text,
-            "   {:<10} {:<8} {:<6} {:<11} {:>13} {:>7} {:>9.2} {:>6} {:>6} {:>6}",
+            "   {:<10} {:<8} {:<6} {:<11} {:>13} {:>7} {:>9.2} {:>6} {:>6} {:>6} {:>6}",
             c.scene.name(),
             c.model.name(),
             c.tier.name(),
@@ -749,6 +752,7 @@ fn full_frames(target: &str, fig: &Figures, text: &mut String, bench: &mut Strin
             instr as f64 / s.pixels.max(1) as f64,
             s.drawn,
             s.solid,
+            s.plain,
             s.spans
         );
         let _ = writeln!(
