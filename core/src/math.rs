@@ -99,6 +99,27 @@ const fn mul_i32_halves(a: i32, b: i32) -> i64 {
     (((ah * bh) as i64) << 32) + (mid << 16) + lo
 }
 
+/// `a * b` of an `i32` and a `u32`, exact (its magnitude below 2^63; see [`mul_u32`]).
+#[inline(always)]
+pub(crate) const fn mul_i32_u32(a: i32, b: u32) -> i64 {
+    if THUMB1 {
+        mul_i32_u32_halves(a, b)
+    } else {
+        a as i64 * b as i64
+    }
+}
+
+/// [`mul_i32_u32`] from 16-bit halves (ARMv6-M; tested everywhere): `a = 2^16 ah + al` as in
+/// [`mul_i32_halves`], `b = 2^16 bh + bl` unsigned. `ah bl` and `ah bh` are within `2^15 *
+/// 2^16` (`i32`s), `al bl` and `al bh` below 2^32 (`u32`s).
+#[inline(always)]
+const fn mul_i32_u32_halves(a: i32, b: u32) -> i64 {
+    let (al, ah) = ((a & 0xFFFF) as u32, a >> 16);
+    let (bl, bh) = (b & 0xFFFF, b >> 16);
+    let mid = (ah * bl as i32) as i64 + (al * bh) as i64;
+    (((ah * bh as i32) as i64) << 32) + (mid << 16) + (al * bl) as i64
+}
+
 /// The magnitude `m` of a product `a * b`, with the product's sign.
 #[inline(always)]
 fn signed(m: u128, a: i64, b: i64) -> i128 {
@@ -553,6 +574,22 @@ mod tests {
             let a = (xorshift64(&mut x) as i32) >> (k % 32);
             let b = (xorshift64(&mut x) as i32) >> ((k / 32) % 32);
             assert_eq!(mul_i32_halves(a, b), a as i64 * b as i64, "{a} * {b}");
+        }
+        // The signed-by-unsigned product, on the same edges (as `u32` for the second) and
+        // seeded words.
+        for &a in &edges {
+            for b in edges
+                .iter()
+                .map(|&b| b as u32)
+                .chain([u32::MAX, 0x8000_0000])
+            {
+                assert_eq!(mul_i32_u32_halves(a, b), a as i64 * b as i64, "{a} * {b}");
+            }
+        }
+        for k in 0..200_000 {
+            let a = (xorshift64(&mut x) as i32) >> (k % 32);
+            let b = (xorshift64(&mut x) as u32) >> ((k / 32) % 32);
+            assert_eq!(mul_i32_u32_halves(a, b), a as i64 * b as i64, "{a} * {b}");
         }
     }
 

@@ -111,14 +111,20 @@ pub(crate) fn dot_differences(
 /// The forward differences of `|a(k)|^2` for `a(k) = a0 + k da` ([`dot_differences`] of a
 /// vector with itself), split by what changes when: `da` is a triangle's per-pixel step, the
 /// same on every span, so its square and the second difference are worked out once per
-/// triangle, and a span's start costs three squares and three `a0 . da` products in 64 bits.
-/// The results are exactly [`dot_differences`]'s.
+/// triangle, and a span's start costs three squares and three `a0 . da` products, all in
+/// 32 x 32 -> 64-bit pieces and 64-bit words. The results are exactly [`dot_differences`]'s.
 #[derive(Clone, Copy, Debug, Default)]
 pub(crate) struct SquareSteps {
-    da: [i64; 3],
-    /// `floor(da . da / 2^G) + 2^(G - 1)`: the first difference's square term and its
-    /// rounding, brought to the cross term's scale once per triangle (see [`Self::at`]).
-    dd_round: i128,
+    /// `da` in 32-bit words: `da_i = 2^32 hi_i + lo_i`, `lo_i` in `0..2^32` (`|hi_i| <=
+    /// 2^G`, by the step's bound).
+    hi: [i32; 3],
+    lo: [u32; 3],
+    /// `R = floor(da . da / 2^G) + 2^(G - 1)` (the first difference's square term and its
+    /// rounding, brought to the cross term's scale once per triangle; see [`Self::at`]) in
+    /// words: `R = 2^32 r_hi + r_lo`, `r_lo` in `0..2^32` (`R < 2^(2 (32 + G) + 2 - G)`, so
+    /// `r_hi < 2^(G + 34)`).
+    r_hi: i64,
+    r_lo: u32,
     d2: i64,
 }
 
@@ -129,42 +135,52 @@ impl SquareSteps {
         use super::plane::G;
         debug_assert!(da.iter().all(|d| d.unsigned_abs() <= 1 << (32 + G)));
         let dd: i128 = da.iter().map(|&d| crate::math::mul_wide(d, d)).sum();
+        let r = (dd >> G) + (1 << (G - 1));
         SquareSteps {
-            da,
-            dd_round: (dd >> G) + (1 << (G - 1)),
+            hi: da.map(|d| (d >> 32) as i32),
+            lo: da.map(|d| d as u32),
+            r_hi: (r >> 32) as i64,
+            r_lo: r as u32,
             d2: round_clamp(2 * dd, 2 * G),
         }
     }
 
-    /// The stepper from `a0` (components within `+-2^31`) for a run of `n` pixels: for one
-    /// pixel, which is never stepped, only its value (the first difference's three 31 x
-    /// 64-bit products are two thirds of the cost, and a dense mesh has many one-pixel runs).
+    /// The stepper from `a0` for a run of `n` pixels: for one pixel, which is never
+    /// stepped, only its value (the first difference's products are two thirds of the cost,
+    /// and a dense mesh has many one-pixel runs).
     #[inline]
-    pub fn at(&self, a0: &[i64; 3], n: u32) -> Quadratic<i64> {
+    pub fn at(&self, a0: &[i32; 3], n: u32) -> Quadratic<i64> {
         use super::plane::G;
+        use crate::math::{mul_i32, mul_i32_u32};
         // Each square is at most 2^62 (|c| <= 2^31): the sum of three fits a `u64`.
-        let q0: u64 = a0
-            .iter()
-            .map(|&c| {
-                let m = c.unsigned_abs().min(1 << 31) as u32;
-                crate::math::mul_u32(m, m)
-            })
-            .sum();
+        let q0: u64 = a0.iter().map(|&c| mul_i32(c, c) as u64).sum();
         let q0 = q0.min(i64::MAX as u64) as i64;
         if n < 2 {
             return Quadratic::new(q0, 0, 0);
         }
-        // (Splitting `da` at 2^30 so that both halves' sums fit an `i64` was tried: the same
-        // six 32 x 32-bit products, and 15 instructions a span slower on Cortex-M0.)
-        let ad: i128 = (0..3)
-            .map(|i| crate::math::mul_31_64(a0[i], self.da[i]))
-            .sum();
+        // a0 . da = 2^32 t + u, in words: each a_i hi_i is within 2^(31 + G), each a_i lo_i
+        // within 2^63 (its high word, an `i32`, goes to t; its low word, unsigned, to u).
+        let (mut t, mut u) = (0i64, 0u64);
+        for i in 0..3 {
+            let p = mul_i32_u32(a0[i], self.lo[i]);
+            t += mul_i32(a0[i], self.hi[i]) + (p >> 32);
+            u += p as u32 as u64;
+        }
         // dot_differences' d1 is round((2 ad 2^G + dd) / 2^(2G)). With dd = 2^G H + L,
         // 0 <= L < 2^G, the numerator plus the rounding half is 2^G (2 ad + H + 2^(G - 1)) + L,
-        // and L cannot carry into the quotient: d1 = floor((2 ad + dd_round) / 2^G). One
-        // shift of the 128-bit sum instead of a shift, an add and a shift.
-        let d1 = ((2 * ad + self.dd_round) >> G).clamp(i64::MIN as i128, i64::MAX as i128);
-        Quadratic::new(q0, d1 as i64, self.d2)
+        // and L cannot carry into the quotient: d1 = floor((2 ad + R) / 2^G). In words,
+        // 2 ad + R = 2^32 x + y with x = 2 t + r_hi (below 2^(G + 36)) and y = 2 u + r_lo (in
+        // 0..7 * 2^32), and as 2^32 is a multiple of 2^G, d1 = 2^(32 - G) x + floor(y / 2^G).
+        let x = 2 * t + self.r_hi;
+        let y = ((2 * u + self.r_lo as u64) >> G) as i64;
+        const WIDE: u32 = 32 - G;
+        let d1 = if x.unsigned_abs() < 1 << (62 - WIDE) {
+            (x << WIDE) + y
+        } else {
+            // Beyond any covered pixel's (|N| <= 1): clamped exactly, as dot_differences does.
+            (((x as i128) << WIDE) + y as i128).clamp(i64::MIN as i128, i64::MAX as i128) as i64
+        };
+        Quadratic::new(q0, d1, self.d2)
     }
 }
 
@@ -199,14 +215,16 @@ mod tests {
         // differences) and of one (the value alone: its steps are never read).
         let check = |a0: [i64; 3], da: [i64; 3]| {
             let want = dot_differences(&a0, &da, &a0, &da, 0);
-            let got = SquareSteps::new(da).at(&a0, 2);
+            let a32 = a0.map(|c| c as i32);
+            let got = SquareSteps::new(da).at(&a32, 2);
             let got = (got.v, got.d1, got.d2);
             assert_eq!(got, (want.v, want.d1, want.d2), "{a0:?} {da:?}");
-            assert_eq!(SquareSteps::new(da).at(&a0, 1).v, want.v, "{a0:?} {da:?}");
+            assert_eq!(SquareSteps::new(da).at(&a32, 1).v, want.v, "{a0:?} {da:?}");
         };
         let lim = 1i64 << (32 + G);
         for _ in 0..200_000 {
-            let a0 = [next(32), next(32), next(32)];
+            let a0 =
+                [next(32), next(32), next(32)].map(|c| c.clamp(i32::MIN as i64, i32::MAX as i64));
             let da = [next(33 + G), next(33 + G), next(33 + G)].map(|d| d.clamp(-lim, lim));
             check(a0, da);
         }
@@ -226,7 +244,24 @@ mod tests {
         }
         // The extremes: every component at its bound.
         for s in [-1i64, 1] {
-            check([s << 31, -(s << 31), s << 31], [lim, s * lim, -lim]);
+            let (lo, hi) = (i32::MIN as i64, i32::MAX as i64);
+            check(
+                [lo, hi, lo].map(|c| (s * c).clamp(lo, hi)),
+                [lim, s * lim, -lim],
+            );
+            check([hi, hi, hi], [s * lim, s * lim, s * lim]);
+            check([lo, lo, lo], [s * lim, s * lim, s * lim]);
+            // Around the first difference's 64-bit range (|x| = 2^54 in `at`'s words), where
+            // `at` leaves its fast path.
+            for e in [52, 53, 54, 55] {
+                for d in [-1i64, 0, 1] {
+                    let da = (1i64 << e) + d;
+                    check([hi, hi, hi], [s * da, s * da, s * da]);
+                    check([hi, lo, hi], [s * da, -s * da, 0]);
+                    check([hi, 0, 0], [s * da, 0, 0]);
+                    check([hi / 3, hi / 5, -hi / 7], [s * da, s * da / 3, -s * da]);
+                }
+            }
         }
     }
 }

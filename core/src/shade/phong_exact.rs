@@ -161,7 +161,7 @@ impl<F: PixelFormat, const PERSP: bool, const S: u8> Shader<F> for PhongExact<'_
         let n0: [i64; 3] =
             core::array::from_fn(|i| self.n_planes[i].at(run, i32::MIN as i64, i32::MAX as i64));
         let dn = self.dn;
-        self.nn = self.nn_steps.at(&n0, n);
+        self.nn = self.nn_steps.at(&n0.map(|c| c as i32), n);
         for k in 0..self.lighting.n {
             let v = crate::math::dot_unit(&n0.map(|c| c as i32), &self.lighting.dir[k]);
             self.nl[k] = Linear::new(v, self.nl_step[k]);

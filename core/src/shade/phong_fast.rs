@@ -255,7 +255,7 @@ impl<F: PixelFormat, const S: u8, const L1: bool> Shader<F> for PhongFast<'_, F,
         // unit vertex normals' and so within about 2^30: it only keeps the value an `i32`.)
         let n0: [i64; 3] =
             core::array::from_fn(|i| self.planes[i].at(k, i32::MIN as i64, i32::MAX as i64));
-        self.nn = self.nn_steps.at(&n0, n);
+        self.nn = self.nn_steps.at(&n0.map(|c| c as i32), n);
         let lights = if L1 { 1 } else { self.n };
         let per_light = self.nl.iter_mut().zip(&self.dir).zip(&self.nl_step);
         for ((nl, dir), &step) in per_light.take(lights) {
