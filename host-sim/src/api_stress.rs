@@ -375,12 +375,20 @@ fn variant(e: &impl core::fmt::Debug) -> String {
 }
 
 impl Outcome {
-    /// The outcome's kind, for a run's summary: `picture` (with or without one-colour
-    /// pieces), `empty picture` or the error.
+    /// The outcome's kind, for a run's summary: `picture` (with or without one-colour or
+    /// plain-loop pieces), `empty picture` or the error.
     pub fn label(&self) -> String {
         match self {
-            // (Split by whether the loop choice filled a piece in one colour, so that a run
-            // shows how often `check` compared it with the full loops.)
+            // (Split by whether the loop choice filled a piece in one colour or shaded one in
+            // the plain loop, so that a run shows how often `check` compared those with the
+            // full loops.)
+            Outcome::Picture { stats, .. } if stats.pixels > 0 && stats.plain > 0 => {
+                if stats.solid > 0 {
+                    "picture, with one-colour and plain-loop pieces".into()
+                } else {
+                    "picture, with plain-loop pieces".into()
+                }
+            }
             Outcome::Picture { stats, .. } if stats.pixels > 0 && stats.solid > 0 => {
                 "picture, with one-colour pieces".into()
             }
