@@ -10,6 +10,7 @@
 #   ./profile-frame.sh m0 "torus240 vertices=index" bands    # banded on the micro:bit
 #   CALLS=__aeabi_lmul ./profile-frame.sh m0 torus240          # and who calls a function
 #   HOT=phong::render::front_end ./profile-frame.sh m0 torus240  # a function's source lines
+#   TOP=60 ./profile-frame.sh m0 torus240                           # more functions (25 by default)
 set -euo pipefail
 cd "$(dirname "$0")"
 [ $# -eq 2 ] || [ $# -eq 3 ] || { echo "usage: $0 m0|m4f FILTER [frame240|bands]" >&2; exit 2; }
@@ -76,7 +77,7 @@ for pc, n in runs.items():
         per[name(a)] += n
 total = sum(per.values())
 print(f'{total} instructions in the whole run (start-up, stack painting and checksums included)')
-for fn, n in per.most_common(25):
+for fn, n in per.most_common(int(__import__("os").environ.get("TOP", "25"))):
     print(f'{n:>12} {100 * n / total:5.1f} %  {fn[:100]}')
 hot = __import__('os').environ.get('HOT', '')
 if hot:

@@ -44,8 +44,10 @@
 //!    on by default): a piece proven to have one display code everywhere (a Phong triangle
 //!    every light misses, a Gouraud triangle with three equal vertex shades) skips steps 4's
 //!    shading set-up and 6's span set-up and shading, and is filled through
-//!    [`SpanTarget::fill_solid`]; [`Stats::solid`] counts them. The pictures are the same with
-//!    the choice on and off.
+//!    [`SpanTarget::fill_solid`]; [`Stats::solid`] counts them. A fast-tier Phong piece under
+//!    one light whose specular term is proven to be exactly 0 at every pixel runs step 6's
+//!    plain loop, without the term; [`Stats::plain`] counts them. The pictures are the same
+//!    with the choice on and off.
 //!
 //! ## From a mesh to pixels on a panel
 //!
@@ -77,22 +79,22 @@
 //!
 //! | what | M0 | M4F |
 //! |---|---|---|
-//! | span loop, Phong fast, per pixel | 241.30 | 191.95 |
-//! | span loop, Phong exact, per pixel | 984.38 | 485.83 |
+//! | span loop, Phong fast, per pixel | 241.30 | 191.97 |
+//! | span loop, Phong exact, per pixel | 984.38 | 485.81 |
 //! | span loop, Gouraud, per pixel | 84.69 | 51.44 |
 //! | span loop, faceted, per pixel | 6.04 | 2.99 |
-//! | per span, Phong / Gouraud | 1264 / 497 | 640 / 323 |
-//! | per drawn triangle beyond transform and cull, Phong / Gouraud | 11201 / 12597 | 5154 / 5635 |
-//! | per triangle culled off screen, without / with a vertex cache | 4055 / 284 | 1637 / 227 |
-//! | per vertex into the vertex cache | 2214 | 810 |
-//! | [`Frame::new`] | 8695 | 3140 |
-//! | [`Material::new`] at run time (nothing as a `static`) | 220875 | 93605 |
-//! | 240 x 240 sphere (33659 px, 112 triangles drawn, 28 of them one colour), depth on, a frame | 12629800 | 8497520 |
-//! | the same frame in [`Bands`] of 24 lines, with a vertex cache | 15054640 | 9816480 |
-//! | core draw code, flash (RP2040 example less the same without its draw) | 69048 bytes | 66508 bytes |
+//! | per span, Phong / Gouraud | 1203 / 503 | 599 / 323 |
+//! | per drawn triangle beyond transform and cull, Phong / Gouraud | 11289 / 12615 | 5215 / 5659 |
+//! | per triangle culled off screen, without / with a vertex cache | 4054 / 284 | 1638 / 227 |
+//! | per vertex into the vertex cache | 2213 | 810 |
+//! | [`Frame::new`] | 8688 | 3135 |
+//! | [`Material::new`] at run time (nothing as a `static`) | 220883 | 93610 |
+//! | 240 x 240 sphere (33659 px, 112 triangles drawn: 28 one colour, 53 in the plain loop), depth on, a frame | 12140920 | 8173280 |
+//! | the same frame in [`Bands`] of 24 lines, with a vertex cache | 14637120 | 9528720 |
+//! | core draw code, flash (RP2040 example less the same without its draw) | 71800 bytes | 69144 bytes |
 //! | core ROM tables in the benchmark image (`rsqrt`, `pow`, `recip`, `sine`) | 3597 bytes | 3597 bytes |
-//! | stack peak of the benchmark image (harness and draw) | 8376 bytes | 7860 bytes |
-//! | of it, below the harness's call of a draw (the draw, its frame and canvas) | 4960 bytes | 4756 bytes |
+//! | stack peak of the benchmark image (harness and draw) | 8440 bytes | 7884 bytes |
+//! | of it, below the harness's call of a draw (the draw, its frame and canvas) | 5008 bytes | 4772 bytes |
 //!
 //! RAM is the caller's: the target's pixels, 2 bytes a pixel of [`DepthBuffer`], 56 bytes a
 //! vertex of [`ViewVertex`] cache, 2052 bytes per [`Compensation`] table built at run time

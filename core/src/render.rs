@@ -283,11 +283,13 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
     /// Per drawn piece of a triangle, the cheapest loop that provably gives the same
     /// pixels as the model's own loop: on by default (`on = false`: every piece runs the full
     /// loop, for measuring). The pictures are the same either way, bit for bit (tested for
-    /// every model, tier and format, `tests/loop_choice.rs`); [`Stats::solid`] counts the
-    /// choices. Today's choice is one colour: a piece that provably has one display code
-    /// everywhere is filled with it (through [`SpanTarget::fill_solid`]: a `fill_solid` on a
-    /// `DrawTarget`), with no shading set-up, no span set-up and no shading per pixel; the
-    /// depth test still runs per pixel. Proven where
+    /// every model, tier and format, `tests/loop_choice.rs`); [`Stats::solid`] and
+    /// [`Stats::plain`] count the choices. Two choices exist.
+    ///
+    /// **One colour**: a piece that provably has one display code everywhere is filled with
+    /// it (through [`SpanTarget::fill_solid`]: a `fill_solid` on a `DrawTarget`), with no
+    /// shading set-up, no span set-up and no shading per pixel; the depth test still runs per
+    /// pixel. Proven where
     ///
     /// - Phong (either tier): every light's `N.L` is at most `-2^-9` at each of the
     ///   triangle's three vertex normals (tested in 16-bit products; the proof needs
@@ -300,6 +302,18 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
     ///   ambient term, or a flat one;
     /// - Faceted and Warnock already shade one colour a piece, with their own 6-instruction
     ///   loop.
+    ///
+    /// **The plain loop** (Phong, [`Fast`] tier, one light, a material with a specular term):
+    /// a piece whose specular term is provably exactly 0 at every pixel runs a copy of the
+    /// pixel loop without it. The fast loop's power table gives exactly 0 below its cut-off
+    /// (`PowTable::cut`), and the piece is taken when `R.V` stays `2^-7` below it at every
+    /// normal interpolated between its vertex normals (the loop's own `R.V` is within about
+    /// `2^-10` of the exact one): for `N = sum w_i n_i`, `R.V - T` has the sign of the
+    /// quadratic form `sum w_i w_j B(n_i, n_j)`, with `B(x, y) = (x.L)(y.V) + (y.L)(x.V) - (L.V
+    /// + T)(x.y)`, which is negative for every convex combination when its six terms are;
+    /// they are tested in 32-bit products with a margin for their rounding, and the vertex
+    /// normals must be within 60 degrees of each other. About 140 instructions a piece on
+    /// Cortex-M0; on the 240 x 240 torus 810 of 1152 pieces take it.
     pub fn loop_choice(mut self, on: bool) -> Self {
         self.choose = on;
         self

@@ -13,7 +13,7 @@ use crate::fixed_point::{Point, UnitVec};
 /// The struct is three slices (24 bytes on a 32-bit target, 48 on a 64-bit host); the data it
 /// borrows is 12 bytes a position ([`Point`]), 12 a normal ([`UnitVec`]) and 6 a triangle, in
 /// flash when they are `static`s (`phong-sim bake` writes them from an OBJ file). A draw
-/// transforms each position once with a vertex cache (2214 instructions a vertex on
+/// transforms each position once with a vertex cache (2213 instructions a vertex on
 /// Cortex-M0, 810 on Cortex-M4F, `firmware/bench.sh`, `what=vertex`), or each triangle's
 /// corners without one.
 ///
