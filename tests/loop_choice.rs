@@ -52,8 +52,8 @@ fn the_choice_changes_no_pixel_of_any_builtin_scene() {
                         }
                         solid[m] += son.solid;
                         plain[m] += son.plain;
-                        if son.plain > 0 && !(model == Model::Phong && tier == TierChoice::Fast) {
-                            failures.push(format!("{label}: a plain loop outside fast Phong"));
+                        if son.plain > 0 && model != Model::Phong {
+                            failures.push(format!("{label}: a plain loop outside Phong"));
                         }
                     }
                 }
@@ -198,11 +198,14 @@ fn triangles_at_the_unlit_margin() {
     }
 }
 
-/// The plain loop (fast Phong without its specular term) is taken where the highlight is
-/// provably absent and the picture is the same: triangles whose largest `R.V` (worked out in
-/// f64 over the triangle) sits on either side of the proof's bound `T = (cut - 2^8) / 2^15`
-/// for the power table's cut-off, flat and curved, for both specular kinds, on spans of 64
-/// and 4 096 pixels. Below `T - 2^-8` it must be taken; at or above `T`, never.
+/// The plain loop (Phong without its specular term) is taken where the highlight provably
+/// adds nothing and the picture is the same: triangles whose largest `R.V` (worked out in f64
+/// over the triangle) sits on either side of the proof's bound `T = cut - 2^-7`, flat and
+/// curved, for both specular kinds and three exponents, on spans of 64 and 4 096 pixels, in
+/// both tiers. The fast tier's cut is its power table's (`PowTable::cut`, exact); the exact
+/// tier's is where `W I x^n` drops below 2^-24 (its Q8.24 sum's LSB), here worked out in f64,
+/// so its side of the test keeps 0.01 clear of it. Below `T` (by `2^-8` in the fast tier) it
+/// must be taken; at or above `T`, never.
 #[test]
 fn triangles_at_the_highlight_bound() {
     let unit = |v: [f64; 3]| {
@@ -224,7 +227,7 @@ fn triangles_at_the_highlight_bound() {
         }
         worst
     };
-    let (mut taken, mut refused) = (0, 0);
+    let mut counts = [[0u32; 2]; 2];
     for (exponent, reflectance) in [
         (8, Reflectance::Constant),
         (24, Reflectance::Fresnel),
@@ -236,48 +239,59 @@ fn triangles_at_the_highlight_bound() {
             exponent,
             reflectance,
         );
-        let cut = phong::rom::pow::PowTable::new(exponent as u32).cut();
-        let t = (cut as f64 - 256.0) / 32768.0;
-        for d in [-0.02, -0.005, -0.0045, -0.003, 0.0, 0.001, 0.01] {
-            // The z component where R.V = T + d.
-            let z = ((1.0 + t + d) / 2.0).sqrt();
-            let tilted = |z: f64, a: f64| {
-                let s = (1.0 - z * z).sqrt();
-                [s * a.to_radians().cos(), s * a.to_radians().sin(), z]
+        for fast in [true, false] {
+            let (cut, slack) = if fast {
+                let cut = phong::rom::pow::PowTable::new(exponent as u32).cut() as f64 / 32768.0;
+                (cut, 2f64.powi(-8))
+            } else {
+                // The largest specular weight: W, or W + (1 - W) for Fresnel; the light is 1.
+                let w = if reflectance == Reflectance::Fresnel {
+                    1.0
+                } else {
+                    0.5
+                };
+                ((2f64.powi(-24) / w).powf(1.0 / exponent as f64), 0.01)
             };
-            for spread in [0.0, 0.02, 0.08] {
-                // One vertex at z, the others tilted away from the light (smaller z), a little
-                // to either side: the largest R.V is at or near the first vertex.
-                let normals = [
-                    tilted(z, 0.0),
-                    tilted(z - spread, -10.0 * spread),
-                    tilted(z - spread / 2.0, 10.0 * spread),
-                ];
-                let worst = max_rv(&normals);
-                for w in [64u16, 4096] {
-                    let [(on, son), (off, soff)] =
-                        one_triangle(normals, &material, w, Shading::Phong, true);
-                    let label = format!(
-                        "n {exponent} {reflectance:?}, R.V up to T {:+e}, spread {spread}, width {w}",
-                        worst - t
-                    );
-                    assert!(son.pixels > 0, "{label}: nothing drawn");
-                    assert_eq!(on, off, "{label}: pictures differ");
-                    assert_eq!(soff.plain, 0, "{label}");
-                    if worst < t - 2f64.powi(-8) {
-                        assert_eq!(son.plain, 1, "{label}: not taken");
-                        taken += 1;
-                    } else if worst >= t {
-                        assert_eq!(son.plain, 0, "{label}: taken");
-                        refused += 1;
+            let t = cut - 256.0 / 32768.0;
+            for d in [-0.03, -0.012, -0.0045, -0.003, 0.0, 0.001, 0.012, 0.03] {
+                // The z component where R.V = T + d (none past the pole).
+                let rv = (t + d).min(0.999);
+                let z = ((1.0 + rv) / 2.0).sqrt();
+                let tilted = |z: f64, a: f64| {
+                    let s = (1.0 - z * z).sqrt();
+                    [s * a.to_radians().cos(), s * a.to_radians().sin(), z]
+                };
+                for spread in [0.0, 0.02, 0.08] {
+                    // One vertex at z, the others tilted away from the light (smaller z), a
+                    // little to either side: the largest R.V is at or near the first vertex.
+                    let normals = [
+                        tilted(z, 0.0),
+                        tilted(z - spread, -10.0 * spread),
+                        tilted(z - spread / 2.0, 10.0 * spread),
+                    ];
+                    let worst = max_rv(&normals);
+                    for w in [64u16, 4096] {
+                        let [(on, son), (off, soff)] =
+                            one_triangle(normals, &material, w, Shading::Phong, fast);
+                        let label = format!(
+                            "n {exponent} {reflectance:?}, fast {fast}, R.V up to T {:+e}, spread {spread}, width {w}",
+                            worst - t
+                        );
+                        assert!(son.pixels > 0, "{label}: nothing drawn");
+                        assert_eq!(on, off, "{label}: pictures differ");
+                        assert_eq!(soff.plain, 0, "{label}");
+                        if worst < t - slack {
+                            assert_eq!(son.plain, 1, "{label}: not taken");
+                            counts[fast as usize][0] += 1;
+                        } else if worst >= t + if fast { 0.0 } else { slack } {
+                            assert_eq!(son.plain, 0, "{label}: taken");
+                            counts[fast as usize][1] += 1;
+                        }
                     }
-                    // The exact tier has no plain loop.
-                    let [(_, exact), _] =
-                        one_triangle(normals, &material, w, Shading::Phong, false);
-                    assert_eq!(exact.plain, 0, "{label}: exact");
                 }
             }
         }
     }
-    assert!(taken >= 30 && refused >= 30, "{taken} {refused}");
+    // Both outcomes in both tiers, many times.
+    assert!(counts.iter().flatten().all(|&n| n >= 20), "{counts:?}");
 }

@@ -303,17 +303,19 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
     /// - Faceted and Warnock already shade one colour a piece, with their own 6-instruction
     ///   loop.
     ///
-    /// **The plain loop** (Phong, [`Fast`] tier, one light, a material with a specular term):
-    /// a piece whose specular term is provably exactly 0 at every pixel runs a copy of the
-    /// pixel loop without it. The fast loop's power table gives exactly 0 below its cut-off
-    /// (`PowTable::cut`), and the piece is taken when `R.V` stays `2^-7` below it at every
-    /// normal interpolated between its vertex normals (the loop's own `R.V` is within about
-    /// `2^-10` of the exact one): for `N = sum w_i n_i`, `R.V - T` has the sign of the
-    /// quadratic form `sum w_i w_j B(n_i, n_j)`, with `B(x, y) = (x.L)(y.V) + (y.L)(x.V) - (L.V
-    /// + T)(x.y)`, which is negative for every convex combination when its six terms are;
-    /// they are tested in 32-bit products with a margin for their rounding, and the vertex
-    /// normals must be within 60 degrees of each other. About 140 instructions a piece on
-    /// Cortex-M0; on the 240 x 240 torus 810 of 1152 pieces take it.
+    /// **The plain loop** (Phong, either tier, orthographic, one light, a material with a
+    /// specular term): a piece whose specular term is provably exactly 0 at every pixel runs
+    /// a copy of the pixel loop without it. The fast loop's power table gives exactly 0 below
+    /// its cut-off (`PowTable::cut`); the exact loop's term rounds to 0 in its Q8.24 sum while
+    /// `W I x^n < 2^-24`. The piece is taken when `R.V` stays `2^-7` below the cut-off at
+    /// every normal interpolated between its vertex normals (the fast loop's own `R.V` is
+    /// within about `2^-10` of the exact one): for `N = sum w_i n_i`, `R.V - T` has the sign
+    /// of the quadratic form `sum w_i w_j B(n_i, n_j)`, with the bilinear form
+    /// `B(x, y) = (x.L)(y.V) + (y.L)(x.V) - (L.V + T)(x.y)`, which is negative for every
+    /// convex combination when its six terms are; they are tested in 32-bit products with a
+    /// margin for their rounding, and the vertex normals must be within 60 degrees of each
+    /// other. About 140 instructions a piece on Cortex-M0; on the 240 x 240 torus 810 of
+    /// 1152 pieces take it in the fast tier, 608 in the exact one.
     pub fn loop_choice(mut self, on: bool) -> Self {
         self.choose = on;
         self

@@ -161,9 +161,9 @@ impl SquareSteps {
         // a0 . da = 2^32 t + u, in words: each a_i hi_i is within 2^(31 + G), each a_i lo_i
         // within 2^63 (its high word, an `i32`, goes to t; its low word, unsigned, to u).
         let (mut t, mut u) = (0i64, 0u64);
-        for i in 0..3 {
-            let p = mul_i32_u32(a0[i], self.lo[i]);
-            t += mul_i32(a0[i], self.hi[i]) + (p >> 32);
+        for ((&a, &hi), &lo) in a0.iter().zip(&self.hi).zip(&self.lo) {
+            let p = mul_i32_u32(a, lo);
+            t += mul_i32(a, hi) + (p >> 32);
             u += p as u32 as u64;
         }
         // dot_differences' d1 is round((2 ad 2^G + dd) / 2^(2G)). With dd = 2^G H + L,

@@ -54,10 +54,12 @@ pub(crate) fn unlit(dir: &[Raw3], normals: &[Raw3; 3]) -> bool {
     })
 }
 
-/// How far below the fast tier's power-table cut-off (Q1.15 LSB: `2^-7`) the proven bound on
-/// `R.V` stays in [`no_highlight`]: the fast loop's own `R.V` is off the exact one by at
+/// How far below the cut-off where the specular term is exactly 0 (the fast tier's power
+/// table's, or the exact tier's [`Lighting::exact_cut`]; Q1.15 LSB: `2^-7`) the proven bound
+/// on `R.V` stays in [`no_highlight`]: the fast loop's own `R.V` is off the exact one by at
 /// most about 30 Q1.15 LSB (its table-only `1 / |N|`, within 2^-13.9, enters twice; the
-/// truncations of `cos i`, `cos v`, their product and `L.V`; the stepped normal's drift).
+/// truncations of `cos i`, `cos v`, their product and `L.V`; the stepped normal's drift), the
+/// exact loop's by far less.
 pub(crate) const PLAIN_MARGIN: i32 = 1 << 8;
 
 /// A unit vector (Q2.30) in Q.14, floored, where it is one: every component within +-1 and
@@ -165,6 +167,34 @@ pub(crate) struct Lighting {
 }
 
 impl Lighting {
+    /// For the exact tier's plain loop: the largest `c` (Q1.15) such that light `k`'s
+    /// specular term rounds to exactly 0 wherever `R.V <= c` (what [`HighlightLimit::new`]
+    /// takes as its cut-off). `add_light` adds `(w p) >> 30` with `w = W(i) I <= wmax` and `p
+    /// = pow_unit(R.V)`, which is monotone: 0 while `wmax p < 2^30`. A binary search over the
+    /// 2^15 + 1 values, 16 `pow_unit` calls, once a draw.
+    pub fn exact_cut(&self, k: usize) -> u32 {
+        let wmax = match self.spec {
+            Spec::Fresnel => self.wi[k] + self.wi1[k],
+            _ => self.wi[k],
+        };
+        // wmax < 2^32 (Q8.24 of ratios <= 1 times an intensity below 256), p <= 2^30.
+        let zero = |c: u32| wmax * (pow_unit(c << 15, self.exponent) as u64) < 1 << 30;
+        // Invariant: zero(lo) (pow_unit(0) = 0), and !zero(hi) unless hi is the top.
+        let (mut lo, mut hi) = (0u32, 1u32 << 15);
+        if zero(hi) {
+            return hi;
+        }
+        while hi - lo > 1 {
+            let mid = (lo + hi) / 2;
+            if zero(mid) {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        lo
+    }
+
     /// The constants for `material` in `frame`; `at_eye` makes Warnock's single light.
     pub fn new<F: PixelFormat>(frame: &Frame, material: &Material, at_eye: bool) -> Lighting {
         let mut cp = material.color.map(|c| c.to_bits() as u64);
@@ -372,6 +402,47 @@ mod tests {
         assert!(no_highlight(&lim, &[down, down, down]));
         assert!(!no_highlight(&lim, &[down, down, side]));
         assert!(HighlightLimit::new(&[0, 0, 0], 0, 32_000).is_none());
+    }
+
+    /// `exact_cut` is the last Q1.15 `R.V` whose specular term rounds to 0 in `add_light`:
+    /// at it the term is 0 and one LSB above it is not (unless it is the top), for every
+    /// specular kind, weights from tiny to full and exponents 1 to 1024.
+    #[test]
+    fn exact_cut_is_where_the_term_starts() {
+        let one = 1u64 << 24;
+        for spec in [Spec::Constant, Spec::Fresnel] {
+            for w in [1, 1 << 8, one / 3, one / 2, one] {
+                for exponent in [1, 2, 3, 8, 24, 100, 1024] {
+                    let l = Lighting {
+                        n: 1,
+                        dir: [[0, 0, UNIT_ONE]; MAX_LIGHTS],
+                        di: [[one; 3]; MAX_LIGHTS],
+                        wi: [w; MAX_LIGHTS],
+                        wi1: [one - w; MAX_LIGHTS],
+                        lv: [UNIT_ONE; MAX_LIGHTS],
+                        ambient: [0; 3],
+                        exponent,
+                        spec,
+                        at_eye: false,
+                    };
+                    let cut = l.exact_cut(0);
+                    // The term add_light adds at R.V = c (Q1.15), with the largest weight.
+                    // The largest weight `w_of` gives (Fresnel at grazing light: W + (1 - W)).
+                    let wmax = if spec == Spec::Fresnel {
+                        l.w_of::<{ Spec::Fresnel as u8 }>(0, 0)
+                    } else {
+                        w
+                    };
+                    assert_eq!(wmax, if spec == Spec::Fresnel { one } else { w });
+                    let term = |c: u32| (wmax * pow_unit(c << 15, exponent) as u64) >> 30;
+                    assert_eq!(term(cut), 0, "{spec:?} w {w} n {exponent}: cut {cut}");
+                    assert!(
+                        cut == 1 << 15 || term(cut + 1) > 0,
+                        "{spec:?} w {w} n {exponent}: cut {cut}"
+                    );
+                }
+            }
+        }
     }
 
     /// `unlit`'s 16-bit test is sufficient for any `i32` vectors (not only unit ones): where

@@ -8,7 +8,7 @@
 //! and the reciprocal-square-root table give `1/|N|`, which scales `N.L` and `N.V` (deferred
 //! normalisation: the unit normal is never formed), then `R.V = 2 (N.L)(N.V) - L.V`.
 
-use super::lighting::Lighting;
+use super::lighting::{no_highlight, HighlightLimit, Lighting, Spec};
 use super::{encode, Compensations, Drawn, Shader, Source};
 use crate::frame::MAX_LIGHTS;
 use crate::math::{mul_31_64, normalise_shift};
@@ -69,12 +69,26 @@ pub(crate) struct PhongExact<'a, F: PixelFormat, const PERSP: bool, const S: u8>
     np: Quadratic<i64>,
     pp: Quadratic<i64>,
     lp: [Linear<i64>; MAX_LIGHTS],
+    /// What proves a piece free of the one light's highlight ([`no_highlight`]), with the
+    /// exact loop's own cut-off; `None` for perspective (the view vector changes per pixel),
+    /// several lights, or no specular term.
+    highlight: Option<HighlightLimit>,
+    /// The current piece runs the plain loop ([`Shader::plain`]).
+    plain: bool,
     _f: core::marker::PhantomData<F>,
 }
 
 impl<'a, F: PixelFormat, const PERSP: bool, const S: u8> PhongExact<'a, F, PERSP, S> {
     pub fn new(lighting: Lighting, codes: Compensations<'a>) -> Self {
+        let highlight = (!PERSP && S != Spec::None as u8 && lighting.n == 1)
+            .then(|| {
+                let cut = lighting.exact_cut(0);
+                HighlightLimit::new(&lighting.dir[0], lighting.lv[0], cut)
+            })
+            .flatten();
         PhongExact {
+            highlight,
+            plain: false,
             lighting,
             codes,
             corner_n: [[0; 3]; 3],
@@ -112,6 +126,24 @@ impl<F: PixelFormat, const PERSP: bool, const S: u8> Shader<F> for PhongExact<'_
         }
     }
 
+    fn choose_plain(&mut self) -> bool {
+        self.plain = self
+            .highlight
+            .as_ref()
+            .is_some_and(|lim| no_highlight(lim, &super::vertex_normals(&self.corner_n)));
+        self.plain
+    }
+
+    fn plain(&self) -> bool {
+        // A constant `false` where there is no plain loop.
+        !PERSP && S != Spec::None as u8 && self.plain
+    }
+
+    #[inline]
+    fn next_plain(&mut self) -> F::Raw {
+        self.shade::<false>()
+    }
+
     fn solid(&self, _whole: bool) -> Option<F::Raw> {
         let (l, normals) = (&self.lighting, super::vertex_normals(&self.corner_n));
         // What `next` gives where every `N.L <= 0`: the ambient sum alone.
@@ -120,6 +152,7 @@ impl<F: PixelFormat, const PERSP: bool, const S: u8> Shader<F> for PhongExact<'_
     }
 
     fn setup(&mut self, d: &Drawn) {
+        self.plain = false;
         let shift = if PERSP { position_scale(&d.pos) } else { 0 };
         let anchor = d.basis.anchor();
         let dn: [i64; 3] = core::array::from_fn(|c| {
@@ -182,6 +215,15 @@ impl<F: PixelFormat, const PERSP: bool, const S: u8> Shader<F> for PhongExact<'_
 
     #[inline]
     fn next(&mut self) -> F::Raw {
+        self.shade::<true>()
+    }
+}
+
+impl<F: PixelFormat, const PERSP: bool, const S: u8> PhongExact<'_, F, PERSP, S> {
+    /// The current pixel (with the specular term, or, `SPEC` false, without it: the plain
+    /// loop), then one pixel right.
+    #[inline(always)]
+    fn shade<const SPEC: bool>(&mut self) -> F::Raw {
         let l = &self.lighting;
         let mut s = l.ambient;
         let nn = self.nn.v;
@@ -223,7 +265,11 @@ impl<F: PixelFormat, const PERSP: bool, const S: u8> Shader<F> for PhongExact<'_
                 } else {
                     0
                 };
-                l.add_light::<S>(F::CHANNELS, &mut s, k, ci, nv, lv);
+                if SPEC {
+                    l.add_light::<S>(F::CHANNELS, &mut s, k, ci, nv, lv);
+                } else {
+                    l.add_light::<{ Spec::None as u8 }>(F::CHANNELS, &mut s, k, ci, nv, lv);
+                }
             }
         }
         self.nn.step();
