@@ -44,10 +44,10 @@
 //!    on by default): a piece proven to have one display code everywhere (a Phong triangle
 //!    every light misses, a Gouraud triangle with three equal vertex shades) skips steps 4's
 //!    shading set-up and 6's span set-up and shading, and is filled through
-//!    [`SpanTarget::fill_solid`]; [`Stats::solid`] counts them. A fast-tier Phong piece under
-//!    one light whose specular term is proven to be exactly 0 at every pixel runs step 6's
-//!    plain loop, without the term; [`Stats::plain`] counts them. The pictures are the same
-//!    with the choice on and off.
+//!    [`SpanTarget::fill_solid`]; [`Stats::solid`] counts them. A Phong piece under one light
+//!    (orthographic, either tier) whose specular term is proven to be exactly 0 at every pixel
+//!    runs step 6's plain loop, without the term; [`Stats::plain`] counts them. The pictures
+//!    are the same with the choice on and off.
 //!
 //! ## From a mesh to pixels on a panel
 //!

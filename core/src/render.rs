@@ -769,35 +769,28 @@ fn front_end(
     stats
 }
 
-/// One run of shaded pixels into the target: the pixel loop, with the shader's `next` forced
+/// One run of shaded pixels into the target: the pixel loop, with the shader's `next` (or,
+/// `PLAIN`, its `next_plain`, for a piece that proved it gives the same pixels) forced
 /// inline. The shader and the target come as arguments of a function of their own, not as
 /// the back end's fields: only a call's reference arguments tell the compiler that the
 /// target's stores cannot change the shader's state. (Read through the back end's borrowed
 /// shader, the loop reloaded it after every store: 18 instructions a pixel more on
-/// Cortex-M0; inlined into `emit`, the same.)
+/// Cortex-M0; inlined into `emit`, the same.) The plain loop is a copy of its own, a second
+/// instance of this function: as a second loop in the same function it changed the full
+/// loop's registers (5 instructions a pixel more on Cortex-M4F).
 #[inline(never)]
-fn fill_run<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>>(
+fn fill_run<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, const PLAIN: bool>(
     target: &mut T,
     shader: &mut Sh,
     x: u16,
     row: u16,
     n: u16,
 ) -> Result<(), T::Error> {
-    target.fill_span(x, row, n, || shader.next())
-}
-
-/// [`fill_run`] in the shader's plain loop ([`Shader::next_plain`]), for a piece that
-/// proved it gives the same pixels. A function of its own: as a second loop in `fill_run`
-/// it changed the full loop's registers (5 instructions a pixel more on Cortex-M4F).
-#[inline(never)]
-fn fill_run_plain<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>>(
-    target: &mut T,
-    shader: &mut Sh,
-    x: u16,
-    row: u16,
-    n: u16,
-) -> Result<(), T::Error> {
-    target.fill_span(x, row, n, || shader.next_plain())
+    if PLAIN {
+        target.fill_span(x, row, n, || shader.next_plain())
+    } else {
+        target.fill_span(x, row, n, || shader.next())
+    }
 }
 
 /// A triangle reaching past a clip plane, as the polygon of its part inside them all (and
@@ -938,22 +931,11 @@ impl<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, Tr: Trace> Fill<'_, '_, F,
         self.shader.begin(x0 - span_start, n);
         let row = (y - self.first_row) as u16;
         // (For the shaders without a plain loop `plain` is a constant `false`.)
-        let written = if self.shader.plain() {
-            fill_run_plain(
-                &mut *self.target,
-                &mut *self.shader,
-                x0 as u16,
-                row,
-                n as u16,
-            )
+        let (target, shader) = (&mut *self.target, &mut *self.shader);
+        let written = if shader.plain() {
+            fill_run::<F, T, Sh, true>(target, shader, x0 as u16, row, n as u16)
         } else {
-            fill_run(
-                &mut *self.target,
-                &mut *self.shader,
-                x0 as u16,
-                row,
-                n as u16,
-            )
+            fill_run::<F, T, Sh, false>(target, shader, x0 as u16, row, n as u16)
         };
         self.written(written, y, x0, x1);
     }

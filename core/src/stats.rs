@@ -72,9 +72,10 @@ pub struct Stats {
     /// [`crate::Canvas::loop_choice`]): no shading set-up, no span set-up, no shading per
     /// pixel. Their spans and pixels are counted in `spans` and `pixels` too.
     pub solid: u32,
-    /// Drawn pieces shaded in the fast Phong loop without its specular term, where the term
-    /// was proven to be exactly 0 at every pixel of them (see [`crate::Canvas::loop_choice`]):
-    /// the same pixels for about 40 fewer instructions each on Cortex-M0.
+    /// Drawn pieces shaded in the Phong loop without its specular term (either tier), where
+    /// the term was proven to be exactly 0 at every pixel of them (see
+    /// [`crate::Canvas::loop_choice`]): the same pixels, without the power and the specular
+    /// sums.
     pub plain: u32,
     /// Pixels covered but hidden by the depth test.
     pub hidden: u32,

@@ -86,8 +86,10 @@ pub(crate) struct HighlightLimit {
 
 impl HighlightLimit {
     /// For the unit light direction `dir` (Q2.30), `L.V` (Q2.30, clamped to +-1) and the
-    /// power table's cut-off `cut` (Q1.15: below it the table gives 0): the bound `T =
-    /// (cut - PLAIN_MARGIN) 2^-15`. `None` when `dir` is not a unit vector.
+    /// loop's cut-off `cut` (Q1.15; the fast tier's `PowTable::cut`, below which its table
+    /// gives 0, or the exact tier's [`Lighting::exact_cut`], at and below which its term
+    /// rounds to 0): the bound `T = (cut - PLAIN_MARGIN) 2^-15`. `None` when `dir` is not a
+    /// unit vector.
     pub fn new(dir: &Raw3, lv: i32, cut: u32) -> Option<HighlightLimit> {
         let l = unit_q14(dir)?;
         let t = (cut.min(1 << 15) as i32 - PLAIN_MARGIN) >> 1;
@@ -100,7 +102,7 @@ impl HighlightLimit {
 
 /// True when `R.V < T` (the light's [`HighlightLimit`] bound) at every normal interpolated
 /// between the unit vertex normals `normals` (Q2.30), with the
-/// orthographic view vector `V = (0, 0, 1)`: the fast loop's specular term is then exactly 0
+/// orthographic view vector `V = (0, 0, 1)`: the Phong loop's specular term is then exactly 0
 /// at every pixel of the triangle, and the loop without it gives the same pixels
 /// ([`crate::Canvas::loop_choice`]).
 ///

@@ -193,8 +193,8 @@ pub(crate) trait Shader<F: PixelFormat> {
     fn next(&mut self) -> F::Raw;
     /// After [`Shader::setup`], when pieces may take a cheaper loop
     /// ([`crate::Canvas::loop_choice`]): whether this piece provably gives the same pixels
-    /// in the shader's plain loop ([`Shader::next_plain`]: the fast Phong loop without its
-    /// specular term), which it then runs. `setup` turns it off again.
+    /// in the shader's plain loop ([`Shader::next_plain`]: the Phong loop without its specular
+    /// term), which it then runs. `setup` turns it off again.
     fn choose_plain(&mut self) -> bool {
         false
     }
