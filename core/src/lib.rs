@@ -79,22 +79,22 @@
 //!
 //! | what | M0 | M4F |
 //! |---|---|---|
-//! | span loop, Phong fast, per pixel | 241.30 | 191.97 |
+//! | span loop, Phong fast, per pixel | 241.33 | 191.95 |
 //! | span loop, Phong exact, per pixel | 984.38 | 485.81 |
-//! | span loop, Gouraud, per pixel | 84.69 | 51.44 |
+//! | span loop, Gouraud, per pixel | 84.69 | 51.46 |
 //! | span loop, faceted, per pixel | 6.04 | 2.99 |
-//! | per span, Phong / Gouraud | 1203 / 503 | 599 / 323 |
-//! | per drawn triangle beyond transform and cull, Phong / Gouraud | 11289 / 12615 | 5215 / 5659 |
+//! | per span, Phong / Gouraud | 1201 / 501 | 598 / 322 |
+//! | per drawn triangle beyond transform and cull, Phong / Gouraud | 11288 / 12614 | 5213 / 5660 |
 //! | per triangle culled off screen, without / with a vertex cache | 4054 / 284 | 1638 / 227 |
 //! | per vertex into the vertex cache | 2213 | 810 |
 //! | [`Frame::new`] | 8688 | 3135 |
 //! | [`Material::new`] at run time (nothing as a `static`) | 220883 | 93610 |
-//! | 240 x 240 sphere (33659 px, 112 triangles drawn: 28 one colour, 53 in the plain loop), depth on, a frame | 12140920 | 8173280 |
-//! | the same frame in [`Bands`] of 24 lines, with a vertex cache | 14637120 | 9528720 |
-//! | core draw code, flash (RP2040 example less the same without its draw) | 71800 bytes | 69144 bytes |
+//! | 240 x 240 sphere (33659 px, 112 triangles drawn: 28 one colour, 53 in the plain loop), depth on, a frame | 12130640 | 8166920 |
+//! | the same frame in [`Bands`] of 24 lines, with a vertex cache | 14627480 | 9521240 |
+//! | core draw code, flash (RP2040 example less the same without its draw) | 71944 bytes | 69140 bytes |
 //! | core ROM tables in the benchmark image (`rsqrt`, `pow`, `recip`, `sine`) | 3597 bytes | 3597 bytes |
-//! | stack peak of the benchmark image (harness and draw) | 8440 bytes | 7884 bytes |
-//! | of it, below the harness's call of a draw (the draw, its frame and canvas) | 5008 bytes | 4772 bytes |
+//! | stack peak of the benchmark image (harness and draw) | 8488 bytes | 7924 bytes |
+//! | of it, below the harness's call of a draw (the draw, its frame and canvas) | 5056 bytes | 4812 bytes |
 //!
 //! RAM is the caller's: the target's pixels, 2 bytes a pixel of [`DepthBuffer`], 56 bytes a
 //! vertex of [`ViewVertex`] cache, 2052 bytes per [`Compensation`] table built at run time

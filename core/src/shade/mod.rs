@@ -36,11 +36,11 @@ use crate::vertex::ViewPos;
 ///
 /// | model | M0 rgb565 | M0 rgb888 | M0 gray8 | M4F rgb565 | M4F rgb888 | M4F gray8 |
 /// |---|---|---|---|---|---|---|
-/// | `Faceted` | 6.04 | 9.03 | 0.12 | 2.99 | 5.98 | 0.00 |
-/// | `Warnock` | 6.01 | 9.06 | 0.09 | 3.01 | 5.98 | 0.00 |
-/// | `Gouraud` | 84.69 | 98.40 | 33.06 | 51.44 | 62.35 | 18.31 |
-/// | `Phong` (fast) | 241.30 | 259.00 | 177.85 | 191.97 | 211.17 | 152.16 |
-/// | `Phong` (exact) | 984.38 | 994.08 | 788.83 | 485.81 | 495.70 | 371.19 |
+/// | `Faceted` | 6.04 | 9.06 | 0.09 | 2.99 | 6.00 | 0.00 |
+/// | `Warnock` | 6.07 | 9.06 | 0.12 | 3.01 | 6.02 | 0.00 |
+/// | `Gouraud` | 84.69 | 98.37 | 33.06 | 51.46 | 62.35 | 18.31 |
+/// | `Phong` (fast) | 241.33 | 259.03 | 177.85 | 191.95 | 211.17 | 152.16 |
+/// | `Phong` (exact) | 984.38 | 994.05 | 788.83 | 485.81 | 495.70 | 371.21 |
 ///
 /// The faceted and Warnock loops only store one colour (gray8 is a byte fill); the exact
 /// tier's faceted, Warnock and Gouraud loops measure within 0.06 instructions a pixel of the
@@ -49,10 +49,10 @@ use crate::vertex::ViewPos;
 ///
 /// | model | M0 per span | M0 per triangle | M4F per span | M4F per triangle |
 /// |---|---|---|---|---|
-/// | `Faceted` | 185 | 9174 | 151 | 3835 |
-/// | `Warnock` | 188 | 12134 | 149 | 6024 |
-/// | `Gouraud` | 503 | 12615 | 323 | 5659 |
-/// | `Phong` | 1203 | 11289 | 599 | 5215 |
+/// | `Faceted` | 185 | 9173 | 152 | 3833 |
+/// | `Warnock` | 184 | 12134 | 150 | 6023 |
+/// | `Gouraud` | 501 | 12614 | 322 | 5660 |
+/// | `Phong` | 1201 | 11288 | 598 | 5213 |
 ///
 /// ```
 /// use phong::Shading;
