@@ -31,4 +31,8 @@ fn api_regressions() {
     // A light straight toward the orthographic eye: its rotated `L.V` came out one bit above
     // 1.0 and broke the bound `R.V` is formed under (now clamped in `Lighting::new`).
     api_stress::run(75028).unwrap();
+    // A vertex normal with a component one rounding past -1.0: the plain loop's proof took
+    // its Q.14 truncation, -(2^14 + 1), as out of range (a debug assertion; now a checked
+    // unit vector, `shade::lighting::unit_q14`).
+    api_stress::run(277217).unwrap();
 }

@@ -67,10 +67,12 @@ pub(crate) const PLAIN_MARGIN: i32 = 1 << 8;
 /// for anything else (a zero normal): [`no_highlight`]'s error bound holds for unit vectors.
 pub(crate) fn unit_q14(v: &Raw3) -> Option<[i32; 3]> {
     let q = v.map(|c| c >> 16);
-    if q.iter().any(|c| c.unsigned_abs() > 1 << 14) {
+    // A normalised component can be a rounding past -1.0, which the floor takes to
+    // -(2^14 + 1) (`phong-sim stress-api`, seed 277217).
+    if q.iter().any(|c| c.unsigned_abs() > (1 << 14) + 1) {
         return None;
     }
-    // Each square at most 2^28: the sum fits an `i32`.
+    // Each square at most 2^28 + 2^15 + 1: the sum fits an `i32`.
     let len2 = q[0] * q[0] + q[1] * q[1] + q[2] * q[2];
     ((len2 - (1 << 28)).unsigned_abs() <= 1 << 18).then_some(q)
 }
@@ -115,20 +117,22 @@ impl HighlightLimit {
 /// and `|c| <= 2` times a cosine within `4.5 * 2^-14`); the test asks for `-2^-9`
 /// (`32 * 2^-14`). The vertex normals must also be within 60 degrees of each other
 /// (`n_i.n_j >= 1/2`), so that `|N| >= 0.8` and the loop's own rounding of `N` (absolute,
-/// about 2^-17) stays a small relative error. Sufficient, not exact; 39 `muls`, about 200
-/// instructions on Cortex-M0.
+/// about 2^-17) stays a small relative error. Sufficient, not exact; 48 `muls` (9 of them
+/// the unit checks), about 200 instructions on Cortex-M0.
 pub(crate) fn no_highlight(lim: &HighlightLimit, normals: &[Raw3; 3]) -> bool {
     const BELOW: i32 = -(1 << 19);
-    // Unit vectors by construction (the vertex stage normalises them; a zero normal gives
-    // `B(n, n) = 0` and is refused below), so every Q.14 component is within +-2^14.
-    let q = |v: &Raw3| [v[0] >> 16, v[1] >> 16, v[2] >> 16];
-    let (n0, n1, n2) = (q(&normals[0]), q(&normals[1]), q(&normals[2]));
-    debug_assert!([n0, n1, n2]
-        .iter()
-        .flatten()
-        .all(|c| c.unsigned_abs() <= 1 << 14));
-    // Dot products of Q.14 vectors: each product at most 2^28, the sum below 2^30 (and
-    // within +-2^28 and a bit for unit vectors), floored to Q.14.
+    // The vertex stage normalises the normals, but the bounds below are for unit vectors:
+    // each is checked (a zero normal, or anything else, is refused), which also keeps every
+    // product below inside an `i32` for any input.
+    let (Some(n0), Some(n1), Some(n2)) = (
+        unit_q14(&normals[0]),
+        unit_q14(&normals[1]),
+        unit_q14(&normals[2]),
+    ) else {
+        return false;
+    };
+    // Dot products of these Q.14 unit vectors: each product at most 2^28 and a bit, the sum
+    // within +-2^28 and a bit (Cauchy-Schwarz, lengths within 2^-10 of 1), floored to Q.14.
     let dot = |a: &[i32; 3], b: &[i32; 3]| (a[0] * b[0] + a[1] * b[1] + a[2] * b[2]) >> 14;
     let (a0, a1, a2) = (dot(&n0, &lim.l), dot(&n1, &lim.l), dot(&n2, &lim.l));
     let (b0, b1, b2) = (n0[2], n1[2], n2[2]);
@@ -404,6 +408,16 @@ mod tests {
         assert!(no_highlight(&lim, &[down, down, down]));
         assert!(!no_highlight(&lim, &[down, down, side]));
         assert!(HighlightLimit::new(&[0, 0, 0], 0, 32_000).is_none());
+        // A component a rounding past -1.0 (what the vertex stage can give) is a unit vector;
+        // one plainly past it, or a vector of length 0.71, is not, and is never taken.
+        let past = [0, -(1 << 30) - 3, 0];
+        assert!(unit_q14(&past).is_some());
+        assert!(no_highlight(&lim, &[past, down, down]));
+        assert!(unit_q14(&[0, -(1 << 30) - (1 << 17), 0]).is_none());
+        let long = [0, -(1 << 30) + (1 << 29), -(1 << 30) + (1 << 29)];
+        assert!(unit_q14(&long).is_none());
+        assert!(!no_highlight(&lim, &[long, down, down]));
+        assert!(!no_highlight(&lim, &[[i32::MIN; 3], down, down]));
     }
 
     /// `exact_cut` is the last Q1.15 `R.V` whose specular term rounds to 0 in `add_light`:
