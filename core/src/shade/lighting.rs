@@ -117,30 +117,41 @@ impl HighlightLimit {
 /// and `|c| <= 2` times a cosine within `4.5 * 2^-14`); the test asks for `-2^-9`
 /// (`32 * 2^-14`). The vertex normals must also be within 60 degrees of each other
 /// (`n_i.n_j >= 1/2`), so that `|N| >= 0.8` and the loop's own rounding of `N` (absolute,
-/// about 2^-17) stays a small relative error. Sufficient, not exact; 48 `muls` (9 of them
-/// the unit checks), about 200 instructions on Cortex-M0.
+/// about 2^-17) stays a small relative error. Sufficient, not exact; 39 `muls`, about 200
+/// instructions on Cortex-M0.
 pub(crate) fn no_highlight(lim: &HighlightLimit, normals: &[Raw3; 3]) -> bool {
     const BELOW: i32 = -(1 << 19);
     // The vertex stage normalises the normals, but the bounds below are for unit vectors:
-    // each is checked (a zero normal, or anything else, is refused), which also keeps every
-    // product below inside an `i32` for any input.
-    let (Some(n0), Some(n1), Some(n2)) = (
-        unit_q14(&normals[0]),
-        unit_q14(&normals[1]),
-        unit_q14(&normals[2]),
-    ) else {
+    // each is checked, and anything else (a zero normal) refused. First every Q.14 component
+    // within +-(2^14 + 1) (a normalised component can be a rounding past -1.0, which the
+    // floor takes to -(2^14 + 1): `phong-sim stress-api`, seed 277217), so that each product
+    // below is at most 2^28 and a bit and a sum of three fits an `i32`.
+    let q = |v: &Raw3| [v[0] >> 16, v[1] >> 16, v[2] >> 16];
+    let (n0, n1, n2) = (q(&normals[0]), q(&normals[1]), q(&normals[2]));
+    if [n0, n1, n2]
+        .iter()
+        .flatten()
+        .any(|c| c.unsigned_abs() > (1 << 14) + 1)
+    {
         return false;
-    };
-    // Dot products of these Q.14 unit vectors: each product at most 2^28 and a bit, the sum
-    // within +-2^28 and a bit (Cauchy-Schwarz, lengths within 2^-10 of 1), floored to Q.14.
+    }
+    // Dot products of Q.14 vectors, floored to Q.14.
     let dot = |a: &[i32; 3], b: &[i32; 3]| (a[0] * b[0] + a[1] * b[1] + a[2] * b[2]) >> 14;
+    // Then unit lengths: `|n|^2` within 2^-10 of 1 (a floored unit vector's is within about
+    // 5 Q.14 LSB). With them every dot product below is within 2^14 and a bit
+    // (Cauchy-Schwarz).
+    let (g00, g11, g22) = (dot(&n0, &n0), dot(&n1, &n1), dot(&n2, &n2));
+    let unit = |g: i32| (g - (1 << 14)).unsigned_abs() <= 1 << 4;
+    if !(unit(g00) && unit(g11) && unit(g22)) {
+        return false;
+    }
     let (a0, a1, a2) = (dot(&n0, &lim.l), dot(&n1, &lim.l), dot(&n2, &lim.l));
     let (b0, b1, b2) = (n0[2], n1[2], n2[2]);
     let c = lim.c;
     // Q.28: two products within 2^28 (and a bit) and `|c| <= 2^15` times a cosine: within
     // about 2^30. The vertices first: a piece near the highlight fails there.
-    let b_ii = |a: i32, b: i32, n: &[i32; 3]| 2 * a * b - c * dot(n, n) <= BELOW;
-    if !(b_ii(a0, b0, &n0) && b_ii(a1, b1, &n1) && b_ii(a2, b2, &n2)) {
+    let b_ii = |a: i32, b: i32, g: i32| 2 * a * b - c * g <= BELOW;
+    if !(b_ii(a0, b0, g00) && b_ii(a1, b1, g11) && b_ii(a2, b2, g22)) {
         return false;
     }
     let b_ij = |ai: i32, bj: i32, aj: i32, bi: i32, g: i32| {
