@@ -122,29 +122,23 @@ impl HighlightLimit {
 pub(crate) fn no_highlight(lim: &HighlightLimit, normals: &[Raw3; 3]) -> bool {
     const BELOW: i32 = -(1 << 19);
     // The vertex stage normalises the normals, but the bounds below are for unit vectors:
-    // each is checked, and anything else (a zero normal) refused. First every Q.14 component
-    // within +-(2^14 + 1) (a normalised component can be a rounding past -1.0, which the
-    // floor takes to -(2^14 + 1): `phong-sim stress-api`, seed 277217), so that each product
-    // below is at most 2^28 and a bit and a sum of three fits an `i32`.
+    // each is checked, and anything else (a zero normal) refused. Its squared length first,
+    // in a `u32` (each Q.14 component of any `i32` is within +-2^15, so each square is at
+    // most 2^30 and the sum below 2^32): within 2^-10 of 1 (a floored unit vector's is
+    // within about 2^-12; a normalised component can be a rounding past -1.0, which the
+    // floor takes to -(2^14 + 1): `phong-sim stress-api`, seed 277217). With unit lengths
+    // every dot product below is within 2^28 and a bit (Cauchy-Schwarz): an `i32`.
     let q = |v: &Raw3| [v[0] >> 16, v[1] >> 16, v[2] >> 16];
     let (n0, n1, n2) = (q(&normals[0]), q(&normals[1]), q(&normals[2]));
-    if [n0, n1, n2]
-        .iter()
-        .flatten()
-        .any(|c| c.unsigned_abs() > (1 << 14) + 1)
-    {
+    let len2 = |v: &[i32; 3]| (v[0] * v[0]) as u32 + (v[1] * v[1]) as u32 + (v[2] * v[2]) as u32;
+    let (l0, l1, l2) = (len2(&n0), len2(&n1), len2(&n2));
+    let unit = |l: u32| l.abs_diff(1 << 28) <= 1 << 18;
+    if !(unit(l0) && unit(l1) && unit(l2)) {
         return false;
     }
-    // Dot products of Q.14 vectors, floored to Q.14.
+    // Dot products of the Q.14 unit vectors, floored to Q.14 (the squared lengths too).
     let dot = |a: &[i32; 3], b: &[i32; 3]| (a[0] * b[0] + a[1] * b[1] + a[2] * b[2]) >> 14;
-    // Then unit lengths: `|n|^2` within 2^-10 of 1 (a floored unit vector's is within about
-    // 5 Q.14 LSB). With them every dot product below is within 2^14 and a bit
-    // (Cauchy-Schwarz).
-    let (g00, g11, g22) = (dot(&n0, &n0), dot(&n1, &n1), dot(&n2, &n2));
-    let unit = |g: i32| (g - (1 << 14)).unsigned_abs() <= 1 << 4;
-    if !(unit(g00) && unit(g11) && unit(g22)) {
-        return false;
-    }
+    let (g00, g11, g22) = ((l0 >> 14) as i32, (l1 >> 14) as i32, (l2 >> 14) as i32);
     let (a0, a1, a2) = (dot(&n0, &lim.l), dot(&n1, &lim.l), dot(&n2, &lim.l));
     let (b0, b1, b2) = (n0[2], n1[2], n2[2]);
     let c = lim.c;
