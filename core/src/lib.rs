@@ -80,18 +80,18 @@
 //! | what | M0 | M4F |
 //! |---|---|---|
 //! | span loop, Phong fast, per pixel | 241.33 | 191.95 |
-//! | span loop, Phong exact, per pixel | 984.38 | 485.81 |
-//! | span loop, Gouraud, per pixel | 84.69 | 51.46 |
+//! | span loop, Phong exact, per pixel | 984.35 | 485.83 |
+//! | span loop, Gouraud, per pixel | 84.67 | 51.44 |
 //! | span loop, faceted, per pixel | 6.04 | 2.99 |
-//! | per span, Phong / Gouraud | 1201 / 501 | 598 / 322 |
-//! | per drawn triangle beyond transform and cull, Phong / Gouraud | 11288 / 12614 | 5213 / 5660 |
+//! | per span, Phong / Gouraud | 1199 / 505 | 597 / 323 |
+//! | per drawn triangle beyond transform and cull, Phong / Gouraud | 11287 / 12611 | 5212 / 5658 |
 //! | per triangle culled off screen, without / with a vertex cache | 4054 / 284 | 1638 / 227 |
 //! | per vertex into the vertex cache | 2213 | 810 |
 //! | [`Frame::new`] | 8688 | 3135 |
 //! | [`Material::new`] at run time (nothing as a `static`) | 220883 | 93610 |
-//! | 240 x 240 sphere (33659 px, 112 triangles drawn: 28 one colour, 53 in the plain loop), depth on, a frame | 12130640 | 8166920 |
-//! | the same frame in [`Bands`] of 24 lines, with a vertex cache | 14627480 | 9521240 |
-//! | core draw code, flash (RP2040 example less the same without its draw) | 71944 bytes | 69140 bytes |
+//! | 240 x 240 sphere (33659 px, 112 triangles drawn: 28 one colour, 53 in the plain loop), depth on, a frame | 12132720 | 8169520 |
+//! | the same frame in [`Bands`] of 24 lines, with a vertex cache | 14632880 | 9527880 |
+//! | core draw code, flash (RP2040 example less the same without its draw) | 71996 bytes | 69224 bytes |
 //! | core ROM tables in the benchmark image (`rsqrt`, `pow`, `recip`, `sine`) | 3597 bytes | 3597 bytes |
 //! | stack peak of the benchmark image (harness and draw) | 8488 bytes | 7924 bytes |
 //! | of it, below the harness's call of a draw (the draw, its frame and canvas) | 5056 bytes | 4812 bytes |

@@ -40,7 +40,7 @@ use crate::vertex::ViewPos;
 /// | `Warnock` | 6.07 | 9.06 | 0.12 | 3.01 | 6.02 | 0.00 |
 /// | `Gouraud` | 84.69 | 98.37 | 33.06 | 51.46 | 62.35 | 18.31 |
 /// | `Phong` (fast) | 241.33 | 259.03 | 177.85 | 191.95 | 211.17 | 152.16 |
-/// | `Phong` (exact) | 984.38 | 994.05 | 788.83 | 485.81 | 495.70 | 371.21 |
+/// | `Phong` (exact) | 984.35 | 994.05 | 788.83 | 485.83 | 495.70 | 371.21 |
 ///
 /// The faceted and Warnock loops only store one colour (gray8 is a byte fill); the exact
 /// tier's faceted, Warnock and Gouraud loops measure within 0.06 instructions a pixel of the
@@ -51,8 +51,8 @@ use crate::vertex::ViewPos;
 /// |---|---|---|---|---|
 /// | `Faceted` | 185 | 9173 | 152 | 3833 |
 /// | `Warnock` | 184 | 12134 | 150 | 6023 |
-/// | `Gouraud` | 501 | 12614 | 322 | 5660 |
-/// | `Phong` | 1201 | 11288 | 598 | 5213 |
+/// | `Gouraud` | 505 | 12611 | 323 | 5658 |
+/// | `Phong` | 1199 | 11287 | 597 | 5212 |
 ///
 /// ```
 /// use phong::Shading;
