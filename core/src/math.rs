@@ -10,6 +10,21 @@ use crate::rom::rsqrt::rsqrt;
 /// Raw Q2.30 bits of a unit vector.
 pub(crate) type Raw3 = [i32; 3];
 
+/// `[f(a), f(b), f(c)]`, written out. At opt-level "s" (the boards' builds) `array::map`
+/// over three elements is a loop through a stack copy: the per-triangle culling path spent
+/// about 20 instructions on each such map on Cortex-M4F (more on M0), where the three calls
+/// written out cost a few loads.
+#[inline(always)]
+pub(crate) fn map3<T, U>([a, b, c]: [T; 3], mut f: impl FnMut(T) -> U) -> [U; 3] {
+    [f(a), f(b), f(c)]
+}
+
+/// The smallest and the largest of three, written out (see [`map3`]).
+#[inline(always)]
+pub(crate) fn min_max3<T: Ord + Copy>([a, b, c]: [T; 3]) -> (T, T) {
+    (a.min(b).min(c), a.max(b).max(c))
+}
+
 /// Raw bits of a [`UnitVec`].
 pub(crate) fn raw(v: &UnitVec) -> Raw3 {
     [v[0].to_bits(), v[1].to_bits(), v[2].to_bits()]
@@ -433,13 +448,13 @@ pub fn normalize(v: [i128; 3]) -> UnitVec {
 /// shifts and products, without 128-bit words (on Cortex-M0 a `u128` bit length alone is
 /// four library calls).
 pub(crate) fn normalize64(v: [i64; 3]) -> UnitVec {
-    let big = v.iter().map(|c| c.unsigned_abs()).max().unwrap_or(0);
+    let (_, big) = min_max3(map3(v, |c| c.unsigned_abs()));
     if big == 0 {
         return [Unit::ZERO; 3];
     }
     let bits = 64 - big.leading_zeros() as i32; // bit length of the largest component
     let shift = bits - 31; // bring it into [2^30, 2^31)
-    normalize_top(v.map(|c| {
+    normalize_top(map3(v, |c| {
         if shift >= 0 {
             shr64(c, shift as u32)
         } else {
@@ -451,13 +466,14 @@ pub(crate) fn normalize64(v: [i64; 3]) -> UnitVec {
 /// The unit vector of `c`, whose largest component is in [2^30, 2^31).
 fn normalize_top(c: [i64; 3]) -> UnitVec {
     // |x| < 2^31: each square fits an i64, their sum (< 3 * 2^62) a u64.
-    let nn: u64 = c.iter().map(|&x| mul_i32(x as i32, x as i32) as u64).sum();
+    let [x, y, z] = map3(c, |x| mul_i32(x as i32, x as i32) as u64);
+    let nn = x + y + z;
     let (m, half) = normalise_shift(nn);
     let r = rsqrt(m) as i64;
     // c_i / sqrt(nn) = c_i * r * 2^-(15 + half) in Q2.30 (see `normalise_shift`).
     let s = (15 + half) as u32;
-    unit(core::array::from_fn(|i| {
-        round_shift(mul_i32(c[i] as i32, r as i32), s)
+    unit(map3(c, |c| {
+        round_shift(mul_i32(c as i32, r as i32), s)
             .clamp(-(2 * UNIT_ONE as i64), 2 * UNIT_ONE as i64 - 1) as i32
     }))
 }

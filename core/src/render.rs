@@ -3,7 +3,7 @@
 
 use crate::depth::DepthBuffer;
 use crate::frame::Frame;
-use crate::math::Raw3;
+use crate::math::{map3, min_max3, Raw3};
 use crate::pixels::{PixelFormat, SpanTarget};
 use crate::raster::clip::{clip, inside, Polygon, MAX_POLY};
 use crate::raster::plane::{area2, Basis, Cursor, Plane, Walk, G};
@@ -592,14 +592,15 @@ fn front_end(
         stats.triangles += 1;
         if let Some(ix) = &index {
             // The band test on two bytes a vertex, before any transform.
-            let r = tri.map(|i| {
+            let r = map3(*tri, |i| {
                 ix.rows
                     .get(i as usize)
                     .copied()
                     .unwrap_or(RowIndex::UNKNOWN)
             });
-            let known = r.iter().all(|&r| r != RowIndex::UNKNOWN);
-            let (lo, hi) = (r[0].min(r[1]).min(r[2]), r[0].max(r[1]).max(r[2]));
+            let known =
+                r[0] != RowIndex::UNKNOWN && r[1] != RowIndex::UNKNOWN && r[2] != RowIndex::UNKNOWN;
+            let (lo, hi) = min_max3(r);
             if ix.is_culled(t) || (banded && known && (hi < rows.first || lo >= rows.end)) {
                 stats.outside_band += 1;
                 continue;
@@ -608,8 +609,8 @@ fn front_end(
         if let (Some(c), true) = (cache, banded) {
             // With a cache the test reads it in place: a triangle outside the band costs no
             // copy, no polygon and no set-up.
-            let v = tri.map(|i| &c[i as usize]);
-            if v.iter().all(|v| v.inside) && outside_band(v.map(|v| v.y)) {
+            let v = map3(*tri, |i| &c[i as usize]);
+            if v[0].inside && v[1].inside && v[2].inside && outside_band(map3(v, |v| v.y)) {
                 stats.outside_band += 1;
                 continue;
             }
@@ -618,18 +619,19 @@ fn front_end(
         // triangle's cost on Cortex-M0); made here without one.
         let made: [ViewVertex; 3];
         let corner: [&ViewVertex; 3] = match cache {
-            Some(c) => tri.map(|i| &c[i as usize]),
+            Some(c) => map3(*tri, |i| &c[i as usize]),
             None => {
                 stats.vertices += 3;
-                made =
-                    tri.map(|i| ViewVertex::new(frame, &consts, &mesh.positions[i as usize], None));
+                made = map3(*tri, |i| {
+                    ViewVertex::new(frame, &consts, &mesh.positions[i as usize], None)
+                });
                 [&made[0], &made[1], &made[2]]
             }
         };
-        let unclipped = corner.iter().all(|v| v.inside);
+        let unclipped = corner[0].inside && corner[1].inside && corner[2].inside;
         // Without a cache the corners had to be transformed first; the same test, before the
         // polygon is built.
-        if banded && cache.is_none() && unclipped && outside_band(corner.map(|v| v.y)) {
+        if banded && cache.is_none() && unclipped && outside_band(map3(corner, |v| v.y)) {
             stats.outside_band += 1;
             continue;
         }
@@ -641,7 +643,7 @@ fn front_end(
         let mut poly = None;
         let mut was_clipped = false;
         if !unclipped {
-            let (p, c) = clip_all(frame, corner.map(|v| v.pos));
+            let (p, c) = clip_all(frame, map3(corner, |v| v.pos));
             poly = Some(p);
             was_clipped = c;
         }
@@ -652,18 +654,28 @@ fn front_end(
             continue;
         }
         stats.clipped += was_clipped as u32;
-        // The screen bounds: an unclipped triangle's from its three corners written out (no
-        // loops over a run-time count; its corners go into `sx`, `sy`, `sd` only once it has
-        // passed the culling tests), a polygon's from its projected corners.
-        let bounds = match &poly {
+        // The off-frame test: an unclipped triangle's on its three corners, in their own
+        // 32-bit coordinates (inside the guard band, below 2^24 in magnitude); a polygon's on
+        // the bounds of its projected corners. (Its corners go into `sx`, `sy`, `sd` only
+        // once it has passed the culling tests.)
+        match &poly {
             None => {
-                let (x, y) = (corner.map(|v| v.x), corner.map(|v| v.y));
-                Some((
-                    x[0].min(x[1]).min(x[2]) as i64,
-                    x[0].max(x[1]).max(x[2]) as i64,
-                    y[0].min(y[1]).min(y[2]) as i64,
-                    y[0].max(y[1]).max(y[2]) as i64,
-                ))
+                let [a, b, c] = corner;
+                let (xw, yh) = (w << 8, h << 8);
+                // Every corner left of the frame (above it) iff the AND of the three has the
+                // sign bit; every one at or past its right edge (bottom) iff no difference to
+                // it does: no minimum or maximum formed (about 25 instructions a triangle on
+                // Cortex-M4F), and no difference can overflow.
+                let off = (a.x & b.x & c.x) < 0
+                    || (a.y & b.y & c.y) < 0
+                    || ((a.x - xw) | (b.x - xw) | (c.x - xw)) >= 0
+                    || ((a.y - yh) | (b.y - yh) | (c.y - yh)) >= 0;
+                if off {
+                    stats.culled_offscreen += 1;
+                    culled!(t);
+                    continue;
+                }
+                // (Inside the frame and outside the band, it was sorted out before the clip.)
             }
             Some(p) => {
                 for i in 0..n {
@@ -672,33 +684,32 @@ fn front_end(
                 }
                 let (minx, maxx) = (sx[..n].iter().min(), sx[..n].iter().max());
                 let (miny, maxy) = (sy[..n].iter().min(), sy[..n].iter().max());
-                match (minx, maxx, miny, maxy) {
-                    (Some(&x0), Some(&x1), Some(&y0), Some(&y1)) => Some((x0, x1, y0, y1)),
-                    _ => None,
+                let (Some(&x0), Some(&x1), Some(&y0), Some(&y1)) = (minx, maxx, miny, maxy) else {
+                    // (No corners: n >= 3 here.)
+                    continue;
+                };
+                if x1 < 0 || y1 < 0 || x0 >= (w as i64) << 8 || y0 >= (h as i64) << 8 {
+                    stats.culled_offscreen += 1;
+                    culled!(t);
+                    continue;
                 }
-            }
-        };
-        if let Some((x0, x1, y0, y1)) = bounds {
-            if x1 < 0 || y1 < 0 || x0 >= (w as i64) << 8 || y0 >= (h as i64) << 8 {
-                stats.culled_offscreen += 1;
-                culled!(t);
-                continue;
-            }
-            if y1 < band_top || y0 >= band_end {
-                // Inside the frame, outside this band (a clipped triangle: the unclipped
-                // ones were sorted out above, before the clip).
-                stats.outside_band += 1;
-                continue;
+                if y1 < band_top || y0 >= band_end {
+                    // Inside the frame, outside this band.
+                    stats.outside_band += 1;
+                    continue;
+                }
             }
         }
         // Orientation of the whole polygon (its pieces share it). Front faces are
         // counter-clockwise seen from the front, so on screen (y down) their doubled
         // signed area is negative; clockwise on screen (positive) faces away.
         // (No `Basis` here: its reciprocal is a 128-bit division, wasted on a culled face.)
-        let area: i128 = match &poly {
-            None => area2(corner.map(|v| v.x as i64), corner.map(|v| v.y as i64)) as i128,
+        // (Each piece's doubled area is below 2^51, so the sum of at most `MAX_POLY - 2` fits an
+        // `i64`.)
+        let area: i64 = match &poly {
+            None => area2(map3(corner, |v| v.x as i64), map3(corner, |v| v.y as i64)),
             Some(_) => (1..n - 1)
-                .map(|i| area2([sx[0], sx[i], sx[i + 1]], [sy[0], sy[i], sy[i + 1]]) as i128)
+                .map(|i| area2([sx[0], sx[i], sx[i + 1]], [sy[0], sy[i], sy[i + 1]]))
                 .sum(),
         };
         if area == 0 {
@@ -717,12 +728,12 @@ fn front_end(
                 (sx[i], sy[i], sd[i]) = (v.x as i64, v.y as i64, v.depth as i64);
             }
         }
-        let pos = corner.map(|v| v.pos);
-        let flip = |v: Raw3| if back_facing { v.map(|c| -c) } else { v };
+        let pos = map3(corner, |v| v.pos);
+        let flip = |v: Raw3| if back_facing { map3(v, |c| -c) } else { v };
         let normals = match (smooth, cache) {
             (false, _) => [[0; 3]; 3],
-            (true, Some(_)) => corner.map(|v| flip(v.normal)),
-            (true, None) => tri.map(|i| flip(consts.normal(&mesh.normals[i as usize]))),
+            (true, Some(_)) => map3(corner, |v| flip(v.normal)),
+            (true, None) => map3(*tri, |i| flip(consts.normal(&mesh.normals[i as usize]))),
         };
         let face = if smooth {
             [0; 3]
@@ -732,7 +743,7 @@ fn front_end(
         back.source(&Source { pos, normals, face });
         for i in 1..n - 1 {
             let k = [0, i, i + 1];
-            let (bx, by) = (k.map(|j| sx[j]), k.map(|j| sy[j]));
+            let (bx, by) = (map3(k, |j| sx[j]), map3(k, |j| sy[j]));
             if area2(bx, by) == 0 {
                 continue;
             }
@@ -747,9 +758,9 @@ fn front_end(
                 },
                 Some(p) => Drawn {
                     basis,
-                    w: k.map(|j| p.v[j].w),
+                    w: map3(k, |j| p.v[j].w),
                     whole: false,
-                    pos: k.map(|j| p.v[j].pos),
+                    pos: map3(k, |j| p.v[j].pos),
                 },
             };
             let tt = || TriangleTrace {
@@ -759,7 +770,7 @@ fn front_end(
                 weights: d.w,
                 back_facing,
             };
-            back.setup(&d, Plane::new(&basis, k.map(|j| sd[j])), &tt);
+            back.setup(&d, Plane::new(&basis, map3(k, |j| sd[j])), &tt);
             scan(&basis, w, rows, &mut ToBack(back));
         }
         if back.failed() {
@@ -827,11 +838,11 @@ struct Ctx<'f, 't, Tr> {
 pub(crate) fn check_mesh(object: &Object<'_>, shading: Shading) -> Result<(), DrawError> {
     let mesh = &object.mesh;
     let n = mesh.positions.len();
-    if let Some(t) = mesh
-        .triangles
-        .iter()
-        .position(|t| t.iter().any(|&i| i as usize >= n))
-    {
+    // The three indices written out, not an iterator over them (see `map3`): this runs over
+    // every triangle of every draw, and the nested iterators cost about 26 instructions a
+    // triangle on Cortex-M4F, these 15.
+    let bad = |[a, b, c]: [u16; 3]| (a.max(b).max(c) as usize) >= n;
+    if let Some(t) = mesh.triangles.iter().position(|&t| bad(t)) {
         return Err(DrawError::IndexOutOfRange { triangle: t });
     }
     let smooth = matches!(shading, Shading::Gouraud | Shading::Phong);

@@ -3,7 +3,7 @@
 
 use crate::fixed_point::{Point, UnitVec, SCREEN_LIMIT, SUBPIXEL_BITS};
 use crate::frame::{Frame, Proj};
-use crate::math::{dot60, mat_mul, mul_wide, normalize, normalize64, raw, Mat3, Raw3};
+use crate::math::{dot60, map3, mat_mul, mul_wide, normalize, normalize64, raw, Mat3, Raw3};
 use crate::scene::Transform;
 
 /// A vertex in view space, Q.16 per component (can exceed `i32` far from the eye).
@@ -177,13 +177,13 @@ impl ObjectConsts {
     /// of [`crate::fixed_point::Coord`]), so the rotation's sum stays inside an `i64`.
     #[inline]
     pub fn position(&self, p: &Point) -> ViewPos {
-        let q: [i32; 3] = core::array::from_fn(|j| {
+        let q: [i32; 3] = map3([0, 1, 2], |j| {
             // Q16.16 scale (an `i32`'s bits) times Q8.24 position: below 2^62, back to Q.16.
             // (As 32-bit pieces: an `i64` product is a call to `__aeabi_lmul` on ARMv6-M.)
             let s = crate::math::mul_i32(self.scale[j] as i32, p[j].to_bits()) >> 24;
             s.clamp(i32::MIN as i64, i32::MAX as i64) as i32
         });
-        core::array::from_fn(|i| {
+        map3([0, 1, 2], |i| {
             // A unit row times components below 2^31 (see `dot60`).
             let s = dot60(&self.a[i], &q);
             (s >> 30) + self.b[i]
@@ -195,9 +195,7 @@ impl ObjectConsts {
     pub fn normal(&self, n: &UnitVec) -> Raw3 {
         let n = raw(n);
         // |nm_ij| <= 1 and |n_j| < 2: each sum is below 3 * 2^61 (see `dot60`).
-        raw(&normalize64(core::array::from_fn(|i| {
-            dot60(&self.nm[i], &n)
-        })))
+        raw(&normalize64(map3(self.nm, |row| dot60(&row, &n))))
     }
 }
 

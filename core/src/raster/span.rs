@@ -153,19 +153,21 @@ impl SquareSteps {
         use super::plane::G;
         use crate::math::{mul_i32, mul_i32_u32};
         // Each square is at most 2^62 (|c| <= 2^31): the sum of three fits a `u64`.
-        let q0: u64 = a0.iter().map(|&c| mul_i32(c, c) as u64).sum();
+        let [q0, q1, q2] = crate::math::map3(*a0, |c| mul_i32(c, c) as u64);
+        let q0 = q0 + q1 + q2;
         let q0 = q0.min(i64::MAX as u64) as i64;
         if n < 2 {
             return Quadratic::new(q0, 0, 0);
         }
         // a0 . da = 2^32 t + u, in words: each a_i hi_i is within 2^(31 + G), each a_i lo_i
         // within 2^63 (its high word, an `i32`, goes to t; its low word, unsigned, to u).
-        let (mut t, mut u) = (0i64, 0u64);
-        for ((&a, &hi), &lo) in a0.iter().zip(&self.hi).zip(&self.lo) {
-            let p = mul_i32_u32(a, lo);
-            t += mul_i32(a, hi) + (p >> 32);
-            u += p as u32 as u64;
-        }
+        // (Written out per component: a loop at opt-level "s", through the stack.)
+        let term = |i: usize| {
+            let p = mul_i32_u32(a0[i], self.lo[i]);
+            (mul_i32(a0[i], self.hi[i]) + (p >> 32), p as u32 as u64)
+        };
+        let ((t0, u0), (t1, u1), (t2, u2)) = (term(0), term(1), term(2));
+        let (t, u) = (t0 + t1 + t2, u0 + u1 + u2);
         // dot_differences' d1 is round((2 ad 2^G + dd) / 2^(2G)). With dd = 2^G H + L,
         // 0 <= L < 2^G, the numerator plus the rounding half is 2^G (2 ad + H + 2^(G - 1)) + L,
         // and L cannot carry into the quotient: d1 = floor((2 ad + R) / 2^G). In words,

@@ -163,7 +163,7 @@ impl Drawn {
         if self.whole {
             v
         } else {
-            core::array::from_fn(|j| weigh(&self.w[j], v))
+            crate::math::map3(self.w, |w| weigh(&w, v))
         }
     }
 }
@@ -212,15 +212,15 @@ pub(crate) trait Shader<F: PixelFormat> {
 /// The vertex normals (Q2.30) back from the Phong shaders' per-component corner values
 /// (`corner_n[c][k]`: component `c` of corner `k`, widened from these `i32`s by `source`).
 pub(crate) fn vertex_normals(corner_n: &[[i64; 3]; 3]) -> [Raw3; 3] {
-    core::array::from_fn(|k| core::array::from_fn(|c| corner_n[c][k] as i32))
+    use crate::math::map3;
+    map3([0, 1, 2], |k| map3(*corner_n, |n| n[k] as i32))
 }
 
 /// Interpolates per-corner values with Q2.30 weights.
 #[inline]
 pub(crate) fn weigh(w: &[i32; 3], v: [i64; 3]) -> i64 {
-    let s: i128 = (0..3)
-        .map(|k| crate::math::mul_wide(w[k] as i64, v[k]))
-        .sum();
+    use crate::math::mul_wide;
+    let s = mul_wide(w[0] as i64, v[0]) + mul_wide(w[1] as i64, v[1]) + mul_wide(w[2] as i64, v[2]);
     ((s + (1 << 29)) >> 30) as i64
 }
 

@@ -11,7 +11,7 @@
 use super::lighting::{no_highlight, HighlightLimit, Lighting, Spec};
 use super::{encode, Compensations, Drawn, Shader, Source};
 use crate::frame::MAX_LIGHTS;
-use crate::math::{mul_31_64, normalise_shift};
+use crate::math::{map3, mul_31_64, normalise_shift};
 use crate::pixels::PixelFormat;
 use crate::raster::plane::{Move, Plane, Walk, G};
 use crate::raster::span::{dot_differences, Linear, Quadratic, SquareSteps};
@@ -122,7 +122,7 @@ fn dot_linear(v: &[i64; 3], d: &[i64; 3], l: &[i32; 3]) -> Linear<i64> {
 impl<F: PixelFormat, const PERSP: bool, const S: u8> Shader<F> for PhongExact<'_, F, PERSP, S> {
     fn source(&mut self, src: &Source) {
         for c in 0..3 {
-            self.corner_n[c] = core::array::from_fn(|k| src.normals[k][c] as i64);
+            self.corner_n[c] = map3(src.normals, |n| n[c] as i64);
         }
     }
 
@@ -191,17 +191,19 @@ impl<F: PixelFormat, const PERSP: bool, const S: u8> Shader<F> for PhongExact<'_
     fn begin(&mut self, run: i32, n: u32) {
         // (The clamp never binds at a covered pixel, where a component is an interpolation of
         // unit vertex normals' and so within about 2^30: it only keeps the value an `i32`.)
-        let n0: [i64; 3] =
-            core::array::from_fn(|i| self.n_planes[i].at(run, i32::MIN as i64, i32::MAX as i64));
+        let n0 = map3([0, 1, 2], |i| {
+            self.n_planes[i].at(run, i32::MIN as i64, i32::MAX as i64)
+        });
+        let n32 = map3(n0, |c| c as i32);
         let dn = self.dn;
-        self.nn = self.nn_steps.at(&n0.map(|c| c as i32), n);
+        self.nn = self.nn_steps.at(&n32, n);
         for k in 0..self.lighting.n {
-            let v = crate::math::dot_unit(&n0.map(|c| c as i32), &self.lighting.dir[k]);
+            let v = crate::math::dot_unit(&n32, &self.lighting.dir[k]);
             self.nl[k] = Linear::new(v, self.nl_step[k]);
         }
         if PERSP {
             let lim = POSITION_LIMIT;
-            let p0: [i64; 3] = core::array::from_fn(|i| self.p_planes[i].at(run, -lim, lim));
+            let p0: [i64; 3] = map3([0, 1, 2], |i| self.p_planes[i].at(run, -lim, lim));
             let dp = self.dp;
             self.np = dot_differences(&n0, &dn, &p0, &dp, 0);
             self.pp = dot_differences(&p0, &dp, &p0, &dp, 0);

@@ -11,7 +11,7 @@ use super::lighting::{no_highlight, HighlightLimit, Lighting, Spec};
 use super::phong_exact::NORMAL_STEP_LIMIT;
 use super::{encode32, Compensations, Drawn, Shader, Source};
 use crate::frame::MAX_LIGHTS;
-use crate::math::{dot_unit, mul_31_64, normalise_shift};
+use crate::math::{dot_unit, map3, mul_31_64, normalise_shift};
 use crate::pixels::PixelFormat;
 use crate::raster::plane::{Move, Plane, Walk, G};
 use crate::raster::span::{Linear, Quadratic, SquareSteps};
@@ -199,7 +199,7 @@ impl<F: PixelFormat, const S: u8, const L1: bool> PhongFast<'_, F, S, L1> {
 impl<F: PixelFormat, const S: u8, const L1: bool> Shader<F> for PhongFast<'_, F, S, L1> {
     fn source(&mut self, src: &Source) {
         for c in 0..3 {
-            self.corner_n[c] = core::array::from_fn(|k| src.normals[k][c] as i64);
+            self.corner_n[c] = map3(src.normals, |n| n[c] as i64);
         }
     }
 
@@ -253,13 +253,15 @@ impl<F: PixelFormat, const S: u8, const L1: bool> Shader<F> for PhongFast<'_, F,
     fn begin(&mut self, k: i32, n: u32) {
         // (The clamp never binds at a covered pixel, where a component is an interpolation of
         // unit vertex normals' and so within about 2^30: it only keeps the value an `i32`.)
-        let n0: [i64; 3] =
-            core::array::from_fn(|i| self.planes[i].at(k, i32::MIN as i64, i32::MAX as i64));
-        self.nn = self.nn_steps.at(&n0.map(|c| c as i32), n);
+        let n0 = map3([0, 1, 2], |i| {
+            self.planes[i].at(k, i32::MIN as i64, i32::MAX as i64)
+        });
+        let n32 = map3(n0, |c| c as i32);
+        self.nn = self.nn_steps.at(&n32, n);
         let lights = if L1 { 1 } else { self.n };
         let per_light = self.nl.iter_mut().zip(&self.dir).zip(&self.nl_step);
         for ((nl, dir), &step) in per_light.take(lights) {
-            let v = dot_unit(&n0.map(|c| c as i32), dir) >> 30;
+            let v = dot_unit(&n32, dir) >> 30;
             *nl = Linear::new(v.clamp(i32::MIN as i64, i32::MAX as i64) as i32, step);
         }
         self.nv = Linear::new(
