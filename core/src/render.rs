@@ -15,7 +15,7 @@ use crate::shade::{
 };
 use crate::stats::Stats;
 use crate::trace::{NoTrace, Trace, TriangleTrace};
-use crate::vertex::{clip_planes, project, ObjectConsts, ViewVertex};
+use crate::vertex::{clip_planes, project, ObjectConsts, ViewVertex, OUT_CLIP, OUT_FRAME};
 
 mod sealed {
     pub trait Sealed {}
@@ -538,7 +538,7 @@ fn front_end(
                 // Positions only (no normals): the screen line of every vertex, once a frame.
                 for (r, p) in ix.rows.iter_mut().zip(mesh.positions) {
                     let v = ViewVertex::new(frame, &consts, p, None);
-                    *r = if v.inside {
+                    *r = if v.out & OUT_CLIP == 0 {
                         RowIndex::line(v.y)
                     } else {
                         RowIndex::UNKNOWN
@@ -610,7 +610,7 @@ fn front_end(
             // With a cache the test reads it in place: a triangle outside the band costs no
             // copy, no polygon and no set-up.
             let v = map3(*tri, |i| &c[i as usize]);
-            if v[0].inside && v[1].inside && v[2].inside && outside_band(map3(v, |v| v.y)) {
+            if (v[0].out | v[1].out | v[2].out) & OUT_CLIP == 0 && outside_band(map3(v, |v| v.y)) {
                 stats.outside_band += 1;
                 continue;
             }
@@ -628,7 +628,10 @@ fn front_end(
                 [&made[0], &made[1], &made[2]]
             }
         };
-        let unclipped = corner[0].inside && corner[1].inside && corner[2].inside;
+        // Every corner projected (none outside a clip plane), and the off-frame bits they share.
+        let [a, b, c] = corner;
+        let unclipped = (a.out | b.out | c.out) & OUT_CLIP == 0;
+        let off_frame = a.out & b.out & c.out & OUT_FRAME != 0;
         // Without a cache the corners had to be transformed first; the same test, before the
         // polygon is built.
         if banded && cache.is_none() && unclipped && outside_band(map3(corner, |v| v.y)) {
@@ -654,23 +657,16 @@ fn front_end(
             continue;
         }
         stats.clipped += was_clipped as u32;
-        // The off-frame test: an unclipped triangle's on its three corners, in their own
-        // 32-bit coordinates (inside the guard band, below 2^24 in magnitude); a polygon's on
-        // the bounds of its projected corners. (Its corners go into `sx`, `sy`, `sd` only
-        // once it has passed the culling tests.)
+        // The off-frame test: an unclipped triangle's on its corners' outcodes, a polygon's on
+        // the bounds of its projected corners. (An unclipped triangle's corners go into `sx`,
+        // `sy`, `sd` only once it has passed the culling tests.)
         match &poly {
             None => {
-                let [a, b, c] = corner;
-                let (xw, yh) = (w << 8, h << 8);
-                // Every corner left of the frame (above it) iff the AND of the three has the
-                // sign bit; every one at or past its right edge (bottom) iff no difference to
-                // it does: no minimum or maximum formed (about 25 instructions a triangle on
-                // Cortex-M4F), and no difference can overflow.
-                let off = (a.x & b.x & c.x) < 0
-                    || (a.y & b.y & c.y) < 0
-                    || ((a.x - xw) | (b.x - xw) | (c.x - xw)) >= 0
-                    || ((a.y - yh) | (b.y - yh) | (c.y - yh)) >= 0;
-                if off {
+                // From the corners' outcodes, made once per vertex with a cache: all three
+                // left of the frame, or right, above or below it (the same test as on their
+                // bounds, with no minimum or maximum formed: about 25 instructions a triangle
+                // fewer on Cortex-M4F).
+                if off_frame {
                     stats.culled_offscreen += 1;
                     culled!(t);
                     continue;

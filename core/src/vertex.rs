@@ -73,12 +73,30 @@ pub(crate) struct ScreenPos {
 pub struct ViewVertex {
     pub(crate) pos: ViewPos,
     pub(crate) normal: Raw3,
-    /// Screen position in 1/256 px and depth (valid when `inside`): inside the guard band
-    /// both coordinates are below 2^24 and the depth below 2^32.
+    /// Screen position in 1/256 px and depth (valid unless the outcode has [`OUT_CLIP`]):
+    /// inside the guard band both coordinates are below 2^24 and the depth below 2^32.
     pub(crate) x: i32,
     pub(crate) y: i32,
     pub(crate) depth: u32,
-    pub(crate) inside: bool,
+    /// Where the vertex lies: [`OUT_CLIP`], or any of [`OUT_FRAME`]'s bits.
+    pub(crate) out: u8,
+}
+
+/// Outcode bit: outside a clip plane (the guard band or the near plane), so the screen
+/// position is not known before clipping (and is left at 0).
+pub(crate) const OUT_CLIP: u8 = 1 << 4;
+/// Outcode bits of a projected vertex: left of the frame, right of it (at or past its right
+/// edge), above it, below it. A triangle whose three corners share one of them has no pixel
+/// centre in the frame: the AND of three outcodes is the whole off-frame test.
+pub(crate) const OUT_FRAME: u8 = 0b1111;
+
+/// The [`OUT_FRAME`] bits of a screen position (1/256 px) in a `w` x `h` frame.
+#[inline]
+fn frame_outcode(x: i64, y: i64, w: i32, h: i32) -> u8 {
+    ((x < 0) as u8)
+        | (((x >= (w as i64) << 8) as u8) << 1)
+        | (((y < 0) as u8) << 2)
+        | (((y >= (h as i64) << 8) as u8) << 3)
 }
 
 impl ViewVertex {
@@ -89,7 +107,7 @@ impl ViewVertex {
         x: 0,
         y: 0,
         depth: 0,
-        inside: false,
+        out: OUT_CLIP,
     };
 
     /// Position `p` and normal `n` (when the draw needs normals) for this draw.
@@ -102,7 +120,9 @@ impl ViewVertex {
     ) -> Self {
         let pos = consts.position(p);
         let s = inside_and_project(frame, &pos);
-        let inside = s.is_some();
+        let out = s.as_ref().map_or(OUT_CLIP, |s| {
+            frame_outcode(s.x, s.y, frame.width, frame.height)
+        });
         let s = s.unwrap_or(ScreenPos {
             x: 0,
             y: 0,
@@ -114,7 +134,7 @@ impl ViewVertex {
             x: s.x as i32,
             y: s.y as i32,
             depth: s.depth as u32,
-            inside,
+            out,
         }
     }
 }

@@ -28,9 +28,18 @@ pub(crate) trait SpanSink {
 /// Which pixels a line covers does not depend on `rows`, so a frame drawn band by band is
 /// covered exactly as when drawn whole.
 pub(crate) fn scan(b: &Basis, width: i32, rows: Rows, sink: &mut impl SpanSink) {
-    let mut v = [(b.x[0], b.y[0]), (b.x[1], b.y[1]), (b.x[2], b.y[2])];
-    v.sort_unstable_by_key(|p| p.1);
-    let [t, m, bot] = v;
+    // By y, ties in their order (three compares written out: at opt-level "s" a slice sort is
+    // a call and a loop).
+    let (mut t, mut m, mut bot) = ((b.x[0], b.y[0]), (b.x[1], b.y[1]), (b.x[2], b.y[2]));
+    if m.1 < t.1 {
+        (t, m) = (m, t);
+    }
+    if bot.1 < m.1 {
+        (m, bot) = (bot, m);
+    }
+    if m.1 < t.1 {
+        (t, m) = (m, t);
+    }
     // Mid vertex left of the long edge t -> bot? Coordinate differences are below 2^24
     // (the screen limit): each product below 2^48, exact in an `i64`.
     let s = mul_31_32(bot.0 - t.0, m.1 - t.1) - mul_31_32(m.0 - t.0, bot.1 - t.1);

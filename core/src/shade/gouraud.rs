@@ -77,16 +77,21 @@ impl<F: PixelFormat> Shader<F> for GouraudShader<'_, F> {
 
     #[inline(always)]
     fn go(&mut self, m: Move) {
-        for p in &mut self.planes[..F::CHANNELS] {
-            p.go(m);
+        // (Each plane written out: see `crate::math::map3`.)
+        let [a, b, c] = &mut self.planes;
+        a.go(m);
+        if F::CHANNELS == 3 {
+            b.go(m);
+            c.go(m);
         }
     }
 
     #[inline(always)]
     fn begin(&mut self, k: i32, _n: u32) {
-        for c in 0..F::CHANNELS {
-            let v = self.planes[c].at(k, 0, 1 << 30) as i32;
-            self.ch[c] = Linear::new(v, self.step[c]);
+        let start = |c: usize| Linear::new(self.planes[c].at(k, 0, 1 << 30) as i32, self.step[c]);
+        self.ch[0] = start(0);
+        if F::CHANNELS == 3 {
+            (self.ch[1], self.ch[2]) = (start(1), start(2));
         }
     }
 

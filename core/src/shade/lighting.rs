@@ -45,13 +45,15 @@ const UNLIT_BELOW: i64 = -(1 << 50);
 /// `n.l <= -2^50`: it takes every triangle whose vertices all have `N.L <= -2^-9`.
 pub(crate) fn unlit(dir: &[Raw3], normals: &[Raw3; 3]) -> bool {
     const BELOW: i64 = (UNLIT_BELOW >> 32) - (1 << 18);
-    normals.iter().all(|n| {
+    let below = |n: &Raw3| {
         dir.iter().all(|l| {
             // Each product within +-2^30: an `i32`; their sum in an `i64`.
             let term = |i: usize| ((n[i] >> 16) * (l[i] >> 16)) as i64;
             term(0) + term(1) + term(2) <= BELOW
         })
-    })
+    };
+    // (The three corners written out: see `crate::math::map3`.)
+    below(&normals[0]) && below(&normals[1]) && below(&normals[2])
 }
 
 /// How far below the cut-off where the specular term is exactly 0 (the fast tier's power

@@ -121,9 +121,7 @@ fn dot_linear(v: &[i64; 3], d: &[i64; 3], l: &[i32; 3]) -> Linear<i64> {
 
 impl<F: PixelFormat, const PERSP: bool, const S: u8> Shader<F> for PhongExact<'_, F, PERSP, S> {
     fn source(&mut self, src: &Source) {
-        for c in 0..3 {
-            self.corner_n[c] = map3(src.normals, |n| n[c] as i64);
-        }
+        self.corner_n = map3([0, 1, 2], |c| map3(src.normals, |n| n[c] as i64));
     }
 
     fn choose_plain(&mut self) -> bool {
@@ -177,13 +175,16 @@ impl<F: PixelFormat, const PERSP: bool, const S: u8> Shader<F> for PhongExact<'_
 
     #[inline]
     fn go(&mut self, m: Move) {
-        for p in &mut self.n_planes {
-            p.go(m);
-        }
+        // (Each plane written out: see `crate::math::map3`.)
+        let [a, b, c] = &mut self.n_planes;
+        a.go(m);
+        b.go(m);
+        c.go(m);
         if PERSP {
-            for p in &mut self.p_planes {
-                p.go(m);
-            }
+            let [a, b, c] = &mut self.p_planes;
+            a.go(m);
+            b.go(m);
+            c.go(m);
         }
     }
 

@@ -198,9 +198,7 @@ impl<F: PixelFormat, const S: u8, const L1: bool> PhongFast<'_, F, S, L1> {
 
 impl<F: PixelFormat, const S: u8, const L1: bool> Shader<F> for PhongFast<'_, F, S, L1> {
     fn source(&mut self, src: &Source) {
-        for c in 0..3 {
-            self.corner_n[c] = map3(src.normals, |n| n[c] as i64);
-        }
+        self.corner_n = map3([0, 1, 2], |c| map3(src.normals, |n| n[c] as i64));
     }
 
     // One light only: with more, the pieces free of every highlight are fewer, and each
@@ -236,7 +234,9 @@ impl<F: PixelFormat, const S: u8, const L1: bool> Shader<F> for PhongFast<'_, F,
         for k in 0..self.n {
             let l = &self.dir[k];
             // |l_i| <= 2^30: the 31 x 64-bit product, inline.
-            let d: i128 = (0..3).map(|i| mul_31_64(l[i] as i64, dn[i])).sum();
+            let d = mul_31_64(l[0] as i64, dn[0])
+                + mul_31_64(l[1] as i64, dn[1])
+                + mul_31_64(l[2] as i64, dn[2]);
             self.nl_step[k] = sat32(d >> (30 + G));
         }
         self.nv_step = sat32((dn[2] >> G) as i128);
@@ -244,9 +244,11 @@ impl<F: PixelFormat, const S: u8, const L1: bool> Shader<F> for PhongFast<'_, F,
 
     #[inline]
     fn go(&mut self, m: Move) {
-        for p in &mut self.planes {
-            p.go(m);
-        }
+        // (Each plane written out: see `crate::math::map3`.)
+        let [a, b, c] = &mut self.planes;
+        a.go(m);
+        b.go(m);
+        c.go(m);
     }
 
     #[inline]
