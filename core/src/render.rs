@@ -1001,10 +1001,14 @@ impl<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, Tr: Trace> SpanSink
             let row = depth.row(y - self.first_row);
             (start, &mut row[x0 as usize..x1 as usize])
         });
-        // The depth code of a stepped value: `(v >> (16 + G))` clamped to 16 bits, in one
-        // 32-bit word (the same value: the shifts compose, and `v >> 32` fits an `i32`), where
-        // a 64-bit clamp per pixel was 20 instructions on Cortex-M0.
-        let code = |v: i64| (((v >> 32) as i32) >> (16 + G - 32)).clamp(0, 65535) as u16;
+        // The depth test in the stepped value's high word `h = max(v >> 32, 0)`, in which
+        // the depth code is `min(h >> (16 + G - 32), 65535)`: that code is below a cell's `c`
+        // exactly when `h < c << (16 + G - 32)` (for `h` past the code range both sides are
+        // false, as `c <= 65535`), and a pixel that passes stores `h >> (16 + G - 32)`,
+        // then below 65536. One shift of the cell instead of a clamp of the value (its 64-bit
+        // form was 20 instructions a pixel on Cortex-M0, the 32-bit one 7).
+        const ZS: u32 = 16 + G - 32;
+        let high = |v: i64| ((v >> 32) as i32).max(0) as u32;
         match zrow {
             None if x1 > x0 => self.emit_run(y, x0, x1, x0),
             None => {}
@@ -1017,18 +1021,18 @@ impl<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, Tr: Trace> SpanSink
                 let mut i = 0;
                 while i < n {
                     let hidden_from = i;
-                    while i < n && code(v) >= cells[i] {
+                    while i < n && high(v) >= (cells[i] as u32) << ZS {
                         v = v.wrapping_add(d);
                         i += 1;
                     }
                     self.stats.hidden += (i - hidden_from) as u32;
                     let run = i;
                     while i < n {
-                        let c = code(v);
-                        if c >= cells[i] {
+                        let h = high(v);
+                        if h >= (cells[i] as u32) << ZS {
                             break;
                         }
-                        cells[i] = c;
+                        cells[i] = (h >> ZS) as u16;
                         v = v.wrapping_add(d);
                         i += 1;
                     }
