@@ -30,10 +30,10 @@ use crate::vertex::ViewVertex;
 /// depth band of `2 * width * rows` bytes, and a vertex cache (56 bytes a vertex) or a row
 /// index (2 bytes a vertex and 1 bit a triangle). Instructions, as a ratio to the whole frame
 /// (`firmware/bench.sh`, Cortex-M0, Phong fast, Rgb565, depth on, 240 x 240): 24-line bands
-/// with a cache 1.206 (sphere) and 1.286 (torus); 7-line bands with a cache 1.646 and 1.975,
-/// with the row index 1.985 and 2.543, with neither 4.080 and 11.163. The
+/// with a cache 1.188 (sphere) and 1.234 (torus); 7-line bands with a cache 1.582 and 1.794,
+/// with the row index 1.940 and 2.468, with neither 4.159 and 12.113. The
 /// micro:bit image (7-line bands, row index) runs in 9332 bytes of `.bss` with a stack peak
-/// of 6312 bytes.
+/// of 6336 bytes.
 ///
 /// ```
 /// # use phong::*;

@@ -79,22 +79,22 @@
 //!
 //! | what | M0 | M4F |
 //! |---|---|---|
-//! | span loop, Phong fast, per pixel | 241.33 | 191.95 |
-//! | span loop, Phong exact, per pixel | 984.35 | 485.83 |
-//! | span loop, Gouraud, per pixel | 84.67 | 51.44 |
-//! | span loop, faceted, per pixel | 6.04 | 2.99 |
-//! | per span, Phong / Gouraud | 1199 / 505 | 597 / 323 |
-//! | per drawn triangle beyond transform and cull, Phong / Gouraud | 11287 / 12611 | 5212 / 5658 |
-//! | per triangle culled off screen, without / with a vertex cache | 4054 / 284 | 1638 / 227 |
-//! | per vertex into the vertex cache | 2213 | 810 |
-//! | [`Frame::new`] | 8688 | 3135 |
+//! | span loop, Phong fast, per pixel | 241.33 | 191.88 |
+//! | span loop, Phong exact, per pixel | 984.46 | 485.66 |
+//! | span loop, Gouraud, per pixel | 84.72 | 51.27 |
+//! | span loop, faceted, per pixel | 6.07 | 2.99 |
+//! | per span, Phong / Gouraud | 951 / 430 | 500 / 272 |
+//! | per drawn triangle beyond transform and cull, Phong / Gouraud | 9958 / 11381 | 4150 / 4693 |
+//! | per triangle culled off screen, without / with a vertex cache | 3829 / 106 | 1475 / 90 |
+//! | per vertex into the vertex cache | 1994 | 652 |
+//! | [`Frame::new`] | 8188 | 2715 |
 //! | [`Material::new`] at run time (nothing as a `static`) | 220883 | 93610 |
-//! | 240 x 240 sphere (33659 px, 112 triangles drawn: 28 one colour, 53 in the plain loop), depth on, a frame | 12132720 | 8169520 |
-//! | the same frame in [`Bands`] of 24 lines, with a vertex cache | 14632880 | 9527880 |
-//! | core draw code, flash (RP2040 example less the same without its draw) | 71996 bytes | 69224 bytes |
+//! | 240 x 240 sphere (33659 px, 112 triangles drawn: 28 one colour, 53 in the plain loop), depth on, a frame | 11231040 | 7744400 |
+//! | the same frame in [`Bands`] of 24 lines, with a vertex cache | 13347320 | 8814560 |
+//! | core draw code, flash (RP2040 example less the same without its draw) | 80224 bytes | 77500 bytes |
 //! | core ROM tables in the benchmark image (`rsqrt`, `pow`, `recip`, `sine`) | 3597 bytes | 3597 bytes |
-//! | stack peak of the benchmark image (harness and draw) | 8488 bytes | 7924 bytes |
-//! | of it, below the harness's call of a draw (the draw, its frame and canvas) | 5056 bytes | 4812 bytes |
+//! | stack peak of the benchmark image (harness and draw) | 8416 bytes | 7884 bytes |
+//! | of it, below the harness's call of a draw (the draw, its frame and canvas) | 4984 bytes | 4772 bytes |
 //!
 //! RAM is the caller's: the target's pixels, 2 bytes a pixel of [`DepthBuffer`], 56 bytes a
 //! vertex of [`ViewVertex`] cache, 2052 bytes per [`Compensation`] table built at run time
