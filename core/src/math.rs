@@ -224,6 +224,22 @@ pub(crate) const fn mul_31_32(a: i64, b: i64) -> i64 {
     }
 }
 
+/// `v` saturated to an `i32`: `v.clamp(i32::MIN as i64, i32::MAX as i64) as i32`, with the
+/// in-range case tested first on the word pair (the high word is the low word's sign). The
+/// clamp as written compiles to two 64-bit comparisons and selects: in the Phong span start,
+/// where five such clamps never bind, they were about 60 instructions a span on Cortex-M4F.
+#[inline(always)]
+pub(crate) fn sat_i32(v: i64) -> i32 {
+    let lo = v as i32;
+    if lo as i64 == v {
+        lo
+    } else if v < 0 {
+        i32::MIN
+    } else {
+        i32::MAX
+    }
+}
+
 /// `a . l` for `a` an `i32` vector (an attribute at a span's start) and `l` a unit vector in
 /// Q2.30 (`|l| <= 2^30 + 2`), exact in an `i64`: by Cauchy-Schwarz every partial sum is at
 /// most `|a| |l| <= sqrt(3) 2^31 (2^30 + 2) < 2^62`, so no 128-bit sum is needed (on
@@ -739,6 +755,43 @@ mod tests {
     /// `dot_unit` equals the 128-bit dot product at its bound's corners (every component at
     /// the ends of `i32` against unit vectors along an axis, a diagonal and rounded up) and on seeded
     /// vectors; the sum is where it would overflow if the bound were wrong.
+    #[test]
+    fn sat_i32_is_the_clamp() {
+        let clamp = |v: i64| v.clamp(i32::MIN as i64, i32::MAX as i64) as i32;
+        let (lo, hi) = (i32::MIN as i64, i32::MAX as i64);
+        for v in [
+            i64::MIN,
+            i64::MIN + 1,
+            lo - 1,
+            lo,
+            lo + 1,
+            -1,
+            0,
+            1,
+            hi - 1,
+            hi,
+            hi + 1,
+        ]
+        .into_iter()
+        .chain([
+            i64::MAX - 1,
+            i64::MAX,
+            1 << 32,
+            -(1 << 32),
+            (1 << 32) - 1,
+            1 - (1 << 32),
+        ]) {
+            assert_eq!(sat_i32(v), clamp(v), "{v}");
+        }
+        let mut x = 0x9e37_79b9_7f4a_7c15_u64;
+        for _ in 0..100_000 {
+            let r = xorshift64(&mut x);
+            // Every magnitude: shifted right by 0 to 63 bits.
+            let v = (r as i64) >> (r % 64);
+            assert_eq!(sat_i32(v), clamp(v), "{v}");
+        }
+    }
+
     #[test]
     fn dot_unit_is_exact() {
         let one = 1i32 << 30;

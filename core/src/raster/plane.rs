@@ -328,6 +328,12 @@ impl Walk {
         }
     }
 
+    /// [`Walk::at`] with the bounds of an `i32`, as one.
+    #[inline(always)]
+    pub fn at_i32(&self, k: i32) -> i32 {
+        crate::math::sat_i32((self.fine(k) + (1 << (G - 1))) >> G)
+    }
+
     /// [`Walk::fine`] rounded to the attribute's own bits and clamped to `[lo, hi]`:
     /// `Plane::at` there, exactly.
     #[inline(always)]
@@ -379,6 +385,9 @@ mod tests {
                 assert_eq!(self.walk.fine(k) as i128, want, "span {y} {x0}..{x1} +{k}");
                 let (lo, hi) = (-(1 << 31), 1 << 31);
                 assert_eq!(self.walk.at(k, lo, hi), self.plane.at(px, py, lo, hi));
+                let (lo, hi) = (i32::MIN as i64, i32::MAX as i64);
+                let want = self.plane.at(px, py, lo, hi);
+                assert_eq!(self.walk.at_i32(k) as i64, want, "span {y} {x0}..{x1} +{k}");
             }
             self.spans += 1;
         }

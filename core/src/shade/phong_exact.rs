@@ -192,10 +192,8 @@ impl<F: PixelFormat, const PERSP: bool, const S: u8> Shader<F> for PhongExact<'_
     fn begin(&mut self, run: i32, n: u32) {
         // (The clamp never binds at a covered pixel, where a component is an interpolation of
         // unit vertex normals' and so within about 2^30: it only keeps the value an `i32`.)
-        let n0 = map3([0, 1, 2], |i| {
-            self.n_planes[i].at(run, i32::MIN as i64, i32::MAX as i64)
-        });
-        let n32 = map3(n0, |c| c as i32);
+        let n32 = map3([0, 1, 2], |i| self.n_planes[i].at_i32(run));
+        let n0 = map3(n32, |c| c as i64);
         let dn = self.dn;
         self.nn = self.nn_steps.at(&n32, n);
         for k in 0..self.lighting.n {

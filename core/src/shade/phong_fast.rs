@@ -11,7 +11,7 @@ use super::lighting::{no_highlight, HighlightLimit, Lighting, Spec};
 use super::phong_exact::NORMAL_STEP_LIMIT;
 use super::{encode32, Compensations, Drawn, Shader, Source};
 use crate::frame::MAX_LIGHTS;
-use crate::math::{dot_unit, map3, mul_31_64, normalise_shift};
+use crate::math::{dot_unit, map3, mul_31_64, normalise_shift, sat_i32};
 use crate::pixels::PixelFormat;
 use crate::raster::plane::{Move, Plane, Walk, G};
 use crate::raster::span::{Linear, Quadratic, SquareSteps};
@@ -255,21 +255,14 @@ impl<F: PixelFormat, const S: u8, const L1: bool> Shader<F> for PhongFast<'_, F,
     fn begin(&mut self, k: i32, n: u32) {
         // (The clamp never binds at a covered pixel, where a component is an interpolation of
         // unit vertex normals' and so within about 2^30: it only keeps the value an `i32`.)
-        let n0 = map3([0, 1, 2], |i| {
-            self.planes[i].at(k, i32::MIN as i64, i32::MAX as i64)
-        });
-        let n32 = map3(n0, |c| c as i32);
+        let n32 = map3([0, 1, 2], |i| self.planes[i].at_i32(k));
         self.nn = self.nn_steps.at(&n32, n);
         let lights = if L1 { 1 } else { self.n };
         let per_light = self.nl.iter_mut().zip(&self.dir).zip(&self.nl_step);
         for ((nl, dir), &step) in per_light.take(lights) {
-            let v = dot_unit(&n32, dir) >> 30;
-            *nl = Linear::new(v.clamp(i32::MIN as i64, i32::MAX as i64) as i32, step);
+            *nl = Linear::new(sat_i32(dot_unit(&n32, dir) >> 30), step);
         }
-        self.nv = Linear::new(
-            n0[2].clamp(i32::MIN as i64, i32::MAX as i64) as i32,
-            self.nv_step,
-        );
+        self.nv = Linear::new(n32[2], self.nv_step);
     }
 
     // Always inline: each is called from one place per back end (`fill_run`'s pixel loops),
