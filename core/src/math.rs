@@ -4,7 +4,7 @@
 //! sum of three such products could pass 2^63 the terms are bounded by construction (unit
 //! vectors) or shifted first, as each function says.
 
-use crate::fixed_point::{Unit, UnitVec, UNIT_ONE};
+use crate::fixed_point::{Unit, UnitVec};
 use crate::rom::rsqrt::rsqrt;
 
 /// Raw Q2.30 bits of a unit vector.
@@ -51,7 +51,7 @@ pub(crate) fn dot60(a: &Raw3, b: &Raw3) -> i64 {
 /// `a . b` of two Q2.30 vectors, rounded to Q2.30.
 #[inline]
 pub(crate) fn dot30(a: &Raw3, b: &Raw3) -> i32 {
-    round_shift(dot60(a, b), 30).clamp(i32::MIN as i64, i32::MAX as i64) as i32
+    sat_i32(round_shift(dot60(a, b), 30))
 }
 
 /// `a * b`, the exact 64-bit product of two 32-bit operands.
@@ -112,6 +112,42 @@ const fn mul_i32_halves(a: i32, b: i32) -> i64 {
     let lo = (al as u32 * bl as u32) as i64;
     let mid = (ah * bl) as i64 + (al * bh) as i64;
     (((ah * bh) as i64) << 32) + (mid << 16) + lo
+}
+
+/// `a * b` for `|a| <= 2^15` (a short offset) and any `i32` `b`, exact: on ARMv6-M two
+/// 32-bit `muls` ([`mul_short_halves`]), not the four of [`mul_i32`].
+#[inline(always)]
+pub(crate) const fn mul_short(a: i32, b: i32) -> i64 {
+    if THUMB1 {
+        mul_short_halves(a, b)
+    } else {
+        a as i64 * b as i64
+    }
+}
+
+/// [`mul_short`] from `b`'s halves (ARMv6-M; tested everywhere): `|a (b >> 16)| <= 2^30`
+/// and `|a (b & 0xFFFF)| < 2^31`, so both products fit 32 bits.
+#[inline(always)]
+const fn mul_short_halves(a: i32, b: i32) -> i64 {
+    debug_assert!(a.unsigned_abs() <= 1 << 15);
+    (((a * (b >> 16)) as i64) << 16) + (a * (b & 0xFFFF)) as i64
+}
+
+/// [`mul_short`] with an unsigned `b`.
+#[inline(always)]
+pub(crate) const fn mul_short_u(a: i32, b: u32) -> i64 {
+    if THUMB1 {
+        mul_short_u_halves(a, b)
+    } else {
+        a as i64 * b as i64
+    }
+}
+
+/// [`mul_short_u`] from `b`'s halves: `a` times each 16-bit half is below 2^31.
+#[inline(always)]
+const fn mul_short_u_halves(a: i32, b: u32) -> i64 {
+    debug_assert!(a.unsigned_abs() <= 1 << 15);
+    (((a * (b >> 16) as i32) as i64) << 16) + (a * (b & 0xFFFF) as i32) as i64
 }
 
 /// `a * b` of an `i32` and a `u32`, exact (its magnitude below 2^63; see [`mul_u32`]).
@@ -489,8 +525,8 @@ fn normalize_top(c: [i64; 3]) -> UnitVec {
     // c_i / sqrt(nn) = c_i * r * 2^-(15 + half) in Q2.30 (see `normalise_shift`).
     let s = (15 + half) as u32;
     unit(map3(c, |c| {
-        round_shift(mul_i32(c as i32, r as i32), s)
-            .clamp(-(2 * UNIT_ONE as i64), 2 * UNIT_ONE as i64 - 1) as i32
+        // Clamped to [-2, 2) in Q2.30: the range of an `i32`.
+        sat_i32(round_shift(mul_i32(c as i32, r as i32), s))
     }))
 }
 
@@ -755,6 +791,53 @@ mod tests {
     /// `dot_unit` equals the 128-bit dot product at its bound's corners (every component at
     /// the ends of `i32` against unit vectors along an axis, a diagonal and rounded up) and on seeded
     /// vectors; the sum is where it would overflow if the bound were wrong.
+    #[test]
+    fn short_products_are_exact() {
+        let mut x = 0x2545_f491_4f6c_dd1d_u64;
+        let shorts = [
+            -(1 << 15),
+            -(1 << 15) + 1,
+            -128,
+            -1,
+            0,
+            1,
+            127,
+            128,
+            (1 << 15) - 1,
+            1 << 15,
+        ];
+        let words = [
+            i32::MIN,
+            i32::MIN + 1,
+            -65536,
+            -65535,
+            -1,
+            0,
+            1,
+            65535,
+            65536,
+            i32::MAX,
+        ];
+        let check = |a: i32, b: i32| {
+            assert_eq!(mul_short_halves(a, b), a as i64 * b as i64, "{a} {b}");
+            assert_eq!(
+                mul_short_u_halves(a, b as u32),
+                a as i64 * b as u32 as i64,
+                "{a} {b}"
+            );
+        };
+        for &a in &shorts {
+            for &b in &words {
+                check(a, b);
+            }
+        }
+        for _ in 0..100_000 {
+            let r = xorshift64(&mut x);
+            let a = ((r >> 40) as i32 % (1 << 15)).clamp(-(1 << 15), 1 << 15);
+            check(a, r as i32);
+        }
+    }
+
     #[test]
     fn sat_i32_is_the_clamp() {
         let clamp = |v: i64| v.clamp(i32::MIN as i64, i32::MAX as i64) as i32;

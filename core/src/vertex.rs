@@ -201,7 +201,7 @@ impl ObjectConsts {
             // Q16.16 scale (an `i32`'s bits) times Q8.24 position: below 2^62, back to Q.16.
             // (As 32-bit pieces: an `i64` product is a call to `__aeabi_lmul` on ARMv6-M.)
             let s = crate::math::mul_i32(self.scale[j] as i32, p[j].to_bits()) >> 24;
-            s.clamp(i32::MIN as i64, i32::MAX as i64) as i32
+            crate::math::sat_i32(s)
         });
         map3([0, 1, 2], |i| {
             // A unit row times components below 2^31 (see `dot60`).

@@ -4,7 +4,7 @@
 //! exact value at its first pixel centre (rounded once) and a 4096-pixel span stepped with
 //! them drifts by less than 2^-12 of the attribute's LSB.
 
-use crate::math::{mul_31_63, mul_31_64};
+use crate::math::{mul_31_63, mul_31_64, mul_short, mul_short_u};
 
 /// Extra fraction bits of a gradient: a 4096-pixel span stepped with them drifts by under
 /// 2^-(G - 13) of the attribute's LSB.
@@ -187,7 +187,13 @@ impl Plane {
     /// whose true gradient is larger has one-pixel spans, which are never stepped.
     #[inline]
     pub fn step_x(&self, limit: i64) -> i64 {
-        self.gx.clamp(-(limit as i128), limit as i128) as i64
+        // The clamp in 64 bits where the gradient fits them (nearly always); one that does
+        // not is beyond any `i64` limit. (An `i128` clamp is four-word compares on Cortex-M.)
+        match i64::try_from(self.gx) {
+            Ok(g) => g.clamp(-limit, limit),
+            Err(_) if self.gx < 0 => -limit,
+            Err(_) => limit,
+        }
     }
 
     /// The value at `(X, Y)` with `G` extra fraction bits: below 2^91 * 2^25 + 2^(33 + G).
@@ -288,9 +294,26 @@ pub(crate) struct Walk {
 impl Walk {
     /// The plane `p` at the anchor pixel `(x, y)`: one evaluation per triangle.
     pub fn new(p: &Plane, (x, y): (i64, i64)) -> Walk {
+        let (px, py) = (x * 256 + 128, y * 256 + 128);
         // The truncating casts are reductions modulo 2^64 (see above).
-        let v = p.at_fine(x * 256 + 128, y * 256 + 128) as i64;
         let (gx, gy) = (p.gx as i64, p.gy as i64);
+        let (dx, dy) = (px - p.x0, py - p.y0);
+        // At the anchor, the centre of the pixel that holds the first corner, the offsets
+        // are within [-127, 128]. Then, for gradients that fit an `i64`, `at_fine` modulo
+        // 2^64 needs no 128-bit word: with `g = 2^32 h + l` (`l` unsigned) per axis,
+        // `dx gx + dy gy = 2^32 A + B` for `A = dx hx + dy hy` and `B = dx lx + dy ly`
+        // (each below 2^58), and as 2^32 is a multiple of 256, the `>> 8` of the sum is
+        // `2^24 A + (B >> 8)` exactly. (Needles and any other point take `at_fine`.)
+        let near = |d: i64| (-127..=128).contains(&d);
+        let fits = i64::try_from(p.gx).is_ok() && i64::try_from(p.gy).is_ok();
+        let v = if near(dx) && near(dy) && fits {
+            let (dx, dy) = (dx as i32, dy as i32);
+            let a = mul_short(dx, (gx >> 32) as i32) + mul_short(dy, (gy >> 32) as i32);
+            let b = mul_short_u(dx, gx as u32) + mul_short_u(dy, gy as u32);
+            (p.a0 << G).wrapping_add(a << 24).wrapping_add(b >> 8)
+        } else {
+            p.at_fine(px, py) as i64
+        };
         Walk { v, gx, gy, row: gy }
     }
 
@@ -390,6 +413,68 @@ mod tests {
                 assert_eq!(self.walk.at_i32(k) as i64, want, "span {y} {x0}..{x1} +{k}");
             }
             self.spans += 1;
+        }
+    }
+
+    /// A walk starts at its anchor with exactly `at_fine` there modulo 2^64, on the short
+    /// path (gradients within an `i64`) and the long one (needles), for corner values,
+    /// gradients and positions anywhere in their ranges.
+    #[test]
+    fn walk_starts_at_the_plane() {
+        let mut r = Rand(0x9e37_79b9_7f4a_7c15);
+        for i in 0..200_000 {
+            let g = |r: &mut Rand| -> i128 {
+                let bits = r.next() % 96;
+                let v = (r.next() as i128) << 32 | r.next() as i128;
+                (v >> (127 - bits)) - if i % 2 == 0 { 0 } else { 1 << bits >> 1 }
+            };
+            let p = Plane {
+                a0: r.range(-(1 << 33), 1 << 33),
+                x0: r.range(-(1 << 24), 1 << 24),
+                y0: r.range(-(1 << 24), 1 << 24),
+                gx: g(&mut r),
+                gy: g(&mut r),
+            };
+            let anchor = (p.x0 >> 8, p.y0 >> 8);
+            let want = p.at_fine(anchor.0 * 256 + 128, anchor.1 * 256 + 128) as i64;
+            assert_eq!(Walk::new(&p, anchor).v, want, "{p:?}");
+        }
+    }
+
+    /// `step_x` is the 128-bit clamp it replaces, for gradients either side of the `i64`
+    /// range and of the limit.
+    #[test]
+    fn step_x_is_the_clamp() {
+        let limit = 1i64 << (32 + G);
+        let (lo, hi) = (i64::MIN as i128, i64::MAX as i128);
+        let edges = [
+            lo - 1,
+            lo,
+            lo + 1,
+            -1,
+            0,
+            1,
+            hi - 1,
+            hi,
+            hi + 1,
+            i128::MIN,
+            i128::MAX,
+        ];
+        let around = [
+            -(limit as i128) - 1,
+            -(limit as i128),
+            limit as i128,
+            limit as i128 + 1,
+        ];
+        for gx in edges.into_iter().chain(around) {
+            let p = Plane {
+                gx,
+                ..Plane::default()
+            };
+            for l in [0, 1, limit, i64::MAX] {
+                let want = gx.clamp(-(l as i128), l as i128) as i64;
+                assert_eq!(p.step_x(l), want, "{gx} {l}");
+            }
         }
     }
 
