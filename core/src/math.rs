@@ -74,7 +74,7 @@ pub(crate) const fn mul_u32(a: u32, b: u32) -> u64 {
 }
 
 /// ARMv6-M: no 32 x 32 -> 64 multiply (see [`mul_u32`]).
-const THUMB1: bool = cfg!(all(target_arch = "arm", not(target_has_atomic = "32")));
+pub(crate) const THUMB1: bool = cfg!(all(target_arch = "arm", not(target_has_atomic = "32")));
 
 /// [`mul_u32`] from 16-bit halves: what ARMv6-M runs (and the tests, on every target).
 #[inline(always)]

@@ -292,12 +292,25 @@ pub(crate) fn clip_planes(frame: &Frame) -> ([Plane; 5], usize) {
 fn inside_and_project(frame: &Frame, p: &ViewPos) -> Option<ScreenPos> {
     match frame.proj {
         Proj::Ortho { k } => {
+            // (ARMv6-M only: with `smull`, the 128-bit product is as cheap.)
+            let words = || Some((OrthoWords::new(p[0], k)?, OrthoWords::new(p[1], k)?));
+            if let Some((wx, wy)) = crate::math::THUMB1.then(words).flatten() {
+                if wx.beyond_guard() || wy.beyond_guard() {
+                    return None;
+                }
+                return Some(project_ortho(frame, p, wx.offset(), wy.offset()));
+            }
             let e = GUARD << 40;
             let (kx, ky) = (mul_wide(p[0], k), mul_wide(p[1], k));
             if kx.abs() > e || ky.abs() > e {
                 return None;
             }
-            Some(project_ortho(frame, p, kx, ky))
+            Some(project_ortho(
+                frame,
+                p,
+                (kx >> 40) as i64,
+                (ky >> 40) as i64,
+            ))
         }
         Proj::Persp { f, near } => {
             let dist = -(p[2] as i128);
@@ -366,9 +379,52 @@ fn depth_fraction(dist: i128, range: i128, recip: Option<(u64, u32)>) -> i128 {
     }
 }
 
-/// [`project`] for the orthographic camera, given `p[0] k` and `p[1] k`.
+/// A view coordinate `p` times the orthographic scale `k` (at most 2^60), in the words
+/// `p k = 2^32 x + rest` (`rest` in `0..2^32`), for `p` within an `i32` (view coordinates
+/// within +-32 768 units: nearly every vertex; the others take [`mul_wide`]). With `k = 2^32 kh + kl`, `p k = 2^32 (p kh) + p kl`
+/// and `p kl` splits into its own words; each product fits an `i64` (`|p kl| < 2^63`), so no
+/// 128-bit word is formed: on Cortex-M0 about 130 instructions a vertex fewer than
+/// [`mul_wide`] with the `i128` test and shift.
+#[derive(Clone, Copy)]
+struct OrthoWords {
+    x: i64,
+    rest: u32,
+}
+
+impl OrthoWords {
+    #[inline(always)]
+    fn new(p: i64, k: i64) -> Option<OrthoWords> {
+        use crate::math::{mul_i32, mul_i32_u32};
+        let p = i32::try_from(p).ok()?;
+        debug_assert!((0..=1 << 60).contains(&k));
+        let b = mul_i32_u32(p, k as u32);
+        Some(OrthoWords {
+            x: mul_i32(p, (k >> 32) as i32) + (b >> 32),
+            rest: b as u32,
+        })
+    }
+
+    /// `|p k| > GUARD 2^40`: past the guard band (as `mul_wide(p, k).abs() > GUARD << 40`).
+    #[inline(always)]
+    fn beyond_guard(self) -> bool {
+        // Above: 2^32 x + rest > 2^40 GUARD. Below: 2^32 x + rest < -2^40 GUARD, where
+        // `rest` < 2^32 cannot lift an `x` below `-2^8 GUARD` to it, nor lower one at it.
+        const G8: i64 = (GUARD as i64) << 8;
+        self.x > G8 || (self.x == G8 && self.rest != 0) || self.x < -G8
+    }
+
+    /// `floor(p k / 2^40)`, the screen offset in 1/256 px: `rest` < 2^32 cannot carry into
+    /// a multiple of 2^40, so it is `x >> 8`.
+    #[inline(always)]
+    fn offset(self) -> i64 {
+        self.x >> 8
+    }
+}
+
+/// [`project`] for the orthographic camera, given `floor(p[0] k / 2^40)` and
+/// `floor(p[1] k / 2^40)`, the offsets from the image centre in 1/256 px.
 #[inline]
-fn project_ortho(frame: &Frame, p: &ViewPos, kx: i128, ky: i128) -> ScreenPos {
+fn project_ortho(frame: &Frame, p: &ViewPos, ox: i64, oy: i64) -> ScreenPos {
     let cx = (frame.width as i64) << (SUBPIXEL_BITS - 1);
     let cy = (frame.height as i64) << (SUBPIXEL_BITS - 1);
     let range = (frame.depth_far - frame.depth_near) as i128;
@@ -377,8 +433,8 @@ fn project_ortho(frame: &Frame, p: &ViewPos, kx: i128, ky: i128) -> ScreenPos {
     let recip = Some(frame.depth_recip).filter(|r| r.0 != 0);
     let depth = depth_fraction(dist, range, recip);
     ScreenPos {
-        x: cx + (kx >> 40) as i64,
-        y: cy - (ky >> 40) as i64,
+        x: cx + ox,
+        y: cy - oy,
         depth: depth as i64,
     }
 }
@@ -388,7 +444,10 @@ pub(crate) fn project(frame: &Frame, p: &ViewPos) -> ScreenPos {
     let cx = (frame.width as i64) << (SUBPIXEL_BITS - 1);
     let cy = (frame.height as i64) << (SUBPIXEL_BITS - 1);
     match frame.proj {
-        Proj::Ortho { k } => project_ortho(frame, p, mul_wide(p[0], k), mul_wide(p[1], k)),
+        Proj::Ortho { k } => {
+            let (kx, ky) = (mul_wide(p[0], k), mul_wide(p[1], k));
+            project_ortho(frame, p, (kx >> 40) as i64, (ky >> 40) as i64)
+        }
         Proj::Persp { f, near } => {
             let dist = (-(p[2] as i128)).max(1);
             let ox = div_trunc(mul_wide(p[0], f), dist) >> 24;
@@ -407,6 +466,48 @@ pub(crate) fn project(frame: &Frame, p: &ViewPos) -> ScreenPos {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The orthographic projection's words give exactly the 128-bit product's guard test
+    /// and offset: at the guard band's edges (the product at, one below and one past
+    /// `+-GUARD 2^40`), and for random coordinates and scales over their whole ranges.
+    #[test]
+    fn ortho_words_are_the_wide_product() {
+        let check = |p: i64, k: i64| {
+            let wide = mul_wide(p, k);
+            let Some(w) = OrthoWords::new(p, k) else {
+                assert!(i32::try_from(p).is_err(), "{p}");
+                return;
+            };
+            assert_eq!(w.beyond_guard(), wide.abs() > GUARD << 40, "{p} {k}");
+            assert_eq!(w.offset(), (wide >> 40) as i64, "{p} {k}");
+        };
+        let mut x = 0x2545_f491_4f6c_dd1d_u64;
+        let mut next = || crate::math::xorshift64(&mut x);
+        for _ in 0..200_000 {
+            let (r, q) = (next(), next());
+            let p = (r as i64) >> (r % 64);
+            let k = ((q >> 4) >> (q % 61)) as i64;
+            check(p, k);
+            check(-p, k);
+        }
+        // Products at the guard band's edges: k a power of two, p around GUARD 2^40 / k.
+        for e in 9..=60 {
+            let k = 1i64 << e;
+            let at = (GUARD << 40) / k as i128;
+            for d in -2..=2 {
+                let p = (at + d) as i64;
+                check(p, k);
+                check(-p, k);
+            }
+            check(i32::MAX as i64, k);
+            check(i32::MIN as i64, k);
+        }
+        for k in [0, 1, (1 << 60) - 1, 1 << 60] {
+            for p in [0, 1, -1, i32::MAX as i64, i32::MIN as i64] {
+                check(p, k);
+            }
+        }
+    }
 
     /// The per-frame multiplier gives exactly the division's depth, for ranges at every bit
     /// length up to its limit (and at the limit's edge, where it must decline) and depths
