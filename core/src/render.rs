@@ -984,7 +984,7 @@ impl<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, Tr: Trace> SpanSink
 {
     fn span(&mut self, y: i32, x0: i32, x1: i32) {
         // Every plane of the piece to the span's first pixel, by adds.
-        let m = self.cursor.to(x0 as i64, y as i64);
+        let m = self.cursor.to(x0, y);
         if self.solid.is_none() {
             self.shader.go(m);
         }
@@ -993,10 +993,16 @@ impl<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, Tr: Trace> SpanSink
         // own exact start, so hidden pixels cost a compare and no shading.
         let zrow = depth.as_deref_mut().map(|depth| {
             self.depth_plane.go(m);
-            let start = self
-                .depth_plane
-                .fine(0)
-                .clamp(0, (u16::MAX as i64) << (16 + G));
+            // Clamped to the code range [0, 65535 << (16 + G)], whose top has a zero low
+            // word: a start whose high word is in [0, 65535 << (16 + G - 32)) is inside it, a
+            // test of one word (the `i64` clamp was 14 instructions a span on Cortex-M0).
+            const TOP: i64 = (u16::MAX as i64) << (16 + G);
+            let fine = self.depth_plane.fine(0);
+            let start = if (((fine >> 32) as i32) as u32) < (TOP >> 32) as u32 {
+                fine
+            } else {
+                fine.clamp(0, TOP)
+            };
             // The span's cells of its depth row, sliced once (no bounds check per pixel).
             let row = depth.row(y - self.first_row);
             (start, &mut row[x0 as usize..x1 as usize])

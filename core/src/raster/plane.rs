@@ -228,10 +228,12 @@ impl Plane {
 /// so the cursor decides once per span what each plane adds.
 #[derive(Clone, Copy, Debug, Default)]
 pub(crate) struct Cursor {
-    x: i64,
-    y: i64,
+    /// Pixel coordinates, inside the guard band (below 2^17 in magnitude), so their
+    /// differences fit 32-bit words: the per-span test is one word's compares, not two.
+    x: i32,
+    y: i32,
     /// The `dx` that each [`Walk`]'s `row` increment is for.
-    slope: i64,
+    slope: i32,
 }
 
 /// How the cursor moved to a span's first pixel.
@@ -250,16 +252,21 @@ pub(crate) enum Move {
 impl Cursor {
     /// At the pixel `(x, y)` ([`Basis::anchor`]), with no slope yet.
     pub fn new((x, y): (i64, i64)) -> Cursor {
-        Cursor { x, y, slope: 0 }
+        debug_assert!(x.unsigned_abs() < 1 << 17 && y.unsigned_abs() < 1 << 17);
+        Cursor {
+            x: x as i32,
+            y: y as i32,
+            slope: 0,
+        }
     }
 
     /// Moves to the pixel `(x, y)`.
     #[inline]
-    pub fn to(&mut self, x: i64, y: i64) -> Move {
+    pub fn to(&mut self, x: i32, y: i32) -> Move {
         let (dx, dy) = (x - self.x, y - self.y);
         (self.x, self.y) = (x, y);
         if dy != 1 {
-            return Move::Jump(dx, dy);
+            return Move::Jump(dx as i64, dy as i64);
         }
         match dx - self.slope {
             -1 => Move::Row(-1),
@@ -267,7 +274,7 @@ impl Cursor {
             1 => Move::Row(1),
             _ => {
                 self.slope = dx;
-                Move::Slope(dx)
+                Move::Slope(dx as i64)
             }
         }
     }
@@ -396,7 +403,7 @@ mod tests {
     }
     impl SpanSink for Check<'_> {
         fn span(&mut self, y: i32, x0: i32, x1: i32) {
-            let m = self.cursor.to(x0 as i64, y as i64);
+            let m = self.cursor.to(x0, y);
             self.walk.go(m);
             // Pixels of the span only: outside the triangle the walk may wrap.
             for k in [0, 1, (x1 - x0) / 2, x1 - x0 - 1]
