@@ -10,6 +10,7 @@
 //! double writes.
 
 use crate::math::mul_31_32;
+use core::num::NonZeroU32;
 
 /// An edge being walked down the screen, in 32-bit words (one register each on Cortex-M0):
 /// within the screen limit the denominator is below 2^32, and the crossing stays within the
@@ -33,16 +34,40 @@ pub(crate) struct Edge {
 /// one. The remainder comes from the division, not from a product.
 fn ceil_div(n: i64, d: i64) -> (i64, i64) {
     debug_assert!(d > 0);
-    let (q, r) = match (i32::try_from(n), i32::try_from(d)) {
-        (Ok(n), Ok(d)) => (n.div_euclid(d) as i64, n.rem_euclid(d) as i64),
-        _ => (n.div_euclid(d), n.rem_euclid(d)),
-    };
+    if let (Ok(n), Some(d)) = (
+        i32::try_from(n),
+        u32::try_from(d).ok().and_then(NonZeroU32::new),
+    ) {
+        let (q, r) = ceil_div32(n, d);
+        return (q as i64, r as i64);
+    }
+    let (q, r) = (n.div_euclid(d), n.rem_euclid(d));
     // r in [0, d): the ceiling is one more unless the division is exact, and then
     // q d - n = d - r.
     if r == 0 {
         (q, 0)
     } else {
         (q + 1, d - r)
+    }
+}
+
+/// [`ceil_div`] for 32-bit operands, by an unsigned division of the magnitude by a divisor
+/// known to be non-zero: no signed-division fix-ups, no division-by-zero or overflow test
+/// (the `i32` Euclidean division with them was about 45 instructions on Cortex-M4F). For
+/// `n >= 0` the ceiling is the quotient, plus one with the remainder's complement when the
+/// division is not exact; for `n < 0` it is `-floor(|n| / d)`, and `|n| mod d` the remainder.
+#[inline]
+fn ceil_div32(n: i32, d: NonZeroU32) -> (i32, u32) {
+    let m = n.unsigned_abs();
+    let (q, r) = (m / d, m % d);
+    if n < 0 {
+        // |n| / d is at most 2^31 (for d = 1): as an `i32` that is `i32::MIN`, which the
+        // wrapping negation keeps, the exact value.
+        ((q as i32).wrapping_neg(), r)
+    } else if r == 0 {
+        (q as i32, 0)
+    } else {
+        (q as i32 + 1, d.get() - r)
     }
 }
 
@@ -101,6 +126,43 @@ pub(crate) fn first_centre_at_or_after(v: i64) -> i64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The division of either size is the exact ceiling and its remainder, at the ends of
+    /// the 32-bit ranges (where the short path's casts and negation could go wrong) and on
+    /// random operands.
+    #[test]
+    fn ceil_div_is_the_ceiling() {
+        let check = |n: i64, d: i64| {
+            let (q, r) = ceil_div(n, d);
+            let (n1, d1) = (n as i128, d as i128);
+            let want = n1.div_euclid(d1) + (n1.rem_euclid(d1) != 0) as i128;
+            assert_eq!((q as i128, r as i128), (want, want * d1 - n1), "{n} / {d}");
+        };
+        let ns = [
+            i32::MIN as i64,
+            i32::MIN as i64 + 1,
+            -1,
+            0,
+            1,
+            i32::MAX as i64,
+        ];
+        let ds = [1, 2, 3, 255, 256, i32::MAX as i64, 1 << 31, u32::MAX as i64];
+        for &n in ns.iter().chain(&[i32::MIN as i64 - 1, i32::MAX as i64 + 1]) {
+            for &d in ds.iter().chain(&[u32::MAX as i64 + 1]) {
+                check(n, d);
+            }
+        }
+        let mut x = 0x2545_f491_4f6c_dd1d_u64;
+        for _ in 0..200_000 {
+            let (a, b) = (
+                crate::math::xorshift64(&mut x),
+                crate::math::xorshift64(&mut x),
+            );
+            let n = (a as i64) >> (a % 64);
+            let d = ((b >> 1) >> (b % 63)).max(1) as i64;
+            check(n, d);
+        }
+    }
 
     /// The split numerator and the two-size division give exactly the 128-bit quotient and
     /// remainder of the edge equation, on edges of every size up to the screen limit and on
