@@ -141,15 +141,14 @@ impl Basis {
     /// below 2^-61.
     #[inline]
     fn per_pixel(&self, num: i64) -> i128 {
-        // As magnitudes (|num| < 2^60, recip <= 2^63: one 64 x 64 -> 128 product), with the
-        // floor of a negative quotient kept: floor(-m / d) = -ceil(m / d).
-        let m = crate::math::mul_u64(num.unsigned_abs(), self.recip);
+        // As magnitudes (|num| < 2^60, recip <= 2^63: one 64 x 64 -> 128 product), the sign
+        // put back before the shift, so that the arithmetic shift is the floor of either
+        // sign (for a negative quotient, floor(-m / d) = -ceil(m / d): the ceiling's rounding
+        // add of 2^s - 1, a variable 128-bit shift and add, was a fifth of this function on
+        // Cortex-M0).
+        let m = crate::math::mul_u64(num.unsigned_abs(), self.recip) as i128;
         let s = self.recip_shift - 8 - G;
-        let q = if num < 0 {
-            -(((m + (1 << s) - 1) >> s) as i128)
-        } else {
-            (m >> s) as i128
-        };
+        let q = if num < 0 { -m } else { m } >> s;
         if self.area2 < 0 {
             -q
         } else {
@@ -445,6 +444,38 @@ mod tests {
             let anchor = (p.x0 >> 8, p.y0 >> 8);
             let want = p.at_fine(anchor.0 * 256 + 128, anchor.1 * 256 + 128) as i64;
             assert_eq!(Walk::new(&p, anchor).v, want, "{p:?}");
+        }
+    }
+
+    /// `per_pixel` is `floor(num recip / 2^s)` with the area's sign, by its definition (an
+    /// `i128` Euclidean division), for areas of every bit length (so every shift) and
+    /// numerators of either sign up to the bound.
+    #[test]
+    fn per_pixel_is_the_floor() {
+        let mut r = Rand(0x2545_f491_4f6c_dd1d);
+        let want = |b: &Basis, num: i64| -> i128 {
+            let s = b.recip_shift - 8 - G;
+            let q = (num as i128 * b.recip as i128).div_euclid(1 << s);
+            if b.area2 < 0 {
+                -q
+            } else {
+                q
+            }
+        };
+        for i in 0..100_000 {
+            // A right triangle of legs up to 2^25 (1/256 px) gives areas of every length.
+            let (e1, e2) = (r.next() % 25, r.next() % 25);
+            let (a, c) = (r.range(1, 2 << e1), r.range(1, 2 << e2));
+            let (x, y) = if i % 2 == 0 {
+                ([0, a, 0], [0, 0, c])
+            } else {
+                ([0, 0, a], [0, c, 0])
+            };
+            let b = Basis::new(x, y);
+            let num = (r.next() as i64) >> (3 + r.next() % 61);
+            for n in [num, -num, 1, -1, 0, (1 << 60) - 1, 1 - (1 << 60)] {
+                assert_eq!(b.per_pixel(n), want(&b, n), "{x:?} {y:?} {n}");
+            }
         }
     }
 
