@@ -248,8 +248,11 @@ impl<F: PixelFormat, const PERSP: bool, const S: u8> PhongExact<'_, F, PERSP, S>
                 (cv.clamp(-one, one) as i64, (rp, hp))
             } else {
                 // |N.V| <= 1 but where `N.N` and `Nz` were stepped past a needle's end.
-                let one = crate::fixed_point::UNIT_ONE as i64;
-                (unit(self.nv.v).clamp(-one, one), (0, 0))
+                // (Saturated to an `i32` first, the same value as [-1, 1] lies inside it, so
+                // that the clamp is on one word.)
+                let one = crate::fixed_point::UNIT_ONE;
+                let nv = crate::math::sat_i32(unit(self.nv.v)).clamp(-one, one);
+                (nv as i64, (0, 0))
             };
             for k in 0..l.n {
                 let lv = if PERSP {

@@ -66,10 +66,6 @@ pub(crate) struct PhongFast<'a, F: PixelFormat, const S: u8, const L1: bool> {
     _f: core::marker::PhantomData<F>,
 }
 
-fn sat32(x: i128) -> i32 {
-    x.clamp(i32::MIN as i128, i32::MAX as i128) as i32
-}
-
 fn q14(x: u64) -> u32 {
     (x >> 10).min(Q14_MAX as u64) as u32
 }
@@ -237,9 +233,10 @@ impl<F: PixelFormat, const S: u8, const L1: bool> Shader<F> for PhongFast<'_, F,
             let d = mul_31_64(l[0] as i64, dn[0])
                 + mul_31_64(l[1] as i64, dn[1])
                 + mul_31_64(l[2] as i64, dn[2]);
-            self.nl_step[k] = sat32(d >> (30 + G));
+            // Below 2^33 after the shift (|l| <= 2^30, |dn| <= 2^(32 + G)): an `i64`.
+            self.nl_step[k] = sat_i32((d >> (30 + G)) as i64);
         }
-        self.nv_step = sat32((dn[2] >> G) as i128);
+        self.nv_step = sat_i32(dn[2] >> G);
     }
 
     #[inline]
