@@ -30,10 +30,10 @@ use crate::vertex::ViewVertex;
 /// depth band of `2 * width * rows` bytes, and a vertex cache (56 bytes a vertex) or a row
 /// index (2 bytes a vertex and 1 bit a triangle). Instructions, as a ratio to the whole frame
 /// (`firmware/bench.sh`, Cortex-M0, Phong fast, Rgb565, depth on, 240 x 240): 24-line bands
-/// with a cache 1.189 (sphere) and 1.236 (torus); 7-line bands with a cache 1.585 and 1.799,
-/// with the row index 1.945 and 2.477, with neither 4.174 and 12.176. The
+/// with a cache 1.186 (sphere) and 1.238 (torus); 7-line bands with a cache 1.571 and 1.805,
+/// with the row index 1.907 and 2.450, with neither 3.907 and 11.390. The
 /// micro:bit image (7-line bands, row index) runs in 9332 bytes of `.bss` with a stack peak
-/// of 6336 bytes.
+/// of 6256 bytes.
 ///
 /// ```
 /// # use phong::*;

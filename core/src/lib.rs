@@ -79,22 +79,22 @@
 //!
 //! | what | M0 | M4F |
 //! |---|---|---|
-//! | span loop, Phong fast, per pixel | 241.33 | 191.89 |
-//! | span loop, Phong exact, per pixel | 984.46 | 485.68 |
-//! | span loop, Gouraud, per pixel | 84.72 | 51.27 |
-//! | span loop, faceted, per pixel | 6.07 | 2.99 |
-//! | per span, Phong / Gouraud | 930 / 431 | 400 / 271 |
-//! | per drawn triangle beyond transform and cull, Phong / Gouraud | 9957 / 11384 | 4155 / 4693 |
-//! | per triangle culled off screen, without / with a vertex cache | 3829 / 106 | 1475 / 90 |
-//! | per vertex into the vertex cache | 1994 | 652 |
-//! | [`Frame::new`] | 8188 | 2715 |
+//! | span loop, Phong fast, per pixel | 241.27 | 191.88 |
+//! | span loop, Phong exact, per pixel | 984.46 | 478.69 |
+//! | span loop, Gouraud, per pixel | 84.69 | 51.31 |
+//! | span loop, faceted, per pixel | 6.04 | 2.97 |
+//! | per span, Phong / Gouraud | 900 / 402 | 386 / 261 |
+//! | per drawn triangle beyond transform and cull, Phong / Gouraud | 9409 / 10881 | 3818 / 4375 |
+//! | per triangle culled off screen, without / with a vertex cache | 3391 / 105 | 1426 / 90 |
+//! | per vertex into the vertex cache | 1834 | 612 |
+//! | [`Frame::new`] | 8109 | 2605 |
 //! | [`Material::new`] at run time (nothing as a `static`) | 220883 | 93610 |
-//! | 240 x 240 sphere (33659 px, 112 triangles drawn: 28 one colour, 53 in the plain loop), depth on, a frame | 11178320 | 7463840 |
-//! | the same frame in [`Bands`] of 24 lines, with a vertex cache | 13294720 | 8533960 |
-//! | core draw code, flash (RP2040 example less the same without its draw) | 79552 bytes | 74892 bytes |
+//! | 240 x 240 sphere (33659 px, 112 triangles drawn: 28 one colour, 53 in the plain loop), depth on, a frame | 10937320 | 7349320 |
+//! | the same frame in [`Bands`] of 24 lines, with a vertex cache | 12966960 | 8378640 |
+//! | core draw code, flash (RP2040 example less the same without its draw) | 79912 bytes | 74672 bytes |
 //! | core ROM tables in the benchmark image (`rsqrt`, `pow`, `recip`, `sine`) | 3597 bytes | 3597 bytes |
-//! | stack peak of the benchmark image (harness and draw) | 8392 bytes | 7884 bytes |
-//! | of it, below the harness's call of a draw (the draw, its frame and canvas) | 4960 bytes | 4772 bytes |
+//! | stack peak of the benchmark image (harness and draw) | 8384 bytes | 7692 bytes |
+//! | of it, below the harness's call of a draw (the draw, its frame and canvas) | 4952 bytes | 4580 bytes |
 //!
 //! RAM is the caller's: the target's pixels, 2 bytes a pixel of [`DepthBuffer`], 56 bytes a
 //! vertex of [`ViewVertex`] cache, 2052 bytes per [`Compensation`] table built at run time

@@ -28,9 +28,9 @@ pub(crate) struct ScreenPos {
 /// cache the draw works each triangle's three corners out afresh (same pictures, no RAM).
 ///
 /// 56 bytes on both a 32-bit target and a 64-bit host. What the cache saves
-/// (`firmware/bench.sh`): 1994 instructions a vertex on Cortex-M0 (652 on Cortex-M4F) to fill
-/// it, against 3829 (1475) per triangle culled off screen without it and 106 (90) with it;
-/// it keeps the 240 x 240 sphere frame drawn in 24-line bands at 1.189 times the whole
+/// (`firmware/bench.sh`): 1834 instructions a vertex on Cortex-M0 (612 on Cortex-M4F) to fill
+/// it, against 3391 (1426) per triangle culled off screen without it and 105 (90) with it;
+/// it keeps the 240 x 240 sphere frame drawn in 24-line bands at 1.186 times the whole
 /// frame's instructions on Cortex-M0 (see [`crate::Bands`]).
 ///
 /// ```

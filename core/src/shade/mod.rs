@@ -36,11 +36,11 @@ use crate::vertex::ViewPos;
 ///
 /// | model | M0 rgb565 | M0 rgb888 | M0 gray8 | M4F rgb565 | M4F rgb888 | M4F gray8 |
 /// |---|---|---|---|---|---|---|
-/// | `Faceted` | 6.04 | 9.06 | 0.09 | 2.99 | 6.00 | 0.00 |
-/// | `Warnock` | 6.07 | 9.06 | 0.12 | 3.01 | 6.02 | 0.00 |
-/// | `Gouraud` | 84.69 | 98.37 | 33.06 | 51.46 | 62.35 | 18.31 |
-/// | `Phong` (fast) | 241.33 | 259.03 | 177.85 | 191.95 | 211.17 | 152.16 |
-/// | `Phong` (exact) | 984.35 | 994.05 | 788.83 | 485.83 | 495.70 | 371.21 |
+/// | `Faceted` | 6.04 | 9.03 | 0.09 | 2.97 | 5.98 | 0.00 |
+/// | `Warnock` | 6.01 | 9.06 | 0.12 | 2.97 | 5.98 | 0.00 |
+/// | `Gouraud` | 84.69 | 98.40 | 33.06 | 51.31 | 62.20 | 18.30 |
+/// | `Phong` (fast) | 241.27 | 259.03 | 177.82 | 191.88 | 211.08 | 152.05 |
+/// | `Phong` (exact) | 984.46 | 994.17 | 787.91 | 478.69 | 488.56 | 363.05 |
 ///
 /// The faceted and Warnock loops only store one colour (gray8 is a byte fill); the exact
 /// tier's faceted, Warnock and Gouraud loops measure within 0.06 instructions a pixel of the
