@@ -37,7 +37,7 @@ pub trait Tier: sealed::Sealed {
 pub struct Exact;
 /// Every per-pixel product fits 32 bits (orthographic Phong); within 1 LSB up to exponent 16.
 /// A perspective Phong draw in this tier runs the exact tier's loop (counted in
-/// [`Stats::fast_as_exact`]). Phong, Rgb565: 241.30 instructions a pixel on Cortex-M0, 191.95
+/// [`Stats::fast_as_exact`]). Phong, Rgb565: 241.27 instructions a pixel on Cortex-M0, 191.88
 /// on Cortex-M4F (`firmware/bench.sh`, span loop).
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Fast;

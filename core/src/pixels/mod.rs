@@ -18,8 +18,8 @@ use embedded_graphics_core::pixelcolor::{
 ///
 /// A type parameter of the draw: each format has its own span loops, so it costs no branch
 /// per pixel. What a format costs, Phong fast, instructions a pixel (`firmware/bench.sh`,
-/// span loop): Cortex-M0 Rgb565 241.30, Rgb888 259.00, Gray8 177.85; Cortex-M4F 191.95,
-/// 211.16, 152.14 (every model in [`crate::Shading`]'s docs). Gray8 shades one channel
+/// span loop): Cortex-M0 Rgb565 241.27, Rgb888 259.03, Gray8 177.82; Cortex-M4F 191.88,
+/// 211.08, 152.05 (every model in [`crate::Shading`]'s docs). Gray8 shades one channel
 /// instead of three.
 ///
 /// ```
@@ -59,7 +59,7 @@ pub trait PixelFormat {
 /// 16-bit 5/6/5, stored big-endian: what SPI panels such as the ST7789 expect on the wire.
 ///
 /// 2 bytes a pixel; compensation tables of 5 and 6 bits ([`crate::Compensations::rgb565`],
-/// 4104 bytes). Phong fast: 241.30 instructions a pixel on Cortex-M0, 191.95 on Cortex-M4F
+/// 4104 bytes). Phong fast: 241.27 instructions a pixel on Cortex-M0, 191.88 on Cortex-M4F
 /// (`firmware/bench.sh`, span loop; the benchmark's Rgb565 figures are for this order).
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Rgb565Be;
@@ -69,13 +69,13 @@ pub struct Rgb565Be;
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Rgb565Le;
 /// 24-bit 8/8/8. 3 bytes a pixel, one 8-bit compensation table (2052 bytes). Phong fast:
-/// 259.00 instructions a pixel on Cortex-M0, 211.16 on Cortex-M4F (`firmware/bench.sh`, span
+/// 259.03 instructions a pixel on Cortex-M0, 211.08 on Cortex-M4F (`firmware/bench.sh`, span
 /// loop).
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Rgb888;
 /// 8-bit luminance (`0.2126 R + 0.7152 G + 0.0722 B` of the unclamped shade).
-/// 1 byte a pixel, one 8-bit compensation table (2052 bytes). Phong fast: 263.32 instructions
-/// a pixel on Cortex-M0, 198.45 on Cortex-M4F (`firmware/bench.sh`, span loop).
+/// 1 byte a pixel, one 8-bit compensation table (2052 bytes). Phong fast: 177.82 instructions
+/// a pixel on Cortex-M0, 152.05 on Cortex-M4F (`firmware/bench.sh`, span loop).
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Gray8;
 
