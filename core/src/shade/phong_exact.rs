@@ -286,7 +286,9 @@ impl<F: PixelFormat, const PERSP: bool, const S: u8> PhongExact<'_, F, PERSP, S>
             for k in 0..l.n {
                 self.lp[k].step();
             }
-        } else {
+        } else if SPEC {
+            // (The eye cosine only feeds the specular term: the plain loop leaves it, as a
+            // run starts every stepper afresh in `begin`.)
             self.nv.step();
         }
         encode::<F>(&self.codes, &s)

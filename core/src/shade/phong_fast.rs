@@ -305,7 +305,11 @@ impl<F: PixelFormat, const S: u8, const L1: bool> PhongFast<'_, F, S, L1> {
         for k in 0..lights {
             self.nl[k].step();
         }
-        self.nv.step();
+        // The eye cosine only feeds the specular term: the plain loop leaves it (a run starts
+        // every stepper afresh in `begin`).
+        if SPEC {
+            self.nv.step();
+        }
         // Q.30 to Q.24, rounded: the sums started from the ambient term plus 32, so this is
         // (s + 32) >> 6 of the shade s. Where the sum saturated, s + 32 >= 2^32 - 1 and so
         // s >= 2^32 - 33: both ways at least 2^26 - 1, past 1.0 (2^24), the top code.
