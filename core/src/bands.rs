@@ -30,8 +30,8 @@ use crate::vertex::ViewVertex;
 /// depth band of `2 * width * rows` bytes, and a vertex cache (56 bytes a vertex) or a row
 /// index (2 bytes a vertex and 1 bit a triangle). Instructions, as a ratio to the whole frame
 /// (`firmware/bench.sh`, Cortex-M0, Phong fast, Rgb565, depth on, 240 x 240): 24-line bands
-/// with a cache 1.186 (sphere) and 1.238 (torus); 7-line bands with a cache 1.571 and 1.805,
-/// with the row index 1.907 and 2.450, with neither 3.907 and 11.390. The
+/// with a cache 1.186 (sphere) and 1.238 (torus); 7-line bands with a cache 1.573 and 1.809,
+/// with the row index 1.912 and 2.458, with neither 3.925 and 11.448. The
 /// micro:bit image (7-line bands, row index) runs in 9332 bytes of `.bss` with a stack peak
 /// of 6256 bytes.
 ///

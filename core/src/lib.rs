@@ -89,9 +89,9 @@
 //! | per vertex into the vertex cache | 1834 | 612 |
 //! | [`Frame::new`] | 8109 | 2605 |
 //! | [`Material::new`] at run time (nothing as a `static`) | 220883 | 93610 |
-//! | 240 x 240 sphere (33659 px, 112 triangles drawn: 28 one colour, 53 in the plain loop), depth on, a frame | 10937320 | 7349320 |
-//! | the same frame in [`Bands`] of 24 lines, with a vertex cache | 12966960 | 8378640 |
-//! | core draw code, flash (RP2040 example less the same without its draw) | 79912 bytes | 74672 bytes |
+//! | 240 x 240 sphere (33659 px, 112 triangles drawn: 28 one colour, 53 in the plain loop), depth on, a frame | 10866920 | 7192000 |
+//! | the same frame in [`Bands`] of 24 lines, with a vertex cache | 12886960 | 8221240 |
+//! | core draw code, flash (RP2040 example less the same without its draw) | 80644 bytes | 75336 bytes |
 //! | core ROM tables in the benchmark image (`rsqrt`, `pow`, `recip`, `sine`) | 3597 bytes | 3597 bytes |
 //! | stack peak of the benchmark image (harness and draw) | 8384 bytes | 7692 bytes |
 //! | of it, below the harness's call of a draw (the draw, its frame and canvas) | 4952 bytes | 4580 bytes |
