@@ -727,7 +727,17 @@ fn full_frames(target: &str, fig: &Figures, text: &mut String, bench: &mut Strin
     let _ = writeln!(
         text,
         "   {:<10} {:<8} {:<6} {:<11} {:>13} {:>7} {:>9} {:>6} {:>6} {:>6} {:>6}",
-        "scene", "model", "tier", "machine", "instr/frame", "pixels", "instr/px", "drawn", "solid", "plain", "spans"
+        "scene",
+        "model",
+        "tier",
+        "machine",
+        "instr/frame",
+        "pixels",
+        "instr/px",
+        "drawn",
+        "solid",
+        "plain",
+        "spans"
     );
     for c in frame240_cases() {
         let Some(m) = fig.log.cases.iter().find(|m| m.case == c) else {
