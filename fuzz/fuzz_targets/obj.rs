@@ -6,11 +6,18 @@ use libfuzzer_sys::fuzz_target;
 use phong_sim::scene::{self, NormalMethod};
 
 fuzz_target!(|data: &[u8]| {
-    let Ok(text) = std::str::from_utf8(data) else { return };
+    let Ok(text) = std::str::from_utf8(data) else {
+        return;
+    };
     match scene::parse_obj(text, "fuzz.obj") {
         Ok(mesh) => {
             let _ = mesh.triangles();
-            for m in [NormalMethod::File, NormalMethod::Average, NormalMethod::Area, NormalMethod::Edges] {
+            for m in [
+                NormalMethod::File,
+                NormalMethod::Average,
+                NormalMethod::Area,
+                NormalMethod::Edges,
+            ] {
                 let _ = mesh.corner_normals(m);
             }
         }
