@@ -500,7 +500,8 @@ pub fn normalize(v: [i128; 3]) -> UnitVec {
 /// shifts and products, without 128-bit words (on Cortex-M0 a `u128` bit length alone is
 /// four library calls).
 pub(crate) fn normalize64(v: [i64; 3]) -> UnitVec {
-    let (_, big) = min_max3(map3(v, |c| c.unsigned_abs()));
+    let [a, b, c] = map3(v, |c| c.unsigned_abs());
+    let big = a.max(b).max(c);
     if big == 0 {
         return [Unit::ZERO; 3];
     }

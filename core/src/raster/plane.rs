@@ -357,6 +357,16 @@ impl Walk {
         }
     }
 
+    /// Three walks (a normal's or a position's components) follow the same move, written
+    /// out: at opt-level "s" a loop over the array went through the stack.
+    #[inline(always)]
+    pub fn go3(walks: &mut [Walk; 3], m: Move) {
+        let [a, b, c] = walks;
+        a.go(m);
+        b.go(m);
+        c.go(m);
+    }
+
     /// [`Walk::at`] with the bounds of an `i32`, as one.
     #[inline(always)]
     pub fn at_i32(&self, k: i32) -> i32 {

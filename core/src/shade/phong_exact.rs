@@ -175,16 +175,9 @@ impl<F: PixelFormat, const PERSP: bool, const S: u8> Shader<F> for PhongExact<'_
 
     #[inline]
     fn go(&mut self, m: Move) {
-        // (Each plane written out: see `crate::math::map3`.)
-        let [a, b, c] = &mut self.n_planes;
-        a.go(m);
-        b.go(m);
-        c.go(m);
+        Walk::go3(&mut self.n_planes, m);
         if PERSP {
-            let [a, b, c] = &mut self.p_planes;
-            a.go(m);
-            b.go(m);
-            c.go(m);
+            Walk::go3(&mut self.p_planes, m);
         }
     }
 

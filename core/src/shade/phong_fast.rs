@@ -241,11 +241,7 @@ impl<F: PixelFormat, const S: u8, const L1: bool> Shader<F> for PhongFast<'_, F,
 
     #[inline]
     fn go(&mut self, m: Move) {
-        // (Each plane written out: see `crate::math::map3`.)
-        let [a, b, c] = &mut self.planes;
-        a.go(m);
-        b.go(m);
-        c.go(m);
+        Walk::go3(&mut self.planes, m);
     }
 
     #[inline]
