@@ -181,8 +181,10 @@ text_of() { "$LLVM_SIZE" -A "$1" | awk '$1 == ".text" { t = $2 } END { print t +
 # core_text: the core's draw code as the RP2040 example links it (the example's .text minus
 # the no-draw build's); image_text: the rgb565 benchmark image's .text; stack_peak: the
 # deepest stack of that image's run (its MEM line: free RAM painted, scanned at the end);
-# stack_draw: the part of it below the stack pointer at the harness's call of a case (the
-# draw with its frame, canvas and shader, without the harness's own frames).
+# stack_draw: the part of it below the stack pointer at the harness's call of a case's
+# bench_scene::run (the case as an application would write it, Frame, Canvas or Bands and
+# the draw with its shader, without the harness's own frames; before stage 49 the case's
+# own frame was inlined into the harness's main and not counted).
 for t in m0 m4f; do
     full=$(text_of "$OUT/rp2040-st7789-$t.elf")
     bare=$(text_of "$OUT/rp2040-st7789-$t-no-draw.elf")

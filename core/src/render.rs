@@ -2,8 +2,8 @@
 //! set up, and scan into spans that are depth-tested, shaded and written.
 
 use crate::depth::DepthBuffer;
-use crate::frame::Frame;
-use crate::math::{map3, min_max3, Raw3};
+use crate::frame::{Frame, MAX_LIGHTS};
+use crate::math::{map3, min_max3, sat_i32, Raw3};
 use crate::pixels::{PixelFormat, SpanTarget};
 use crate::raster::clip::{clip, inside, Polygon, MAX_POLY};
 use crate::raster::plane::{area2, Basis, Cursor, Plane, Walk, G};
@@ -15,7 +15,9 @@ use crate::shade::{
 };
 use crate::stats::Stats;
 use crate::trace::{NoTrace, Trace, TriangleTrace};
-use crate::vertex::{clip_planes, project, ObjectConsts, ViewVertex, OUT_CLIP, OUT_FRAME};
+use crate::vertex::{
+    clip_plane, clip_planes, project, ObjectConsts, ViewVertex, OUT_CLIP, OUT_FRAME,
+};
 
 mod sealed {
     pub trait Sealed {}
@@ -417,23 +419,23 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
                     let l = &lighting;
                     match (s, lighting.n == 1) {
                         (0, true) => {
-                            self.run(ctx, move || PhongFast::<F, 0, true>::new(l, pow, codes))
+                            self.run(ctx, move || PhongFast::<F, 0, 1>::new(l, pow, codes))
                         }
                         (1, true) => {
-                            self.run(ctx, move || PhongFast::<F, 1, true>::new(l, pow, codes))
+                            self.run(ctx, move || PhongFast::<F, 1, 1>::new(l, pow, codes))
                         }
                         (_, true) => {
-                            self.run(ctx, move || PhongFast::<F, 2, true>::new(l, pow, codes))
+                            self.run(ctx, move || PhongFast::<F, 2, 1>::new(l, pow, codes))
                         }
-                        (0, false) => {
-                            self.run(ctx, move || PhongFast::<F, 0, false>::new(l, pow, codes))
-                        }
-                        (1, false) => {
-                            self.run(ctx, move || PhongFast::<F, 1, false>::new(l, pow, codes))
-                        }
-                        (_, false) => {
-                            self.run(ctx, move || PhongFast::<F, 2, false>::new(l, pow, codes))
-                        }
+                        (0, false) => self.run(ctx, move || {
+                            PhongFast::<F, 0, { MAX_LIGHTS }>::new(l, pow, codes)
+                        }),
+                        (1, false) => self.run(ctx, move || {
+                            PhongFast::<F, 1, { MAX_LIGHTS }>::new(l, pow, codes)
+                        }),
+                        (_, false) => self.run(ctx, move || {
+                            PhongFast::<F, 2, { MAX_LIGHTS }>::new(l, pow, codes)
+                        }),
                     }
                 }
             }
@@ -585,9 +587,11 @@ fn front_end(
     // The current triangle's (or polygon's) screen corners: only `..n` are read, each
     // written for its triangle first. (Zeroed once here: zeroed for each triangle, even a
     // culled one, they cost three `memclr` calls on Cortex-M0.)
-    let mut sx = [0i64; MAX_POLY];
-    let mut sy = [0i64; MAX_POLY];
-    let mut sd = [0i64; MAX_POLY];
+    let mut sx = [0i32; MAX_POLY];
+    let mut sy = [0i32; MAX_POLY];
+    let mut sd = [0u32; MAX_POLY];
+    // The polygon of a triangle that reached past a clip plane (written by `clip_all`).
+    let mut clipped = Polygon::EMPTY;
     for (t, tri) in mesh.triangles.iter().enumerate() {
         stats.triangles += 1;
         if let Some(ix) = &index {
@@ -646,11 +650,10 @@ fn front_end(
         let mut poly = None;
         let mut was_clipped = false;
         if !unclipped {
-            let (p, c) = clip_all(frame, map3(corner, |v| v.pos));
-            poly = Some(p);
-            was_clipped = c;
+            was_clipped = clip_all(frame, map3(corner, |v| v.pos), &mut clipped);
+            poly = Some(&clipped);
         }
-        let n = poly.as_ref().map_or(3, |p| p.n);
+        let n = poly.map_or(3, |p| p.n);
         if n < 3 {
             stats.culled_offscreen += 1;
             culled!(t);
@@ -660,7 +663,7 @@ fn front_end(
         // The off-frame test: an unclipped triangle's on its corners' outcodes, a polygon's on
         // the bounds of its projected corners. (An unclipped triangle's corners go into `sx`,
         // `sy`, `sd` only once it has passed the culling tests.)
-        match &poly {
+        match poly {
             None => {
                 // From the corners' outcodes, made once per vertex with a cache: all three
                 // left of the frame, or right, above or below it (the same test as on their
@@ -676,7 +679,9 @@ fn front_end(
             Some(p) => {
                 for i in 0..n {
                     let q = project(frame, &p.v[i].pos);
-                    (sx[i], sy[i], sd[i]) = (q.x, q.y, q.depth);
+                    // Inside every clip plane: the same ranges as a cached vertex's words
+                    // (`ViewVertex::new`), so the narrowing loses nothing.
+                    (sx[i], sy[i], sd[i]) = (sat_i32(q.x), sat_i32(q.y), q.depth as u32);
                 }
                 let (minx, maxx) = (sx[..n].iter().min(), sx[..n].iter().max());
                 let (miny, maxy) = (sy[..n].iter().min(), sy[..n].iter().max());
@@ -684,6 +689,7 @@ fn front_end(
                     // (No corners: n >= 3 here.)
                     continue;
                 };
+                let (x0, x1, y0, y1) = (x0 as i64, x1 as i64, y0 as i64, y1 as i64);
                 if x1 < 0 || y1 < 0 || x0 >= (w as i64) << 8 || y0 >= (h as i64) << 8 {
                     stats.culled_offscreen += 1;
                     culled!(t);
@@ -702,10 +708,13 @@ fn front_end(
         // (No `Basis` here: its reciprocal is a 128-bit division, wasted on a culled face.)
         // (Each piece's doubled area is below 2^51, so the sum of at most `MAX_POLY - 2` fits an
         // `i64`.)
-        let area: i64 = match &poly {
+        let area: i64 = match poly {
             None => area2(map3(corner, |v| v.x as i64), map3(corner, |v| v.y as i64)),
             Some(_) => (1..n - 1)
-                .map(|i| area2([sx[0], sx[i], sx[i + 1]], [sy[0], sy[i], sy[i + 1]]))
+                .map(|i| {
+                    let k = [0, i, i + 1];
+                    area2(map3(k, |j| sx[j] as i64), map3(k, |j| sy[j] as i64))
+                })
                 .sum(),
         };
         if area == 0 {
@@ -721,7 +730,7 @@ fn front_end(
         }
         if poly.is_none() {
             for (i, v) in corner.iter().enumerate() {
-                (sx[i], sy[i], sd[i]) = (v.x as i64, v.y as i64, v.depth as i64);
+                (sx[i], sy[i], sd[i]) = (v.x, v.y, v.depth);
             }
         }
         let pos = map3(corner, |v| v.pos);
@@ -739,12 +748,12 @@ fn front_end(
         back.source(&Source { pos, normals, face });
         for i in 1..n - 1 {
             let k = [0, i, i + 1];
-            let (bx, by) = (map3(k, |j| sx[j]), map3(k, |j| sy[j]));
+            let (bx, by) = (map3(k, |j| sx[j] as i64), map3(k, |j| sy[j] as i64));
             if area2(bx, by) == 0 {
                 continue;
             }
             let basis = Basis::new(bx, by);
-            let d = match &poly {
+            let d = match poly {
                 // Unclipped: the piece is the source triangle, its weights the identity.
                 None => Drawn {
                     basis,
@@ -762,12 +771,12 @@ fn front_end(
             let tt = || TriangleTrace {
                 triangle: t as u32,
                 corners: *tri,
-                screen: k.map(|j| [sx[j] as i32, sy[j] as i32]),
+                screen: k.map(|j| [sx[j], sy[j]]),
                 weights: d.w,
                 back_facing,
             };
-            back.setup(&d, Plane::new(&basis, map3(k, |j| sd[j])), &tt);
-            scan(&basis, w, rows, &mut ToBack(back));
+            back.setup(&d, Plane::new(&d.basis, map3(k, |j| sd[j] as i64)), &tt);
+            scan(&d.basis, w, rows, &mut ToBack(back));
         }
         if back.failed() {
             break;
@@ -805,20 +814,34 @@ fn fill_run<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, const PLAIN: bool>(
 /// the working polygons (about 1.2 KB) take stack only while a triangle is clipped, not
 /// under every draw's deepest call (the triangle set-up).
 #[inline(never)]
-fn clip_all(frame: &Frame, pos: [crate::vertex::ViewPos; 3]) -> (Polygon, bool) {
-    let (planes, n_planes) = clip_planes(frame);
-    let mut p = Polygon::triangle(pos);
+fn clip_all(frame: &Frame, pos: [crate::vertex::ViewPos; 3], p: &mut Polygon) -> bool {
+    p.set_triangle(pos);
+    // Each cut writes into the other polygon; the result is copied back only when it ended
+    // in the scratch one.
+    let mut scratch = Polygon::EMPTY;
+    let mut in_scratch = false;
     let mut was_clipped = false;
-    for pl in &planes[..n_planes] {
-        if !inside(&p, pl) {
-            p = clip(&p, pl);
+    for i in 0..clip_planes(frame) {
+        let pl = clip_plane(frame, i);
+        let (from, to) = if in_scratch {
+            (&scratch, &mut *p)
+        } else {
+            (&*p, &mut scratch)
+        };
+        if !inside(from, &pl) {
+            clip(from, &pl, to);
+            in_scratch = !in_scratch;
             was_clipped = true;
-            if p.n < 3 {
+            let n = if in_scratch { scratch.n } else { p.n };
+            if n < 3 {
                 break;
             }
         }
     }
-    (p, was_clipped)
+    if in_scratch {
+        *p = scratch;
+    }
+    was_clipped
 }
 
 struct Ctx<'f, 't, Tr> {

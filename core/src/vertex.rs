@@ -247,43 +247,45 @@ const GUARD: i128 = (GUARD_PX << SUBPIXEL_BITS) as i128;
 /// A clip plane `a x + b y + c z + e >= 0` in view space (Q.16 coordinates).
 pub(crate) type Plane = [i128; 4];
 
-/// The planes a view-space polygon is clipped to: for perspective the near plane first, then
-/// the guard band's four sides, beyond which projected coordinates would leave the range the
-/// rasterizer's integer set-up is proven for.
-pub(crate) fn clip_planes(frame: &Frame) -> ([Plane; 5], usize) {
+/// How many planes a view-space polygon is clipped to ([`clip_plane`]): for perspective the
+/// near plane first, then the guard band's four sides, beyond which projected coordinates
+/// would leave the range the rasterizer's integer set-up is proven for.
+pub(crate) fn clip_planes(frame: &Frame) -> usize {
+    match frame.proj {
+        Proj::Ortho { .. } => 4,
+        Proj::Persp { .. } => 5,
+    }
+}
+
+/// Clip plane `i` of [`clip_planes`] (made one at a time, so that the clipper holds one
+/// 64-byte plane on its stack, not all five).
+pub(crate) fn clip_plane(frame: &Frame, i: usize) -> Plane {
     match frame.proj {
         Proj::Ortho { k } => {
             let k = k as i128;
             let e = GUARD << 40;
-            (
-                [
-                    [-k, 0, 0, e],
-                    [k, 0, 0, e],
-                    [0, -k, 0, e],
-                    [0, k, 0, e],
-                    [0; 4],
-                ],
-                4,
-            )
+            match i {
+                0 => [-k, 0, 0, e],
+                1 => [k, 0, 0, e],
+                2 => [0, -k, 0, e],
+                _ => [0, k, 0, e],
+            }
         }
         Proj::Persp { f, near } => {
             let f = f as i128;
             let c = -(GUARD << 24);
-            (
-                [
-                    [0, 0, -1, -(near as i128)],
-                    [-f, 0, c, 0],
-                    [f, 0, c, 0],
-                    [0, -f, c, 0],
-                    [0, f, c, 0],
-                ],
-                5,
-            )
+            match i {
+                0 => [0, 0, -1, -(near as i128)],
+                1 => [-f, 0, c, 0],
+                2 => [f, 0, c, 0],
+                3 => [0, -f, c, 0],
+                _ => [0, f, c, 0],
+            }
         }
     }
 }
 
-/// [`project`] of `p` when `p` is inside every plane of [`clip_planes`], else `None`. The
+/// [`project`] of `p` when `p` is inside every plane of [`clip_plane`], else `None`. The
 /// inside test is `plane_side >= 0` for each plane, with the products the planes share
 /// formed once (2 or 3 products instead of 12 or 15), and for the orthographic camera they
 /// are the projection's own. Nearly every vertex passes it and its triangles skip the

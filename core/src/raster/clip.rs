@@ -29,17 +29,23 @@ pub(crate) struct Polygon {
 }
 
 impl Polygon {
-    pub fn triangle(pos: [ViewPos; 3]) -> Polygon {
-        let z = ClipVertex {
+    /// No corners.
+    pub const EMPTY: Polygon = Polygon {
+        v: [ClipVertex {
             pos: [0; 3],
             w: [0; 3],
-        };
-        let mut v = [z; MAX_POLY];
+        }; MAX_POLY],
+        n: 0,
+    };
+
+    /// Makes this polygon the triangle `pos`, each corner weighing one on itself (in place:
+    /// a polygon built and returned was one more 328-byte copy on the clipper's stack).
+    pub fn set_triangle(&mut self, pos: [ViewPos; 3]) {
         for (i, p) in pos.iter().enumerate() {
-            v[i].pos = *p;
-            v[i].w[i] = UNIT_ONE;
+            self.v[i] = ClipVertex { pos: *p, w: [0; 3] };
+            self.v[i].w[i] = UNIT_ONE;
         }
-        Polygon { v, n: 3 }
+        self.n = 3;
     }
 }
 
@@ -61,9 +67,10 @@ fn intersect(a: &ClipVertex, ga: i128, b: &ClipVertex, gb: i128) -> ClipVertex {
     }
 }
 
-/// Clips `poly` to `plane` (keeps `plane . p >= 0`), starting from its first corner.
-pub(crate) fn clip(poly: &Polygon, plane: &Plane) -> Polygon {
-    let mut out = Polygon { v: poly.v, n: 0 };
+/// Clips `poly` to `plane` (keeps `plane . p >= 0`), starting from its first corner, into
+/// `out` (written in place, not returned: see [`Polygon::set_triangle`]).
+pub(crate) fn clip(poly: &Polygon, plane: &Plane, out: &mut Polygon) {
+    out.n = 0;
     let mut push = |v: ClipVertex| {
         if out.n < MAX_POLY {
             out.v[out.n] = v;
@@ -83,7 +90,6 @@ pub(crate) fn clip(poly: &Polygon, plane: &Plane) -> Polygon {
             push(intersect(b, gb, a, ga));
         }
     }
-    out
 }
 
 /// True when every corner is inside `plane`.

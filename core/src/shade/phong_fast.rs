@@ -10,7 +10,6 @@
 use super::lighting::{no_highlight, HighlightLimit, Lighting, Spec};
 use super::phong_exact::NORMAL_STEP_LIMIT;
 use super::{encode32, Compensations, Drawn, Shader, Source};
-use crate::frame::MAX_LIGHTS;
 use crate::math::{dot_unit, map3, mul_31_64, normalise_shift, sat_i32};
 use crate::pixels::PixelFormat;
 use crate::raster::plane::{Move, Plane, Walk, G};
@@ -18,6 +17,7 @@ use crate::raster::span::{Linear, Quadratic, SquareSteps};
 use crate::rom::pow::PowTable;
 use crate::rom::reflect::fresnel5_fast;
 use crate::rom::rsqrt::rsqrt_fast_in;
+use core::array::from_fn;
 
 /// Q.14 intensities saturate below 4.0 so that a Q.14 constant times a Q.16 cosine (at most
 /// 2^16) stays below 2^32.
@@ -30,17 +30,18 @@ const X_MAX: u32 = 1 << 17;
 /// `|N.V|` in Q.16 is kept below 1.0 so that `(ci / 2) * cv` stays below 2^31.
 const Q16_MAX: i32 = (1 << 16) - 1;
 
-/// `L1`: exactly one light (the common case, whose loop unrolls); otherwise up to
-/// [`MAX_LIGHTS`].
-pub(crate) struct PhongFast<'a, F: PixelFormat, const S: u8, const L1: bool> {
+/// `N`: room for the lights, 1 (the common case: one light, whose loop unrolls) or
+/// [`MAX_LIGHTS`](crate::MAX_LIGHTS) (up to that many). Sized by it, the one-light shader's per-light arrays
+/// take no stack for lights it cannot have (144 bytes of the draw's deepest frame).
+pub(crate) struct PhongFast<'a, F: PixelFormat, const S: u8, const N: usize> {
     codes: Compensations<'a>,
     pow: &'a PowTable,
     n: usize,
-    dir: [[i32; 3]; MAX_LIGHTS],
-    di: [[u32; 3]; MAX_LIGHTS],
-    wi: [u32; MAX_LIGHTS],
-    wi1: [u32; MAX_LIGHTS],
-    lv: [i32; MAX_LIGHTS],
+    dir: [[i32; 3]; N],
+    di: [[u32; 3]; N],
+    wi: [u32; N],
+    wi1: [u32; N],
+    lv: [i32; N],
     /// What proves a piece free of the one light's highlight ([`no_highlight`]); `None`
     /// where the draw has no specular term to skip, more than one light, or a light that is
     /// not a unit vector.
@@ -55,13 +56,13 @@ pub(crate) struct PhongFast<'a, F: PixelFormat, const S: u8, const L1: bool> {
     /// The triangle's per-pixel steps, the same for each of its spans: of `N` (for `N.N`),
     /// of `N.L` per light and of `N.V`.
     nn_steps: SquareSteps,
-    nl_step: [i32; MAX_LIGHTS],
+    nl_step: [i32; N],
     nv_step: i32,
     /// The steppers (wrapping: see [`crate::raster::span::Accum`]). At a covered pixel `N` is
     /// a convex combination of unit vertex normals, so `N.N` in Q.60 is at most about 2^60
     /// and `N.L`, `N.V` in Q.30 at most about 2^30: far inside their types.
     nn: Quadratic<i64>,
-    nl: [Linear<i32>; MAX_LIGHTS],
+    nl: [Linear<i32>; N],
     nv: Linear<i32>,
     _f: core::marker::PhantomData<F>,
 }
@@ -70,18 +71,18 @@ fn q14(x: u64) -> u32 {
     (x >> 10).min(Q14_MAX as u64) as u32
 }
 
-impl<'a, F: PixelFormat, const S: u8, const L1: bool> PhongFast<'a, F, S, L1> {
+impl<'a, F: PixelFormat, const S: u8, const N: usize> PhongFast<'a, F, S, N> {
     pub fn new(l: &Lighting, pow: &'a PowTable, codes: Compensations<'a>) -> Self {
         PhongFast {
             codes,
             pow,
-            n: l.n,
-            dir: l.dir,
-            di: l.di.map(|d| d.map(q14)),
-            wi: l.wi.map(q14),
-            wi1: l.wi1.map(q14),
-            lv: l.lv.map(|v| v >> 15),
-            highlight: (S != Spec::None as u8 && L1 && l.n == 1)
+            n: l.n.min(N),
+            dir: from_fn(|k| l.dir[k]),
+            di: from_fn(|k| l.di[k].map(q14)),
+            wi: from_fn(|k| q14(l.wi[k])),
+            wi1: from_fn(|k| q14(l.wi1[k])),
+            lv: from_fn(|k| l.lv[k] >> 15),
+            highlight: (S != Spec::None as u8 && N == 1 && l.n == 1)
                 .then(|| HighlightLimit::new(&l.dir[0], l.lv[0], pow.cut()))
                 .flatten(),
             plain: false,
@@ -92,17 +93,17 @@ impl<'a, F: PixelFormat, const S: u8, const L1: bool> PhongFast<'a, F, S, L1> {
             corner_n: [[0; 3]; 3],
             planes: [Walk::default(); 3],
             nn_steps: SquareSteps::default(),
-            nl_step: [0; MAX_LIGHTS],
+            nl_step: [0; N],
             nv_step: 0,
             nn: Quadratic::default(),
-            nl: [Linear::default(); MAX_LIGHTS],
+            nl: [Linear::default(); N],
             nv: Linear::default(),
             _f: core::marker::PhantomData,
         }
     }
 }
 
-impl<F: PixelFormat, const S: u8, const L1: bool> PhongFast<'_, F, S, L1> {
+impl<F: PixelFormat, const S: u8, const N: usize> PhongFast<'_, F, S, N> {
     /// A normal whose `N.N` is outside [2^59, 2^61) (but positive): its table input by an even
     /// shift, and the extra factor 2^up folded into the cosines' first shift.
     #[inline(never)]
@@ -134,7 +135,7 @@ impl<F: PixelFormat, const S: u8, const L1: bool> PhongFast<'_, F, S, L1> {
         // the saturation changes no display code, and the accumulators stay in registers
         // (a `[u64; 3]` on the stack cost about 80 instructions a pixel on Cortex-M0).
         let [mut s0, mut s1, mut s2] = self.ambient;
-        let lights = if L1 { 1 } else { self.n };
+        let lights = if N == 1 { 1 } else { self.n };
         // The cosine to the eye, clamped to +-Q16_MAX: |xs| is about |N.V| / |N| * 2^16 *
         // sqrt(m) < 1.42 * 2^16; on magnitudes clamped to 2^17 the product with r
         // (< 23171) is below 2^32 in a u32. (The clamp on the magnitude, before the sign.)
@@ -192,7 +193,7 @@ impl<F: PixelFormat, const S: u8, const L1: bool> PhongFast<'_, F, S, L1> {
     }
 }
 
-impl<F: PixelFormat, const S: u8, const L1: bool> Shader<F> for PhongFast<'_, F, S, L1> {
+impl<F: PixelFormat, const S: u8, const N: usize> Shader<F> for PhongFast<'_, F, S, N> {
     fn source(&mut self, src: &Source) {
         self.corner_n = map3([0, 1, 2], |c| map3(src.normals, |n| n[c] as i64));
     }
@@ -200,7 +201,7 @@ impl<F: PixelFormat, const S: u8, const L1: bool> Shader<F> for PhongFast<'_, F,
     // One light only: with more, the pieces free of every highlight are fewer, and each
     // plain loop is another copy of the pixel loop in flash.
     fn choose_plain(&mut self) -> bool {
-        self.plain = L1
+        self.plain = N == 1
             && self
                 .highlight
                 .as_ref()
@@ -227,7 +228,7 @@ impl<F: PixelFormat, const S: u8, const L1: bool> Shader<F> for PhongFast<'_, F,
             p.step_x(NORMAL_STEP_LIMIT)
         });
         self.nn_steps = SquareSteps::new(dn);
-        for k in 0..self.n {
+        for k in 0..self.n.min(N) {
             let l = &self.dir[k];
             // |l_i| <= 2^30: the 31 x 64-bit product, inline.
             let d = mul_31_64(l[0] as i64, dn[0])
@@ -250,7 +251,7 @@ impl<F: PixelFormat, const S: u8, const L1: bool> Shader<F> for PhongFast<'_, F,
         // unit vertex normals' and so within about 2^30: it only keeps the value an `i32`.)
         let n32 = map3([0, 1, 2], |i| self.planes[i].at_i32(k));
         self.nn = self.nn_steps.at(&n32, n);
-        let lights = if L1 { 1 } else { self.n };
+        let lights = if N == 1 { 1 } else { self.n };
         let per_light = self.nl.iter_mut().zip(&self.dir).zip(&self.nl_step);
         for ((nl, dir), &step) in per_light.take(lights) {
             *nl = Linear::new(sat_i32(dot_unit(&n32, dir) >> 30), step);
@@ -268,7 +269,7 @@ impl<F: PixelFormat, const S: u8, const L1: bool> Shader<F> for PhongFast<'_, F,
     fn plain(&self) -> bool {
         // A constant `false` where there is no plain loop (no specular term, or several
         // lights), so that `fill_run` has one loop there.
-        S != Spec::None as u8 && L1 && self.plain
+        S != Spec::None as u8 && N == 1 && self.plain
     }
 
     #[inline(always)]
@@ -277,7 +278,7 @@ impl<F: PixelFormat, const S: u8, const L1: bool> Shader<F> for PhongFast<'_, F,
     }
 }
 
-impl<F: PixelFormat, const S: u8, const L1: bool> PhongFast<'_, F, S, L1> {
+impl<F: PixelFormat, const S: u8, const N: usize> PhongFast<'_, F, S, N> {
     /// The current pixel (with the specular term, or, `SPEC` false, without it: the plain
     /// loop), then one pixel right.
     #[inline(always)]
@@ -296,7 +297,7 @@ impl<F: PixelFormat, const S: u8, const L1: bool> PhongFast<'_, F, S, L1> {
             self.ambient
         };
         // One light: a constant trip count, so the loop unrolls and its state stays in locals.
-        let lights = if L1 { 1 } else { self.n };
+        let lights = if N == 1 { 1 } else { self.n };
         self.nn.step();
         for k in 0..lights {
             self.nl[k].step();

@@ -396,6 +396,7 @@ pub fn codes_for<F: PixelFormat>() -> Compensations<'static> {
 /// A banded case ([`Drawing::Bands`], drawn by `render_bands`) needs `buf` and `depth` for
 /// one band only, `vertices` for the mesh with [`BandVertices::Cache`] and `index` with
 /// [`BandVertices::RowIndex`]; the others leave `index` alone (it may be empty).
+#[inline(never)]
 pub fn run(
     case: &Case,
     material: &Material,
@@ -466,6 +467,7 @@ pub fn run(
 /// The one place that calls the core's drawing API (`Frame::new`, `DepthBuffer`,
 /// `Canvas::new`, `Canvas::draw`) for every timed case; the `f32` bench's span recording
 /// (`float.rs`) and `time_frame_setup` are the others.
+#[inline(never)]
 fn render<F: PixelFormat, Ti: Tier>(
     case: &Case,
     material: &Material,
@@ -591,6 +593,7 @@ enum VertexMemory<'m> {
 /// dozen instructions a band). Unlike a whole frame, the colour clear is timed (the core's
 /// loop does it: 57 600 pixel stores a frame).
 #[cfg(feature = "frame240")]
+#[inline(never)]
 fn render_bands<F: PixelFormat, Ti: Tier>(
     case: &Case,
     rows: u16,

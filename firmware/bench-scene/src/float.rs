@@ -209,6 +209,7 @@ fn shade_span<F: PixelFormat>(
 }
 
 /// Renders a patch case in `f32` (see the module docs).
+#[inline(never)]
 pub fn render<F: PixelFormat>(
     case: &Case,
     material: &Material,

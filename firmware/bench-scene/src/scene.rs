@@ -271,9 +271,24 @@ pub fn material_for(scene: Scene) -> Material {
     material_n(scene.exponent())
 }
 
-/// The same material with exponent `n`.
-pub fn material_n(n: u16) -> Material {
+/// The same material with exponent `n` (a `const fn`, as `Material::new` is).
+pub const fn material_n(n: u16) -> Material {
     Material::new(COLOR, SPECULAR, n, Reflectance::Constant)
+}
+
+/// The material of `scene` as a `static` in flash, power table and all, built at compile
+/// time: what an application does with its materials (no stack, no set-up at run time).
+pub fn material_static(scene: Scene) -> &'static Material {
+    static N8: Material = material_n(8);
+    static N24: Material = material_n(24);
+    let m = if scene.exponent() == 24 { &N24 } else { &N8 };
+    assert_eq!(
+        m.exponent,
+        scene.exponent(),
+        "no static material for {}",
+        scene.name()
+    );
+    m
 }
 
 /// The material's `Cp`.

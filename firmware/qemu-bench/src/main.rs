@@ -218,6 +218,7 @@ impl core::fmt::Write for KeyBuf {
     }
 }
 
+#[inline(never)]
 fn selected(case: &Case, only: &str) -> bool {
     use core::fmt::Write;
     let mut key = KeyBuf {
@@ -285,17 +286,12 @@ static mut VERTICES: [phong::ViewVertex; VERTEX_LEN] = [phong::ViewVertex::EMPTY
 /// The row index of the banded frames (in .bss; empty but in the `bands` image).
 static mut INDEX: [u16; INDEX_LEN] = [0; INDEX_LEN];
 
-#[entry]
-fn main() -> ! {
-    let mut cp = cortex_m::Peripherals::take().expect("peripherals");
-    cp.SYST.set_clock_source(SystClkSource::Core);
-    cp.SYST.set_reload(0x00FF_FFFF);
-    cp.SYST.clear_current();
-    cp.SYST.enable_interrupt();
-    cp.SYST.enable_counter();
-    paint_stack();
-    let mut clock = SysTickClock;
-
+/// The run's first lines (machine, ROM sizes, calibration, the small images' set-up
+/// timings). Out of line, like [`run_cases`]: `main`'s frame is under every case, so what
+/// it holds adds to the deepest stack (inlined into `main`, this harness's formatting and
+/// the run-time material took 2.7 KB there, more than the draw's own frames).
+#[inline(never)]
+fn header(clock: &mut SysTickClock) {
     hprintln!(
         "INFO target={} machine={} hz={} frame_bytes={}",
         TARGET,
@@ -315,7 +311,7 @@ fn main() -> ! {
             gamma::ROM_BYTES
         );
     }
-    if !calibrate(&mut clock) {
+    if !calibrate(clock) {
         hprintln!("ERROR SysTick does not count instructions: run QEMU with -icount shift=0");
         debug::exit(debug::EXIT_FAILURE);
     }
@@ -328,20 +324,20 @@ fn main() -> ! {
         hprintln!(
             "SETUP what=material n={} ticks={}",
             N,
-            time_material(N, &mut clock)
+            time_material(N, clock)
         );
         hprintln!(
             "SETUP what=frame n={} ticks={}",
             N,
-            time_frame_setup(N, &mut clock)
+            time_frame_setup(N, clock)
         );
     }
+}
 
-    // One material. The frame240 image rebuilds it (untimed) when a scene wants another
-    // exponent; in the others every scene has `n` 8 and it stays the one built here, as
-    // before the frame240 cases came (their images' code unchanged).
-    #[cfg_attr(not(any(feature = "frame240", feature = "bands")), allow(unused_mut))]
-    let mut material = bench_scene::scene::material();
+/// Every case of the image, each in [`run_case`]; returns the lowest stack pointer at the
+/// call of a case's [`run`] (what is below it at the deepest is the draw's own stack).
+#[inline(never)]
+fn run_cases(clock: &mut SysTickClock) -> usize {
     let frame_ptr = &raw mut FRAME;
     // SAFETY: the only reference to FRAME, taken once.
     let buf: &mut [u8] = unsafe { &mut *frame_ptr };
@@ -354,8 +350,6 @@ fn main() -> ! {
     let index_ptr = &raw mut INDEX;
     // SAFETY: the only reference to INDEX, taken once.
     let index: &mut [u16] = unsafe { &mut *index_ptr };
-    // The stack pointer at the cases' call: what is below it at the deepest is the draw's
-    // own stack (its frame, canvas, shader and geometry), without this harness's frames.
     let mut case_sp = usize::MAX;
     for mut case in image_cases() {
         if let Some(only) = ONLY {
@@ -364,17 +358,44 @@ fn main() -> ! {
             }
             case.repeats = 1;
         }
-        #[cfg(any(feature = "frame240", feature = "bands"))]
-        if material.exponent != case.scene.exponent() {
-            material = bench_scene::scene::material_for(case.scene);
-        }
-        case_sp = case_sp.min(cortex_m::register::msp::read() as usize);
-        bench_mark();
-        let out = run(&case, &material, buf, depth, vertices, index, &mut clock);
-        bench_mark_end();
-        hprintln!("CASE {} {}", case, out);
+        let sp = run_case(&case, buf, depth, vertices, index, clock);
+        case_sp = case_sp.min(sp);
     }
+    case_sp
+}
 
+/// One case, timed, and its `CASE` line; returns the stack pointer at the call of [`run`].
+/// The material is a `static` in flash, built at compile time (as an application's would be).
+#[inline(never)]
+fn run_case(
+    case: &Case,
+    buf: &mut [u8],
+    depth: &mut [u16],
+    vertices: &mut [phong::ViewVertex],
+    index: &mut [u16],
+    clock: &mut SysTickClock,
+) -> usize {
+    let material = bench_scene::scene::material_static(case.scene);
+    let sp = cortex_m::register::msp::read() as usize;
+    bench_mark();
+    let out = run(case, material, buf, depth, vertices, index, clock);
+    bench_mark_end();
+    hprintln!("CASE {} {}", case, out);
+    sp
+}
+
+#[entry]
+fn main() -> ! {
+    let mut cp = cortex_m::Peripherals::take().expect("peripherals");
+    cp.SYST.set_clock_source(SystClkSource::Core);
+    cp.SYST.set_reload(0x00FF_FFFF);
+    cp.SYST.clear_current();
+    cp.SYST.enable_interrupt();
+    cp.SYST.enable_counter();
+    paint_stack();
+    let mut clock = SysTickClock;
+    header(&mut clock);
+    let case_sp = run_cases(&mut clock);
     let data = addr(&raw const __edata) - addr(&raw const __sdata);
     let bss = addr(&raw const __ebss) - addr(&raw const __sbss);
     let (peak, free) = stack_peak();
