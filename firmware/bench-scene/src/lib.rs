@@ -51,17 +51,18 @@ pub const FULL_VERTEX_LEN: usize = 1152;
 ///
 /// | what | bytes |
 /// |---|---|
-/// | colour band, Rgb565, 240 x K | 480 K = 3 360 |
-/// | depth band, `u16`, 240 x K | 480 K = 3 360 |
+/// | colour band, Rgb565, 240 x K | 480 K = 4 320 |
+/// | depth band, `u16`, 240 x K | 480 K = 4 320 |
 /// | row index of the torus (1 152 vertices, 2 304 triangles) | 2 592 |
 /// | other statics (`.bss`) | 20 |
-/// | stack, deepest (`stack_peak`, the banded draw) | 6 128 |
-/// | free | 924 |
+/// | stack, deepest (`stack_peak`, the banded draw) | 4 840 |
+/// | free | 292 |
 /// | RAM | 16 384 |
 ///
-/// K = 8 would need 960 bytes more than are free. (K was 6 until the draw's stack shrank
-/// from 7 496 bytes.) Without the row index K could be 10.
-pub const BAND_ROWS: u16 = 7;
+/// K = 10 would need 960 bytes more than are free. (K was 6 until the draw's stack shrank
+/// from 7 496 bytes, 7 until stage 49 took 1.4 KB off the deepest stack, most of it this
+/// harness's own `main` frame.)
+pub const BAND_ROWS: u16 = 9;
 /// The band height of the RP2040 example (`rp2040-st7789`), also measured with the vertex
 /// cache on the 4 MB machines.
 pub const RP2040_BAND_ROWS: u16 = 24;
