@@ -16,7 +16,7 @@ use crate::shade::{
 use crate::stats::Stats;
 use crate::trace::{NoTrace, Trace, TriangleTrace};
 use crate::vertex::{
-    clip_plane, clip_planes, project, ObjectConsts, ViewVertex, OUT_CLIP, OUT_FRAME,
+    clip_plane, clip_planes, project, ObjectConsts, RecentVertices, ViewVertex, OUT_CLIP, OUT_FRAME,
 };
 
 mod sealed {
@@ -592,6 +592,8 @@ fn front_end(
     let mut sd = [0u32; MAX_POLY];
     // The polygon of a triangle that reached past a clip plane (written by `clip_all`).
     let mut clipped = Polygon::EMPTY;
+    // Without a cache: the vertices the last triangles transformed.
+    let mut recent = RecentVertices::EMPTY;
     for (t, tri) in mesh.triangles.iter().enumerate() {
         stats.triangles += 1;
         if let Some(ix) = &index {
@@ -620,16 +622,18 @@ fn front_end(
             }
         }
         // Read in place from the cache (a copy of three 56-byte vertices was 5 % of a culled
-        // triangle's cost on Cortex-M0); made here without one.
-        let made: [ViewVertex; 3];
+        // triangle's cost on Cortex-M0); without one, from the recent vertices, made there
+        // where the triangles just before did not.
+        let mut slots = [0; 3];
         let corner: [&ViewVertex; 3] = match cache {
             Some(c) => map3(*tri, |i| &c[i as usize]),
             None => {
-                stats.vertices += 3;
-                made = map3(*tri, |i| {
-                    ViewVertex::new(frame, &consts, &mesh.positions[i as usize], None)
+                let made;
+                (slots, made) = recent.corners(*tri, |i| {
+                    ViewVertex::new(frame, &consts, &mesh.positions[i], None)
                 });
-                [&made[0], &made[1], &made[2]]
+                stats.vertices += made;
+                map3(slots, |s| recent.get(s))
             }
         };
         // Every corner projected (none outside a clip plane), and the off-frame bits they share.
@@ -738,7 +742,10 @@ fn front_end(
         let normals = match (smooth, cache) {
             (false, _) => [[0; 3]; 3],
             (true, Some(_)) => map3(corner, |v| flip(v.normal)),
-            (true, None) => map3(*tri, |i| flip(consts.normal(&mesh.normals[i as usize]))),
+            (true, None) => map3([0, 1, 2], |c| {
+                let i = tri[c] as usize;
+                flip(recent.normal(slots[c], || consts.normal(&mesh.normals[i])))
+            }),
         };
         let face = if smooth {
             [0; 3]

@@ -82,6 +82,90 @@ pub struct ViewVertex {
     pub(crate) out: u8,
 }
 
+/// How many recently transformed vertices a draw without a vertex cache keeps
+/// ([`RecentVertices`]).
+pub(crate) const RECENT: usize = 5;
+
+/// The last few vertices a draw without a vertex cache transformed (and their normals, once
+/// a triangle that drew needed them), so that the corners a triangle shares with the
+/// triangles just before it are not transformed again. A grid or lat-long mesh in strip
+/// order (each quad's two triangles, quad after quad along a row) needs two new vertices a
+/// quad once five are kept, not six: `torus240`'s 6 912 corners are 2 329 transforms in one
+/// band, the sphere's 672 are 256. A mesh in no such order only pays the few compares.
+/// `RECENT` of them are 300 bytes of stack, in place of the three corners a triangle made.
+pub(crate) struct RecentVertices {
+    /// The mesh index each slot holds; `u32::MAX` for none.
+    index: [u32; RECENT],
+    /// The slot's normal is made (its triangle drew).
+    has_normal: [bool; RECENT],
+    v: [ViewVertex; RECENT],
+    /// The next slot to take (round robin, skipping the current triangle's).
+    next: usize,
+}
+
+impl RecentVertices {
+    pub const EMPTY: RecentVertices = RecentVertices {
+        index: [u32::MAX; RECENT],
+        has_normal: [false; RECENT],
+        v: [ViewVertex::EMPTY; RECENT],
+        next: 0,
+    };
+
+    /// The slots holding the corners `tri`, making (with `make`) the vertices not held, and
+    /// how many were made. The three slots are distinct unless `tri` repeats an index; no
+    /// corner's slot is taken for another corner of the same triangle (at most two are held
+    /// while one is made, of `RECENT >= 4`).
+    #[inline]
+    pub fn corners(
+        &mut self,
+        tri: [u16; 3],
+        mut make: impl FnMut(usize) -> ViewVertex,
+    ) -> ([usize; 3], u32) {
+        const NONE: usize = usize::MAX;
+        let find = |index: &[u32; RECENT], i: u16| index.iter().position(|&x| x == i as u32);
+        let mut slot = map3(tri, |i| find(&self.index, i).unwrap_or(NONE));
+        let mut made = 0;
+        for c in 0..3 {
+            if slot[c] != NONE {
+                continue;
+            }
+            // An index repeated in the triangle was made for an earlier corner.
+            if let Some(s) = find(&self.index, tri[c]) {
+                slot[c] = s;
+                continue;
+            }
+            let mut s = self.next;
+            while slot.contains(&s) {
+                s = (s + 1) % RECENT;
+            }
+            self.next = (s + 1) % RECENT;
+            self.v[s] = make(tri[c] as usize);
+            self.index[s] = tri[c] as u32;
+            self.has_normal[s] = false;
+            slot[c] = s;
+            made += 1;
+        }
+        (slot, made)
+    }
+
+    /// The vertex in slot `s` (of [`Self::corners`]).
+    #[inline]
+    pub fn get(&self, s: usize) -> &ViewVertex {
+        &self.v[s % RECENT]
+    }
+
+    /// The normal of the vertex in slot `s`, made by `make` the first time it is asked for.
+    #[inline]
+    pub fn normal(&mut self, s: usize, make: impl FnOnce() -> Raw3) -> Raw3 {
+        let s = s % RECENT;
+        if !self.has_normal[s] {
+            self.v[s].normal = make();
+            self.has_normal[s] = true;
+        }
+        self.v[s].normal
+    }
+}
+
 /// Outcode bit: outside a clip plane (the guard band or the near plane), so the screen
 /// position is not known before clipping (and is left at 0).
 pub(crate) const OUT_CLIP: u8 = 1 << 4;

@@ -600,9 +600,10 @@ fn report(args: &[String]) -> ExitCode {
                 let per = fig.instr(off) / off.out.stats.triangles.max(1) as f64;
                 let _ = writeln!(
                     text,
-                    "     {:<30} {per:>12.0} per triangle ({} triangles, all culled off screen; 3 corners each)",
+                    "     {:<30} {per:>12.0} per triangle ({} triangles, all culled off screen; {} vertex transforms, the rest of the 3 corners each reused from the triangles just before)",
                     format!("off-screen transform+cull/{}", tier.name()),
-                    off.out.stats.triangles
+                    off.out.stats.triangles,
+                    off.out.stats.vertices
                 );
                 for model in MODELS {
                     let (Some(tiny), Some(a), Some(b)) = (
