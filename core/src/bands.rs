@@ -22,6 +22,7 @@ use crate::scene::Object;
 use crate::shade::{Compensations, Shading};
 use crate::stats::Stats;
 use crate::trace::NoTrace;
+use crate::vertex::ObjectConsts;
 use crate::vertex::ViewVertex;
 
 /// The memory of a frame drawn in bands, and the loop that draws it ([`Bands::draw`]).
@@ -218,6 +219,11 @@ impl<'a, F: PixelFormat> Bands<'a, F> {
         }
 
         let mut stats = Stats::default();
+        // An object's transforms in view space (a matrix product and nine 128-bit divisions
+        // for the normal matrix: 24 000 instructions on Cortex-M0) are the same in every
+        // band: a one-object frame makes them once; with more, each band makes each again
+        // (kept, they would cost 128 bytes of stack an object).
+        let mut consts: Option<ObjectConsts> = None;
         let (mut first_row, mut index) = (0u16, 0u16);
         while first_row < height {
             let n = rows.min(height - first_row);
@@ -276,9 +282,14 @@ impl<'a, F: PixelFormat> Bands<'a, F> {
                     },
                 };
                 offset += len;
-                canvas
-                    .draw_from::<Ti, NoTrace>(frame, o, shading, &mut NoTrace, v)
-                    .map_err(BandsError::Draw)?;
+                if consts.is_none() || objects.len() > 1 {
+                    consts = Some(ObjectConsts::new(frame, &o.transform));
+                }
+                if let Some(c) = &consts {
+                    canvas
+                        .draw_from::<Ti, NoTrace>(frame, o, c, shading, &mut NoTrace, v)
+                        .map_err(BandsError::Draw)?;
+                }
             }
             stats += canvas.stats;
             let band = Band {

@@ -349,8 +349,9 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
             Some(c) => Ok(Vertices::Fill(c)),
             None => Ok(Vertices::Corners),
         };
-        let drawn =
-            vertices.and_then(|v| self.draw_from::<Ti, Tr>(frame, object, shading, trace, v));
+        let consts = ObjectConsts::new(frame, &object.transform);
+        let drawn = vertices
+            .and_then(|v| self.draw_from::<Ti, Tr>(frame, object, &consts, shading, trace, v));
         self.vertices = cache;
         drawn
     }
@@ -360,6 +361,7 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
         &mut self,
         frame: &Frame,
         object: &Object<'_>,
+        consts: &ObjectConsts,
         shading: Shading,
         trace: &mut Tr,
         vertices: Vertices<'_>,
@@ -373,6 +375,7 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
         let ctx = Ctx {
             frame,
             object,
+            consts,
             smooth,
             rows,
             vertices,
@@ -458,6 +461,7 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
         let Ctx {
             frame,
             object,
+            consts,
             smooth,
             rows,
             vertices,
@@ -479,7 +483,7 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
             trace,
             _f: core::marker::PhantomData,
         };
-        let front = front_end(frame, object, smooth, rows, vertices, &mut back);
+        let front = front_end(frame, object, consts, smooth, rows, vertices, &mut back);
         // The front end counts geometry, the back end spans and pixels: disjoint fields.
         self.stats += front;
         self.stats += back.stats;
@@ -520,13 +524,13 @@ impl SpanSink for ToBack<'_> {
 fn front_end(
     frame: &Frame,
     object: &Object<'_>,
+    consts: &ObjectConsts,
     smooth: bool,
     rows: Rows,
     vertices: Vertices<'_>,
     back: &mut dyn BackEnd,
 ) -> Stats {
     let mut stats = Stats::default();
-    let consts = ObjectConsts::new(frame, &object.transform);
     let mesh = &object.mesh;
     let (w, h) = (frame.width, frame.height);
     // With a cache, every vertex once (normals too); without, each corner when its
@@ -539,7 +543,7 @@ fn front_end(
             if fill {
                 // Positions only (no normals): the screen line of every vertex, once a frame.
                 for (r, p) in ix.rows.iter_mut().zip(mesh.positions) {
-                    let v = ViewVertex::new(frame, &consts, p, None);
+                    let v = ViewVertex::new(frame, consts, p, None);
                     *r = if v.out & OUT_CLIP == 0 {
                         RowIndex::line(v.y)
                     } else {
@@ -556,7 +560,7 @@ fn front_end(
             let c = &mut c[..mesh.positions.len()];
             for (i, v) in c.iter_mut().enumerate() {
                 let n = if smooth { Some(&mesh.normals[i]) } else { None };
-                *v = ViewVertex::new(frame, &consts, &mesh.positions[i], n);
+                *v = ViewVertex::new(frame, consts, &mesh.positions[i], n);
             }
             stats.vertices += c.len() as u32;
             Some(c)
@@ -630,7 +634,7 @@ fn front_end(
             None => {
                 let made;
                 (slots, made) = recent.corners(*tri, |i| {
-                    ViewVertex::new(frame, &consts, &mesh.positions[i], None)
+                    ViewVertex::new(frame, consts, &mesh.positions[i], None)
                 });
                 stats.vertices += made;
                 map3(slots, |s| recent.get(s))
@@ -854,6 +858,9 @@ fn clip_all(frame: &Frame, pos: [crate::vertex::ViewPos; 3], p: &mut Polygon) ->
 struct Ctx<'f, 't, Tr> {
     frame: &'f Frame,
     object: &'f Object<'f>,
+    /// The object's transforms in view space (`ObjectConsts::new`: made by the caller, so
+    /// that a banded frame makes them once, not once a band).
+    consts: &'f ObjectConsts,
     smooth: bool,
     rows: Rows,
     vertices: Vertices<'f>,
