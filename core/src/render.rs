@@ -7,7 +7,7 @@ use crate::math::{map3, min_max3, sat_i32, Raw3};
 use crate::pixels::{PixelFormat, SpanTarget};
 use crate::raster::clip::{clip, inside, Polygon, MAX_POLY};
 use crate::raster::plane::{area2, Basis, Cursor, Plane, Walk, G};
-use crate::raster::{scan, Rows, SpanSink};
+use crate::raster::{centre_line, scan, Rows, SpanSink};
 use crate::scene::Object;
 use crate::shade::{
     Compensations, ConstantShader, Drawn, GouraudShader, Lighting, PhongExact, PhongFast, Shader,
@@ -187,11 +187,14 @@ impl RowIndex<'_> {
     /// A vertex outside a clip plane: its screen line is not known before clipping.
     pub const UNKNOWN: u16 = u16::MAX;
 
-    /// The line of a screen `y` in 1/256 px, clamped to `0..UNKNOWN`. The clamps only widen
-    /// a triangle's extent (to line 0 above the frame) or move it past every band (below),
-    /// so the band test stays conservative.
+    /// The first line whose pixel centre is at or below a screen `y` in 1/256 px
+    /// ([`centre_line`]), clamped to `0..UNKNOWN`. A triangle covers pixels on lines from
+    /// its top corner's up to (not including) its bottom corner's, so a band's lines
+    /// `first..end` see none of it when the largest is at most `first` or the smallest at
+    /// least `end`. The clamps only make that test fail more often (to line 0 above the
+    /// frame, to the last value below it), so it stays conservative.
     fn line(y: i32) -> u16 {
-        (y >> 8).clamp(0, Self::UNKNOWN as i32 - 1) as u16
+        centre_line(y).clamp(0, Self::UNKNOWN as i32 - 1) as u16
     }
 
     fn is_culled(&self, t: usize) -> bool {
@@ -566,19 +569,17 @@ fn front_end(
             Some(c)
         }
     };
-    // The band's lines in 1/256 px: a triangle whose screen extent misses them has no
-    // pixel centre on them.
-    let (band_top, band_end) = ((rows.first as i64) << 8, (rows.end as i64) << 8);
+    let (band_first, band_end) = (rows.first as i32, rows.end as i32);
     let banded = rows.first != 0 || rows.end as i32 != h;
-    // The band's bounds test on the screen lines of three unclipped corners: inside the
-    // frame but outside the band. (Triangles off the frame are left to be counted as such.)
-    // Callers test `banded` first, so a whole-frame draw never pays for it.
+    // The band's test on the screen lines of three unclipped corners: inside the frame but
+    // with no pixel centre on the band's lines, the lines `scan` walks being those from the
+    // top corner's `centre_line` to the bottom one's (so a triangle that only grazes a band
+    // between two centres is not set up there either). (Triangles off the frame are left
+    // to be counted as such.) Callers test `banded` first, so a whole-frame draw never
+    // pays for it.
     let outside_band = |y: [i32; 3]| {
-        let (lo, hi) = (
-            y[0].min(y[1]).min(y[2]) as i64,
-            y[0].max(y[1]).max(y[2]) as i64,
-        );
-        (hi < band_top || lo >= band_end) && hi >= 0 && lo < (h as i64) << 8
+        let (lo, hi) = min_max3(y);
+        (centre_line(hi) <= band_first || centre_line(lo) >= band_end) && hi >= 0 && lo < h << 8
     };
     // Marks a triangle culled for the later bands (with a row index).
     macro_rules! culled {
@@ -611,7 +612,7 @@ fn front_end(
             let known =
                 r[0] != RowIndex::UNKNOWN && r[1] != RowIndex::UNKNOWN && r[2] != RowIndex::UNKNOWN;
             let (lo, hi) = min_max3(r);
-            if ix.is_culled(t) || (banded && known && (hi < rows.first || lo >= rows.end)) {
+            if ix.is_culled(t) || (banded && known && (hi <= rows.first || lo >= rows.end)) {
                 stats.outside_band += 1;
                 continue;
             }
@@ -703,7 +704,7 @@ fn front_end(
                     culled!(t);
                     continue;
                 }
-                if y1 < band_top || y0 >= band_end {
+                if centre_line(sat_i32(y1)) <= band_first || centre_line(sat_i32(y0)) >= band_end {
                     // Inside the frame, outside this band.
                     stats.outside_band += 1;
                     continue;

@@ -16,6 +16,15 @@ pub(crate) struct Rows {
     pub end: u16,
 }
 
+/// The first line whose pixel centre is at or below `y` (1/256 px): [`scan`] walks a
+/// triangle's lines from its top corner's to (not including) its bottom corner's, so this
+/// is what a band's bounds test compares. `first_centre_at_or_after` in 32 bits, written
+/// so that no `y` overflows.
+#[inline]
+pub(crate) fn centre_line(y: i32) -> i32 {
+    (y >> 8) + (((y & 0xFF) + 127) >> 8)
+}
+
 /// Receives the spans of a triangle, top to bottom: pixels `x0..x1` of line `y`, all inside
 /// the image.
 pub(crate) trait SpanSink {
@@ -81,5 +90,36 @@ pub(crate) fn scan(b: &Basis, width: i32, rows: Rows, sink: &mut impl SpanSink) 
     if from < j_end {
         let mut short = Edge::new(m, bot, from as i64);
         run(&mut short, &mut long, from, j_end);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `centre_line` is the 64-bit ceiling `scan` uses, at every pixel boundary's and
+    /// centre's neighbourhood near zero and at the ends of `i32`.
+    #[test]
+    fn centre_line_is_the_scan_ceiling() {
+        let near =
+            (-1024..1024).flat_map(|p: i32| [p * 256 + 127, p * 256 + 128, p * 256 + 129, p * 256]);
+        let ends = [
+            i32::MIN,
+            i32::MIN + 1,
+            i32::MIN + 255,
+            -1,
+            0,
+            1,
+            i32::MAX - 255,
+            i32::MAX - 128,
+            i32::MAX,
+        ];
+        for y in near.chain(ends) {
+            assert_eq!(
+                centre_line(y) as i64,
+                first_centre_at_or_after(y as i64),
+                "{y}"
+            );
+        }
     }
 }
