@@ -235,10 +235,19 @@ fn bands_refuse_bad_memory_before_sending_anything() {
         }))
     );
     let mut px = vec![0u8; band_bytes];
-    let mut ix = vec![0u16; n + 1];
     let tris = objects[0].mesh.triangles.len();
-    let needed = Bands::<Rgb565Be>::row_index_len(n, tris);
-    assert_eq!(needed, n + tris.div_ceil(16));
+    // A 20-line frame: a byte a vertex, two to an entry.
+    let needed = Bands::<Rgb565Be>::row_index_len_for(20, n, tris);
+    assert_eq!(needed, n.div_ceil(2) + tris.div_ceil(16));
+    assert_eq!(
+        Bands::<Rgb565Be>::row_index_len_for(255, n, tris),
+        Bands::<Rgb565Be>::row_index_len(n, tris)
+    );
+    assert_eq!(
+        Bands::<Rgb565Be>::row_index_len(n, tris),
+        n + tris.div_ceil(16)
+    );
+    let mut ix = vec![0u16; needed - 1];
     let r = Bands::<Rgb565Be>::new(codes, 8, &mut px)
         .with_row_index(&mut ix)
         .draw::<Exact, ()>(&f.frame, &objects, Shading::Phong, |_| Ok(()));
@@ -247,6 +256,45 @@ fn bands_refuse_bad_memory_before_sending_anything() {
     // 20 lines in bands of 8: 8, 8 and 4.
     assert_eq!(run(band_bytes, 8, 256, Some(n)), Ok(()));
     assert_eq!(sent.get(), 3);
+}
+
+/// The row index holds a vertex's line in a byte up to 254 lines and in two beyond: frames
+/// either side of that height, drawn in bands with an index of `row_index_len_for`'s size,
+/// are the whole-frame picture.
+#[test]
+fn a_row_index_of_either_width_gives_the_whole_frame_picture() {
+    for height in [254u32, 255, 300] {
+        let mut scene = overlapping();
+        (scene.width, scene.height) = (64, height);
+        let core = CoreScene::new(&scene).unwrap();
+        let whole = Drawing {
+            depth: true,
+            cache: true,
+            index: false,
+            bands: None,
+            two_buffers: false,
+            loop_choice: true,
+        };
+        let (want, ws) = render_plain(&scene, &core, TierChoice::Fast, whole).unwrap();
+        for rows in [7u16, 24] {
+            let banded = Drawing {
+                cache: false,
+                index: true,
+                bands: Some(rows),
+                ..whole
+            };
+            let (got, bs) = render_plain(&scene, &core, TierChoice::Fast, banded).unwrap();
+            assert!(
+                got == want,
+                "{height} lines, bands of {rows}: picture differs"
+            );
+            assert_eq!(
+                (bs.pixels, bs.spans),
+                (ws.pixels, ws.spans),
+                "{height} {rows}"
+            );
+        }
+    }
 }
 
 #[test]

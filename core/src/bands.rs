@@ -144,19 +144,33 @@ impl<'a, F: PixelFormat> Bands<'a, F> {
     }
 
     /// Entries of a row index ([`Bands::with_row_index`]) for a mesh of `vertices` positions
-    /// and `triangles` triangles: one per vertex and one per 16 triangles (for several
-    /// objects, the sum over their meshes).
+    /// and `triangles` triangles, enough for a frame of any height: one per vertex and one
+    /// per 16 triangles (for several objects, the sum over their meshes). A frame of at most
+    /// 254 lines needs fewer: [`Bands::row_index_len_for`].
     pub const fn row_index_len(vertices: usize, triangles: usize) -> usize {
         vertices + triangles.div_ceil(16)
     }
 
-    /// For boards without RAM for a vertex cache: a band index of two bytes a vertex (its
-    /// screen line) and one bit a triangle (culled in an earlier band), at least
-    /// [`Bands::row_index_len`] entries. Once per frame each vertex position is transformed
-    /// for its line; then a triangle outside a band, or culled before, costs a bounds test
-    /// on two bytes per corner, and only the triangles a band draws transform their corners
-    /// again. (A vertex cache, if also given, takes precedence.) A 1 152-vertex,
-    /// 2 304-triangle torus needs 2 592 bytes, where its vertex cache would take 64 512.
+    /// Entries of a row index for a frame `height` lines tall (for several objects, the
+    /// sum over their meshes): up to 254 lines a vertex's line is one byte, two to an
+    /// entry, so one entry per two vertices and one per 16 triangles; taller, as
+    /// [`Bands::row_index_len`].
+    pub const fn row_index_len_for(height: u16, vertices: usize, triangles: usize) -> usize {
+        if height <= RowIndex::PACKED_LINES {
+            vertices.div_ceil(2) + triangles.div_ceil(16)
+        } else {
+            Self::row_index_len(vertices, triangles)
+        }
+    }
+
+    /// For boards without RAM for a vertex cache: a band index of a byte a vertex (its
+    /// screen line; two bytes in frames taller than 254 lines) and one bit a triangle
+    /// (culled in an earlier band), at least [`Bands::row_index_len_for`] entries. Once per
+    /// frame each vertex position is transformed for its line; then a triangle outside a
+    /// band, or culled before, costs a bounds test on a byte or two per corner, and only the
+    /// triangles a band draws transform their corners again. (A vertex cache, if also given,
+    /// takes precedence.) A 1 152-vertex, 2 304-triangle torus in a 240-line frame needs
+    /// 1 440 bytes, where its vertex cache would take 64 512.
     pub fn with_row_index(mut self, index: &'a mut [u16]) -> Self {
         self.index = Some(index);
         self
@@ -199,12 +213,15 @@ impl<'a, F: PixelFormat> Bands<'a, F> {
                 needed: depth_needed,
             }));
         }
-        let (mut vertices, mut index_len) = (0usize, 0usize);
+        // Frames of at most 254 lines keep a vertex's line in one byte (`row_index_len_for`).
+        let packed = height <= RowIndex::PACKED_LINES;
+        let (mut vertices, mut index_len, mut index_lines) = (0usize, 0usize, 0usize);
         for o in objects {
             check_mesh(o, shading).map_err(BandsError::Draw)?;
             let (v, t) = (o.mesh.positions.len(), o.mesh.triangles.len());
             vertices = vertices.saturating_add(v);
-            index_len = index_len.saturating_add(Self::row_index_len(v, t));
+            index_len = index_len.saturating_add(Self::row_index_len_for(height, v, t));
+            index_lines = index_lines.saturating_add(if packed { v.div_ceil(2) } else { v });
         }
         if self.cache.is_none() && self.index.as_ref().is_some_and(|i| i.len() < index_len) {
             return Err(BandsError::Index(BufferTooSmall { needed: index_len }));
@@ -249,7 +266,7 @@ impl<'a, F: PixelFormat> Bands<'a, F> {
             // (each object's bits start on a new word).
             let (mut lines, mut bits) = match self.index.as_deref_mut() {
                 Some(ix) if self.cache.is_none() => {
-                    let (l, b) = ix.split_at_mut(vertices.min(ix.len()));
+                    let (l, b) = ix.split_at_mut(index_lines.min(ix.len()));
                     (Some(l), Some(b))
                 }
                 _ => (None, None),
@@ -257,14 +274,19 @@ impl<'a, F: PixelFormat> Bands<'a, F> {
             for o in objects {
                 let len = o.mesh.positions.len();
                 let words = o.mesh.triangles.len().div_ceil(16);
+                let line_words = if packed { len.div_ceil(2) } else { len };
                 let v = match self.cache.as_deref_mut() {
                     None => match (lines.take(), bits.take()) {
                         (Some(l), Some(b)) => {
-                            let (rows, l_rest) = l.split_at_mut(len.min(l.len()));
+                            let (rows, l_rest) = l.split_at_mut(line_words.min(l.len()));
                             let (culled, b_rest) = b.split_at_mut(words.min(b.len()));
                             (lines, bits) = (Some(l_rest), Some(b_rest));
                             Vertices::Rows {
-                                index: RowIndex { rows, culled },
+                                index: RowIndex {
+                                    rows,
+                                    culled,
+                                    packed,
+                                },
                                 fill: index == 0,
                             }
                         }

@@ -177,24 +177,66 @@ pub(crate) enum Vertices<'c> {
 /// The compact band index of one mesh ([`crate::Bands::with_row_index`]): per vertex its
 /// screen line (or [`RowIndex::UNKNOWN`] where it needs clipping), per triangle one bit set
 /// once the triangle was culled in an earlier band (back face, off screen, degenerate: none
-/// of which depends on the band).
+/// of which depends on the band). `packed` (frames of at most [`RowIndex::PACKED_LINES`]
+/// lines): two vertices' lines to an entry, one byte each, the low byte first.
 pub(crate) struct RowIndex<'c> {
     pub rows: &'c mut [u16],
     pub culled: &'c mut [u16],
+    pub packed: bool,
 }
 
 impl RowIndex<'_> {
     /// A vertex outside a clip plane: its screen line is not known before clipping.
     pub const UNKNOWN: u16 = u16::MAX;
+    /// The tallest frame whose lines a packed index holds: a byte's values but the one
+    /// for [`RowIndex::UNKNOWN`], less one, so that the clamp below the frame stays past
+    /// every band.
+    pub const PACKED_LINES: u16 = 254;
 
     /// The first line whose pixel centre is at or below a screen `y` in 1/256 px
-    /// ([`centre_line`]), clamped to `0..UNKNOWN`. A triangle covers pixels on lines from
-    /// its top corner's up to (not including) its bottom corner's, so a band's lines
-    /// `first..end` see none of it when the largest is at most `first` or the smallest at
-    /// least `end`. The clamps only make that test fail more often (to line 0 above the
-    /// frame, to the last value below it), so it stays conservative.
-    fn line(y: i32) -> u16 {
-        centre_line(y).clamp(0, Self::UNKNOWN as i32 - 1) as u16
+    /// ([`centre_line`]), clamped to `0..=top` (`top` is the largest value the index holds
+    /// besides [`RowIndex::UNKNOWN`]). A triangle covers pixels on lines from its top
+    /// corner's up to (not including) its bottom corner's, so a band's lines `first..end`
+    /// see none of it when the largest is at most `first` or the smallest at least `end`.
+    /// The clamps only make that test fail more often (to line 0 above the frame, to `top`,
+    /// at or past the frame's last line, below it), so it stays conservative.
+    fn line(y: i32, top: u16) -> u16 {
+        centre_line(y).clamp(0, top as i32) as u16
+    }
+
+    /// What [`RowIndex::get`] gives for a vertex with no line: [`RowIndex::UNKNOWN`], or
+    /// packed its low byte.
+    fn unknown(&self) -> u16 {
+        if self.packed {
+            Self::UNKNOWN & 0xFF
+        } else {
+            Self::UNKNOWN
+        }
+    }
+
+    /// Vertex `i`'s line, [`RowIndex::unknown`] if it has none (or is past the index).
+    #[inline]
+    fn get(&self, i: usize) -> u16 {
+        if self.packed {
+            // (Past the index, both bytes read as unknown.)
+            let w = self.rows.get(i >> 1).copied().unwrap_or(Self::UNKNOWN);
+            (w >> ((i as u32 & 1) << 3)) & 0xFF
+        } else {
+            self.rows.get(i).copied().unwrap_or(Self::UNKNOWN)
+        }
+    }
+
+    /// Sets vertex `i`'s line from its screen `y`, or to [`RowIndex::UNKNOWN`] (`None`).
+    fn set(&mut self, i: usize, y: Option<i32>) {
+        if self.packed {
+            let b = y.map_or(0xFF, |y| Self::line(y, Self::PACKED_LINES));
+            if let Some(w) = self.rows.get_mut(i / 2) {
+                let shift = (i % 2) * 8;
+                *w = (*w & !(0xFF << shift)) | (b << shift);
+            }
+        } else if let Some(w) = self.rows.get_mut(i) {
+            *w = y.map_or(Self::UNKNOWN, |y| Self::line(y, Self::UNKNOWN - 1));
+        }
     }
 
     fn is_culled(&self, t: usize) -> bool {
@@ -539,23 +581,24 @@ fn front_end(
     // With a cache, every vertex once (normals too); without, each corner when its
     // triangle needs it, and its normal only once the triangle survives culling.
     let mut index = None;
+    let mut unknown = RowIndex::UNKNOWN;
     let cache: Option<&[ViewVertex]> = match vertices {
         Vertices::Corners => None,
         Vertices::Ready(c) => Some(c),
-        Vertices::Rows { index: ix, fill } => {
+        Vertices::Rows {
+            index: mut ix,
+            fill,
+        } => {
             if fill {
                 // Positions only (no normals): the screen line of every vertex, once a frame.
-                for (r, p) in ix.rows.iter_mut().zip(mesh.positions) {
+                for (i, p) in mesh.positions.iter().enumerate() {
                     let v = ViewVertex::new(frame, consts, p, None);
-                    *r = if v.out & OUT_CLIP == 0 {
-                        RowIndex::line(v.y)
-                    } else {
-                        RowIndex::UNKNOWN
-                    };
+                    ix.set(i, (v.out & OUT_CLIP == 0).then_some(v.y));
                 }
                 ix.culled.fill(0);
-                stats.vertices += ix.rows.len() as u32;
+                stats.vertices += mesh.positions.len() as u32;
             }
+            unknown = ix.unknown();
             index = Some(ix);
             None
         }
@@ -602,17 +645,16 @@ fn front_end(
     for (t, tri) in mesh.triangles.iter().enumerate() {
         stats.triangles += 1;
         if let Some(ix) = &index {
-            // The band test on two bytes a vertex, before any transform.
-            let r = map3(*tri, |i| {
-                ix.rows
-                    .get(i as usize)
-                    .copied()
-                    .unwrap_or(RowIndex::UNKNOWN)
-            });
-            let known =
-                r[0] != RowIndex::UNKNOWN && r[1] != RowIndex::UNKNOWN && r[2] != RowIndex::UNKNOWN;
+            // Culled in an earlier band (a bit); else the band test on a byte or two a
+            // vertex, before any transform.
+            if ix.is_culled(t) {
+                stats.outside_band += 1;
+                continue;
+            }
+            let r = map3(*tri, |i| ix.get(i as usize));
+            let known = r[0] != unknown && r[1] != unknown && r[2] != unknown;
             let (lo, hi) = min_max3(r);
-            if ix.is_culled(t) || (banded && known && (hi <= rows.first || lo >= rows.end)) {
+            if banded && known && (hi <= rows.first || lo >= rows.end) {
                 stats.outside_band += 1;
                 continue;
             }

@@ -220,7 +220,7 @@ fn plain<F: phong::PixelFormat, Ti: Tier>(
     let mut vertices = vec![phong::ViewVertex::EMPTY; if how.cache { all } else { 0 }];
     let index_len: usize = objects
         .iter()
-        .map(|o| Bands::<F>::row_index_len(o.mesh.positions.len(), o.mesh.triangles.len()))
+        .map(|o| Bands::<F>::row_index_len_for(h, o.mesh.positions.len(), o.mesh.triangles.len()))
         .sum();
     let mut index = vec![0u16; if how.index { index_len } else { 0 }];
     let mut out = Vec::with_capacity(w as usize * h as usize);

@@ -624,7 +624,11 @@ fn render_bands<F: PixelFormat, Ti: Tier>(
         VertexMemory::Cache(c) => bands.with_vertex_cache(c),
         VertexMemory::RowIndex(ix) => {
             let mesh = &def.mesh;
-            let len = Bands::<F>::row_index_len(mesh.positions.len(), mesh.triangles.len());
+            let len = Bands::<F>::row_index_len_for(
+                def.height,
+                mesh.positions.len(),
+                mesh.triangles.len(),
+            );
             bands.with_row_index(&mut ix[..len])
         }
     };

@@ -51,18 +51,18 @@ pub const FULL_VERTEX_LEN: usize = 1152;
 ///
 /// | what | bytes |
 /// |---|---|
-/// | colour band, Rgb565, 240 x K | 480 K = 4 320 |
-/// | depth band, `u16`, 240 x K | 480 K = 4 320 |
-/// | row index of the torus (1 152 vertices, 2 304 triangles) | 2 592 |
+/// | colour band, Rgb565, 240 x K | 480 K = 4 800 |
+/// | depth band, `u16`, 240 x K | 480 K = 4 800 |
+/// | row index of the torus (1 152 vertices a byte each, 2 304 triangles a bit each) | 1 440 |
 /// | other statics (`.bss`) | 20 |
-/// | stack, deepest (`stack_peak`, the banded draw) | 4 840 |
-/// | free | 292 |
+/// | stack, deepest (`stack_peak`, the banded draw) | 4 928 |
+/// | free | 396 |
 /// | RAM | 16 384 |
 ///
-/// K = 10 would need 960 bytes more than are free. (K was 6 until the draw's stack shrank
-/// from 7 496 bytes, 7 until stage 49 took 1.4 KB off the deepest stack, most of it this
-/// harness's own `main` frame.)
-pub const BAND_ROWS: u16 = 9;
+/// K = 11 would need 960 bytes more than are free. (K was 6 until the draw's stack shrank
+/// from 7 496 bytes; 7 until stage 49 took 1.4 KB off the deepest stack, most of it this
+/// harness's own `main` frame; 9 until stage 53 packed the row index's lines into a byte.)
+pub const BAND_ROWS: u16 = 10;
 /// The band height of the RP2040 example (`rp2040-st7789`), also measured with the vertex
 /// cache on the 4 MB machines.
 pub const RP2040_BAND_ROWS: u16 = 24;
@@ -70,10 +70,11 @@ pub const RP2040_BAND_ROWS: u16 = 24;
 pub const BAND_FRAME_BYTES: usize = 240 * BAND_ROWS as usize * 2;
 /// Values of one band's depth buffer.
 pub const BAND_DEPTH_LEN: usize = 240 * BAND_ROWS as usize;
-/// Entries of the row index of the banded frames' largest mesh, the torus (2 592 bytes).
+/// Entries of the row index of the banded frames' largest mesh, the torus, in a 240-line
+/// frame (1 440 bytes).
 #[cfg(feature = "frame240")]
 pub const BAND_INDEX_LEN: usize =
-    phong::Bands::<phong::Rgb565Be>::row_index_len(mesh::TORUS_VERTS, mesh::TORUS_TRIS);
+    phong::Bands::<phong::Rgb565Be>::row_index_len_for(240, mesh::TORUS_VERTS, mesh::TORUS_TRIS);
 
 const FRAME_PIXEL_BYTES: usize = if cfg!(feature = "rgb888") {
     3
