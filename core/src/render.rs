@@ -671,12 +671,10 @@ fn front_end(
         // Read in place from the cache (a copy of three 56-byte vertices was 5 % of a culled
         // triangle's cost on Cortex-M0); without one, from the recent vertices, made there
         // where the triangles just before did not.
-        let mut slots = [0; 3];
         let corner: [&ViewVertex; 3] = match cache {
             Some(c) => map3(*tri, |i| &c[i as usize]),
             None => {
-                let made;
-                (slots, made) = recent.corners(*tri, |i| {
+                let (slots, made) = recent.corners(*tri, |i| {
                     ViewVertex::new(frame, consts, &mesh.positions[i], None)
                 });
                 stats.vertices += made;
@@ -791,7 +789,7 @@ fn front_end(
             (true, Some(_)) => map3(corner, |v| flip(v.normal)),
             (true, None) => map3([0, 1, 2], |c| {
                 let i = tri[c] as usize;
-                flip(recent.normal(slots[c], || consts.normal(&mesh.normals[i])))
+                flip(recent.normal(tri[c], || consts.normal(&mesh.normals[i])))
             }),
         };
         let face = if smooth {

@@ -114,8 +114,10 @@ impl RecentVertices {
     /// The slots holding the corners `tri`, making (with `make`) the vertices not held, and
     /// how many were made. The three slots are distinct unless `tri` repeats an index; no
     /// corner's slot is taken for another corner of the same triangle (at most two are held
-    /// while one is made, of `RECENT >= 4`).
-    #[inline]
+    /// while one is made, of `RECENT >= 4`). Out of line: inlined, it took registers from
+    /// the front end's loop where a vertex cache is read instead (the culled triangle's
+    /// test, 8 instructions more on Cortex-M4F).
+    #[inline(never)]
     pub fn corners(
         &mut self,
         tri: [u16; 3],
@@ -154,10 +156,15 @@ impl RecentVertices {
         &self.v[s % RECENT]
     }
 
-    /// The normal of the vertex in slot `s`, made by `make` the first time it is asked for.
+    /// The normal of mesh vertex `i` (a corner of the triangle [`Self::corners`] was last
+    /// given, so held), made by `make` the first time it is asked for. (Looked up again by
+    /// index rather than by the slot `corners` gave: only a triangle that draws asks, and a
+    /// culled one then carries no slots.)
     #[inline]
-    pub fn normal(&mut self, s: usize, make: impl FnOnce() -> Raw3) -> Raw3 {
-        let s = s % RECENT;
+    pub fn normal(&mut self, i: u16, make: impl FnOnce() -> Raw3) -> Raw3 {
+        let Some(s) = self.index.iter().position(|&x| x == i as u32) else {
+            return make();
+        };
         if !self.has_normal[s] {
             self.v[s].normal = make();
             self.has_normal[s] = true;
