@@ -29,12 +29,15 @@ use crate::vertex::ViewVertex;
 ///
 /// RAM (caller's): a band buffer of `width * rows * F::BYTES` (two to overlap sending), a
 /// depth band of `2 * width * rows` bytes, and a vertex cache (56 bytes a vertex) or a row
-/// index (2 bytes a vertex and 1 bit a triangle). Instructions, as a ratio to the whole frame
-/// (`firmware/bench.sh`, Cortex-M0, Phong fast, Rgb565, depth on, 240 x 240): 24-line bands
-/// with a cache 1.186 (sphere) and 1.238 (torus); 7-line bands with a cache 1.573 and 1.809,
-/// with the row index 1.912 and 2.458, with neither 3.925 and 11.448. The
-/// micro:bit image (7-line bands, row index) runs in 9332 bytes of `.bss` with a stack peak
-/// of 6256 bytes.
+/// index (a byte a vertex up to 254 lines, two beyond, and 1 bit a triangle). Instructions,
+/// as a ratio to the whole frame (`firmware/bench.sh`, Cortex-M0, Phong fast, Rgb565, depth
+/// on, 240 x 240): 24-line bands with a cache 1.151 (sphere) and 1.213 (torus); 10-line
+/// bands with a cache 1.318 and 1.502, with the row index 1.441 and 1.795, with neither
+/// 2.139 and 4.515. The micro:bit image (10-line bands, row index) runs in 11 060 bytes of
+/// `.bss` with a measured stack peak of 4 928 bytes, harness included; the deepest chain of
+/// direct calls under the draw (`firmware/stack-frames.py`: the division fallback of a
+/// vertex's projection, which those scenes do not take) is about 1.2 KB deeper, so budget
+/// for it where a scene clips or uses a perspective camera.
 ///
 /// ```
 /// # use phong::*;

@@ -147,8 +147,8 @@ pub enum BandVertices {
     Corners,
     /// A vertex cache (56 bytes a vertex): transformed once, in the first band.
     Cache,
-    /// The core's row index ([`phong::Bands::with_row_index`]: two bytes a vertex, a bit a
-    /// triangle): each vertex's screen line once a frame, then each band transforms the
+    /// The core's row index ([`phong::Bands::with_row_index`]: a byte a vertex in these
+    /// 240-line frames, a bit a triangle): each vertex's screen line once a frame, then each band transforms the
     /// corners of the triangles it draws only.
     RowIndex,
 }
