@@ -25,7 +25,7 @@ mod sealed {
 
 /// An accuracy tier, chosen at compile time: [`Exact`] or [`Fast`]
 /// (`canvas.draw::<Fast>(..)`). It changes only the Phong span loop: on Cortex-M0, Rgb565,
-/// 984.46 instructions a pixel exact, 241.27 fast (`firmware/bench.sh`; every format in
+/// 978.52 instructions a pixel exact, 241.48 fast (`firmware/bench.sh`; every format in
 /// [`Shading`]'s docs).
 pub trait Tier: sealed::Sealed {
     /// True for the exact tier.
@@ -33,13 +33,13 @@ pub trait Tier: sealed::Sealed {
 }
 
 /// Within 1 LSB of f64 at 8 bits for every exponent up to 256; 64-bit products.
-/// Phong, Rgb565: 984.46 instructions a pixel on Cortex-M0, 478.69 on Cortex-M4F
+/// Phong, Rgb565, one light: 978.52 instructions a pixel on Cortex-M0, 443.73 on Cortex-M4F
 /// (`firmware/bench.sh`, span loop).
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Exact;
 /// Every per-pixel product fits 32 bits (orthographic Phong); within 1 LSB up to exponent 16.
 /// A perspective Phong draw in this tier runs the exact tier's loop (counted in
-/// [`Stats::fast_as_exact`]). Phong, Rgb565: 241.27 instructions a pixel on Cortex-M0, 191.88
+/// [`Stats::fast_as_exact`]). Phong, Rgb565: 241.48 instructions a pixel on Cortex-M0, 194.92
 /// on Cortex-M4F (`firmware/bench.sh`, span loop).
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Fast;
@@ -442,25 +442,34 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
                     self.stats.fast_as_exact += 1;
                 }
                 if Ti::EXACT || persp {
+                    // One light, orthographic, exact tier: the steppers' loops unroll
+                    // (`N` = 1; the exact loop 479 -> 444 a pixel on Cortex-M4F). Not for
+                    // perspective, and so not for the fast tier's perspective fallback:
+                    // each set of these shaders is about 15 KB of code (a second set for
+                    // the fallback was 20 KB of an application's).
+                    let one = Ti::EXACT && !persp && lighting.n == 1;
+                    macro_rules! exact {
+                        ($persp:literal, $s:literal) => {
+                            if one {
+                                self.run(ctx, move || {
+                                    PhongExact::<F, $persp, $s, 1>::new(lighting, codes)
+                                })
+                            } else {
+                                self.run(ctx, move || {
+                                    PhongExact::<F, $persp, $s, { MAX_LIGHTS }>::new(
+                                        lighting, codes,
+                                    )
+                                })
+                            }
+                        };
+                    }
                     match (persp, s) {
-                        (false, 0) => {
-                            self.run(ctx, move || PhongExact::<F, false, 0>::new(lighting, codes))
-                        }
-                        (false, 1) => {
-                            self.run(ctx, move || PhongExact::<F, false, 1>::new(lighting, codes))
-                        }
-                        (false, _) => {
-                            self.run(ctx, move || PhongExact::<F, false, 2>::new(lighting, codes))
-                        }
-                        (true, 0) => {
-                            self.run(ctx, move || PhongExact::<F, true, 0>::new(lighting, codes))
-                        }
-                        (true, 1) => {
-                            self.run(ctx, move || PhongExact::<F, true, 1>::new(lighting, codes))
-                        }
-                        (true, _) => {
-                            self.run(ctx, move || PhongExact::<F, true, 2>::new(lighting, codes))
-                        }
+                        (false, 0) => exact!(false, 0),
+                        (false, 1) => exact!(false, 1),
+                        (false, _) => exact!(false, 2),
+                        (true, 0) => exact!(true, 0),
+                        (true, 1) => exact!(true, 1),
+                        (true, _) => exact!(true, 2),
                     }
                 } else {
                     let pow = &object.material.pow;

@@ -37,22 +37,22 @@ use crate::vertex::ViewPos;
 /// | model | M0 rgb565 | M0 rgb888 | M0 gray8 | M4F rgb565 | M4F rgb888 | M4F gray8 |
 /// |---|---|---|---|---|---|---|
 /// | `Faceted` | 6.04 | 9.03 | 0.09 | 2.97 | 5.98 | 0.00 |
-/// | `Warnock` | 6.01 | 9.06 | 0.12 | 2.97 | 5.98 | 0.00 |
-/// | `Gouraud` | 84.69 | 98.40 | 33.06 | 51.31 | 62.20 | 18.30 |
-/// | `Phong` (fast) | 241.27 | 259.03 | 177.82 | 191.88 | 211.08 | 152.05 |
-/// | `Phong` (exact) | 984.46 | 994.17 | 787.91 | 478.69 | 488.56 | 363.05 |
+/// | `Warnock` | 6.07 | 9.03 | 0.09 | 2.97 | 5.98 | 0.00 |
+/// | `Gouraud` | 84.69 | 98.43 | 33.06 | 51.31 | 62.20 | 18.28 |
+/// | `Phong` (fast) | 241.48 | 255.12 | 179.60 | 194.92 | 203.54 | 143.69 |
+/// | `Phong` (exact, one light) | 978.52 | 992.16 | 781.28 | 443.73 | 456.88 | 310.08 |
 ///
 /// The faceted and Warnock loops only store one colour (gray8 is a byte fill); the exact
 /// tier's faceted, Warnock and Gouraud loops measure within 0.06 instructions a pixel of the
 /// fast tier's. Per span and
-/// per drawn triangle (beyond transform and cull), Rgb565, fast:
+/// per drawn triangle (beyond transform and cull, without a vertex cache), Rgb565, fast:
 ///
 /// | model | M0 per span | M0 per triangle | M4F per span | M4F per triangle |
 /// |---|---|---|---|---|
-/// | `Faceted` | 185 | 9173 | 152 | 3833 |
-/// | `Warnock` | 184 | 12134 | 150 | 6023 |
-/// | `Gouraud` | 505 | 12611 | 323 | 5658 |
-/// | `Phong` | 1199 | 11287 | 597 | 5212 |
+/// | `Faceted` | 164 | 8005 | 142 | 2825 |
+/// | `Warnock` | 163 | 10976 | 143 | 5023 |
+/// | `Gouraud` | 405 | 9396 | 263 | 3902 |
+/// | `Phong` | 884 | 7878 | 393 | 3303 |
 ///
 /// ```
 /// use phong::Shading;

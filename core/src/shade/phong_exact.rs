@@ -10,7 +10,6 @@
 
 use super::lighting::{no_highlight, HighlightLimit, Lighting, Spec};
 use super::{encode, Compensations, Drawn, Shader, Source};
-use crate::frame::MAX_LIGHTS;
 use crate::math::{map3, mul_31_64, normalise_shift};
 use crate::pixels::PixelFormat;
 use crate::raster::plane::{Move, Plane, Walk, G};
@@ -42,7 +41,9 @@ pub(crate) fn position_scale(pos: &[[i64; 3]; 3]) -> u32 {
     (64 - big.leading_zeros()).saturating_sub(30)
 }
 
-pub(crate) struct PhongExact<'a, F: PixelFormat, const PERSP: bool, const S: u8> {
+/// `N`: room for the lights' steppers, 1 (one light: its loops unroll) or
+/// [`MAX_LIGHTS`](crate::MAX_LIGHTS), as in [`super::phong_fast::PhongFast`].
+pub(crate) struct PhongExact<'a, F: PixelFormat, const PERSP: bool, const S: u8, const N: usize> {
     pub(crate) lighting: Lighting,
     codes: Compensations<'a>,
     corner_n: [[i64; 3]; 3],
@@ -54,13 +55,13 @@ pub(crate) struct PhongExact<'a, F: PixelFormat, const PERSP: bool, const S: u8>
     /// The position planes' steps (perspective).
     dp: [i64; 3],
     nn_steps: SquareSteps,
-    nl_step: [i64; MAX_LIGHTS],
+    nl_step: [i64; N],
     nv_step: i64,
     /// The steppers wrap ([`crate::raster::span::Accum`]). At a covered pixel `|N| <= 1`,
     /// so `N.N`, `N.L`, `N.V` in Q.60 are at most about 2^60, and with every position
     /// component below [`POSITION_LIMIT`], `|N.P|` and `P.P` below 3 * 2^61: all inside `i64`.
     nn: Quadratic<i64>,
-    nl: [Linear<i64>; MAX_LIGHTS],
+    nl: [Linear<i64>; N],
     /// Orthographic: `N.V = Nz`, Q.60.
     nv: Linear<i64>,
     /// Perspective: `N.P` (Q.46), `P.P` (Q.32), `L.P` per light (Q.46), each `s` or `2 s`
@@ -68,7 +69,7 @@ pub(crate) struct PhongExact<'a, F: PixelFormat, const PERSP: bool, const S: u8>
     /// normalisation by `|P|` cancels the scale.
     np: Quadratic<i64>,
     pp: Quadratic<i64>,
-    lp: [Linear<i64>; MAX_LIGHTS],
+    lp: [Linear<i64>; N],
     /// What proves a piece free of the one light's highlight ([`no_highlight`]), with the
     /// exact loop's own cut-off; `None` for perspective (the view vector changes per pixel),
     /// several lights, or no specular term.
@@ -78,7 +79,19 @@ pub(crate) struct PhongExact<'a, F: PixelFormat, const PERSP: bool, const S: u8>
     _f: core::marker::PhantomData<F>,
 }
 
-impl<'a, F: PixelFormat, const PERSP: bool, const S: u8> PhongExact<'a, F, PERSP, S> {
+impl<'a, F: PixelFormat, const PERSP: bool, const S: u8, const N: usize>
+    PhongExact<'a, F, PERSP, S, N>
+{
+    /// The lights the loops run over: a constant 1 for `N = 1`, so they unroll.
+    #[inline(always)]
+    fn lights(&self) -> usize {
+        if N == 1 {
+            1
+        } else {
+            self.lighting.n.min(N)
+        }
+    }
+
     pub fn new(lighting: Lighting, codes: Compensations<'a>) -> Self {
         let highlight = (!PERSP && S != Spec::None as u8 && lighting.n == 1)
             .then(|| {
@@ -97,14 +110,14 @@ impl<'a, F: PixelFormat, const PERSP: bool, const S: u8> PhongExact<'a, F, PERSP
             dn: [0; 3],
             dp: [0; 3],
             nn_steps: SquareSteps::default(),
-            nl_step: [0; MAX_LIGHTS],
+            nl_step: [0; N],
             nv_step: 0,
             nn: Quadratic::default(),
-            nl: [Linear::default(); MAX_LIGHTS],
+            nl: [Linear::default(); N],
             nv: Linear::default(),
             np: Quadratic::default(),
             pp: Quadratic::default(),
-            lp: [Linear::default(); MAX_LIGHTS],
+            lp: [Linear::default(); N],
             _f: core::marker::PhantomData,
         }
     }
@@ -119,7 +132,9 @@ fn dot_linear(v: &[i64; 3], d: &[i64; 3], l: &[i32; 3]) -> Linear<i64> {
     Linear::new(sat(dot(v)), sat(dot(d) >> G))
 }
 
-impl<F: PixelFormat, const PERSP: bool, const S: u8> Shader<F> for PhongExact<'_, F, PERSP, S> {
+impl<F: PixelFormat, const PERSP: bool, const S: u8, const N: usize> Shader<F>
+    for PhongExact<'_, F, PERSP, S, N>
+{
     fn source(&mut self, src: &Source) {
         self.corner_n = map3([0, 1, 2], |c| map3(src.normals, |n| n[c] as i64));
     }
@@ -167,7 +182,7 @@ impl<F: PixelFormat, const PERSP: bool, const S: u8> Shader<F> for PhongExact<'_
         });
         self.dn = dn;
         self.nn_steps = SquareSteps::new(dn);
-        for k in 0..self.lighting.n {
+        for k in 0..self.lights() {
             self.nl_step[k] = dot_linear(&[0; 3], &dn, &self.lighting.dir[k]).d;
         }
         self.nv_step = (((dn[2] as i128) << 30) >> G) as i64;
@@ -189,7 +204,7 @@ impl<F: PixelFormat, const PERSP: bool, const S: u8> Shader<F> for PhongExact<'_
         let n0 = map3(n32, |c| c as i64);
         let dn = self.dn;
         self.nn = self.nn_steps.at(&n32, n);
-        for k in 0..self.lighting.n {
+        for k in 0..self.lights() {
             let v = crate::math::dot_unit(&n32, &self.lighting.dir[k]);
             self.nl[k] = Linear::new(v, self.nl_step[k]);
         }
@@ -199,7 +214,7 @@ impl<F: PixelFormat, const PERSP: bool, const S: u8> Shader<F> for PhongExact<'_
             let dp = self.dp;
             self.np = dot_differences(&n0, &dn, &p0, &dp, 0);
             self.pp = dot_differences(&p0, &dp, &p0, &dp, 0);
-            for k in 0..self.lighting.n {
+            for k in 0..self.lights() {
                 self.lp[k] = dot_linear(&p0, &dp, &self.lighting.dir[k]);
             }
         } else {
@@ -213,11 +228,14 @@ impl<F: PixelFormat, const PERSP: bool, const S: u8> Shader<F> for PhongExact<'_
     }
 }
 
-impl<F: PixelFormat, const PERSP: bool, const S: u8> PhongExact<'_, F, PERSP, S> {
+impl<F: PixelFormat, const PERSP: bool, const S: u8, const N: usize>
+    PhongExact<'_, F, PERSP, S, N>
+{
     /// The current pixel (with the specular term, or, `SPEC` false, without it: the plain
     /// loop), then one pixel right.
     #[inline(always)]
     fn shade<const SPEC: bool>(&mut self) -> F::Raw {
+        let lights = self.lights();
         let l = &self.lighting;
         let mut s = l.ambient;
         let nn = self.nn.v;
@@ -247,7 +265,7 @@ impl<F: PixelFormat, const PERSP: bool, const S: u8> PhongExact<'_, F, PERSP, S>
                 let nv = crate::math::sat_i32(unit(self.nv.v)).clamp(-one, one);
                 (nv as i64, (0, 0))
             };
-            for k in 0..l.n {
+            for k in 0..lights {
                 let lv = if PERSP {
                     // |L.V| <= 1 likewise.
                     let one = crate::fixed_point::UNIT_ONE as i128;
@@ -270,13 +288,13 @@ impl<F: PixelFormat, const PERSP: bool, const S: u8> PhongExact<'_, F, PERSP, S>
             }
         }
         self.nn.step();
-        for k in 0..l.n {
+        for k in 0..lights {
             self.nl[k].step();
         }
         if PERSP {
             self.np.step();
             self.pp.step();
-            for k in 0..l.n {
+            for k in 0..lights {
                 self.lp[k].step();
             }
         } else if SPEC {
