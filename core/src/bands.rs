@@ -95,7 +95,8 @@ pub enum BandsError<E> {
     Buffer(BufferTooSmall),
     /// The depth buffer holds fewer values than one band needs (`needed` values).
     Depth(BufferTooSmall),
-    /// The row index holds fewer entries than [`Bands::row_index_len`] (`needed`).
+    /// The row index holds fewer entries than [`Bands::row_index_len_for`] the frame's height
+    /// (`needed`).
     Index(BufferTooSmall),
     /// The band height is 0.
     NoRows,

@@ -50,6 +50,15 @@ pub const ROM_BYTES: usize = super::exact::ROM_BYTES;
 
 /// Buckets of the direct index, over [0, 2^24) in steps of 2^15.
 const BUCKET_BITS: u32 = 15;
+/// Whether [`Compensation::code`] answers a bucket of at most one threshold with one
+/// branch-free compare instead of the search. Off on Arm: Cortex-M has no branch predictor
+/// to miss (M0) or a short pipeline (M4F), and there the compare costs more than the loop it
+/// replaces (`firmware/bench.sh`: the Phong fast loop 241 -> 279 instructions a pixel on
+/// Cortex-M0, Gouraud 85 -> 115). On a host CPU the search's data-dependent trip count
+/// mispredicted 1.7 branches a pixel (callgrind, the demo sphere in rgb888: 0.27 with it),
+/// which cost more than everything else in the Gouraud loop (`scripts/bench-host.sh`:
+/// 19.6 -> 7.3 ns a pixel). Both give the same code for every input (tested).
+const SHORT_WITHOUT_BRANCH: bool = !cfg!(target_arch = "arm");
 const BUCKETS: usize = 1 << (24 - BUCKET_BITS);
 
 /// A compensation table for one display gamma and one code range (see the module docs).
@@ -141,9 +150,33 @@ impl Compensation {
             return self.max_code;
         }
         let e = self.index[(c >> BUCKET_BITS) as usize];
+        let (lo, n) = ((e & 0xFF) as usize, (e >> 8) as usize);
+        if SHORT_WITHOUT_BRANCH && n <= 1 {
+            return self.next_or_not(c, lo);
+        }
+        self.search(c, lo, n)
+    }
+
+    /// The code of `c` in a bucket starting at code `lo` that holds at most one threshold:
+    /// `lo`, or one more where `c` reaches the next threshold (the bucket's only one, or one
+    /// past its end where it has none, so the test is exact either way). One compare, no
+    /// loop: whether a bucket holds no threshold or one then takes no branch.
+    #[inline(always)]
+    const fn next_or_not(&self, c: u32, lo: usize) -> u8 {
+        let next = if lo < 255 {
+            self.thresh[lo + 1]
+        } else {
+            u32::MAX
+        };
+        (lo + (next <= c) as usize) as u8
+    }
+
+    /// The code of `c` in a bucket starting at code `lo` that holds `n` thresholds: a binary
+    /// search of `ceil(log2(n + 1))` steps.
+    #[inline(always)]
+    const fn search(&self, c: u32, mut lo: usize, n: usize) -> u8 {
         // Invariant: thresh[lo] <= c < thresh[hi].
-        let mut lo = (e & 0xFF) as usize;
-        let mut hi = lo + (e >> 8) as usize + 1;
+        let mut hi = lo + n + 1;
         while hi - lo > 1 {
             let mid = (lo + hi) / 2;
             // mid < hi <= max_code + 1, so mid <= 255: the mask only drops the bounds check.
@@ -297,6 +330,42 @@ mod tests {
             }
         }
         assert_eq!(near, 0);
+    }
+
+    /// `code` is the number of thresholds at or below its input, for every input of the
+    /// domain and past it, in tables whose buckets hold none, one (the path without a
+    /// search) and many thresholds (the search); and so are both of its paths, the search
+    /// (Arm's for every bucket) and the one compare (the host's for short buckets).
+    #[test]
+    fn code_counts_the_thresholds_for_every_input() {
+        for (g, m) in [
+            (0x23333u32, 255u8),
+            (0x23333, 63),
+            (0x23333, 31),
+            (0x10000, 255),
+            (0x7333, 255),
+            (0x40000, 1),
+        ] {
+            let t = Compensation::new(Gamma::from_bits(g), m);
+            let mut k = 0u32; // thresholds at or below c so far
+            for c in 0..=(RATIO_ONE + 4) {
+                while k < m as u32 && t.threshold(k as u8 + 1) <= c {
+                    k += 1;
+                }
+                let want = if c >= RATIO_ONE { m as u32 } else { k };
+                assert_eq!(t.code(c) as u32, want, "gamma {g:#x} max {m} c {c}");
+                // Both ways to a code, whichever this target's `code` takes.
+                if c < RATIO_ONE {
+                    let e = t.index[(c >> BUCKET_BITS) as usize];
+                    let (lo, n) = ((e & 0xFF) as usize, (e >> 8) as usize);
+                    assert_eq!(t.search(c, lo, n) as u32, want, "search {g:#x} {m} {c}");
+                    if n <= 1 {
+                        let one = t.next_or_not(c, lo) as u32;
+                        assert_eq!(one, want, "one compare {g:#x} {m} {c}");
+                    }
+                }
+            }
+        }
     }
 
     #[test]
