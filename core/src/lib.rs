@@ -79,20 +79,20 @@
 //!
 //! | what | M0 | M4F |
 //! |---|---|---|
-//! | span loop, Phong fast, per pixel | 241.51 | 194.92 |
-//! | span loop, Phong exact, per pixel | 978.52 | 443.73 |
-//! | span loop, Gouraud, per pixel | 84.67 | 51.31 |
-//! | span loop, faceted, per pixel | 6.04 | 2.97 |
-//! | per span, Phong / Gouraud | 884 / 405 | 393 / 263 |
-//! | per drawn triangle beyond transform and cull, Phong / Gouraud (without a cache) | 7878 / 9396 | 3303 / 3902 |
+//! | span loop, Phong fast, per pixel | 241.48 | 195.87 |
+//! | span loop, Phong exact, per pixel | 977.45 | 443.75 |
+//! | span loop, Gouraud, per pixel | 84.69 | 51.33 |
+//! | span loop, faceted, per pixel | 6.07 | 2.99 |
+//! | per span, Phong / Gouraud | 884 / 405 | 390 / 260 |
+//! | per drawn triangle beyond transform and cull, Phong / Gouraud (without a cache) | 7877 / 9397 | 3304 / 3903 |
 //! | per triangle culled off screen, without / with a vertex cache | 1853 / 101 | 851 / 82 |
 //! | per vertex into the vertex cache | 1833 | 612 |
 //! | [`Frame::new`] | 8109 | 2605 |
 //! | [`Material::new`] at run time (nothing as a `static`) | 220844 | 93600 |
-//! | 240 x 240 sphere (33659 px, 112 triangles drawn: 28 one colour, 53 in the plain loop), depth on, a frame | 10807440 | 7243960 |
-//! | the same frame in [`Bands`] of 24 lines, with a vertex cache | 12436440 | 8055120 |
-//! | the same frame in [`Bands`] of 10 lines with a row index, micro:bit (16 KB of RAM) | 15570000 | - |
-//! | core draw code, flash (RP2040 example less the same without its draw) | 81060 bytes | 75572 bytes |
+//! | 240 x 240 sphere (33659 px, 112 triangles drawn: 28 one colour, 53 in the plain loop), depth on, a frame | 10774000 | 7258640 |
+//! | the same frame in [`Bands`] of 24 lines, with a vertex cache | 12403000 | 8069720 |
+//! | the same frame in [`Bands`] of 10 lines with a row index, micro:bit (16 KB of RAM) | 15536563 | - |
+//! | core draw code, flash (RP2040 example less the same without its draw) | 81028 bytes | 75552 bytes |
 //! | core ROM tables in the benchmark image (`rsqrt`, `pow`, `recip`, `sine`) | 3597 bytes | 3597 bytes |
 //! | stack peak of the benchmark image (harness and draw) | 6328 bytes | 6008 bytes |
 //! | of it, below the harness's call of a case (the draw, its frame and canvas) | 5048 bytes | 4800 bytes |
