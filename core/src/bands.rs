@@ -160,11 +160,7 @@ impl<'a, F: PixelFormat> Bands<'a, F> {
     /// entry, so one entry per two vertices and one per 16 triangles; taller, as
     /// [`Bands::row_index_len`].
     pub const fn row_index_len_for(height: u16, vertices: usize, triangles: usize) -> usize {
-        if height <= RowIndex::PACKED_LINES {
-            vertices.div_ceil(2) + triangles.div_ceil(16)
-        } else {
-            Self::row_index_len(vertices, triangles)
-        }
+        RowIndex::line_entries(vertices, RowIndex::packs(height)) + triangles.div_ceil(16)
     }
 
     /// For boards without RAM for a vertex cache: a band index of a byte a vertex (its
@@ -218,14 +214,14 @@ impl<'a, F: PixelFormat> Bands<'a, F> {
             }));
         }
         // Frames of at most 254 lines keep a vertex's line in one byte (`row_index_len_for`).
-        let packed = height <= RowIndex::PACKED_LINES;
+        let packed = RowIndex::packs(height);
         let (mut vertices, mut index_len, mut index_lines) = (0usize, 0usize, 0usize);
         for o in objects {
             check_mesh(o, shading).map_err(BandsError::Draw)?;
             let (v, t) = (o.mesh.positions.len(), o.mesh.triangles.len());
             vertices = vertices.saturating_add(v);
             index_len = index_len.saturating_add(Self::row_index_len_for(height, v, t));
-            index_lines = index_lines.saturating_add(if packed { v.div_ceil(2) } else { v });
+            index_lines = index_lines.saturating_add(RowIndex::line_entries(v, packed));
         }
         if self.cache.is_none() && self.index.as_ref().is_some_and(|i| i.len() < index_len) {
             return Err(BandsError::Index(BufferTooSmall { needed: index_len }));
@@ -278,7 +274,7 @@ impl<'a, F: PixelFormat> Bands<'a, F> {
             for o in objects {
                 let len = o.mesh.positions.len();
                 let words = o.mesh.triangles.len().div_ceil(16);
-                let line_words = if packed { len.div_ceil(2) } else { len };
+                let line_words = RowIndex::line_entries(len, packed);
                 let v = match self.cache.as_deref_mut() {
                     None => match (lines.take(), bits.take()) {
                         (Some(l), Some(b)) => {
@@ -308,14 +304,13 @@ impl<'a, F: PixelFormat> Bands<'a, F> {
                     },
                 };
                 offset += len;
-                if consts.is_none() || objects.len() > 1 {
-                    consts = Some(ObjectConsts::new(frame, &o.transform));
+                if objects.len() > 1 {
+                    consts = None;
                 }
-                if let Some(c) = &consts {
-                    canvas
-                        .draw_from::<Ti, NoTrace>(frame, o, c, shading, &mut NoTrace, v)
-                        .map_err(BandsError::Draw)?;
-                }
+                let c = consts.get_or_insert_with(|| ObjectConsts::new(frame, &o.transform));
+                canvas
+                    .draw_from::<Ti, NoTrace>(frame, o, c, shading, &mut NoTrace, v)
+                    .map_err(BandsError::Draw)?;
             }
             stats += canvas.stats;
             let band = Band {

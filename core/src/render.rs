@@ -193,6 +193,20 @@ impl RowIndex<'_> {
     /// every band.
     pub const PACKED_LINES: u16 = 254;
 
+    /// Whether a frame `height` lines tall keeps two vertices' lines to an entry.
+    pub const fn packs(height: u16) -> bool {
+        height <= Self::PACKED_LINES
+    }
+
+    /// The entries that hold `vertices` vertices' lines, packed or not.
+    pub const fn line_entries(vertices: usize, packed: bool) -> usize {
+        if packed {
+            vertices.div_ceil(2)
+        } else {
+            vertices
+        }
+    }
+
     /// The first line whose pixel centre is at or below a screen `y` in 1/256 px
     /// ([`centre_line`]), clamped to `0..=top` (`top` is the largest value the index holds
     /// besides [`RowIndex::UNKNOWN`]). A triangle covers pixels on lines from its top
@@ -229,7 +243,7 @@ impl RowIndex<'_> {
     /// Sets vertex `i`'s line from its screen `y`, or to [`RowIndex::UNKNOWN`] (`None`).
     fn set(&mut self, i: usize, y: Option<i32>) {
         if self.packed {
-            let b = y.map_or(0xFF, |y| Self::line(y, Self::PACKED_LINES));
+            let b = y.map_or(Self::UNKNOWN & 0xFF, |y| Self::line(y, Self::PACKED_LINES));
             if let Some(w) = self.rows.get_mut(i / 2) {
                 let shift = (i % 2) * 8;
                 *w = (*w & !(0xFF << shift)) | (b << shift);
