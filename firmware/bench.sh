@@ -93,10 +93,12 @@ cp target/thumbv6m-none-eabi/release/rp2040-st7789 "$OUT/rp2040-st7789-direct.el
 # The size of the core's draw code as an application links it: the example's .text minus
 # that of the same example with its draw call compiled out (feature no-draw). For the
 # Cortex-M4F figure the same source is built for thumbv7em-none-eabihf (it links; no board
-# runs it: only the difference of the two builds is used).
+# runs it: only the difference of the two builds is used). The example builds only the
+# loops its scene needs (its phong::Variants); the feature all-variants builds every loop,
+# as a draw with the model a run-time phong::Shading does (core_text_all).
 cp "$OUT/rp2040-st7789.elf" "$OUT/rp2040-st7789-m0.elf"
 for t in m0 m4f; do
-    for v in "" no-draw; do
+    for v in "" no-draw all-variants; do
         [ "$t$v" = m0 ] && continue # the default Cortex-M0 build, just above
         cargo build --locked --release -p rp2040-st7789 --target "${TRIPLE[$t]}" ${v:+--features "$v"} \
             || die "rp2040 example $t ${v:-default} build failed"
@@ -174,12 +176,12 @@ size_line() { # target elf
 }
 BENCH_SIZE=""
 for t in m0 m4f; do size_line "$t" "$OUT/qemu-bench-$t-rgb565.elf"; done
-for e in rp2040-st7789 rp2040-st7789-direct rp2040-st7789-m0-no-draw rp2040-st7789-m4f rp2040-st7789-m4f-no-draw; do
+for e in rp2040-st7789 rp2040-st7789-direct rp2040-st7789-m0-no-draw rp2040-st7789-m0-all-variants rp2040-st7789-m4f rp2040-st7789-m4f-no-draw rp2040-st7789-m4f-all-variants; do
     echo "  $e: $("$LLVM_SIZE" -A "$OUT/$e.elf" | awk '$1 == ".text" { t = $2 } $1 == ".rodata" { r = $2 } $1 == ".bss" { b = $2 } END { print ".text=" t " .rodata=" r " .bss=" b }')"
 done
 text_of() { "$LLVM_SIZE" -A "$1" | awk '$1 == ".text" { t = $2 } END { print t + 0 }'; }
 # core_text: the core's draw code as the RP2040 example links it (the example's .text minus
-# the no-draw build's); image_text: the rgb565 benchmark image's .text; stack_peak: the
+# the no-draw build's); core_text_all: the same with every loop built; image_text: the rgb565 benchmark image's .text; stack_peak: the
 # deepest stack of that image's run (its MEM line: free RAM painted, scanned at the end);
 # stack_draw: the part of it below the stack pointer at the harness's call of a case's
 # bench_scene::run (the case as an application would write it, Frame, Canvas or Bands and
@@ -188,14 +190,15 @@ text_of() { "$LLVM_SIZE" -A "$1" | awk '$1 == ".text" { t = $2 } END { print t +
 for t in m0 m4f; do
     full=$(text_of "$OUT/rp2040-st7789-$t.elf")
     bare=$(text_of "$OUT/rp2040-st7789-$t-no-draw.elf")
+    all=$(text_of "$OUT/rp2040-st7789-$t-all-variants.elf")
     [ "$full" -gt "$bare" ] && [ "$bare" -gt 0 ] || die "rp2040 example $t: .text $full not above the no-draw build's $bare"
     image=$(text_of "$OUT/qemu-bench-$t-rgb565.elf")
     peak=$(sed -n 's/^MEM .*stack_peak=\([0-9][0-9]*\).*/\1/p' "$OUT/$t-rgb565.log")
     [ -n "$peak" ] || die "no stack_peak in $OUT/$t-rgb565.log"
     draw=$(sed -n 's/^MEM .*stack_draw=\([0-9][0-9]*\).*/\1/p' "$OUT/$t-rgb565.log")
     [ -n "$draw" ] || die "no stack_draw in $OUT/$t-rgb565.log"
-    echo "  $t: core draw code $((full - bare)) (rp2040-st7789 $full - no-draw $bare), rgb565 image .text $image, stack peak $peak (of it below the case call: $draw)"
-    BENCH_SIZE="${BENCH_SIZE}BENCH target=$t size core_text=$((full - bare)) image_text=$image stack_peak=$peak stack_draw=$draw"$'\n'
+    echo "  $t: core draw code $((full - bare)) (rp2040-st7789 $full - no-draw $bare; every loop built: $((all - bare))), rgb565 image .text $image, stack peak $peak (of it below the case call: $draw)"
+    BENCH_SIZE="${BENCH_SIZE}BENCH target=$t size core_text=$((full - bare)) core_text_all=$((all - bare)) image_text=$image stack_peak=$peak stack_draw=$draw"$'\n'
 done
 printf '%s' "$BENCH_SIZE" | tee -a "$OUT/report.txt"
 

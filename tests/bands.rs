@@ -9,7 +9,7 @@ use phong::{
 };
 use phong_sim::builtin::{self, MODELS};
 use phong_sim::convert::CoreScene;
-use phong_sim::core_render::{render, render_plain, Drawing, TierChoice};
+use phong_sim::core_render::{render, render_plain, Drawing, TierChoice, VariantChoice};
 use phong_sim::scene::{
     primitives, Material, NormalMethod, Object, PixelFormat, Scene, Shading as Model, Transform,
 };
@@ -68,6 +68,7 @@ fn bands_give_the_whole_frame_picture() {
                             bands: None,
                             two_buffers: false,
                             loop_choice: true,
+                            variants: VariantChoice::Runtime,
                         };
                         let (want, ws) = render_plain(&scene, &core, tier, whole).unwrap();
                         if depth {
@@ -84,6 +85,12 @@ fn bands_give_the_whole_frame_picture() {
                             two_buffers: case.is_multiple_of(2),
                             // Against the whole frame's draw with the loop choice on.
                             loop_choice: case % 4 != 3,
+                            // Two in five with the model's loops alone (`phong::only`).
+                            variants: if case % 5 < 2 {
+                                VariantChoice::Only
+                            } else {
+                                VariantChoice::Runtime
+                            },
                         };
                         let (got, bs) = render_plain(&scene, &core, tier, how).unwrap();
                         let label = format!("{name} {model:?} {format:?} {tier:?} {how:?}");
@@ -117,6 +124,7 @@ fn triangles_outside_a_band_are_skipped_and_counted() {
         bands,
         two_buffers: false,
         loop_choice: true,
+        variants: VariantChoice::Runtime,
     };
     let (_, whole) = render_plain(&scene, &core, TierChoice::Fast, how(None)).unwrap();
     let (_, banded) = render_plain(&scene, &core, TierChoice::Fast, how(Some(24))).unwrap();
@@ -274,6 +282,7 @@ fn a_row_index_of_either_width_gives_the_whole_frame_picture() {
             bands: None,
             two_buffers: false,
             loop_choice: true,
+            variants: VariantChoice::Runtime,
         };
         let (want, ws) = render_plain(&scene, &core, TierChoice::Fast, whole).unwrap();
         for rows in [7u16, 24] {

@@ -155,6 +155,137 @@ fn every_draw_error() {
     );
 }
 
+/// Phong, orthographic, one light, a constant specular term with `W > 0`: what the RP2040
+/// example builds.
+#[derive(Clone, Copy)]
+struct Lean;
+impl Variants for Lean {
+    const BUILT: Built = Built {
+        perspective: false,
+        many_lights: false,
+        fresnel: false,
+        no_specular: false,
+        ..Built::phong()
+    };
+    fn shading(self) -> Shading {
+        Shading::Phong
+    }
+}
+
+/// Every `Unbuilt` reason, through `Canvas::draw` and `Bands::draw`: the draw is refused
+/// before anything is written or sent, and the same input with every loop built draws.
+#[test]
+fn every_not_built_error() {
+    static FRESNEL: Material = Material::new(
+        [Ratio::lit("0.5"); 3],
+        Ratio::lit("0.1"),
+        8,
+        Reflectance::Fresnel,
+    );
+    static MATTE: Material = Material::new(
+        [Ratio::lit("0.5"); 3],
+        Ratio::ZERO,
+        8,
+        Reflectance::Constant,
+    );
+    let with = |material: &'static Material| Object {
+        material,
+        ..object(&[[0, 1, 2]], &NORMALS)
+    };
+    let one = [Light::default()];
+    let two = [Light::default(); 2];
+    let ortho = Frame::new(&settings(&one)).unwrap();
+    let dark = Frame::new(&settings(&[])).unwrap();
+    let lit2 = Frame::new(&settings(&two)).unwrap();
+    let mut s = settings(&one);
+    s.camera.projection = Projection::Perspective {
+        fov_y: Angle::from_degrees(60),
+        near: Coord::ONE,
+    };
+    let persp = Frame::new(&s).unwrap();
+    let (c5, c6) = (
+        Compensation::new(Gamma::lit("2.2"), 31),
+        Compensation::new(Gamma::lit("2.2"), 63),
+    );
+    let codes = Compensations::rgb565(&c5, &c6);
+    let cases: [(&Frame, Object<'_>, Unbuilt); 5] = [
+        (&persp, with(&MATERIAL), Unbuilt::Perspective),
+        (&dark, with(&MATERIAL), Unbuilt::LightCount),
+        (&lit2, with(&MATERIAL), Unbuilt::LightCount),
+        (&ortho, with(&FRESNEL), Unbuilt::Fresnel),
+        (&ortho, with(&MATTE), Unbuilt::NoSpecular),
+    ];
+    // (bytes written, or the error) by a whole-frame draw and a banded one.
+    fn draw<V: Variants>(
+        frame: &Frame,
+        object: &Object<'_>,
+        codes: Compensations<'_>,
+        v: V,
+    ) -> (Result<usize, DrawError>, Result<usize, BandsError<()>>) {
+        let mut bytes = [0u8; 8 * 8 * 2];
+        let fb = Framebuffer::<Rgb565Be>::new(&mut bytes, 8, 8).unwrap();
+        let mut canvas = Canvas::new(fb, codes, None).unwrap();
+        let whole = canvas.draw::<Fast>(frame, object, v);
+        let written = bytes.iter().filter(|&&b| b != 0).count();
+        let mut band = [0u8; 8 * 2 * 2];
+        let mut sent = 0;
+        let banded = Bands::<Rgb565Be>::new(codes, 2, &mut band).draw::<Exact, ()>(
+            frame,
+            core::slice::from_ref(object),
+            v,
+            |b| {
+                sent += b.pixels.iter().filter(|&&p| p != 0).count() + 1;
+                Ok(())
+            },
+        );
+        (whole.map(|()| written), banded.map(|_| sent))
+    }
+    for (frame, object, why) in &cases {
+        let (whole, banded) = draw(frame, object, codes, Lean);
+        assert_eq!(whole, Err(DrawError::NotBuilt(*why)), "{why:?}");
+        assert_eq!(
+            banded,
+            Err(BandsError::Draw(DrawError::NotBuilt(*why))),
+            "{why:?}"
+        );
+        // Every loop built: the same input draws (the dark frame with its ambient term).
+        let (whole, banded) = draw(frame, object, codes, Shading::Phong);
+        assert!(whole.is_ok_and(|n| n > 0), "{why:?}: {whole:?}");
+        assert!(banded.is_ok_and(|n| n > 4), "{why:?}: {banded:?}");
+    }
+    // The model, with every other loop built; and the lean build's own input draws.
+    #[derive(Clone, Copy)]
+    struct Runtime(Shading);
+    impl Variants for Runtime {
+        const BUILT: Built = Built::phong();
+        fn shading(self) -> Shading {
+            self.0
+        }
+    }
+    let good = with(&MATERIAL);
+    for m in [Shading::Faceted, Shading::Warnock, Shading::Gouraud] {
+        let (whole, banded) = draw(&ortho, &good, codes, Runtime(m));
+        assert_eq!(whole, Err(DrawError::NotBuilt(Unbuilt::Model(m))), "{m:?}");
+        assert_eq!(
+            banded,
+            Err(BandsError::Draw(DrawError::NotBuilt(Unbuilt::Model(m))))
+        );
+    }
+    assert!(draw(&ortho, &good, codes, Runtime(Shading::Phong))
+        .0
+        .is_ok_and(|n| n > 0));
+    assert!(draw(&ortho, &good, codes, Lean).0.is_ok_and(|n| n > 0));
+    // The messages name what was not built.
+    assert_eq!(
+        DrawError::<core::convert::Infallible>::NotBuilt(Unbuilt::Perspective).to_string(),
+        "the draw's variants do not build perspective frames"
+    );
+    assert_eq!(
+        Unbuilt::Model(Shading::Gouraud).to_string(),
+        "the Gouraud model"
+    );
+}
+
 #[test]
 fn every_normals_and_buffer_error() {
     let mut scratch = [[0i64; 3]; 3];

@@ -9,7 +9,7 @@ use common::Strict;
 use phong::*;
 use phong_sim::builtin::{self, MODELS};
 use phong_sim::convert::CoreScene;
-use phong_sim::core_render::{render_plain, Drawing, TierChoice};
+use phong_sim::core_render::{render_plain, Drawing, TierChoice, VariantChoice};
 use phong_sim::scene::PixelFormat as Format;
 
 #[test]
@@ -34,6 +34,7 @@ fn the_choice_changes_no_pixel_of_any_builtin_scene() {
                             bands: None,
                             two_buffers: false,
                             loop_choice,
+                            variants: VariantChoice::Runtime,
                         };
                         let (on, son) = render_plain(&scene, &core, tier, how(true)).unwrap();
                         let (off, soff) = render_plain(&scene, &core, tier, how(false)).unwrap();

@@ -17,11 +17,12 @@
 use crate::depth::DepthBuffer;
 use crate::frame::Frame;
 use crate::pixels::{BufferTooSmall, Framebuffer, PixelFormat};
-use crate::render::{check_mesh, Canvas, DrawError, RowIndex, Tier, Vertices};
+use crate::render::{check_draw, Canvas, DrawError, RowIndex, Tier, Vertices};
 use crate::scene::Object;
-use crate::shade::{Compensations, Shading};
+use crate::shade::Compensations;
 use crate::stats::Stats;
 use crate::trace::NoTrace;
+use crate::variants::Variants;
 use crate::vertex::ObjectConsts;
 use crate::vertex::ViewVertex;
 
@@ -195,7 +196,7 @@ impl<'a, F: PixelFormat> Bands<'a, F> {
         &mut self,
         frame: &Frame,
         objects: &[Object<'_>],
-        shading: Shading,
+        shading: impl Variants,
         mut send: impl FnMut(Band<'_>) -> Result<(), E>,
     ) -> Result<Stats, BandsError<E>> {
         let (width, height) = frame.size();
@@ -217,7 +218,7 @@ impl<'a, F: PixelFormat> Bands<'a, F> {
         let packed = RowIndex::packs(height);
         let (mut vertices, mut index_len, mut index_lines) = (0usize, 0usize, 0usize);
         for o in objects {
-            check_mesh(o, shading).map_err(BandsError::Draw)?;
+            check_draw(frame, o, shading).map_err(BandsError::Draw)?;
             let (v, t) = (o.mesh.positions.len(), o.mesh.triangles.len());
             vertices = vertices.saturating_add(v);
             index_len = index_len.saturating_add(Self::row_index_len_for(height, v, t));
@@ -309,7 +310,7 @@ impl<'a, F: PixelFormat> Bands<'a, F> {
                 }
                 let c = consts.get_or_insert_with(|| ObjectConsts::new(frame, &o.transform));
                 canvas
-                    .draw_from::<Ti, NoTrace>(frame, o, c, shading, &mut NoTrace, v)
+                    .draw_from::<Ti, NoTrace, _>(frame, o, c, shading, &mut NoTrace, v)
                     .map_err(BandsError::Draw)?;
             }
             stats += canvas.stats;

@@ -6,6 +6,7 @@ use crate::frame::SetupError;
 use crate::normals::NormalsError;
 use crate::pixels::BufferTooSmall;
 use crate::render::DrawError;
+use crate::variants::Unbuilt;
 use core::fmt;
 
 impl fmt::Display for SetupError {
@@ -60,6 +61,7 @@ impl<E: fmt::Display> fmt::Display for DrawError<E> {
             DrawError::BandOutsideFrame => {
                 f.write_str("the band starts at or below the frame's last line")
             }
+            DrawError::NotBuilt(u) => write!(f, "the draw's variants do not build {u}"),
             DrawError::Target(e) => write!(f, "the display refused a span: {e}"),
         }
     }
@@ -109,3 +111,15 @@ impl<E: fmt::Display> fmt::Display for crate::BandsError<E> {
 }
 
 impl<E: fmt::Debug + fmt::Display> core::error::Error for crate::BandsError<E> {}
+
+impl fmt::Display for Unbuilt {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Unbuilt::Model(s) => write!(f, "the {s:?} model"),
+            Unbuilt::Perspective => f.write_str("perspective frames"),
+            Unbuilt::LightCount => f.write_str("frames with other than one light"),
+            Unbuilt::Fresnel => f.write_str("Fresnel materials"),
+            Unbuilt::NoSpecular => f.write_str("materials without a specular term"),
+        }
+    }
+}

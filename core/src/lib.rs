@@ -142,6 +142,7 @@ mod scene;
 mod shade;
 mod stats;
 pub mod trace;
+mod variants;
 mod vertex;
 
 pub use bands::{Band, Bands, BandsError};
@@ -165,6 +166,7 @@ pub use scene::{
 };
 pub use shade::{Compensations, Shading};
 pub use stats::Stats;
+pub use variants::{only, Built, Unbuilt, Variants};
 pub use vertex::ViewVertex;
 
 /// The names a drawing program uses, for `use phong::prelude::*;` next to
@@ -192,6 +194,6 @@ pub mod prelude {
         Coord, DepthBuffer, DisplayTarget, DrawError, Exact, Fast, Frame, FrameSettings,
         Framebuffer, Gamma, Gray8, Light, Material, Mesh, NormalMethod, ObjCoord, Object,
         PixelFormat, Projection, Ratio, Reflectance, Rgb565Be, Rgb565Le, Rgb888, SetupError,
-        Shading, SpanTarget, Stats, Tier, Unit, UnitVec, ViewVertex,
+        Shading, SpanTarget, Stats, Tier, Unit, UnitVec, Variants, ViewVertex,
     };
 }

@@ -15,8 +15,10 @@ use crate::shade::{
 };
 use crate::stats::Stats;
 use crate::trace::{NoTrace, Trace, TriangleTrace};
+use crate::variants::{Built, Unbuilt, Variants};
 use crate::vertex::{
-    clip_plane, clip_planes, project, ObjectConsts, RecentVertices, ViewVertex, OUT_CLIP, OUT_FRAME,
+    clip_plane, clip_planes, project, project_perspective, ObjectConsts, Perspective,
+    RecentVertices, ViewVertex, OUT_CLIP, OUT_FRAME,
 };
 
 mod sealed {
@@ -78,6 +80,9 @@ pub enum DrawError<E = core::convert::Infallible> {
     },
     /// The band ([`Canvas::band`]) starts at or below the frame's last line.
     BandOutsideFrame,
+    /// The draw needs a loop that its [`Variants`] argument did not build (the frame's
+    /// camera or light count, the material, or the model).
+    NotBuilt(Unbuilt),
     /// The target (a display's `DrawTarget`) returned this error; the draw stopped there.
     Target(E),
 }
@@ -93,6 +98,7 @@ impl DrawError {
             DrawError::CompensationMismatch => DrawError::CompensationMismatch,
             DrawError::VertexCacheTooSmall { needed } => DrawError::VertexCacheTooSmall { needed },
             DrawError::BandOutsideFrame => DrawError::BandOutsideFrame,
+            DrawError::NotBuilt(u) => DrawError::NotBuilt(u),
             DrawError::Target(never) => match never {},
         }
     }
@@ -382,12 +388,14 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
         self
     }
 
-    /// Draws `object` with `shading` in tier `Ti`.
+    /// Draws `object` in tier `Ti` with the model `shading`: a [`Shading`], which builds
+    /// every loop, or a [`Variants`] type that builds only those it names (such as
+    /// [`only::Phong`](crate::only::Phong)).
     pub fn draw<Ti: Tier>(
         &mut self,
         frame: &Frame,
         object: &Object<'_>,
-        shading: Shading,
+        shading: impl Variants,
     ) -> Result<(), DrawError<T::Error>> {
         self.draw_traced::<Ti, NoTrace>(frame, object, shading, &mut NoTrace)
     }
@@ -397,10 +405,10 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
         &mut self,
         frame: &Frame,
         object: &Object<'_>,
-        shading: Shading,
+        shading: impl Variants,
         trace: &mut Tr,
     ) -> Result<(), DrawError<T::Error>> {
-        check_mesh(object, shading).map_err(DrawError::widen)?;
+        check_draw(frame, object, shading).map_err(DrawError::widen)?;
         let n = object.mesh.positions.len();
         let mut cache = self.vertices.take();
         let vertices = match cache.as_deref_mut() {
@@ -410,28 +418,57 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
         };
         let consts = ObjectConsts::new(frame, &object.transform);
         let drawn = vertices
-            .and_then(|v| self.draw_from::<Ti, Tr>(frame, object, &consts, shading, trace, v));
+            .and_then(|v| self.draw_from::<Ti, Tr, _>(frame, object, &consts, shading, trace, v));
         self.vertices = cache;
         drawn
     }
 
-    /// The draw, with its vertices from `vertices` (the mesh already checked).
-    pub(crate) fn draw_from<Ti: Tier, Tr: Trace>(
+    /// The draw, with its vertices from `vertices` (the mesh and the variants already
+    /// checked: [`check_draw`]).
+    ///
+    /// Every arm of the model's match that `V` does not build is cut at compile time (its
+    /// guard is `V::BUILT`'s constant), so its loops are not linked. An input that reaches
+    /// none of the arms built (which `check_draw` refuses first) is refused here too.
+    pub(crate) fn draw_from<Ti: Tier, Tr: Trace, V: Variants>(
         &mut self,
         frame: &Frame,
         object: &Object<'_>,
         consts: &ObjectConsts,
-        shading: Shading,
+        variants: V,
         trace: &mut Tr,
         vertices: Vertices<'_>,
     ) -> Result<(), DrawError<T::Error>> {
+        // The front end's perspective projection, too, is linked only when built.
+        if V::BUILT.perspective {
+            self.draw_as::<Ti, Tr, V, true>(frame, object, consts, variants, trace, vertices)
+        } else {
+            self.draw_as::<Ti, Tr, V, false>(frame, object, consts, variants, trace, vertices)
+        }
+    }
+
+    /// [`Self::draw_from`], its front end built for perspective frames or not (`PERSP`).
+    fn draw_as<Ti: Tier, Tr: Trace, V: Variants, const PERSP: bool>(
+        &mut self,
+        frame: &Frame,
+        object: &Object<'_>,
+        consts: &ObjectConsts,
+        variants: V,
+        trace: &mut Tr,
+        vertices: Vertices<'_>,
+    ) -> Result<(), DrawError<T::Error>> {
+        let built = V::BUILT;
+        let shading = variants.shading();
+        let not_built = |u| Err(DrawError::NotBuilt(u));
         let rows = self.rows(frame).map_err(DrawError::widen)?;
         let smooth = matches!(shading, Shading::Gouraud | Shading::Phong);
         let codes = self.codes;
         let lighting = Lighting::new::<F>(frame, object.material, shading == Shading::Warnock);
-        let persp = frame.is_perspective();
+        let persp = PERSP && frame.is_perspective();
+        if !PERSP && frame.is_perspective() {
+            return not_built(Unbuilt::Perspective);
+        }
         use crate::shade::lighting_spec as spec;
-        let ctx = Ctx {
+        let ctx: Ctx<Tr, PERSP> = Ctx {
             frame,
             object,
             consts,
@@ -441,16 +478,19 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
             trace,
         };
         match shading {
-            Shading::Faceted | Shading::Warnock => {
+            Shading::Faceted | Shading::Warnock if built.faceted || built.warnock => {
+                if !built.has(shading) {
+                    return not_built(Unbuilt::Model(shading));
+                }
                 let warnock = shading == Shading::Warnock;
                 self.run(ctx, move || {
                     ConstantShader::<F>::new(frame, lighting, codes, warnock)
                 })
             }
-            Shading::Gouraud => {
+            Shading::Gouraud if built.gouraud => {
                 self.run(ctx, move || GouraudShader::<F>::new(frame, lighting, codes))
             }
-            Shading::Phong => {
+            Shading::Phong if built.phong => {
                 let s = spec(&lighting);
                 if !Ti::EXACT && persp {
                     self.stats.fast_as_exact += 1;
@@ -468,48 +508,59 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
                                 self.run(ctx, move || {
                                     PhongExact::<F, $persp, $s, 1>::new(lighting, codes)
                                 })
-                            } else {
+                            } else if $persp || built.many_lights {
                                 self.run(ctx, move || {
                                     PhongExact::<F, $persp, $s, { MAX_LIGHTS }>::new(
                                         lighting, codes,
                                     )
                                 })
+                            } else {
+                                return not_built(Unbuilt::LightCount);
                             }
                         };
                     }
+                    let (none, fresnel) = (built.no_specular, built.fresnel);
                     match (persp, s) {
-                        (false, 0) => exact!(false, 0),
+                        (false, 0) if none => exact!(false, 0),
                         (false, 1) => exact!(false, 1),
-                        (false, _) => exact!(false, 2),
-                        (true, 0) => exact!(true, 0),
+                        (false, _) if fresnel => exact!(false, 2),
+                        (true, 0) if none => exact!(true, 0),
                         (true, 1) => exact!(true, 1),
-                        (true, _) => exact!(true, 2),
+                        (true, _) if fresnel => exact!(true, 2),
+                        (_, 0) => return not_built(Unbuilt::NoSpecular),
+                        _ => return not_built(Unbuilt::Fresnel),
                     }
                 } else {
                     let pow = &object.material.pow;
                     let l = &lighting;
+                    let (none, fresnel, many) =
+                        (built.no_specular, built.fresnel, built.many_lights);
                     match (s, lighting.n == 1) {
-                        (0, true) => {
+                        (0, true) if none => {
                             self.run(ctx, move || PhongFast::<F, 0, 1>::new(l, pow, codes))
                         }
                         (1, true) => {
                             self.run(ctx, move || PhongFast::<F, 1, 1>::new(l, pow, codes))
                         }
-                        (_, true) => {
+                        (_, true) if fresnel => {
                             self.run(ctx, move || PhongFast::<F, 2, 1>::new(l, pow, codes))
                         }
-                        (0, false) => self.run(ctx, move || {
+                        (0, false) if none && many => self.run(ctx, move || {
                             PhongFast::<F, 0, { MAX_LIGHTS }>::new(l, pow, codes)
                         }),
-                        (1, false) => self.run(ctx, move || {
+                        (1, false) if many => self.run(ctx, move || {
                             PhongFast::<F, 1, { MAX_LIGHTS }>::new(l, pow, codes)
                         }),
-                        (_, false) => self.run(ctx, move || {
+                        (_, false) if fresnel && many => self.run(ctx, move || {
                             PhongFast::<F, 2, { MAX_LIGHTS }>::new(l, pow, codes)
                         }),
+                        (_, false) if !many => return not_built(Unbuilt::LightCount),
+                        (0, _) => return not_built(Unbuilt::NoSpecular),
+                        _ => return not_built(Unbuilt::Fresnel),
                     }
                 }
             }
+            _ => return not_built(Unbuilt::Model(shading)),
         }
         match self.failed.take() {
             Some(e) => Err(DrawError::Target(e)),
@@ -525,7 +576,11 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
     /// Out of line: inlined into the draw's match, every variant's back end took its own
     /// stack slot in the one frame.
     #[inline(never)]
-    fn run<Sh: Shader<F>, Tr: Trace>(&mut self, ctx: Ctx<'_, '_, Tr>, shader: impl FnOnce() -> Sh) {
+    fn run<Sh: Shader<F>, Tr: Trace, const PERSP: bool>(
+        &mut self,
+        ctx: Ctx<'_, '_, Tr, PERSP>,
+        shader: impl FnOnce() -> Sh,
+    ) {
         let Ctx {
             frame,
             object,
@@ -551,7 +606,14 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
             trace,
             _f: core::marker::PhantomData,
         };
-        let front = front_end(frame, object, consts, smooth, rows, vertices, &mut back);
+        let persp: Perspective = if PERSP {
+            Some(project_perspective)
+        } else {
+            None
+        };
+        let front = front_end(
+            frame, object, consts, smooth, persp, rows, vertices, &mut back,
+        );
         // The front end counts geometry, the back end spans and pixels: disjoint fields.
         self.stats += front;
         self.stats += back.stats;
@@ -589,11 +651,20 @@ impl SpanSink for ToBack<'_> {
 /// The geometry of a draw, the same code for every model, tier and format: vertices to view
 /// space (once each with a cache), clipping, projection, culling, triangle set-up and the
 /// edge walk. Returns its counters (vertices, triangles, culled, degenerate, clipped).
+///
+/// `persp`: its perspective projection, `None` where no perspective frame reaches it (the
+/// draw's [`Variants`] did not build them, and the draw refused such a frame before it got
+/// here: see [`Perspective`]).
+#[allow(
+    clippy::too_many_arguments,
+    reason = "the draw's context, passed once a draw"
+)]
 fn front_end(
     frame: &Frame,
     object: &Object<'_>,
     consts: &ObjectConsts,
     smooth: bool,
+    persp: Perspective,
     rows: Rows,
     vertices: Vertices<'_>,
     back: &mut dyn BackEnd,
@@ -615,7 +686,7 @@ fn front_end(
             if fill {
                 // Positions only (no normals): the screen line of every vertex, once a frame.
                 for (i, p) in mesh.positions.iter().enumerate() {
-                    let v = ViewVertex::new(frame, consts, p, None);
+                    let v = ViewVertex::new(persp, frame, consts, p, None);
                     ix.set(i, (v.out & OUT_CLIP == 0).then_some(v.y));
                 }
                 ix.culled.fill(0);
@@ -629,7 +700,7 @@ fn front_end(
             let c = &mut c[..mesh.positions.len()];
             for (i, v) in c.iter_mut().enumerate() {
                 let n = if smooth { Some(&mesh.normals[i]) } else { None };
-                *v = ViewVertex::new(frame, consts, &mesh.positions[i], n);
+                *v = ViewVertex::new(persp, frame, consts, &mesh.positions[i], n);
             }
             stats.vertices += c.len() as u32;
             Some(c)
@@ -698,7 +769,7 @@ fn front_end(
             Some(c) => map3(*tri, |i| &c[i as usize]),
             None => {
                 let (slots, made) = recent.corners(*tri, |i| {
-                    ViewVertex::new(frame, consts, &mesh.positions[i], None)
+                    ViewVertex::new(persp, frame, consts, &mesh.positions[i], None)
                 });
                 stats.vertices += made;
                 map3(slots, |s| recent.get(s))
@@ -750,7 +821,7 @@ fn front_end(
             }
             Some(p) => {
                 for i in 0..n {
-                    let q = project(frame, &p.v[i].pos);
+                    let q = project(persp, frame, &p.v[i].pos);
                     // Inside every clip plane: the same ranges as a cached vertex's words
                     // (`ViewVertex::new`), so the narrowing loses nothing.
                     (sx[i], sy[i], sd[i]) = (sat_i32(q.x), sat_i32(q.y), q.depth as u32);
@@ -919,7 +990,8 @@ fn clip_all(frame: &Frame, pos: [crate::vertex::ViewPos; 3], p: &mut Polygon) ->
     was_clipped
 }
 
-struct Ctx<'f, 't, Tr> {
+/// (`PERSP`: the front end is built for perspective frames.)
+struct Ctx<'f, 't, Tr, const PERSP: bool> {
     frame: &'f Frame,
     object: &'f Object<'f>,
     /// The object's transforms in view space (`ObjectConsts::new`: made by the caller, so
@@ -929,6 +1001,23 @@ struct Ctx<'f, 't, Tr> {
     rows: Rows,
     vertices: Vertices<'f>,
     trace: &'t mut Tr,
+}
+
+/// [`check_mesh`], then what the draw needs against what `variants` built.
+pub(crate) fn check_draw(
+    frame: &Frame,
+    object: &Object<'_>,
+    variants: impl Variants,
+) -> Result<(), DrawError> {
+    let shading = variants.shading();
+    check_mesh(object, shading)?;
+    fn built<V: Variants>(_: V) -> Built {
+        V::BUILT
+    }
+    match built(variants).missing(frame, object, shading) {
+        Some(u) => Err(DrawError::NotBuilt(u)),
+        None => Ok(()),
+    }
 }
 
 /// The mesh checks of a draw: indices in range, normals where the model needs them.

@@ -201,16 +201,18 @@ impl ViewVertex {
         out: OUT_CLIP,
     };
 
-    /// Position `p` and normal `n` (when the draw needs normals) for this draw.
+    /// Position `p` and normal `n` (when the draw needs normals) for this draw, by a front
+    /// end built for perspective frames or not (`persp`, see [`Perspective`]).
     #[inline]
     pub(crate) fn new(
+        persp: Perspective,
         frame: &Frame,
         consts: &ObjectConsts,
         p: &Point,
         n: Option<&UnitVec>,
     ) -> Self {
         let pos = consts.position(p);
-        let s = inside_and_project(frame, &pos);
+        let s = inside_and_project(persp, frame, &pos);
         let out = s.as_ref().map_or(OUT_CLIP, |s| {
             frame_outcode(s.x, s.y, frame.width, frame.height)
         });
@@ -382,7 +384,7 @@ pub(crate) fn clip_plane(frame: &Frame, i: usize) -> Plane {
 /// are the projection's own. Nearly every vertex passes it and its triangles skip the
 /// clipper.
 #[inline]
-fn inside_and_project(frame: &Frame, p: &ViewPos) -> Option<ScreenPos> {
+fn inside_and_project(persp: Perspective, frame: &Frame, p: &ViewPos) -> Option<ScreenPos> {
     match frame.proj {
         Proj::Ortho { k } => {
             // (ARMv6-M only: with `smull`, the 128-bit product is as cheap.)
@@ -412,7 +414,7 @@ fn inside_and_project(frame: &Frame, p: &ViewPos) -> Option<ScreenPos> {
             }
             let g = (GUARD << 24) * dist;
             let (fx, fy) = (mul_wide(f, p[0]), mul_wide(f, p[1]));
-            (fx.abs() <= g && fy.abs() <= g).then(|| project(frame, p))
+            (fx.abs() <= g && fy.abs() <= g).then(|| project(persp, frame, p))
         }
     }
 }
@@ -532,27 +534,47 @@ fn project_ortho(frame: &Frame, p: &ViewPos, ox: i64, oy: i64) -> ScreenPos {
     }
 }
 
-/// Projects a view-space point that is inside every clip plane.
-pub(crate) fn project(frame: &Frame, p: &ViewPos) -> ScreenPos {
-    let cx = (frame.width as i64) << (SUBPIXEL_BITS - 1);
-    let cy = (frame.height as i64) << (SUBPIXEL_BITS - 1);
+/// The perspective projection of a draw's front end: [`project_perspective`] for a draw
+/// that builds perspective frames (`Built::perspective`), `None` for one that does not, so
+/// that an application whose draws all pass `None` does not link the projection's 128-bit
+/// divisions (4.5 KB on Cortex-M0). (A pointer, not a const parameter of the front end: a
+/// generic front end was inlined differently, 80 bytes more stack and 0.3 % more
+/// instructions a torus frame on Cortex-M0; the pointer is called once a perspective vertex.)
+pub(crate) type Perspective = Option<fn(&Frame, &ViewPos) -> ScreenPos>;
+
+/// Projects a view-space point that is inside every clip plane, a perspective frame's
+/// through `persp`. A draw that passes `None` refuses perspective frames before it starts,
+/// so that arm is never reached with `None`; were it, the point would go to the frame's
+/// centre and its triangle would be degenerate.
+pub(crate) fn project(persp: Perspective, frame: &Frame, p: &ViewPos) -> ScreenPos {
     match frame.proj {
         Proj::Ortho { k } => {
             let (kx, ky) = (mul_wide(p[0], k), mul_wide(p[1], k));
             project_ortho(frame, p, (kx >> 40) as i64, (ky >> 40) as i64)
         }
-        Proj::Persp { f, near } => {
-            let dist = (-(p[2] as i128)).max(1);
-            let ox = div_trunc(mul_wide(p[0], f), dist) >> 24;
-            let oy = div_trunc(mul_wide(p[1], f), dist) >> 24;
-            // 1/z, mapped so the near plane is 0 and infinity 65535.
-            let depth = DEPTH_MAX - div_trunc(DEPTH_MAX * near as i128, dist);
-            ScreenPos {
-                x: cx + ox as i64,
-                y: cy - oy as i64,
-                depth: depth.clamp(0, DEPTH_MAX) as i64,
-            }
-        }
+        Proj::Persp { .. } => match persp {
+            Some(project) => project(frame, p),
+            None => project_ortho(frame, p, 0, 0),
+        },
+    }
+}
+
+/// [`project`] for a perspective frame.
+pub(crate) fn project_perspective(frame: &Frame, p: &ViewPos) -> ScreenPos {
+    let cx = (frame.width as i64) << (SUBPIXEL_BITS - 1);
+    let cy = (frame.height as i64) << (SUBPIXEL_BITS - 1);
+    let Proj::Persp { f, near } = frame.proj else {
+        return project(None, frame, p);
+    };
+    let dist = (-(p[2] as i128)).max(1);
+    let ox = div_trunc(mul_wide(p[0], f), dist) >> 24;
+    let oy = div_trunc(mul_wide(p[1], f), dist) >> 24;
+    // 1/z, mapped so the near plane is 0 and infinity 65535.
+    let depth = DEPTH_MAX - div_trunc(DEPTH_MAX * near as i128, dist);
+    ScreenPos {
+        x: cx + ox as i64,
+        y: cy - oy as i64,
+        depth: depth.clamp(0, DEPTH_MAX) as i64,
     }
 }
 

@@ -504,6 +504,7 @@ fn draw<F: PixelFormat>(
     t: &Tables,
     cache: Option<usize>,
     choose: bool,
+    only: bool,
 ) -> Outcome {
     let fits = case.matching_tables;
     let codes = match (F::CHANNELS, F::MAX_CODES[0]) {
@@ -537,10 +538,11 @@ fn draw<F: PixelFormat>(
         Err(err) => return Outcome::Canvas(err),
     }
     .loop_choice(choose);
-    let drawn = if case.exact {
-        canvas.draw::<Exact>(frame, object, case.shading)
-    } else {
-        canvas.draw::<Fast>(frame, object, case.shading)
+    let drawn = match (case.exact, only) {
+        (true, false) => canvas.draw::<Exact>(frame, object, case.shading),
+        (false, false) => canvas.draw::<Fast>(frame, object, case.shading),
+        (true, true) => draw_only::<Exact, F, _>(&mut canvas, frame, object, case.shading),
+        (false, true) => draw_only::<Fast, F, _>(&mut canvas, frame, object, case.shading),
     };
     match drawn {
         Ok(()) => Outcome::Picture {
@@ -548,6 +550,22 @@ fn draw<F: PixelFormat>(
             stats: canvas.stats,
         },
         Err(err) => Outcome::Draw(err),
+    }
+}
+
+/// `canvas.draw` with the model's loops alone ([`phong::only`]).
+fn draw_only<Ti: phong::Tier, F: PixelFormat, T: phong::SpanTarget<F>>(
+    canvas: &mut Canvas<'_, F, T>,
+    frame: &Frame,
+    object: &Object<'_>,
+    shading: Shading,
+) -> Result<(), DrawError<T::Error>> {
+    use phong::only;
+    match shading {
+        Shading::Faceted => canvas.draw::<Ti>(frame, object, only::Faceted),
+        Shading::Warnock => canvas.draw::<Ti>(frame, object, only::Warnock),
+        Shading::Gouraud => canvas.draw::<Ti>(frame, object, only::Gouraud),
+        Shading::Phong => canvas.draw::<Ti>(frame, object, only::Phong),
     }
 }
 
@@ -651,11 +669,12 @@ pub fn picture(case: &Case, layout: Layout) -> Result<Vec<u8>, String> {
 /// Draws `case` once, with a vertex cache of `cache` entries or none, with the per-piece
 /// loop choice on ([`Canvas::loop_choice`]).
 pub fn outcome(case: &Case, cache: Option<usize>) -> Outcome {
-    outcome_with(case, cache, true)
+    outcome_with(case, cache, true, false)
 }
 
-/// [`outcome`] with the loop choice on or off.
-pub fn outcome_with(case: &Case, cache: Option<usize>, choose: bool) -> Outcome {
+/// [`outcome`] with the loop choice on or off, and with every loop built
+/// ([`phong::Shading`]) or only the model's ([`phong::only`]).
+pub fn outcome_with(case: &Case, cache: Option<usize>, choose: bool, only: bool) -> Outcome {
     let frame = match Frame::new(&case.settings()) {
         Ok(f) => f,
         Err(err) => return Outcome::Setup(err),
@@ -664,19 +683,26 @@ pub fn outcome_with(case: &Case, cache: Option<usize>, choose: bool) -> Outcome 
     let object = case.object(&material);
     let tables = Tables::new(case.gamma);
     match case.format {
-        Format::Rgb565Be => draw::<Rgb565Be>(case, &frame, &object, &tables, cache, choose),
-        Format::Rgb565Le => draw::<Rgb565Le>(case, &frame, &object, &tables, cache, choose),
-        Format::Rgb888 => draw::<Rgb888>(case, &frame, &object, &tables, cache, choose),
-        Format::Gray8 => draw::<Gray8>(case, &frame, &object, &tables, cache, choose),
+        Format::Rgb565Be => draw::<Rgb565Be>(case, &frame, &object, &tables, cache, choose, only),
+        Format::Rgb565Le => draw::<Rgb565Le>(case, &frame, &object, &tables, cache, choose, only),
+        Format::Rgb888 => draw::<Rgb888>(case, &frame, &object, &tables, cache, choose, only),
+        Format::Gray8 => draw::<Gray8>(case, &frame, &object, &tables, cache, choose, only),
     }
 }
 
-/// Draws `case` twice without a vertex cache, the second time with the loop choice off, and
-/// once with one (and, when it has vertices, once with a cache one entry short): the
-/// outcome, or why the draws disagreed.
+/// Draws `case` three times without a vertex cache, the second time with the loop choice
+/// off, the third with the model's loops alone ([`phong::only`]), and once with a cache
+/// (and, when it has vertices, once with a cache one entry short): the outcome, or why the
+/// draws disagreed.
 pub fn check(case: &Case) -> Result<Outcome, String> {
     let a = outcome(case, None);
-    let b = outcome_with(case, None, false);
+    let only = outcome_with(case, None, true, true);
+    if only != a {
+        return Err(format!(
+            "the draw with the model's loops alone differs: {a:?} then {only:?}\n{case:?}"
+        ));
+    }
+    let b = outcome_with(case, None, false, false);
     // The same picture and counters, but for the pieces the loop choice filled in one colour
     // or shaded in the plain loop.
     let unchosen = |o: &Outcome| match o {

@@ -161,6 +161,40 @@ pub struct Drawing {
     /// With the core's per-piece loop choice ([`phong::Canvas::loop_choice`]; on in a plain
     /// draw).
     pub loop_choice: bool,
+    /// What the draw call builds ([`phong::Variants`]; every loop in a plain draw).
+    pub variants: VariantChoice,
+}
+
+/// The draw's [`phong::Variants`] argument in [`render_plain`].
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum VariantChoice {
+    /// [`phong::Shading`]: every loop, the model chosen at run time (what the simulator
+    /// draws with).
+    #[default]
+    Runtime,
+    /// [`phong::only`]: the scene's model alone, for any camera, light count and material.
+    Only,
+    /// [`Lean`]: Phong alone, orthographic, one light, a constant specular term.
+    Lean,
+}
+
+/// The narrowest build of the core's draw: Phong, orthographic frames, one light, materials
+/// with a constant specular term and `W > 0` (the RP2040 example's). A scene that needs more
+/// is refused ([`phong::DrawError::NotBuilt`]).
+#[derive(Clone, Copy, Debug)]
+pub struct Lean;
+
+impl phong::Variants for Lean {
+    const BUILT: phong::Built = phong::Built {
+        perspective: false,
+        many_lights: false,
+        fresnel: false,
+        no_specular: false,
+        ..phong::Built::phong()
+    };
+    fn shading(self) -> phong::Shading {
+        phong::Shading::Phong
+    }
 }
 
 /// Whether [`render`] (and so `phong-sim render`, `check`, `budgets`, `stress`) draws with the
@@ -203,6 +237,32 @@ fn plain<F: phong::PixelFormat, Ti: Tier>(
     core: &CoreScene,
     how: Drawing,
 ) -> Result<(Vec<[u8; 3]>, Stats), CoreError> {
+    use phong::only;
+    let model = shading(scene.shading);
+    match (how.variants, model) {
+        (VariantChoice::Runtime, _) => plain_with::<F, Ti, _>(scene, core, how, model),
+        (VariantChoice::Lean, _) => plain_with::<F, Ti, _>(scene, core, how, Lean),
+        (VariantChoice::Only, phong::Shading::Faceted) => {
+            plain_with::<F, Ti, _>(scene, core, how, only::Faceted)
+        }
+        (VariantChoice::Only, phong::Shading::Warnock) => {
+            plain_with::<F, Ti, _>(scene, core, how, only::Warnock)
+        }
+        (VariantChoice::Only, phong::Shading::Gouraud) => {
+            plain_with::<F, Ti, _>(scene, core, how, only::Gouraud)
+        }
+        (VariantChoice::Only, phong::Shading::Phong) => {
+            plain_with::<F, Ti, _>(scene, core, how, only::Phong)
+        }
+    }
+}
+
+fn plain_with<F: phong::PixelFormat, Ti: Tier, V: phong::Variants>(
+    scene: &Scene,
+    core: &CoreScene,
+    how: Drawing,
+    model: V,
+) -> Result<(Vec<[u8; 3]>, Stats), CoreError> {
     let (w, h) = (core.width, core.height);
     let frame =
         Frame::new(&core.settings()).map_err(|e| CoreError(format!("camera or lights: {e:?}")))?;
@@ -211,7 +271,6 @@ fn plain<F: phong::PixelFormat, Ti: Tier>(
     let objects: Vec<phong::Object<'_>> = core.objects.iter().map(|o| o.as_object()).collect();
     let all: usize = objects.iter().map(|o| o.mesh.positions.len()).sum();
     let err = |e: &dyn std::fmt::Debug| CoreError(format!("{e:?}"));
-    let model = shading(scene.shading);
     let background = F::background(scene.background);
     let rows = how.bands.unwrap_or(h);
     let mut bytes = vec![0u8; Framebuffer::<F>::bytes(w, rows)];

@@ -100,6 +100,29 @@ const MODEL_VERTS: usize = model::POSITIONS.len();
 /// `Material::new`, the panel code) stays; the `.text` difference of the two builds is the
 /// code of the core's draw (the band loop and the draws; `bench.sh` reports it as
 /// `core_text`).
+/// What this application draws, for the draw call to build only that (`phong::Variants`):
+/// Phong, one light, an orthographic camera, a material with a constant specular term.
+/// The draw code is 31 788 bytes of flash this way, 81 144 with every loop built (the
+/// `all-variants` feature, as a draw with a run-time `phong::Shading` builds them;
+/// `firmware/bench.sh`, `core_text` and `core_text_all` on Cortex-M0).
+#[derive(Clone, Copy)]
+struct Scene;
+impl phong::Variants for Scene {
+    #[cfg(not(feature = "all-variants"))]
+    const BUILT: phong::Built = phong::Built {
+        perspective: false,
+        many_lights: false,
+        fresnel: false,
+        no_specular: false,
+        ..phong::Built::phong()
+    };
+    #[cfg(feature = "all-variants")]
+    const BUILT: phong::Built = phong::Built::ALL;
+    fn shading(self) -> phong::Shading {
+        phong::Shading::Phong
+    }
+}
+
 #[cfg(not(feature = "direct"))]
 #[inline(always)]
 fn draw_bands<E>(
@@ -109,7 +132,7 @@ fn draw_bands<E>(
     send: impl FnMut(Band<'_>) -> Result<(), E>,
 ) -> Result<phong::Stats, BandsError<E>> {
     #[cfg(not(feature = "no-draw"))]
-    return bands.draw::<phong::Fast, E>(frame, objects, phong::Shading::Phong, send);
+    return bands.draw::<phong::Fast, E>(frame, objects, Scene, send);
     #[cfg(feature = "no-draw")]
     {
         let mut send = send;
@@ -135,9 +158,7 @@ fn draw_direct<F: phong::PixelFormat, T: phong::SpanTarget<F, Error: core::fmt::
     object: &Object<'_>,
 ) {
     #[cfg(not(feature = "no-draw"))]
-    canvas
-        .draw::<phong::Fast>(frame, object, phong::Shading::Phong)
-        .unwrap();
+    canvas.draw::<phong::Fast>(frame, object, Scene).unwrap();
     #[cfg(feature = "no-draw")]
     core::hint::black_box((canvas, frame, object));
 }

@@ -1,0 +1,220 @@
+//! What a draw call builds code for: the draw's third argument, fixed at compile time.
+//!
+//! The span loops are monomorphised per model, specular curve, light count and camera (see
+//! [`crate::shade`]), so a draw that may meet any of them links every one: the RP2040
+//! example's draw is 81 144 bytes of flash that way on Cortex-M0, and 31 788 with only the
+//! loops of its one material, one light and orthographic camera (`firmware/bench.sh`,
+//! `core_text_all` and `core_text`). A [`Variants`] type says at compile time which of
+//! them a call can meet; the others are not linked, and an input that would need one of them
+//! is refused with [`DrawError::NotBuilt`](crate::DrawError::NotBuilt) before anything is
+//! drawn. The pictures of what is built are the same bits either way.
+
+use crate::frame::Frame;
+use crate::scene::{Object, Reflectance};
+use crate::shade::Shading;
+
+/// The loops a draw call builds (a [`Variants`] type's [`Variants::BUILT`]).
+///
+/// Start from [`Built::ALL`] and turn off what the application never draws:
+///
+/// ```
+/// use phong::Built;
+/// const LAMP: Built = Built { perspective: false, many_lights: false, ..Built::phong() };
+/// assert!(LAMP.phong && !LAMP.gouraud && LAMP.fresnel);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Built {
+    /// [`Shading::Faceted`].
+    pub faceted: bool,
+    /// [`Shading::Warnock`].
+    pub warnock: bool,
+    /// [`Shading::Gouraud`].
+    pub gouraud: bool,
+    /// [`Shading::Phong`].
+    pub phong: bool,
+    /// Perspective frames ([`crate::Projection::Perspective`]; the fast tier's Phong draws
+    /// them with the exact tier's loops, about 15 KB of their own on Cortex-M0). Off: only
+    /// orthographic frames are drawn.
+    pub perspective: bool,
+    /// Frames with other than one light (Phong's loops for up to [`crate::MAX_LIGHTS`]).
+    /// Off: only frames with exactly one light are drawn.
+    pub many_lights: bool,
+    /// Materials with [`Reflectance::Fresnel`].
+    pub fresnel: bool,
+    /// Materials with [`Reflectance::Constant`] and `specular` 0 (Phong's loops without a
+    /// specular term).
+    pub no_specular: bool,
+}
+
+impl Built {
+    /// Every loop the core has: what [`Shading`], chosen at run time, builds.
+    pub const ALL: Built = Built {
+        faceted: true,
+        warnock: true,
+        gouraud: true,
+        phong: true,
+        perspective: true,
+        many_lights: true,
+        fresnel: true,
+        no_specular: true,
+    };
+
+    /// One model's loops, for every camera, light count and material.
+    pub const fn only(shading: Shading) -> Built {
+        Built {
+            faceted: matches!(shading, Shading::Faceted),
+            warnock: matches!(shading, Shading::Warnock),
+            gouraud: matches!(shading, Shading::Gouraud),
+            phong: matches!(shading, Shading::Phong),
+            ..Built::ALL
+        }
+    }
+
+    /// [`Built::only`] Phong (a `const` needs the value written out).
+    pub const fn phong() -> Built {
+        Built::only(Shading::Phong)
+    }
+
+    /// Whether `shading` is built.
+    #[inline]
+    pub const fn has(&self, shading: Shading) -> bool {
+        match shading {
+            Shading::Faceted => self.faceted,
+            Shading::Warnock => self.warnock,
+            Shading::Gouraud => self.gouraud,
+            Shading::Phong => self.phong,
+        }
+    }
+
+    /// What drawing `object` into `frame` with `shading` needs that is not built, if
+    /// anything (the first of: the model, the camera, the light count, the material).
+    #[inline]
+    pub fn missing(&self, frame: &Frame, object: &Object<'_>, shading: Shading) -> Option<Unbuilt> {
+        let m = object.material;
+        if !self.has(shading) {
+            Some(Unbuilt::Model(shading))
+        } else if !self.perspective && frame.is_perspective() {
+            Some(Unbuilt::Perspective)
+        } else if !self.many_lights && frame.lights.len() != 1 {
+            Some(Unbuilt::LightCount)
+        } else if !self.fresnel && m.reflectance == Reflectance::Fresnel {
+            Some(Unbuilt::Fresnel)
+        } else if !self.no_specular
+            && m.reflectance == Reflectance::Constant
+            && m.specular.to_bits() == 0
+        {
+            Some(Unbuilt::NoSpecular)
+        } else {
+            None
+        }
+    }
+}
+
+/// What a draw needed that its [`Variants`] did not build ([`crate::DrawError::NotBuilt`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Unbuilt {
+    /// The shading model ([`Built::has`]).
+    Model(Shading),
+    /// A perspective frame ([`Built::perspective`]).
+    Perspective,
+    /// A frame with other than one light ([`Built::many_lights`]).
+    LightCount,
+    /// A Fresnel material ([`Built::fresnel`]).
+    Fresnel,
+    /// A material without a specular term ([`Built::no_specular`]).
+    NoSpecular,
+}
+
+/// The draw's third argument: the shading model, and at compile time the loops the call
+/// builds ([`Variants::BUILT`]).
+///
+/// - [`Shading`] chooses the model at run time and builds every loop.
+/// - The unit types of [`only`] each build one model's loops, for any camera, light count
+///   and material: `canvas.draw::<Fast>(&frame, &object, only::Phong)`.
+/// - An application that knows more about its scenes says so in its own type, and links only
+///   what it says (the RP2040 example's one light and orthographic camera: 31 788 bytes of
+///   draw code on Cortex-M0 instead of 81 144, 28 880 instead of 76 832 on Cortex-M4F;
+///   `firmware/bench.sh`):
+///
+/// ```
+/// use phong::{Built, Shading, Variants};
+///
+/// #[derive(Clone, Copy)]
+/// struct Lamp;
+/// impl Variants for Lamp {
+///     const BUILT: Built = Built { perspective: false, many_lights: false, ..Built::phong() };
+///     fn shading(self) -> Shading {
+///         Shading::Phong
+///     }
+/// }
+/// # assert_eq!(Lamp.shading(), Shading::Phong);
+/// ```
+pub trait Variants: Copy {
+    /// The loops built. A draw whose input needs another is refused
+    /// ([`crate::DrawError::NotBuilt`]).
+    const BUILT: Built;
+    /// The model to draw with.
+    fn shading(self) -> Shading;
+}
+
+impl Variants for Shading {
+    const BUILT: Built = Built::ALL;
+    #[inline(always)]
+    fn shading(self) -> Shading {
+        self
+    }
+}
+
+/// One model each, with every loop of that model built ([`Built::only`]).
+pub mod only {
+    use super::{Built, Shading, Variants};
+
+    macro_rules! only {
+        ($($name:ident),*) => {$(
+            #[doc = concat!("[`Shading::", stringify!($name), "`] alone: [`Built::only`] it.")]
+            #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+            pub struct $name;
+            impl Variants for $name {
+                const BUILT: Built = Built::only(Shading::$name);
+                #[inline(always)]
+                fn shading(self) -> Shading {
+                    Shading::$name
+                }
+            }
+        )*};
+    }
+    only!(Faceted, Warnock, Gouraud, Phong);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `only` builds its model and no other, and everything else that `ALL` does.
+    #[test]
+    fn only_builds_one_model() {
+        let all = [
+            Shading::Faceted,
+            Shading::Warnock,
+            Shading::Gouraud,
+            Shading::Phong,
+        ];
+        for s in all {
+            let b = Built::only(s);
+            for t in all {
+                assert_eq!(b.has(t), s == t, "{s:?} {t:?}");
+            }
+            assert_eq!(
+                Built {
+                    faceted: true,
+                    warnock: true,
+                    gouraud: true,
+                    phong: true,
+                    ..b
+                },
+                Built::ALL
+            );
+        }
+        assert!(all.iter().all(|&s| Built::ALL.has(s)));
+    }
+}
