@@ -79,23 +79,24 @@
 //!
 //! | what | M0 | M4F |
 //! |---|---|---|
-//! | span loop, Phong fast, per pixel | 241.48 | 195.87 |
-//! | span loop, Phong exact, per pixel | 977.45 | 443.75 |
-//! | span loop, Gouraud, per pixel | 84.69 | 51.33 |
-//! | span loop, faceted, per pixel | 6.07 | 2.99 |
-//! | per span, Phong / Gouraud | 884 / 405 | 390 / 260 |
-//! | per drawn triangle beyond transform and cull, Phong / Gouraud (without a cache) | 7877 / 9397 | 3304 / 3903 |
-//! | per triangle culled off screen, without / with a vertex cache | 1853 / 101 | 851 / 82 |
-//! | per vertex into the vertex cache | 1833 | 612 |
+//! | span loop, Phong fast, per pixel | 241.54 | 195.87 |
+//! | span loop, Phong exact, per pixel | 977.48 | 443.75 |
+//! | span loop, Gouraud, per pixel | 84.69 | 51.31 |
+//! | span loop, faceted, per pixel | 6.07 | 2.95 |
+//! | per span, Phong / Gouraud | 879 / 406 | 389 / 263 |
+//! | per drawn triangle beyond transform and cull, Phong / Gouraud (without a cache) | 7878 / 9394 | 3306 / 3903 |
+//! | per triangle culled off screen, without / with a vertex cache | 1858 / 101 | 858 / 80 |
+//! | per vertex into the vertex cache | 1832 | 615 |
 //! | [`Frame::new`] | 8109 | 2605 |
 //! | [`Material::new`] at run time (nothing as a `static`) | 220844 | 93600 |
-//! | 240 x 240 sphere (33659 px, 112 triangles drawn: 28 one colour, 53 in the plain loop), depth on, a frame | 10774000 | 7258640 |
-//! | the same frame in [`Bands`] of 24 lines, with a vertex cache | 12403000 | 8069720 |
-//! | the same frame in [`Bands`] of 10 lines with a row index, micro:bit (16 KB of RAM) | 15536563 | - |
-//! | core draw code, flash (RP2040 example less the same without its draw) | 81028 bytes | 75552 bytes |
+//! | 240 x 240 sphere (33659 px, 112 triangles drawn: 28 one colour, 53 in the plain loop), depth on, a frame | 10773560 | 7258640 |
+//! | the same frame in [`Bands`] of 24 lines, with a vertex cache | 12402360 | 8067800 |
+//! | the same frame in [`Bands`] of 10 lines with a row index, micro:bit (16 KB of RAM) | 15543688 | - |
+//! | core draw code, flash (RP2040 example less the same without its draw; its [`Variants`]: Phong, one light, orthographic) | 31788 bytes | 28880 bytes |
+//! | the same with every loop built (a draw with a run-time [`Shading`]) | 81144 bytes | 76832 bytes |
 //! | core ROM tables in the benchmark image (`rsqrt`, `pow`, `recip`, `sine`) | 3597 bytes | 3597 bytes |
-//! | stack peak of the benchmark image (harness and draw) | 6328 bytes | 6008 bytes |
-//! | of it, below the harness's call of a case (the draw, its frame and canvas) | 5048 bytes | 4800 bytes |
+//! | stack peak of the benchmark image (harness and draw) | 6344 bytes | 6024 bytes |
+//! | of it, below the harness's call of a case (the draw, its frame and canvas) | 5064 bytes | 4816 bytes |
 //!
 //! RAM is the caller's: the target's pixels, 2 bytes a pixel of [`DepthBuffer`], 56 bytes a
 //! vertex of [`ViewVertex`] cache, 2052 bytes per [`Compensation`] table built at run time
@@ -108,6 +109,10 @@
 //!   shader through one dynamic call (`render.rs`, `BackEnd`): one copy of the set-up in
 //!   flash instead of one per shader variant (the Cortex-M0 benchmark image went from 182 KB
 //!   to 107 KB of `.text` over the redesign, `firmware/README.md`).
+//! - What a draw links is chosen where it is called: its third argument is a [`Shading`]
+//!   (every loop, the model at run time) or a [`Variants`] type whose [`Built`] constant
+//!   names what the application draws, so the monomorphised loops it never meets are not in
+//!   its flash, and an input that would need one is refused ([`DrawError::NotBuilt`]).
 //! - A span's start values are walked, not evaluated: every plane of a triangle follows the
 //!   span starts down its left edge by one or two 64-bit adds (`raster::plane::Walk`), exact
 //!   because the arithmetic is modulo 2^64 and the true value at a covered pixel fits.
