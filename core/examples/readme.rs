@@ -94,7 +94,8 @@ pub fn main() -> Result<(), Box<dyn core::error::Error>> {
     let stats = bands.draw::<Fast, core::convert::Infallible>(
         &frame,
         &objects,
-        Shading::Phong,
+        // Phong's loops alone in flash (`Shading::Phong` would link every model's).
+        phong::only::Phong,
         |band| {
             // A board sends `band.pixels` (big-endian Rgb565) to the panel's lines
             // `band.first_row..band.first_row + band.rows` here, e.g. mipidsi's `set_pixels`.

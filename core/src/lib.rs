@@ -195,10 +195,10 @@ pub use vertex::ViewVertex;
 /// ```
 pub mod prelude {
     pub use crate::{
-        vertex_normals, Band, Bands, BandsError, Camera, Canvas, Compensation, Compensations,
-        Coord, DepthBuffer, DisplayTarget, DrawError, Exact, Fast, Frame, FrameSettings,
-        Framebuffer, Gamma, Gray8, Light, Material, Mesh, NormalMethod, ObjCoord, Object,
-        PixelFormat, Projection, Ratio, Reflectance, Rgb565Be, Rgb565Le, Rgb888, SetupError,
-        Shading, SpanTarget, Stats, Tier, Unit, UnitVec, Variants, ViewVertex,
+        vertex_normals, Band, Bands, BandsError, Built, Camera, Canvas, Compensation,
+        Compensations, Coord, DepthBuffer, DisplayTarget, DrawError, Exact, Fast, Frame,
+        FrameSettings, Framebuffer, Gamma, Gray8, Light, Material, Mesh, NormalMethod, ObjCoord,
+        Object, PixelFormat, Projection, Ratio, Reflectance, Rgb565Be, Rgb565Le, Rgb888,
+        SetupError, Shading, SpanTarget, Stats, Tier, Unit, UnitVec, Variants, ViewVertex,
     };
 }
