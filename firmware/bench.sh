@@ -200,6 +200,32 @@ for t in m0 m4f; do
     echo "  $t: core draw code $((full - bare)) (rp2040-st7789 $full - no-draw $bare; every loop built: $((all - bare))), rgb565 image .text $image, stack peak $peak (of it below the case call: $draw)"
     BENCH_SIZE="${BENCH_SIZE}BENCH target=$t size core_text=$((full - bare)) core_text_all=$((all - bare)) image_text=$image stack_peak=$peak stack_draw=$draw"$'\n'
 done
+# The stack of one draw: each case's own (its STACK line: the RAM repainted before the case,
+# read back after it, below the stack pointer at its call of bench_scene::run), the deepest
+# over the rgb565 image's cases of each model and tier (the micro:bit's banded Phong fast
+# frames: over the bands image's cases). stack_draw above is the deepest of them all.
+stack_of() { # LOG PATTERN [EXCLUDE]: the deepest STACK bytes= of the cases whose key
+    # matches PATTERN (and not EXCLUDE)
+    awk -v pat="$2" -v ex="${3:-^\$}" '/^STACK / && $0 ~ pat && $0 !~ ex { sub(/.*bytes=/, ""); if ($0 + 0 > m) m = $0 + 0 } END { print m + 0 }' "$1"
+}
+for t in m0 m4f; do
+    log="$OUT/$t-rgb565.log"
+    line="BENCH target=$t stack"
+    for m in "phong tier=fast" "phong tier=exact" "gouraud tier=fast" "faceted tier=fast"; do
+        b=$(stack_of "$log" "model=$m ")
+        [ "$b" -gt 0 ] || die "no STACK line for $m in $log"
+        line="$line ${m%% *}_${m##*=}=$b"
+    done
+    b=$(stack_of "$OUT/$t-frame240.log" "scene=(sphere|torus)240 model=phong tier=fast " " bands=")
+    [ "$b" -gt 0 ] || die "no STACK line for the 240 x 240 Phong fast frames in $OUT/$t-frame240.log"
+    line="$line phong_fast_240=$b"
+    if [ "$t" = m0 ]; then
+        b=$(stack_of "$OUT/m0-bands.log" " bands=")
+        [ "$b" -gt 0 ] || die "no banded STACK line in $OUT/m0-bands.log"
+        line="$line phong_fast_bands_microbit=$b"
+    fi
+    BENCH_SIZE="${BENCH_SIZE}${line}"$'\n'
+done
 printf '%s' "$BENCH_SIZE" | tee -a "$OUT/report.txt"
 
 step "banded 240 x 240 frames (Phong fast, Rgb565, depth on), Cortex-M0 code, as ratios to the whole frame on mps2-an385"

@@ -462,17 +462,20 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
         let rows = self.rows(frame).map_err(DrawError::widen)?;
         let smooth = matches!(shading, Shading::Gouraud | Shading::Phong);
         let codes = self.codes;
-        let lighting = Lighting::new::<F>(frame, object.material, shading == Shading::Warnock);
+        // The lighting constants are made in `run`, where the shader is built from them: made
+        // here, they sat in this frame under the whole draw (264 bytes on Cortex-M0).
+        let at_eye = shading == Shading::Warnock;
+        let lights = Lighting::count(frame, at_eye);
         let persp = PERSP && frame.is_perspective();
         if !PERSP && frame.is_perspective() {
             return not_built(Unbuilt::Perspective);
         }
-        use crate::shade::lighting_spec as spec;
         let ctx: Ctx<Tr, PERSP> = Ctx {
             frame,
             object,
             consts,
             smooth,
+            at_eye,
             rows,
             vertices,
             trace,
@@ -483,15 +486,15 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
                     return not_built(Unbuilt::Model(shading));
                 }
                 let warnock = shading == Shading::Warnock;
-                self.run(ctx, move || {
-                    ConstantShader::<F>::new(frame, lighting, codes, warnock)
+                self.run(ctx, move |l| {
+                    ConstantShader::<F>::new(frame, l, codes, warnock)
                 })
             }
             Shading::Gouraud if built.gouraud => {
-                self.run(ctx, move || GouraudShader::<F>::new(frame, lighting, codes))
+                self.run(ctx, move |l| GouraudShader::<F>::new(frame, l, codes))
             }
             Shading::Phong if built.phong => {
-                let s = spec(&lighting);
+                let s = crate::shade::spec_kind(object.material);
                 if !Ti::EXACT && persp {
                     self.stats.fast_as_exact += 1;
                 }
@@ -501,18 +504,16 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
                     // perspective, and so not for the fast tier's perspective fallback:
                     // each set of these shaders is about 15 KB of code (a second set for
                     // the fallback was 20 KB of an application's).
-                    let one = Ti::EXACT && !persp && lighting.n == 1;
+                    let one = Ti::EXACT && !persp && lights == 1;
                     macro_rules! exact {
                         ($persp:literal, $s:literal) => {
                             if one {
-                                self.run(ctx, move || {
-                                    PhongExact::<F, $persp, $s, 1>::new(lighting, codes)
+                                self.run(ctx, move |l| {
+                                    PhongExact::<F, $persp, $s, 1>::new(l, codes)
                                 })
                             } else if $persp || built.many_lights {
-                                self.run(ctx, move || {
-                                    PhongExact::<F, $persp, $s, { MAX_LIGHTS }>::new(
-                                        lighting, codes,
-                                    )
+                                self.run(ctx, move |l| {
+                                    PhongExact::<F, $persp, $s, { MAX_LIGHTS }>::new(l, codes)
                                 })
                             } else {
                                 return not_built(Unbuilt::LightCount);
@@ -532,27 +533,26 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
                     }
                 } else {
                     let pow = &object.material.pow;
-                    let l = &lighting;
                     let (none, fresnel, many) =
                         (built.no_specular, built.fresnel, built.many_lights);
-                    match (s, lighting.n == 1) {
+                    match (s, lights == 1) {
                         (0, true) if none => {
-                            self.run(ctx, move || PhongFast::<F, 0, 1>::new(l, pow, codes))
+                            self.run(ctx, move |l| PhongFast::<F, 0, 1>::new(&l, pow, codes))
                         }
                         (1, true) => {
-                            self.run(ctx, move || PhongFast::<F, 1, 1>::new(l, pow, codes))
+                            self.run(ctx, move |l| PhongFast::<F, 1, 1>::new(&l, pow, codes))
                         }
                         (_, true) if fresnel => {
-                            self.run(ctx, move || PhongFast::<F, 2, 1>::new(l, pow, codes))
+                            self.run(ctx, move |l| PhongFast::<F, 2, 1>::new(&l, pow, codes))
                         }
-                        (0, false) if none && many => self.run(ctx, move || {
-                            PhongFast::<F, 0, { MAX_LIGHTS }>::new(l, pow, codes)
+                        (0, false) if none && many => self.run(ctx, move |l| {
+                            PhongFast::<F, 0, { MAX_LIGHTS }>::new(&l, pow, codes)
                         }),
-                        (1, false) if many => self.run(ctx, move || {
-                            PhongFast::<F, 1, { MAX_LIGHTS }>::new(l, pow, codes)
+                        (1, false) if many => self.run(ctx, move |l| {
+                            PhongFast::<F, 1, { MAX_LIGHTS }>::new(&l, pow, codes)
                         }),
-                        (_, false) if fresnel && many => self.run(ctx, move || {
-                            PhongFast::<F, 2, { MAX_LIGHTS }>::new(l, pow, codes)
+                        (_, false) if fresnel && many => self.run(ctx, move |l| {
+                            PhongFast::<F, 2, { MAX_LIGHTS }>::new(&l, pow, codes)
                         }),
                         (_, false) if !many => return not_built(Unbuilt::LightCount),
                         (0, _) => return not_built(Unbuilt::NoSpecular),
@@ -572,25 +572,29 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
     /// and the trace into a [`BackEnd`], and hands it to the one non-generic front end.
     ///
     /// The shader comes as its constructor, so that it is built here, in this function's
-    /// frame, and only once (a `PhongExact` is about 900 bytes).
+    /// frame, and only once (a `PhongExact` is about 900 bytes), from the lighting constants
+    /// made here too: they are dead once the shader holds what it needs, so their slot is
+    /// this frame's for the rest of the draw (made by the caller, they took 344 bytes of the
+    /// deepest stack of every draw on Cortex-M0).
     /// Out of line: inlined into the draw's match, every variant's back end took its own
     /// stack slot in the one frame.
     #[inline(never)]
     fn run<Sh: Shader<F>, Tr: Trace, const PERSP: bool>(
         &mut self,
         ctx: Ctx<'_, '_, Tr, PERSP>,
-        shader: impl FnOnce() -> Sh,
+        shader: impl FnOnce(Lighting) -> Sh,
     ) {
         let Ctx {
             frame,
             object,
             consts,
             smooth,
+            at_eye,
             rows,
             vertices,
             trace,
         } = ctx;
-        let mut shader = shader();
+        let mut shader = shader(Lighting::new::<F>(frame, object.material, at_eye));
         let mut back = Fill {
             shader: &mut shader,
             target: &mut self.target,
@@ -998,6 +1002,8 @@ struct Ctx<'f, 't, Tr, const PERSP: bool> {
     /// that a banded frame makes them once, not once a band).
     consts: &'f ObjectConsts,
     smooth: bool,
+    /// Warnock's one light at the eye ([`Lighting::new`]).
+    at_eye: bool,
     rows: Rows,
     vertices: Vertices<'f>,
     trace: &'t mut Tr,

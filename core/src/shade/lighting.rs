@@ -208,6 +208,24 @@ impl Lighting {
         lo
     }
 
+    /// How many lights [`Lighting::new`] makes: Warnock's one at the eye, else the frame's.
+    pub fn count(frame: &Frame, at_eye: bool) -> usize {
+        if at_eye {
+            1
+        } else {
+            frame.lights.len()
+        }
+    }
+
+    /// The specular kind [`Lighting::new`] makes for `material`.
+    pub fn spec_of(material: &Material) -> Spec {
+        match material.reflectance {
+            Reflectance::Constant if material.specular.to_bits() == 0 => Spec::None,
+            Reflectance::Constant => Spec::Constant,
+            Reflectance::Fresnel => Spec::Fresnel,
+        }
+    }
+
     /// The constants for `material` in `frame`; `at_eye` makes Warnock's single light.
     pub fn new<F: PixelFormat>(frame: &Frame, material: &Material, at_eye: bool) -> Lighting {
         let mut cp = material.color.map(|c| c.to_bits() as u64);
@@ -225,11 +243,7 @@ impl Lighting {
             lv: [0; MAX_LIGHTS],
             ambient: cp.map(|c| (c * frame.ambient as u64) >> 24),
             exponent: material.exponent as u32,
-            spec: match material.reflectance {
-                Reflectance::Constant if w == 0 => Spec::None,
-                Reflectance::Constant => Spec::Constant,
-                Reflectance::Fresnel => Spec::Fresnel,
-            },
+            spec: Lighting::spec_of(material),
             at_eye,
         };
         let mut add = |dir: Raw3, intensity: u64| {

@@ -266,7 +266,7 @@ pub(crate) fn toward_eye(p: &ViewPos) -> Raw3 {
     crate::math::raw(&crate::math::normalize(p.map(|c| -(c as i128))))
 }
 
-/// The draw's specular kind as the `u8` the shaders' const parameter takes.
-pub(crate) fn lighting_spec(l: &Lighting) -> u8 {
-    l.spec as u8
+/// The specular kind of `material` as the `u8` the shaders' const parameter takes.
+pub(crate) fn spec_kind(material: &crate::scene::Material) -> u8 {
+    Lighting::spec_of(material) as u8
 }

@@ -157,19 +157,15 @@ fn addr<T>(p: *const T) -> usize {
 /// this function) with a pattern, so the deepest stack use can be read back at the end.
 #[inline(never)]
 fn paint_stack() {
-    let sp = cortex_m::register::msp::read() as usize;
-    let start = addr(&raw const __sheap);
-    let mut p = start;
-    while p + 4 <= sp - 128 {
-        // SAFETY: free RAM below the stack pointer and above every static.
-        unsafe { core::ptr::write_volatile(p as *mut u32, PAINT) };
-        p += 4;
-    }
+    paint_from(addr(&raw const __sheap));
 }
 
-/// Bytes from the top of RAM down to the deepest word the stack overwrote, and the bytes
-/// that were free for it.
-fn stack_peak() -> (usize, usize) {
+/// The deepest stack address any case (or the harness between them) reached before the
+/// last repaint ([`case_stack_start`]); `usize::MAX` before the first.
+static LOWEST: core::sync::atomic::AtomicUsize = core::sync::atomic::AtomicUsize::new(usize::MAX);
+
+/// The lowest address the stack has overwritten since the RAM was last painted.
+fn lowest_touched() -> usize {
     let start = addr(&raw const __sheap);
     let top = addr(&raw const _stack_start);
     let mut p = start;
@@ -177,6 +173,37 @@ fn stack_peak() -> (usize, usize) {
     while p < top && unsafe { core::ptr::read_volatile(p as *const u32) } == PAINT {
         p += 4;
     }
+    p
+}
+
+/// Before a case: keeps the deepest address reached so far in [`LOWEST`] and paints again
+/// what was overwritten, so that the case's own stack can be read back after it
+/// ([`lowest_touched`]).
+#[inline(never)]
+fn case_stack_start() {
+    let low = lowest_touched();
+    LOWEST.store(LOWEST.load(Ordering::Relaxed).min(low), Ordering::Relaxed);
+    paint_from(low);
+}
+
+/// Paints from `start` up to this function's stack pointer, less a margin.
+#[inline(never)]
+fn paint_from(start: usize) {
+    let sp = cortex_m::register::msp::read() as usize;
+    let mut p = start & !3;
+    while p + 4 <= sp - 128 {
+        // SAFETY: free RAM below the stack pointer and above every static.
+        unsafe { core::ptr::write_volatile(p as *mut u32, PAINT) };
+        p += 4;
+    }
+}
+
+/// Bytes from the top of RAM down to the deepest word the stack overwrote over the whole
+/// run, and the bytes that were free for it.
+fn stack_peak() -> (usize, usize) {
+    let start = addr(&raw const __sheap);
+    let top = addr(&raw const _stack_start);
+    let p = lowest_touched().min(LOWEST.load(Ordering::Relaxed));
     (top - p, top - start)
 }
 
@@ -376,11 +403,16 @@ fn run_case(
     clock: &mut SysTickClock,
 ) -> usize {
     let material = bench_scene::scene::material_static(case.scene);
+    case_stack_start();
     let sp = cortex_m::register::msp::read() as usize;
     bench_mark();
     let out = run(case, material, buf, depth, vertices, index, clock);
     bench_mark_end();
+    let low = lowest_touched();
     hprintln!("CASE {} {}", case, out);
+    // The case's own stack: below the stack pointer at its call of `run` (the draw with its
+    // frame, canvas and shader, as `stack_draw` but for this case alone).
+    hprintln!("STACK {} bytes={}", case, sp.saturating_sub(low));
     sp
 }
 
