@@ -35,7 +35,7 @@ use crate::vertex::ViewVertex;
 /// on, 240 x 240): 24-line bands with a cache 1.151 (sphere) and 1.213 (torus); 10-line
 /// bands with a cache 1.318 and 1.502, with the row index 1.441 and 1.795, with neither
 /// 2.139 and 4.515. The micro:bit image (10-line bands, row index) runs in 11 060 bytes of
-/// `.bss` with a measured stack peak of 4 928 bytes, harness included; the deepest chain of
+/// `.bss` with a measured stack peak of 4 656 bytes, harness included (4 320 of it the draw's); the deepest chain of
 /// direct calls under the draw (`firmware/stack-frames.py`: the division fallback of a
 /// vertex's projection, which those scenes do not take) is about 1.2 KB deeper, so budget
 /// for it where a scene clips or uses a perspective camera.

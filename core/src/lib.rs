@@ -92,11 +92,12 @@
 //! | 240 x 240 sphere (33659 px, 112 triangles drawn: 28 one colour, 53 in the plain loop), depth on, a frame | 10773560 | 7258640 |
 //! | the same frame in [`Bands`] of 24 lines, with a vertex cache | 12402360 | 8067800 |
 //! | the same frame in [`Bands`] of 10 lines with a row index, micro:bit (16 KB of RAM) | 15543688 | - |
-//! | core draw code, flash (RP2040 example less the same without its draw; its [`Variants`]: Phong, one light, orthographic) | 31788 bytes | 28880 bytes |
-//! | the same with every loop built (a draw with a run-time [`Shading`]) | 81144 bytes | 76832 bytes |
+//! | core draw code, flash (RP2040 example less the same without its draw; its [`Variants`]: Phong, one light, orthographic) | 32072 bytes | 29176 bytes |
+//! | the same with every loop built (a draw with a run-time [`Shading`]) | 81236 bytes | 77088 bytes |
 //! | core ROM tables in the benchmark image (`rsqrt`, `pow`, `recip`, `sine`) | 3597 bytes | 3597 bytes |
-//! | stack peak of the benchmark image (harness and draw) | 6344 bytes | 6024 bytes |
-//! | of it, below the harness's call of a case (the draw, its frame and canvas) | 5064 bytes | 4816 bytes |
+//! | stack peak of the benchmark image (harness and draw) | 6172 bytes | 5848 bytes |
+//! | one Phong fast draw's stack, with its frame and canvas (the deepest of the image's cases) | 4240 bytes | 4032 bytes |
+//! | the same, the 240 x 240 frames with depth / the micro:bit's bands | 4272 / 4320 bytes | 4008 bytes / - |
 //!
 //! RAM is the caller's: the target's pixels, 2 bytes a pixel of [`DepthBuffer`], 56 bytes a
 //! vertex of [`ViewVertex`] cache, 2052 bytes per [`Compensation`] table built at run time

@@ -2,7 +2,7 @@
 //!
 //! The span loops are monomorphised per model, specular curve, light count and camera (see
 //! [`crate::shade`]), so a draw that may meet any of them links every one: the RP2040
-//! example's draw is 81 144 bytes of flash that way on Cortex-M0, and 31 788 with only the
+//! example's draw is 81 236 bytes of flash that way on Cortex-M0, and 32 072 with only the
 //! loops of its one material, one light and orthographic camera (`firmware/bench.sh`,
 //! `core_text_all` and `core_text`). A [`Variants`] type says at compile time which of
 //! them a call can meet; the others are not linked, and an input that would need one of them
@@ -132,8 +132,8 @@ pub enum Unbuilt {
 /// - The unit types of [`only`] each build one model's loops, for any camera, light count
 ///   and material: `canvas.draw::<Fast>(&frame, &object, only::Phong)`.
 /// - An application that knows more about its scenes says so in its own type, and links only
-///   what it says (the RP2040 example's one light and orthographic camera: 31 788 bytes of
-///   draw code on Cortex-M0 instead of 81 144, 28 880 instead of 76 832 on Cortex-M4F;
+///   what it says (the RP2040 example's one light and orthographic camera: 32 072 bytes of
+///   draw code on Cortex-M0 instead of 81 236, 29 176 instead of 77 088 on Cortex-M4F;
 ///   `firmware/bench.sh`):
 ///
 /// ```

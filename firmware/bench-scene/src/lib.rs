@@ -54,9 +54,9 @@ pub const FULL_VERTEX_LEN: usize = 1152;
 /// | colour band, Rgb565, 240 x K | 480 K = 4 800 |
 /// | depth band, `u16`, 240 x K | 480 K = 4 800 |
 /// | row index of the torus (1 152 vertices a byte each, 2 304 triangles a bit each) | 1 440 |
-/// | other statics (`.bss`) | 20 |
-/// | stack, deepest (`stack_peak`, the banded draw) | 4 928 |
-/// | free | 396 |
+/// | other statics (`.bss`, and the harness's stack mark in `.data`) | 24 |
+/// | stack, deepest (`stack_peak`, the banded draw) | 4 656 |
+/// | free | 660 |
 /// | RAM | 16 384 |
 ///
 /// K = 11 would need 960 bytes more than are free. (K was 6 until the draw's stack shrank

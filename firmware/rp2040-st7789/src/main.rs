@@ -102,7 +102,7 @@ const MODEL_VERTS: usize = model::POSITIONS.len();
 /// `core_text`).
 /// What this application draws, for the draw call to build only that (`phong::Variants`):
 /// Phong, one light, an orthographic camera, a material with a constant specular term.
-/// The draw code is 31 788 bytes of flash this way, 81 144 with every loop built (the
+/// The draw code is 32 072 bytes of flash this way, 81 236 with every loop built (the
 /// `all-variants` feature, as a draw with a run-time `phong::Shading` builds them;
 /// `firmware/bench.sh`, `core_text` and `core_text_all` on Cortex-M0).
 #[derive(Clone, Copy)]
