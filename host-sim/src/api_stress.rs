@@ -3,13 +3,14 @@
 //!
 //! Each case must end in a clear error or a picture, never a panic (the suite and the long
 //! runs build with overflow checks on), must write only inside its target, and must give the
-//! same outcome when drawn twice. The cases are built from a stream of random words
+//! same outcome when drawn twice, and when drawn with fewer loops built ([`check`]). The cases are built from a stream of random words
 //! ([`Entropy`]): a seeded generator for the suite and `phong-sim stress-api`, the fuzzer's
 //! bytes for `fuzz/fuzz_targets/api.rs`, so both explore the same space.
 //!
 //! Values are drawn from the edges of each format (`MIN`, `MAX`, `DELTA`, zero, one) about
 //! half the time and from all of its bits or a "scene-like" range otherwise.
 
+use crate::core_render::{Lean, VariantChoice};
 use crate::stress::Rng;
 use phong::{
     Angle, Bands, Camera, Canvas, Compensation, Compensations, Coord, DepthBuffer, DrawError,
@@ -504,7 +505,7 @@ fn draw<F: PixelFormat>(
     t: &Tables,
     cache: Option<usize>,
     choose: bool,
-    only: bool,
+    variants: VariantChoice,
 ) -> Outcome {
     let fits = case.matching_tables;
     let codes = match (F::CHANNELS, F::MAX_CODES[0]) {
@@ -538,11 +539,14 @@ fn draw<F: PixelFormat>(
         Err(err) => return Outcome::Canvas(err),
     }
     .loop_choice(choose);
-    let drawn = match (case.exact, only) {
-        (true, false) => canvas.draw::<Exact>(frame, object, case.shading),
-        (false, false) => canvas.draw::<Fast>(frame, object, case.shading),
-        (true, true) => draw_only::<Exact, F, _>(&mut canvas, frame, object, case.shading),
-        (false, true) => draw_only::<Fast, F, _>(&mut canvas, frame, object, case.shading),
+    use VariantChoice::{Lean as Narrow, Only, Runtime};
+    let drawn = match (case.exact, variants) {
+        (true, Runtime) => canvas.draw::<Exact>(frame, object, case.shading),
+        (false, Runtime) => canvas.draw::<Fast>(frame, object, case.shading),
+        (true, Only) => draw_only::<Exact, F, _>(&mut canvas, frame, object, case.shading),
+        (false, Only) => draw_only::<Fast, F, _>(&mut canvas, frame, object, case.shading),
+        (true, Narrow) => canvas.draw::<Exact>(frame, object, Lean),
+        (false, Narrow) => canvas.draw::<Fast>(frame, object, Lean),
     };
     match drawn {
         Ok(()) => Outcome::Picture {
@@ -669,12 +673,17 @@ pub fn picture(case: &Case, layout: Layout) -> Result<Vec<u8>, String> {
 /// Draws `case` once, with a vertex cache of `cache` entries or none, with the per-piece
 /// loop choice on ([`Canvas::loop_choice`]).
 pub fn outcome(case: &Case, cache: Option<usize>) -> Outcome {
-    outcome_with(case, cache, true, false)
+    outcome_with(case, cache, true, VariantChoice::Runtime)
 }
 
 /// [`outcome`] with the loop choice on or off, and with every loop built
-/// ([`phong::Shading`]) or only the model's ([`phong::only`]).
-pub fn outcome_with(case: &Case, cache: Option<usize>, choose: bool, only: bool) -> Outcome {
+/// ([`phong::Shading`]), only the model's ([`phong::only`]) or [`Lean`]'s.
+pub fn outcome_with(
+    case: &Case,
+    cache: Option<usize>,
+    choose: bool,
+    variants: VariantChoice,
+) -> Outcome {
     let frame = match Frame::new(&case.settings()) {
         Ok(f) => f,
         Err(err) => return Outcome::Setup(err),
@@ -683,26 +692,69 @@ pub fn outcome_with(case: &Case, cache: Option<usize>, choose: bool, only: bool)
     let object = case.object(&material);
     let tables = Tables::new(case.gamma);
     match case.format {
-        Format::Rgb565Be => draw::<Rgb565Be>(case, &frame, &object, &tables, cache, choose, only),
-        Format::Rgb565Le => draw::<Rgb565Le>(case, &frame, &object, &tables, cache, choose, only),
-        Format::Rgb888 => draw::<Rgb888>(case, &frame, &object, &tables, cache, choose, only),
-        Format::Gray8 => draw::<Gray8>(case, &frame, &object, &tables, cache, choose, only),
+        Format::Rgb565Be => {
+            draw::<Rgb565Be>(case, &frame, &object, &tables, cache, choose, variants)
+        }
+        Format::Rgb565Le => {
+            draw::<Rgb565Le>(case, &frame, &object, &tables, cache, choose, variants)
+        }
+        Format::Rgb888 => draw::<Rgb888>(case, &frame, &object, &tables, cache, choose, variants),
+        Format::Gray8 => draw::<Gray8>(case, &frame, &object, &tables, cache, choose, variants),
+    }
+}
+
+/// What [`Lean`] does not build that a Phong `case` needs, predicted from its inputs (the
+/// order `phong::Built::missing` tests them in), or `None`.
+fn lean_refuses(case: &Case) -> Option<phong::Unbuilt> {
+    use phong::Unbuilt;
+    let (_, specular, _, reflectance) = case.material;
+    if matches!(case.camera.projection, Projection::Perspective { .. }) {
+        Some(Unbuilt::Perspective)
+    } else if case.lights.len() != 1 {
+        Some(Unbuilt::LightCount)
+    } else if reflectance == Reflectance::Fresnel {
+        Some(Unbuilt::Fresnel)
+    } else if specular.to_bits() == 0 {
+        Some(Unbuilt::NoSpecular)
+    } else {
+        None
     }
 }
 
 /// Draws `case` three times without a vertex cache, the second time with the loop choice
-/// off, the third with the model's loops alone ([`phong::only`]), and once with a cache
-/// (and, when it has vertices, once with a cache one entry short): the outcome, or why the
-/// draws disagreed.
+/// off, the third with the model's loops alone ([`phong::only`]); a Phong case a fourth time
+/// with [`Lean`]'s; once with a cache (and, when it has vertices, once with a cache one
+/// entry short): the outcome, or why the draws disagreed.
 pub fn check(case: &Case) -> Result<Outcome, String> {
     let a = outcome(case, None);
-    let only = outcome_with(case, None, true, true);
+    let only = outcome_with(case, None, true, VariantChoice::Only);
     if only != a {
         return Err(format!(
             "the draw with the model's loops alone differs: {a:?} then {only:?}\n{case:?}"
         ));
     }
-    let b = outcome_with(case, None, false, false);
+    if case.shading == Shading::Phong {
+        // The same outcome, or (where the inputs need a loop it does not build, and nothing
+        // was refused before the variants are checked) the predicted refusal.
+        let lean = outcome_with(case, None, true, VariantChoice::Lean);
+        let before = matches!(
+            a,
+            Outcome::Setup(_)
+                | Outcome::DepthBuffer
+                | Outcome::Canvas(_)
+                | Outcome::Draw(DrawError::IndexOutOfRange { .. } | DrawError::MissingNormals)
+        );
+        let want = match lean_refuses(case) {
+            Some(why) if !before => Outcome::Draw(DrawError::NotBuilt(why)),
+            _ => a.clone(),
+        };
+        if lean != want {
+            return Err(format!(
+                "the draw with the lean build gave {lean:?}, not {want:?}\n{case:?}"
+            ));
+        }
+    }
+    let b = outcome_with(case, None, false, VariantChoice::Runtime);
     // The same picture and counters, but for the pieces the loop choice filled in one colour
     // or shaded in the plain loop.
     let unchosen = |o: &Outcome| match o {
