@@ -10,8 +10,8 @@
 //! drawn. The pictures of what is built are the same bits either way.
 
 use crate::frame::Frame;
-use crate::scene::{Object, Reflectance};
-use crate::shade::Shading;
+use crate::scene::Object;
+use crate::shade::{Lighting, Shading, Spec};
 
 /// The loops a draw call builds (a [`Variants`] type's [`Variants::BUILT`]).
 ///
@@ -39,10 +39,10 @@ pub struct Built {
     /// Frames with other than one light (Phong's loops for up to [`crate::MAX_LIGHTS`]).
     /// Off: only frames with exactly one light are drawn.
     pub many_lights: bool,
-    /// Materials with [`Reflectance::Fresnel`].
+    /// Materials with [`Reflectance::Fresnel`](crate::Reflectance::Fresnel).
     pub fresnel: bool,
-    /// Materials with [`Reflectance::Constant`] and `specular` 0 (Phong's loops without a
-    /// specular term).
+    /// Materials with [`Reflectance::Constant`](crate::Reflectance::Constant) and `specular`
+    /// 0 (Phong's loops without a specular term).
     pub no_specular: bool,
 }
 
@@ -90,19 +90,17 @@ impl Built {
     /// anything (the first of: the model, the camera, the light count, the material).
     #[inline]
     pub fn missing(&self, frame: &Frame, object: &Object<'_>, shading: Shading) -> Option<Unbuilt> {
-        let m = object.material;
+        // The material's specular kind as the draw's loops are chosen by it.
+        let spec = Lighting::spec_of(object.material);
         if !self.has(shading) {
             Some(Unbuilt::Model(shading))
         } else if !self.perspective && frame.is_perspective() {
             Some(Unbuilt::Perspective)
         } else if !self.many_lights && frame.lights.len() != 1 {
             Some(Unbuilt::LightCount)
-        } else if !self.fresnel && m.reflectance == Reflectance::Fresnel {
+        } else if !self.fresnel && spec == Spec::Fresnel {
             Some(Unbuilt::Fresnel)
-        } else if !self.no_specular
-            && m.reflectance == Reflectance::Constant
-            && m.specular.to_bits() == 0
-        {
+        } else if !self.no_specular && spec == Spec::None {
             Some(Unbuilt::NoSpecular)
         } else {
             None

@@ -17,7 +17,7 @@ mod phong_fast;
 
 pub(crate) use constant::ConstantShader;
 pub(crate) use gouraud::GouraudShader;
-pub(crate) use lighting::Lighting;
+pub(crate) use lighting::{Lighting, Spec};
 pub(crate) use phong_exact::PhongExact;
 pub(crate) use phong_fast::PhongFast;
 
