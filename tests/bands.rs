@@ -3,11 +3,13 @@
 //! model, both tiers, every pixel format, with and without depth, bands of 1 line up to
 //! taller than the frame, with and without a vertex cache, one buffer or two.
 
+mod common;
+
 use phong::{
     Bands, BandsError, BufferTooSmall, Canvas, Compensation, Compensations, DepthBuffer, DrawError,
     Exact, Frame, Framebuffer, Rgb565Be, Shading, ViewVertex,
 };
-use phong_sim::builtin::{self, MODELS};
+use phong_sim::builtin;
 use phong_sim::convert::CoreScene;
 use phong_sim::core_render::{render, render_plain, Drawing, TierChoice, VariantChoice};
 use phong_sim::scene::{
@@ -52,60 +54,53 @@ fn bands_give_the_whole_frame_picture() {
     let heights = [1u16, 7, 24, 5, 13, 500];
     let mut case = 0usize;
     let mut failures = Vec::new();
-    for (name, base) in scenes() {
-        for model in MODELS {
-            for format in [PixelFormat::Rgb888, PixelFormat::Rgb565, PixelFormat::Gray8] {
-                let mut scene = base.clone();
-                scene.shading = model;
-                scene.pixel_format = format;
-                let core = CoreScene::new(&scene).unwrap();
-                for tier in [TierChoice::Exact, TierChoice::Fast] {
-                    for depth in [true, false] {
-                        let whole = Drawing {
-                            depth,
-                            cache: true,
-                            index: false,
-                            bands: None,
-                            two_buffers: false,
-                            loop_choice: true,
-                            variants: VariantChoice::Runtime,
-                        };
-                        let (want, ws) = render_plain(&scene, &core, tier, whole).unwrap();
-                        if depth {
-                            // The plain whole-frame draw is the simulator's (and the goldens').
-                            let img = render(&scene, &core, tier).unwrap();
-                            assert_eq!(img.codes, want, "{name}: plain draw differs");
-                        }
-                        case += 1;
-                        let how = Drawing {
-                            depth,
-                            cache: case % 3 == 1,
-                            index: case % 3 == 2,
-                            bands: Some(heights[case % heights.len()]),
-                            two_buffers: case.is_multiple_of(2),
-                            // Against the whole frame's draw with the loop choice on.
-                            loop_choice: case % 4 != 3,
-                            // Two in five with the model's loops alone (`phong::only`).
-                            variants: if case % 5 < 2 {
-                                VariantChoice::Only
-                            } else {
-                                VariantChoice::Runtime
-                            },
-                        };
-                        let (got, bs) = render_plain(&scene, &core, tier, how).unwrap();
-                        let label = format!("{name} {model:?} {format:?} {tier:?} {how:?}");
-                        if got != want {
-                            let first = got.iter().zip(&want).position(|(a, b)| a != b);
-                            failures.push(format!("{label}: first differing pixel {first:?}"));
-                        }
-                        // Each pixel is shaded (or hidden) in exactly one band.
-                        if (bs.pixels, bs.hidden, bs.spans) != (ws.pixels, ws.hidden, ws.spans) {
-                            failures.push(format!("{label}: counters {bs:?} vs {ws:?}"));
-                        }
-                        if how.cache && bs.vertices != ws.vertices {
-                            failures.push(format!("{label}: vertices transformed per band"));
-                        }
-                    }
+    for (name, scene, core) in common::every_model_and_format(scenes()) {
+        let (model, format) = (scene.shading, scene.pixel_format);
+        for tier in [TierChoice::Exact, TierChoice::Fast] {
+            for depth in [true, false] {
+                let whole = Drawing {
+                    depth,
+                    cache: true,
+                    index: false,
+                    bands: None,
+                    two_buffers: false,
+                    loop_choice: true,
+                    variants: VariantChoice::Runtime,
+                };
+                let (want, ws) = render_plain(&scene, &core, tier, whole).unwrap();
+                if depth {
+                    // The plain whole-frame draw is the simulator's (and the goldens').
+                    let img = render(&scene, &core, tier).unwrap();
+                    assert_eq!(img.codes, want, "{name}: plain draw differs");
+                }
+                case += 1;
+                let how = Drawing {
+                    depth,
+                    cache: case % 3 == 1,
+                    index: case % 3 == 2,
+                    bands: Some(heights[case % heights.len()]),
+                    two_buffers: case.is_multiple_of(2),
+                    // Against the whole frame's draw with the loop choice on.
+                    loop_choice: case % 4 != 3,
+                    // Two in five with the model's loops alone (`phong::only`).
+                    variants: if case % 5 < 2 {
+                        VariantChoice::Only
+                    } else {
+                        VariantChoice::Runtime
+                    },
+                };
+                let (got, bs) = render_plain(&scene, &core, tier, how).unwrap();
+                let label = format!("{name} {model:?} {format:?} {tier:?} {how:?}");
+                if got != want {
+                    let first = got.iter().zip(&want).position(|(a, b)| a != b);
+                    failures.push(format!("{label}: first differing pixel {first:?}"));
+                }
+                // Each pixel is shaded (or hidden) in exactly one band.
+                if (bs.pixels, bs.hidden, bs.spans) != (ws.pixels, ws.hidden, ws.spans) {
+                    failures.push(format!("{label}: counters {bs:?} vs {ws:?}"));
+                }
+                if how.cache && bs.vertices != ws.vertices {
+                    failures.push(format!("{label}: vertices transformed per band"));
                 }
             }
         }

@@ -8,9 +8,7 @@ mod common;
 use common::Strict;
 use phong::*;
 use phong_sim::builtin::{self, MODELS};
-use phong_sim::convert::CoreScene;
 use phong_sim::core_render::{render_plain, Drawing, TierChoice, VariantChoice};
-use phong_sim::scene::PixelFormat as Format;
 
 #[test]
 fn the_choice_changes_no_pixel_of_any_builtin_scene() {
@@ -18,45 +16,39 @@ fn the_choice_changes_no_pixel_of_any_builtin_scene() {
     let mut solid = [0u32; 4];
     let mut plain = [0u32; 4];
     use phong_sim::scene::Shading as Model;
-    for (name, base) in builtin::scenes() {
-        for (m, model) in MODELS.into_iter().enumerate() {
-            for format in [Format::Rgb888, Format::Rgb565, Format::Gray8] {
-                let mut scene = base.clone();
-                scene.shading = model;
-                scene.pixel_format = format;
-                let core = CoreScene::new(&scene).unwrap();
-                for tier in [TierChoice::Exact, TierChoice::Fast] {
-                    for depth in [true, false] {
-                        let how = |loop_choice| Drawing {
-                            depth,
-                            cache: true,
-                            index: false,
-                            bands: None,
-                            two_buffers: false,
-                            loop_choice,
-                            variants: VariantChoice::Runtime,
-                        };
-                        let (on, son) = render_plain(&scene, &core, tier, how(true)).unwrap();
-                        let (off, soff) = render_plain(&scene, &core, tier, how(false)).unwrap();
-                        let label = format!("{name} {model:?} {format:?} {tier:?} depth {depth}");
-                        if on != off {
-                            let first = on.iter().zip(&off).position(|(a, b)| a != b);
-                            failures.push(format!("{label}: first differing pixel {first:?}"));
-                        }
-                        let unchosen = Stats {
-                            solid: 0,
-                            plain: 0,
-                            ..son
-                        };
-                        if unchosen != soff || soff.solid != 0 || soff.plain != 0 {
-                            failures.push(format!("{label}: counters {son:?} vs {soff:?}"));
-                        }
-                        solid[m] += son.solid;
-                        plain[m] += son.plain;
-                        if son.plain > 0 && model != Model::Phong {
-                            failures.push(format!("{label}: a plain loop outside Phong"));
-                        }
-                    }
+    for (name, scene, core) in common::every_model_and_format(builtin::scenes()) {
+        let (model, format) = (scene.shading, scene.pixel_format);
+        let m = MODELS.iter().position(|&x| x == model).unwrap();
+        for tier in [TierChoice::Exact, TierChoice::Fast] {
+            for depth in [true, false] {
+                let how = |loop_choice| Drawing {
+                    depth,
+                    cache: true,
+                    index: false,
+                    bands: None,
+                    two_buffers: false,
+                    loop_choice,
+                    variants: VariantChoice::Runtime,
+                };
+                let (on, son) = render_plain(&scene, &core, tier, how(true)).unwrap();
+                let (off, soff) = render_plain(&scene, &core, tier, how(false)).unwrap();
+                let label = format!("{name} {model:?} {format:?} {tier:?} depth {depth}");
+                if on != off {
+                    let first = on.iter().zip(&off).position(|(a, b)| a != b);
+                    failures.push(format!("{label}: first differing pixel {first:?}"));
+                }
+                let unchosen = Stats {
+                    solid: 0,
+                    plain: 0,
+                    ..son
+                };
+                if unchosen != soff || soff.solid != 0 || soff.plain != 0 {
+                    failures.push(format!("{label}: counters {son:?} vs {soff:?}"));
+                }
+                solid[m] += son.solid;
+                plain[m] += son.plain;
+                if son.plain > 0 && model != Model::Phong {
+                    failures.push(format!("{label}: a plain loop outside Phong"));
                 }
             }
         }

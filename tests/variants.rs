@@ -3,10 +3,11 @@
 //! every model, both tiers, every pixel format, whole frames and bands. (Each refusal's
 //! reason, through the public API: `tests/errors.rs`.)
 
-use phong_sim::builtin::{self, MODELS};
-use phong_sim::convert::CoreScene;
+mod common;
+
+use phong_sim::builtin;
 use phong_sim::core_render::{render_plain, Drawing, TierChoice, VariantChoice};
-use phong_sim::scene::{PixelFormat, Projection, Reflectance, Scene, Shading};
+use phong_sim::scene::{Projection, Reflectance, Scene, Shading};
 
 /// What [`phong_sim::core_render::Lean`] refuses in a Phong `scene`, as `phong::Unbuilt`'s
 /// name, or `None` when it draws it: orthographic, one light, every material with a constant
@@ -31,50 +32,42 @@ fn lean_refuses(scene: &Scene) -> Option<&'static str> {
 #[test]
 fn narrower_builds_draw_the_same_pictures() {
     let (mut lean, mut refused, mut compared) = (0, 0, 0);
-    for (name, base) in builtin::scenes() {
-        for model in MODELS {
-            for format in [PixelFormat::Rgb888, PixelFormat::Rgb565, PixelFormat::Gray8] {
-                let mut scene = base.clone();
-                scene.shading = model;
-                scene.pixel_format = format;
-                let core = CoreScene::new(&scene).unwrap();
-                for tier in [TierChoice::Exact, TierChoice::Fast] {
-                    for bands in [None, Some(7)] {
-                        let how = |variants| Drawing {
-                            depth: true,
-                            cache: bands.is_none(),
-                            index: bands.is_some(),
-                            bands,
-                            two_buffers: false,
-                            loop_choice: true,
-                            variants,
+    for (name, scene, core) in common::every_model_and_format(builtin::scenes()) {
+        let (model, format) = (scene.shading, scene.pixel_format);
+        for tier in [TierChoice::Exact, TierChoice::Fast] {
+            for bands in [None, Some(7)] {
+                let how = |variants| Drawing {
+                    depth: true,
+                    cache: bands.is_none(),
+                    index: bands.is_some(),
+                    bands,
+                    two_buffers: false,
+                    loop_choice: true,
+                    variants,
+                };
+                let label = format!("{name} {model:?} {format:?} {tier:?} bands {bands:?}");
+                let all = render_plain(&scene, &core, tier, how(VariantChoice::Runtime)).unwrap();
+                let only = render_plain(&scene, &core, tier, how(VariantChoice::Only));
+                assert!(only.as_ref().ok() == Some(&all), "{label}: phong::only");
+                compared += 1;
+                // (Lean draws Phong whatever the scene says.)
+                if model != Shading::Phong {
+                    continue;
+                }
+                let narrow = render_plain(&scene, &core, tier, how(VariantChoice::Lean));
+                match lean_refuses(&scene) {
+                    None => {
+                        assert!(narrow.as_ref().ok() == Some(&all), "{label}: lean");
+                        lean += 1;
+                    }
+                    Some(why) => {
+                        let want = match bands {
+                            None => format!("NotBuilt({why})"),
+                            Some(_) => format!("Draw(NotBuilt({why}))"),
                         };
-                        let label = format!("{name} {model:?} {format:?} {tier:?} bands {bands:?}");
-                        let all =
-                            render_plain(&scene, &core, tier, how(VariantChoice::Runtime)).unwrap();
-                        let only = render_plain(&scene, &core, tier, how(VariantChoice::Only));
-                        assert!(only.as_ref().ok() == Some(&all), "{label}: phong::only");
-                        compared += 1;
-                        // (Lean draws Phong whatever the scene says.)
-                        if model != Shading::Phong {
-                            continue;
-                        }
-                        let narrow = render_plain(&scene, &core, tier, how(VariantChoice::Lean));
-                        match lean_refuses(&scene) {
-                            None => {
-                                assert!(narrow.as_ref().ok() == Some(&all), "{label}: lean");
-                                lean += 1;
-                            }
-                            Some(why) => {
-                                let want = match bands {
-                                    None => format!("NotBuilt({why})"),
-                                    Some(_) => format!("Draw(NotBuilt({why}))"),
-                                };
-                                let e = narrow.err().map(|e| e.0);
-                                assert_eq!(e.as_deref(), Some(&*want), "{label}");
-                                refused += 1;
-                            }
-                        }
+                        let e = narrow.err().map(|e| e.0);
+                        assert_eq!(e.as_deref(), Some(&*want), "{label}");
+                        refused += 1;
                     }
                 }
             }

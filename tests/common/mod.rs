@@ -70,3 +70,35 @@ pub fn settings(lights: &[Light], size: u16, depth_range: [Coord; 2]) -> FrameSe
         depth_range,
     }
 }
+
+/// Every scene of `scenes` under every shading model and pixel format, in that order (scene,
+/// then model, then format), with its conversion to the core: the outer loops of the
+/// picture-equality tests (`bands.rs`, `loop_choice.rs`, `variants.rs`).
+pub fn every_model_and_format<N: std::fmt::Display>(
+    scenes: Vec<(N, phong_sim::scene::Scene)>,
+) -> impl Iterator<
+    Item = (
+        String,
+        phong_sim::scene::Scene,
+        phong_sim::convert::CoreScene,
+    ),
+> {
+    use phong_sim::scene::PixelFormat;
+    scenes.into_iter().flat_map(|(name, base)| {
+        let name = name.to_string();
+        phong_sim::builtin::MODELS
+            .into_iter()
+            .flat_map(move |model| {
+                let (name, base) = (name.clone(), base.clone());
+                [PixelFormat::Rgb888, PixelFormat::Rgb565, PixelFormat::Gray8]
+                    .into_iter()
+                    .map(move |format| {
+                        let mut scene = base.clone();
+                        scene.shading = model;
+                        scene.pixel_format = format;
+                        let core = phong_sim::convert::CoreScene::new(&scene).unwrap();
+                        (name.clone(), scene, core)
+                    })
+            })
+    })
+}
