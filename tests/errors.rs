@@ -165,6 +165,7 @@ impl Variants for Lean {
         many_lights: false,
         fresnel: false,
         no_specular: false,
+        clipping: false,
         ..Built::phong()
     };
     fn shading(self) -> Shading {
@@ -283,6 +284,100 @@ fn every_not_built_error() {
     assert_eq!(
         Unbuilt::Model(Shading::Gouraud).to_string(),
         "the Gouraud model"
+    );
+}
+
+/// Without the clipper (`Built::clipping` off, as `Lean`), a triangle past the guard band
+/// stops the draw at it, with the triangles before it drawn; the same mesh draws with the
+/// clipper, and without the far triangle the picture is the clipper-built draw's.
+#[test]
+fn clipping_not_built_stops_at_the_triangle() {
+    // Scaled by 200: the first triangle spans 2 units (about 5 px of the 8 x 8 frame, 3
+    // units high), the second reaches 20 000 units, past the guard band's 28 608 px.
+    const Q: i32 = 1 << 24;
+    static FAR: [Point; 5] = [
+        [ObjCoord::ZERO, ObjCoord::ZERO, ObjCoord::ZERO],
+        [ObjCoord::from_bits(Q / 100), ObjCoord::ZERO, ObjCoord::ZERO],
+        [ObjCoord::ZERO, ObjCoord::from_bits(Q / 100), ObjCoord::ZERO],
+        [
+            ObjCoord::from_bits(-100 * Q),
+            ObjCoord::ZERO,
+            ObjCoord::ZERO,
+        ],
+        [
+            ObjCoord::ZERO,
+            ObjCoord::from_bits(-Q / 100),
+            ObjCoord::ZERO,
+        ],
+    ];
+    static FAR_NORMALS: [UnitVec; 5] = [[Unit::ZERO, Unit::ZERO, Unit::ONE]; 5];
+    let mesh = |triangles: &'static [[u16; 3]]| Object {
+        mesh: Mesh {
+            positions: &FAR,
+            normals: &FAR_NORMALS,
+            triangles,
+        },
+        transform: Transform {
+            scale: [Coord::from_num(200); 3],
+            ..Transform::IDENTITY
+        },
+        material: &MATERIAL,
+        two_sided: false,
+    };
+    // (The third triangle, after the far one, is not reached without the clipper.)
+    let both = mesh(&[[0, 1, 2], [0, 3, 4], [0, 1, 2]]);
+    let near = mesh(&[[0, 1, 2]]);
+    let lights = [Light::default()];
+    let frame = Frame::new(&settings(&lights)).unwrap();
+    let (c5, c6) = (
+        Compensation::new(Gamma::lit("2.2"), 31),
+        Compensation::new(Gamma::lit("2.2"), 63),
+    );
+    let codes = Compensations::rgb565(&c5, &c6);
+    // The bytes, the draw's result and its counters.
+    fn draw<V: Variants>(
+        frame: &Frame,
+        object: &Object<'_>,
+        codes: Compensations<'_>,
+        v: V,
+    ) -> ([u8; 128], Result<(), DrawError>, Stats) {
+        let mut bytes = [0u8; 8 * 8 * 2];
+        let fb = Framebuffer::<Rgb565Be>::new(&mut bytes, 8, 8).unwrap();
+        let mut canvas = Canvas::new(fb, codes, None).unwrap();
+        let result = canvas.draw::<Fast>(frame, object, v);
+        let stats = canvas.stats;
+        (bytes, result, stats)
+    }
+    let (stopped, result, stats) = draw(&frame, &both, codes, Lean);
+    assert_eq!(result, Err(DrawError::NotBuilt(Unbuilt::Clipping)));
+    assert_eq!((stats.triangles, stats.drawn), (2, 1), "{stats:?}");
+    let (all, result, stats) = draw(&frame, &both, codes, Shading::Phong);
+    assert_eq!(result, Ok(()));
+    // (The clipped triangle is a quadrilateral on screen: two pieces.)
+    assert_eq!((stats.clipped, stats.drawn), (1, 4), "{stats:?}");
+    // (The clipped triangle covers pixels the near one does not.)
+    assert_ne!(all, stopped);
+    // The near triangle alone: the same pixels as the part drawn before the stop, and as the
+    // clipper-built draw's.
+    let (lean, result, _) = draw(&frame, &near, codes, Lean);
+    assert_eq!(result, Ok(()));
+    assert!(lean.iter().any(|&b| b != 0));
+    assert_eq!(lean, stopped);
+    assert_eq!(lean, draw(&frame, &near, codes, Shading::Phong).0);
+    let mut band = [0u8; 8 * 2 * 2];
+    let banded = Bands::<Rgb565Be>::new(codes, 2, &mut band).draw::<Fast, ()>(
+        &frame,
+        core::slice::from_ref(&both),
+        Lean,
+        |_| Ok(()),
+    );
+    assert_eq!(
+        banded.map(|_| ()),
+        Err(BandsError::Draw(DrawError::NotBuilt(Unbuilt::Clipping)))
+    );
+    assert_eq!(
+        DrawError::<core::convert::Infallible>::NotBuilt(Unbuilt::Clipping).to_string(),
+        "the draw's variants do not build triangles past the guard band or the near plane"
     );
 }
 

@@ -11,7 +11,8 @@ use phong_sim::scene::{Projection, Reflectance, Scene, Shading};
 
 /// What [`phong_sim::core_render::Lean`] refuses in a Phong `scene`, as `phong::Unbuilt`'s
 /// name, or `None` when it draws it: orthographic, one light, every material with a constant
-/// specular term and `W > 0` (the frame's needs first, then each object's in order).
+/// specular term and `W > 0` (the frame's needs first, then each object's in order). No
+/// built-in scene reaches past the guard band, so none needs the clipper Lean leaves out.
 fn lean_refuses(scene: &Scene) -> Option<&'static str> {
     if !matches!(scene.camera.projection, Projection::Orthographic { .. }) {
         return Some("Perspective");

@@ -120,6 +120,7 @@ impl fmt::Display for Unbuilt {
             Unbuilt::LightCount => f.write_str("frames with other than one light"),
             Unbuilt::Fresnel => f.write_str("Fresnel materials"),
             Unbuilt::NoSpecular => f.write_str("materials without a specular term"),
+            Unbuilt::Clipping => f.write_str("triangles past the guard band or the near plane"),
         }
     }
 }

@@ -467,6 +467,9 @@ const fn shl64_words(x: u64, s: u32) -> u64 {
 }
 
 /// Cross product of two integer vectors whose components are below 2^31 in magnitude.
+/// Out of line: once a frame or a flat triangle, and its six 128-bit products are about
+/// 750 bytes on Cortex-M0 wherever it is inlined.
+#[inline(never)]
 pub(crate) fn cross(a: [i64; 3], b: [i64; 3]) -> [i128; 3] {
     let m = |x: i64, y: i64| x as i128 * y as i128;
     [

@@ -461,6 +461,13 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
         let not_built = |u| Err(DrawError::NotBuilt(u));
         let rows = self.rows(frame).map_err(DrawError::widen)?;
         let smooth = matches!(shading, Shading::Gouraud | Shading::Phong);
+        // The front end's optional parts, as pointers that are `None` where not built, so
+        // that their code is not linked (see [`Parts`]).
+        let parts = Parts {
+            faces: (!smooth && (built.faceted || built.warnock))
+                .then_some(ObjectConsts::face_normal as FaceNormal),
+            clip: built.clipping.then_some(clip_and_project as Clipper),
+        };
         let codes = self.codes;
         // The lighting constants are made in `run`, where the shader is built from them: made
         // here, they sat in this frame under the whole draw (264 bytes on Cortex-M0).
@@ -474,13 +481,13 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
             frame,
             object,
             consts,
-            smooth,
+            parts,
             at_eye,
             rows,
             vertices,
             trace,
         };
-        match shading {
+        let refused = match shading {
             Shading::Faceted | Shading::Warnock if built.faceted || built.warnock => {
                 if !built.has(shading) {
                     return not_built(Unbuilt::Model(shading));
@@ -561,10 +568,11 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
                 }
             }
             _ => return not_built(Unbuilt::Model(shading)),
-        }
-        match self.failed.take() {
-            Some(e) => Err(DrawError::Target(e)),
-            None => Ok(()),
+        };
+        match (self.failed.take(), refused) {
+            (Some(e), _) => Err(DrawError::Target(e)),
+            (None, Some(u)) => not_built(u),
+            (None, None) => Ok(()),
         }
     }
 
@@ -577,18 +585,19 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
     /// this frame's for the rest of the draw (made by the caller, they took 344 bytes of the
     /// deepest stack of every draw on Cortex-M0).
     /// Out of line: inlined into the draw's match, every variant's back end took its own
-    /// stack slot in the one frame.
+    /// stack slot in the one frame. Returns the part the front end stopped for, if any
+    /// ([`Unbuilt::Clipping`]).
     #[inline(never)]
     fn run<Sh: Shader<F>, Tr: Trace, const PERSP: bool>(
         &mut self,
         ctx: Ctx<'_, '_, Tr, PERSP>,
         shader: impl FnOnce(Lighting) -> Sh,
-    ) {
+    ) -> Option<Unbuilt> {
         let Ctx {
             frame,
             object,
             consts,
-            smooth,
+            parts,
             at_eye,
             rows,
             vertices,
@@ -615,13 +624,14 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
         } else {
             None
         };
-        let front = front_end(
-            frame, object, consts, smooth, persp, rows, vertices, &mut back,
+        let (front, refused) = front_end(
+            frame, object, consts, parts, persp, rows, vertices, &mut back,
         );
         // The front end counts geometry, the back end spans and pixels: disjoint fields.
         self.stats += front;
         self.stats += back.stats;
         self.failed = back.failed;
+        refused
     }
 }
 
@@ -667,13 +677,16 @@ fn front_end(
     frame: &Frame,
     object: &Object<'_>,
     consts: &ObjectConsts,
-    smooth: bool,
+    parts: Parts,
     persp: Perspective,
     rows: Rows,
     vertices: Vertices<'_>,
     back: &mut dyn BackEnd,
-) -> Stats {
+) -> (Stats, Option<Unbuilt>) {
     let mut stats = Stats::default();
+    let mut refused = None;
+    // The smooth models read vertex normals; the flat ones make face normals.
+    let smooth = parts.faces.is_none();
     let mesh = &object.mesh;
     let (w, h) = (frame.width, frame.height);
     // With a cache, every vertex once (normals too); without, each corner when its
@@ -733,9 +746,11 @@ fn front_end(
     // The current triangle's (or polygon's) screen corners: only `..n` are read, each
     // written for its triangle first. (Zeroed once here: zeroed for each triangle, even a
     // culled one, they cost three `memclr` calls on Cortex-M0.)
-    let mut sx = [0i32; MAX_POLY];
-    let mut sy = [0i32; MAX_POLY];
-    let mut sd = [0u32; MAX_POLY];
+    let mut screen = Corners {
+        sx: [0; MAX_POLY],
+        sy: [0; MAX_POLY],
+        sd: [0; MAX_POLY],
+    };
     // The polygon of a triangle that reached past a clip plane (written by `clip_all`).
     let mut clipped = Polygon::EMPTY;
     // Without a cache: the vertices the last triangles transformed.
@@ -795,75 +810,47 @@ fn front_end(
         // through a temporary for every triangle, culled ones too: 300 instructions each on
         // Cortex-M0.)
         let mut poly = None;
-        let mut was_clipped = false;
-        if !unclipped {
-            was_clipped = clip_all(frame, map3(corner, |v| v.pos), &mut clipped);
-            poly = Some(&clipped);
-        }
-        let n = poly.map_or(3, |p| p.n);
-        if n < 3 {
-            stats.culled_offscreen += 1;
-            culled!(t);
-            continue;
-        }
-        stats.clipped += was_clipped as u32;
-        // The off-frame test: an unclipped triangle's on its corners' outcodes, a polygon's on
-        // the bounds of its projected corners. (An unclipped triangle's corners go into `sx`,
-        // `sy`, `sd` only once it has passed the culling tests.)
-        match poly {
-            None => {
-                // From the corners' outcodes, made once per vertex with a cache: all three
-                // left of the frame, or right, above or below it (the same test as on their
-                // bounds, with no minimum or maximum formed: about 25 instructions a triangle
-                // fewer on Cortex-M4F).
-                if off_frame {
-                    stats.culled_offscreen += 1;
-                    culled!(t);
-                    continue;
-                }
-                // (Inside the frame and outside the band, it was sorted out before the clip.)
+        let area = if unclipped {
+            // From the corners' outcodes, made once per vertex with a cache: all three left
+            // of the frame, or right, above or below it (the same test as on their bounds,
+            // with no minimum or maximum formed: about 25 instructions a triangle fewer on
+            // Cortex-M4F). (Inside the frame and outside the band, it was sorted out above.)
+            if off_frame {
+                stats.culled_offscreen += 1;
+                culled!(t);
+                continue;
             }
-            Some(p) => {
-                for i in 0..n {
-                    let q = project(persp, frame, &p.v[i].pos);
-                    // Inside every clip plane: the same ranges as a cached vertex's words
-                    // (`ViewVertex::new`), so the narrowing loses nothing.
-                    (sx[i], sy[i], sd[i]) = (sat_i32(q.x), sat_i32(q.y), q.depth as u32);
-                }
-                let (minx, maxx) = (sx[..n].iter().min(), sx[..n].iter().max());
-                let (miny, maxy) = (sy[..n].iter().min(), sy[..n].iter().max());
-                let (Some(&x0), Some(&x1), Some(&y0), Some(&y1)) = (minx, maxx, miny, maxy) else {
-                    // (No corners: n >= 3 here.)
-                    continue;
-                };
-                let (x0, x1, y0, y1) = (x0 as i64, x1 as i64, y0 as i64, y1 as i64);
-                if x1 < 0 || y1 < 0 || x0 >= (w as i64) << 8 || y0 >= (h as i64) << 8 {
+            area2(map3(corner, |v| v.x as i64), map3(corner, |v| v.y as i64))
+        } else {
+            let Some(clip) = parts.clip else {
+                refused = Some(Unbuilt::Clipping);
+                break;
+            };
+            let (what, cut) = clip(frame, persp, rows, corner, &mut clipped, &mut screen);
+            // (Counted as clipped once its polygon has corners, culled or not.)
+            stats.clipped += cut as u32;
+            match what {
+                Clipped::Off => {
                     stats.culled_offscreen += 1;
                     culled!(t);
                     continue;
                 }
-                if centre_line(sat_i32(y1)) <= band_first || centre_line(sat_i32(y0)) >= band_end {
-                    // Inside the frame, outside this band.
+                Clipped::OutsideBand => {
                     stats.outside_band += 1;
                     continue;
                 }
+                Clipped::Polygon { area } => {
+                    poly = Some(&clipped);
+                    area
+                }
             }
-        }
-        // Orientation of the whole polygon (its pieces share it). Front faces are
-        // counter-clockwise seen from the front, so on screen (y down) their doubled
-        // signed area is negative; clockwise on screen (positive) faces away.
-        // (No `Basis` here: its reciprocal is a 128-bit division, wasted on a culled face.)
-        // (Each piece's doubled area is below 2^51, so the sum of at most `MAX_POLY - 2` fits an
-        // `i64`.)
-        let area: i64 = match poly {
-            None => area2(map3(corner, |v| v.x as i64), map3(corner, |v| v.y as i64)),
-            Some(_) => (1..n - 1)
-                .map(|i| {
-                    let k = [0, i, i + 1];
-                    area2(map3(k, |j| sx[j] as i64), map3(k, |j| sy[j] as i64))
-                })
-                .sum(),
         };
+        let n = poly.map_or(3, |p| p.n);
+        let Corners { sx, sy, sd } = &mut screen;
+        // The orientation of the triangle, or of the whole polygon (its pieces share it):
+        // front faces are counter-clockwise seen from the front, so on screen (y down) their
+        // doubled signed area is negative; clockwise on screen (positive) faces away. (No
+        // `Basis` here: its reciprocal is a division, wasted on a culled face.)
         if area == 0 {
             stats.degenerate += 1;
             culled!(t);
@@ -890,10 +877,12 @@ fn front_end(
                 flip(recent.normal(tri[c], || consts.normal(&mesh.normals[i])))
             }),
         };
-        let face = if smooth {
-            [0; 3]
-        } else {
-            flip(consts.face_normal(tri.map(|i| &mesh.positions[i as usize])))
+        let face = match parts.faces {
+            None => [0; 3],
+            Some(face_normal) => flip(face_normal(
+                consts,
+                tri.map(|i| &mesh.positions[i as usize]),
+            )),
         };
         back.source(&Source { pos, normals, face });
         for i in 1..n - 1 {
@@ -932,7 +921,7 @@ fn front_end(
             break;
         }
     }
-    stats
+    (stats, refused)
 }
 
 /// One run of shaded pixels into the target: the pixel loop, with the shader's `next` (or,
@@ -959,13 +948,101 @@ fn fill_run<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, const PLAIN: bool>(
     }
 }
 
+/// The screen corners of the front end's current triangle or polygon: x and y in 1/256 px,
+/// the depth code in Q16.16 (only the first `n` are read).
+struct Corners {
+    sx: [i32; MAX_POLY],
+    sy: [i32; MAX_POLY],
+    sd: [u32; MAX_POLY],
+}
+
+/// What the clipper made of a triangle that reached past a clip plane.
+enum Clipped {
+    /// Nothing of it is in the frame (or inside the clip planes).
+    Off,
+    /// It is in the frame, but has no pixel centre on the band's lines.
+    OutsideBand,
+    /// The polygon of its part inside the planes, its corners projected; `area`: its doubled
+    /// signed screen area.
+    Polygon { area: i64 },
+}
+
+/// The front end's clipper ([`Parts::clip`]): the polygon of the part of the triangle `corner`
+/// inside every clip plane, into `p`, with its corners projected into `s`, culled off the
+/// frame and outside the band on their bounds; with whether a plane cut a polygon that has
+/// corners (else the triangle was inside them after all). Everything here is for clipped
+/// triangles only, so a draw that does not build the clipper ([`Built::clipping`]) links
+/// none of it.
+#[inline(never)]
+fn clip_and_project(
+    frame: &Frame,
+    persp: Perspective,
+    rows: Rows,
+    corner: [&ViewVertex; 3],
+    p: &mut Polygon,
+    s: &mut Corners,
+) -> (Clipped, bool) {
+    let cut = clip_all(frame, corner, p);
+    if p.n < 3 {
+        return (Clipped::Off, false);
+    }
+    (project_polygon(frame, persp, rows, p, s), cut)
+}
+
+/// [`clip_and_project`] after the clip: the polygon's corners projected into `s`, its bounds
+/// tested and its area. (A function of its own, so that its locals are not on the stack under
+/// `clip_all`'s polygons, the deepest path of a draw that clips.)
+#[inline(never)]
+fn project_polygon(
+    frame: &Frame,
+    persp: Perspective,
+    rows: Rows,
+    p: &Polygon,
+    s: &mut Corners,
+) -> Clipped {
+    let n = p.n;
+    for i in 0..n {
+        let q = project(persp, frame, &p.v[i].pos);
+        // Inside every clip plane: the same ranges as a cached vertex's words
+        // (`ViewVertex::new`), so the narrowing loses nothing.
+        (s.sx[i], s.sy[i], s.sd[i]) = (sat_i32(q.x), sat_i32(q.y), q.depth as u32);
+    }
+    let (sx, sy) = (&s.sx[..n], &s.sy[..n]);
+    let (minx, maxx) = (sx.iter().min(), sx.iter().max());
+    let (miny, maxy) = (sy.iter().min(), sy.iter().max());
+    let (Some(&x0), Some(&x1), Some(&y0), Some(&y1)) = (minx, maxx, miny, maxy) else {
+        // (No corners: n >= 3 here.)
+        return Clipped::Off;
+    };
+    let (w, h) = (frame.width as i64, frame.height as i64);
+    let (x0, x1, y0, y1) = (x0 as i64, x1 as i64, y0 as i64, y1 as i64);
+    if x1 < 0 || y1 < 0 || x0 >= w << 8 || y0 >= h << 8 {
+        return Clipped::Off;
+    }
+    if centre_line(sat_i32(y1)) <= rows.first as i32 || centre_line(sat_i32(y0)) >= rows.end as i32
+    {
+        return Clipped::OutsideBand;
+    }
+    // Orientation of the whole polygon (its pieces share it). (Each piece's doubled area is
+    // below 2^51, so the sum of at most `MAX_POLY - 2` fits an `i64`.)
+    let area = (1..n - 1)
+        .map(|i| {
+            let k = [0, i, i + 1];
+            area2(map3(k, |j| sx[j] as i64), map3(k, |j| sy[j] as i64))
+        })
+        .sum();
+    Clipped::Polygon { area }
+}
+
 /// A triangle reaching past a clip plane, as the polygon of its part inside them all (and
 /// whether any plane cut it). Out of line, with the planes worked out here, so that they and
 /// the working polygons (about 1.2 KB) take stack only while a triangle is clipped, not
-/// under every draw's deepest call (the triangle set-up).
+/// under every draw's deepest call (the triangle set-up). (Out of line from its one caller,
+/// [`clip_and_project`], too: inlined there, the polygons' frame held under the projection's
+/// calls made that path 200 bytes deeper than the set-up.)
 #[inline(never)]
-fn clip_all(frame: &Frame, pos: [crate::vertex::ViewPos; 3], p: &mut Polygon) -> bool {
-    p.set_triangle(pos);
+fn clip_all(frame: &Frame, corner: [&ViewVertex; 3], p: &mut Polygon) -> bool {
+    p.set_triangle(map3(corner, |v| v.pos));
     // Each cut writes into the other polygon; the result is copied back only when it ended
     // in the scratch one.
     let mut scratch = Polygon::EMPTY;
@@ -994,6 +1071,26 @@ fn clip_all(frame: &Frame, pos: [crate::vertex::ViewPos; 3], p: &mut Polygon) ->
     was_clipped
 }
 
+/// The clipper of a draw's front end ([`clip_and_project`]), as [`Parts::clip`].
+type Clipper =
+    fn(&Frame, Perspective, Rows, [&ViewVertex; 3], &mut Polygon, &mut Corners) -> (Clipped, bool);
+/// A flat model's face normal ([`ObjectConsts::face_normal`]), as [`Parts::faces`].
+type FaceNormal = fn(&ObjectConsts, [&crate::Point; 3]) -> Raw3;
+
+/// The parts of the front end that a draw's [`Variants`] may leave out, as pointers that
+/// are `None` where not built, so that an application whose draws all pass `None` does not
+/// link them (as [`Perspective`]; the front end is not generic, see there). Each is called
+/// once a triangle at most.
+#[derive(Clone, Copy)]
+struct Parts {
+    /// The face normals of the flat models; `None` for the smooth ones (vertex normals), and
+    /// where no flat model is built.
+    faces: Option<FaceNormal>,
+    /// The clipper; `None` where [`Built::clipping`] is off: a triangle that needs it then
+    /// stops the draw ([`Unbuilt::Clipping`]).
+    clip: Option<Clipper>,
+}
+
 /// (`PERSP`: the front end is built for perspective frames.)
 struct Ctx<'f, 't, Tr, const PERSP: bool> {
     frame: &'f Frame,
@@ -1001,7 +1098,7 @@ struct Ctx<'f, 't, Tr, const PERSP: bool> {
     /// The object's transforms in view space (`ObjectConsts::new`: made by the caller, so
     /// that a banded frame makes them once, not once a band).
     consts: &'f ObjectConsts,
-    smooth: bool,
+    parts: Parts,
     /// Warnock's one light at the eye ([`Lighting::new`]).
     at_eye: bool,
     rows: Rows,

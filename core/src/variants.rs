@@ -44,6 +44,14 @@ pub struct Built {
     /// Materials with [`Reflectance::Constant`](crate::Reflectance::Constant) and `specular`
     /// 0 (Phong's loops without a specular term).
     pub no_specular: bool,
+    /// The clipper, for triangles that reach past the guard band (28 608 px from the frame's
+    /// centre across or down, where screen coordinates would leave their 32-bit range) or,
+    /// in a perspective frame, behind the near plane (about 3.9 KB on Cortex-M0). Off: such
+    /// a triangle stops the draw with [`Unbuilt::Clipping`]. Unlike the other parts, its
+    /// need depends on the geometry, so it is found while drawing: at the first triangle that
+    /// needs it, with the triangles before it drawn. An orthographic scene inside a few
+    /// frames of the screen never needs it.
+    pub clipping: bool,
 }
 
 impl Built {
@@ -57,6 +65,7 @@ impl Built {
         many_lights: true,
         fresnel: true,
         no_specular: true,
+        clipping: true,
     };
 
     /// One model's loops, for every camera, light count and material.
@@ -88,6 +97,7 @@ impl Built {
 
     /// What drawing `object` into `frame` with `shading` needs that is not built, if
     /// anything (the first of: the model, the camera, the light count, the material).
+    /// [`Unbuilt::Clipping`] is not known before the triangles are: the draw finds it.
     #[inline]
     pub fn missing(&self, frame: &Frame, object: &Object<'_>, shading: Shading) -> Option<Unbuilt> {
         // The material's specular kind as the draw's loops are chosen by it.
@@ -121,6 +131,8 @@ pub enum Unbuilt {
     Fresnel,
     /// A material without a specular term ([`Built::no_specular`]).
     NoSpecular,
+    /// A triangle that needs the clipper ([`Built::clipping`]): the draw stopped at it.
+    Clipping,
 }
 
 /// The draw's third argument: the shading model, and at compile time the loops the call

@@ -748,7 +748,25 @@ pub fn check(case: &Case) -> Result<Outcome, String> {
             Some(why) if !before => Outcome::Draw(DrawError::NotBuilt(why)),
             _ => a.clone(),
         };
-        if lean != want {
+        // Lean builds no clipper, whose need depends on the geometry: the draw stops at the
+        // first triangle that needs it. It may (and then must) do so only where the full
+        // draw clipped a triangle or culled one off screen (the clipper's discards count
+        // there), or failed in its target, which may come first or after.
+        let clipped = |o: &Outcome| match o {
+            Outcome::Picture { stats, .. } => stats.clipped > 0,
+            _ => false,
+        };
+        let may_clip = match &want {
+            Outcome::Picture { stats, .. } => stats.clipped + stats.culled_offscreen > 0,
+            o => matches!(o, Outcome::Draw(DrawError::Target(_))),
+        };
+        let refused_clip = lean == Outcome::Draw(DrawError::NotBuilt(phong::Unbuilt::Clipping));
+        let agrees = if refused_clip {
+            may_clip
+        } else {
+            lean == want && !clipped(&want)
+        };
+        if !agrees {
             return Err(format!(
                 "the draw with the lean build gave {lean:?}, not {want:?}\n{case:?}"
             ));

@@ -174,13 +174,14 @@ pub enum VariantChoice {
     Runtime,
     /// [`phong::only`]: the scene's model alone, for any camera, light count and material.
     Only,
-    /// [`Lean`]: Phong alone, orthographic, one light, a constant specular term.
+    /// [`Lean`]: Phong alone, orthographic, one light, a constant specular term, no clipper.
     Lean,
 }
 
 /// The narrowest build of the core's draw: Phong, orthographic frames, one light, materials
-/// with a constant specular term and `W > 0` (the RP2040 example's). A scene that needs more
-/// is refused ([`phong::DrawError::NotBuilt`]).
+/// with a constant specular term and `W > 0`, and no clipper (the RP2040 example's). A scene
+/// that needs more is refused ([`phong::DrawError::NotBuilt`]; a triangle past the guard band
+/// at that triangle, [`phong::Unbuilt::Clipping`]).
 #[derive(Clone, Copy, Debug)]
 pub struct Lean;
 
@@ -190,6 +191,7 @@ impl phong::Variants for Lean {
         many_lights: false,
         fresnel: false,
         no_specular: false,
+        clipping: false,
         ..phong::Built::phong()
     };
     fn shading(self) -> phong::Shading {

@@ -105,14 +105,16 @@ impl<'a, F: PixelFormat, const S: u8, const N: usize> PhongFast<'a, F, S, N> {
 
 impl<F: PixelFormat, const S: u8, const N: usize> PhongFast<'_, F, S, N> {
     /// A normal whose `N.N` is outside [2^59, 2^61) (but positive): its table input by an even
-    /// shift, and the extra factor 2^up folded into the cosines' first shift.
+    /// shift, and the extra factor 2^up folded into the cosines' first shift. `spec` as
+    /// [`Self::lit`]'s, at run time: one copy for the full and the plain loop (as two, 360
+    /// bytes more flash on Cortex-M0 for a path that few pixels take).
     #[inline(never)]
-    fn lit_slow<const SPEC: bool>(&self, nn: i64) -> [u32; 3] {
+    fn lit_slow(&self, nn: i64, spec: bool) -> [u32; 3] {
         let (m30, half) = normalise_shift(nn as u64);
         // m30 in [2^29, 2^31): m in [2^13, 2^15).
         let (m, up) = (m30 >> 16, 15 - half);
         let r = rsqrt_fast_in(m);
-        self.lit::<SPEC>(r, |x: i32| -> i32 {
+        self.lit(r, spec, |x: i32| -> i32 {
             if up <= 14 {
                 x >> (14 - up)
             } else {
@@ -124,10 +126,10 @@ impl<F: PixelFormat, const S: u8, const N: usize> PhongFast<'_, F, S, N> {
 
     /// The shade in Q.30 (plus the rounding half, see `next`) for the reciprocal length `r`
     /// (Q2.14) and the cosines' first shift `shift_in`: x / |N| in Q.16 for x in Q.30 is
-    /// `shift_in(x) * r >> 14` (below 2^16 * 2^14.5). `SPEC`: with the specular term (the
-    /// plain loop, for pieces proven to have none, leaves it out).
+    /// `shift_in(x) * r >> 14` (below 2^16 * 2^14.5). `spec`: with the specular term (the
+    /// plain loop, for pieces proven to have none, leaves it out; a constant where inlined).
     #[inline(always)]
-    fn lit<const SPEC: bool>(&self, r: u32, shift_in: impl Fn(i32) -> i32) -> [u32; 3] {
+    fn lit(&self, r: u32, spec: bool, shift_in: impl Fn(i32) -> i32) -> [u32; 3] {
         // The shade accumulates in Q.30 (no 64-bit products): a Q.14 constant times a Q.16
         // cosine is below 2^32, so no term is rounded before the final shift. (Accumulating
         // in Q.14 lost up to 4 codes near black at gamma 2.2.) The sums saturate at 2^32 - 1
@@ -165,7 +167,7 @@ impl<F: PixelFormat, const S: u8, const N: usize> PhongFast<'_, F, S, N> {
                 s1 = s1.saturating_add(di[1] * ci);
                 s2 = s2.saturating_add(di[2] * ci);
             }
-            if S == Spec::None as u8 || !SPEC {
+            if S == Spec::None as u8 || !spec {
                 continue;
             }
             // R.V = 2 ci cv - L.V in Q1.15; (ci / 2) * cv is below 2^31.
@@ -290,9 +292,9 @@ impl<F: PixelFormat, const S: u8, const N: usize> PhongFast<'_, F, S, N> {
         // common path's shift is a constant.
         let [s0, s1, s2] = if ((1 << 59)..(1 << 61)).contains(&nn) {
             let r = rsqrt_fast_in((nn >> 46) as u32);
-            self.lit::<SPEC>(r, |x| x >> 14)
+            self.lit(r, SPEC, |x| x >> 14)
         } else if nn > 0 {
-            self.lit_slow::<SPEC>(nn)
+            self.lit_slow(nn, SPEC)
         } else {
             self.ambient
         };

@@ -114,6 +114,7 @@ impl phong::Variants for Scene {
         many_lights: false,
         fresnel: false,
         no_specular: false,
+        clipping: false,
         ..phong::Built::phong()
     };
     #[cfg(feature = "all-variants")]
