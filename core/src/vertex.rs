@@ -246,6 +246,41 @@ pub(crate) struct ObjectConsts {
     mirrored: bool,
 }
 
+/// `a c / cmax` truncated toward zero (as the `i128` expression), for `|c| <= cmax`, `cmax`
+/// in `1..2^63` and `|a| < 2^31` (a rotation entry, about 2^30 at most): an entry of the
+/// normals' matrix, whose magnitude is at most `|a|`. The quotient has at most 31 bits, so it is worked out bit by
+/// bit in `u64` words: `|a c| < cmax 2^31`, so its top bits, `|a c| >> 31`, are below
+/// `cmax`, and each step keeps the remainder below `2 cmax < 2^64`. Once a frame and entry
+/// (31 steps, nine entries): the 128-bit product and division it replaces were about 850
+/// bytes of flash on Cortex-M0, inlined nine times into the draw's caller.
+#[inline(never)]
+fn scaled_cofactor(a: i32, c: i64, cmax: u64) -> i32 {
+    let (ua, uc) = (a.unsigned_abs() as u64, c.unsigned_abs());
+    debug_assert!(ua < 1 << 31 && uc <= cmax && (1..1 << 63).contains(&cmax));
+    // |a c| = hi 2^32 + lo, from two 32 x 32-bit products (ua < 2^31, uc < 2^64).
+    let p0 = ua * (uc & 0xFFFF_FFFF);
+    let p1 = ua * (uc >> 32);
+    let (hi, lo) = (p1 + (p0 >> 32), p0 as u32);
+    // The remainder starts as `|a c| >> 31`; the quotient's 31 bits follow from the low 31
+    // bits of `lo`, top first.
+    let mut rem = (hi << 1) | (lo >> 31) as u64;
+    let mut q = 0u32;
+    for k in (0..31).rev() {
+        rem = (rem << 1) | ((lo >> k) & 1) as u64;
+        q <<= 1;
+        if rem >= cmax {
+            rem -= cmax;
+            q |= 1;
+        }
+    }
+    // q <= |a| < 2^31: an `i32` either way.
+    if (a < 0) != (c < 0) {
+        -(q as i32)
+    } else {
+        q as i32
+    }
+}
+
 impl ObjectConsts {
     pub fn new(frame: &Frame, t: &Transform) -> ObjectConsts {
         let a = mat_mul(&frame.view, &t.rotation());
@@ -273,8 +308,12 @@ impl ObjectConsts {
             .max(1) as i128;
         let nm = core::array::from_fn(|i| {
             core::array::from_fn(|j| {
-                let v = (a[i][j] as i128 * cof[j] as i128) / cmax;
-                (if det_negative { -v } else { v }) as i32
+                let v = scaled_cofactor(a[i][j], cof[j], cmax as u64);
+                if det_negative {
+                    -v
+                } else {
+                    v
+                }
             })
         });
         ObjectConsts {
@@ -581,6 +620,41 @@ pub(crate) fn project_perspective(frame: &Frame, p: &ViewPos) -> ScreenPos {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// `scaled_cofactor` is the `i128` expression it replaces, at the edges of its domain
+    /// (`|a|` at 0, 1 and 2^30, `|c|` at 0, 1 and `cmax`, `cmax` at 1, 2^31 and 2^63 - 1) and
+    /// for 200 000 seeded random entries of every size.
+    #[test]
+    fn scaled_cofactor_is_the_wide_quotient() {
+        let check = |a: i32, c: i64, cmax: u64| {
+            let want = (a as i128 * c as i128) / cmax as i128;
+            assert_eq!(scaled_cofactor(a, c, cmax) as i128, want, "{a} {c} {cmax}");
+        };
+        let maxes = [1u64, 2, 3, 1 << 31, (1 << 62) + 12345, (1 << 63) - 1];
+        for &cmax in &maxes {
+            let cs = [0, 1, cmax as i64 / 2, cmax as i64 - 1, cmax as i64];
+            for &c in &cs {
+                for a in [0, 1, 12345, 1 << 30, i32::MAX] {
+                    for (sa, sc) in [(1, 1), (-1, 1), (1, -1), (-1, -1)] {
+                        check(sa * a, sc * c, cmax);
+                    }
+                }
+            }
+        }
+        let mut seed = 0x2545_f491_4f6c_dd1du64;
+        let mut next = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            seed
+        };
+        for _ in 0..200_000 {
+            let cmax = (next() >> (next() % 63)).clamp(1, (1 << 63) - 1);
+            let c = (next() % (cmax + 1)) as i64 * if next() & 1 == 0 { 1 } else { -1 };
+            let a = (next() % (1 << 31)) as i32 * if next() & 1 == 0 { 1 } else { -1 };
+            check(a, c, cmax);
+        }
+    }
 
     /// The orthographic projection's words give exactly the 128-bit product's guard test
     /// and offset: at the guard band's edges (the product at, one below and one past
