@@ -467,6 +467,7 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
             faces: (!smooth && (built.faceted || built.warnock))
                 .then_some(ObjectConsts::face_normal as FaceNormal),
             clip: built.clipping.then_some(clip_and_project as Clipper),
+            pieces: built.clipping.then_some(draw_pieces as Pieces),
         };
         let codes = self.codes;
         // The lighting constants are made in `run`, where the shader is built from them: made
@@ -845,8 +846,6 @@ fn front_end(
                 }
             }
         };
-        let n = poly.map_or(3, |p| p.n);
-        let Corners { sx, sy, sd } = &mut screen;
         // The orientation of the triangle, or of the whole polygon (its pieces share it):
         // front faces are counter-clockwise seen from the front, so on screen (y down) their
         // doubled signed area is negative; clockwise on screen (positive) faces away. (No
@@ -864,7 +863,8 @@ fn front_end(
         }
         if poly.is_none() {
             for (i, v) in corner.iter().enumerate() {
-                (sx[i], sy[i], sd[i]) = (v.x, v.y, v.depth);
+                let s = &mut screen;
+                (s.sx[i], s.sy[i], s.sd[i]) = (v.x, v.y, v.depth);
             }
         }
         let pos = map3(corner, |v| v.pos);
@@ -885,37 +885,31 @@ fn front_end(
             )),
         };
         back.source(&Source { pos, normals, face });
-        for i in 1..n - 1 {
-            let k = [0, i, i + 1];
-            let (bx, by) = (map3(k, |j| sx[j] as i64), map3(k, |j| sy[j] as i64));
-            if area2(bx, by) == 0 {
-                continue;
-            }
-            let basis = Basis::new(bx, by);
-            let d = match poly {
-                // Unclipped: the piece is the source triangle, its weights the identity.
-                None => Drawn {
-                    basis,
+        let of = PieceOf {
+            triangle: t as u32,
+            corners: tri,
+            back_facing,
+            width: w,
+            rows,
+        };
+        match (poly, parts.pieces) {
+            (Some(p), Some(pieces)) => pieces(p, &screen, of, back),
+            _ => {
+                // Unclipped: the piece is the source triangle, its weights the identity (and
+                // its doubled area the triangle's, `area`, not 0).
+                let k = [0, 1, 2];
+                let (bx, by) = (
+                    map3(k, |j| screen.sx[j] as i64),
+                    map3(k, |j| screen.sy[j] as i64),
+                );
+                let d = Drawn {
+                    basis: Basis::new(bx, by),
                     w: IDENTITY,
-                    whole: true,
+                    weigh: None,
                     pos,
-                },
-                Some(p) => Drawn {
-                    basis,
-                    w: map3(k, |j| p.v[j].w),
-                    whole: false,
-                    pos: map3(k, |j| p.v[j].pos),
-                },
-            };
-            let tt = || TriangleTrace {
-                triangle: t as u32,
-                corners: *tri,
-                screen: k.map(|j| [sx[j], sy[j]]),
-                weights: d.w,
-                back_facing,
-            };
-            back.setup(&d, Plane::new(&d.basis, map3(k, |j| sd[j] as i64)), &tt);
-            scan(&d.basis, w, rows, &mut ToBack(back));
+                };
+                draw_piece(back, &d, k, &screen, &of);
+            }
         }
         if back.failed() {
             break;
@@ -954,6 +948,57 @@ struct Corners {
     sx: [i32; MAX_POLY],
     sy: [i32; MAX_POLY],
     sd: [u32; MAX_POLY],
+}
+
+/// What the pieces of one source triangle share: its trace record's fields and the scan's
+/// bounds.
+#[derive(Clone, Copy)]
+struct PieceOf<'m> {
+    triangle: u32,
+    /// (By reference: a copy of the three `u16` was a `memcpy` call a triangle at opt-level
+    /// "s".)
+    corners: &'m [u16; 3],
+    back_facing: bool,
+    /// The frame's width.
+    width: i32,
+    rows: Rows,
+}
+
+/// One drawn piece, its vertices the screen corners `k` of `s`: the back end's set-up with
+/// its depth plane, then the scan into spans. (Inline in both its callers, the scan with it:
+/// called out of line, a drawn triangle took about 190 instructions more on Cortex-M0.)
+#[inline(always)]
+fn draw_piece(back: &mut dyn BackEnd, d: &Drawn, k: [usize; 3], s: &Corners, of: &PieceOf<'_>) {
+    let tt = || TriangleTrace {
+        triangle: of.triangle,
+        corners: *of.corners,
+        screen: k.map(|j| [s.sx[j], s.sy[j]]),
+        weights: d.w,
+        back_facing: of.back_facing,
+    };
+    back.setup(d, Plane::new(&d.basis, map3(k, |j| s.sd[j] as i64)), &tt);
+    scan(&d.basis, of.width, of.rows, &mut ToBack(back));
+}
+
+/// The pieces of a clipped polygon `p` (a fan from its first corner), each weighed on the
+/// source corners ([`crate::shade::weigh_corners`]), its corners' screen positions in `s`
+/// ([`Parts::pieces`]: linked only with the clipper).
+#[inline(never)]
+fn draw_pieces(p: &Polygon, s: &Corners, of: PieceOf<'_>, back: &mut dyn BackEnd) {
+    for i in 1..p.n - 1 {
+        let k = [0, i, i + 1];
+        let (bx, by) = (map3(k, |j| s.sx[j] as i64), map3(k, |j| s.sy[j] as i64));
+        if area2(bx, by) == 0 {
+            continue;
+        }
+        let d = Drawn {
+            basis: Basis::new(bx, by),
+            w: map3(k, |j| p.v[j].w),
+            weigh: Some(crate::shade::weigh_corners),
+            pos: map3(k, |j| p.v[j].pos),
+        };
+        draw_piece(back, &d, k, s, &of);
+    }
 }
 
 /// What the clipper made of a triangle that reached past a clip plane.
@@ -1086,10 +1131,17 @@ struct Parts {
     /// The face normals of the flat models; `None` for the smooth ones (vertex normals), and
     /// where no flat model is built.
     faces: Option<FaceNormal>,
-    /// The clipper; `None` where [`Built::clipping`] is off: a triangle that needs it then
-    /// stops the draw ([`Unbuilt::Clipping`]).
+    /// The clipper ([`clip_and_project`]); `None` where [`Built::clipping`] is off: a
+    /// triangle that needs it then stops the draw ([`Unbuilt::Clipping`]).
     clip: Option<Clipper>,
+    /// The drawing of a clipped polygon's pieces ([`draw_pieces`]), with the clipper. (An
+    /// option of its own: as a second pointer in the clipper's option, whose `None` is the
+    /// first one's null, it was stored there anyway, and so linked.)
+    pieces: Option<Pieces>,
 }
+
+/// [`Parts::pieces`].
+type Pieces = fn(&Polygon, &Corners, PieceOf<'_>, &mut dyn BackEnd);
 
 /// (`PERSP`: the front end is built for perspective frames.)
 struct Ctx<'f, 't, Tr, const PERSP: bool> {
@@ -1182,7 +1234,7 @@ impl<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, Tr: Trace> BackEnd
 
     fn setup(&mut self, d: &Drawn, depth: Plane, tt: &dyn Fn() -> TriangleTrace) {
         self.solid = if self.choose {
-            self.shader.solid(d.whole)
+            self.shader.solid(d.whole())
         } else {
             None
         };

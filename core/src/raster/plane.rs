@@ -115,6 +115,9 @@ fn reciprocal32(a: u32, bits: u32) -> u64 {
 }
 
 impl Basis {
+    /// (Inline: with the clipped polygons' pieces as a second caller it was called out of
+    /// line, its 72-byte result then copied into the piece by `memcpy`.)
+    #[inline(always)]
     pub fn new(x: [i64; 3], y: [i64; 3]) -> Basis {
         let area2 = area2(x, y);
         // |area2| < 2^51 (coordinates within the guard band), so the shift is at most 113.

@@ -143,8 +143,10 @@ pub(crate) struct Drawn {
     pub basis: Basis,
     /// Each vertex's weights on the source corners, Q2.30.
     pub w: [[i32; 3]; 3],
-    /// The piece is the whole source triangle (unclipped): `w` is [`IDENTITY`].
-    pub whole: bool,
+    /// How per-corner values are weighed at the piece's vertices: `None` for the whole
+    /// source triangle (unclipped: `w` is [`IDENTITY`]), else [`weigh_corners`], set by the
+    /// clipper, so that a draw without one does not link the weighing.
+    pub weigh: Option<Weigh>,
     pub pos: [ViewPos; 3],
 }
 
@@ -160,12 +162,25 @@ impl Drawn {
     /// exactly, after nine 64-bit products.
     #[inline]
     pub fn corners(&self, v: [i64; 3]) -> [i64; 3] {
-        if self.whole {
-            v
-        } else {
-            crate::math::map3(self.w, |w| weigh(&w, v))
+        match self.weigh {
+            None => v,
+            Some(weigh) => weigh(&self.w, v),
         }
     }
+
+    /// The piece is the whole source triangle.
+    #[inline]
+    pub fn whole(&self) -> bool {
+        self.weigh.is_none()
+    }
+}
+
+/// How a clipped piece weighs per-corner values ([`Drawn::weigh`]).
+pub(crate) type Weigh = fn(&[[i32; 3]; 3], [i64; 3]) -> [i64; 3];
+
+/// [`Drawn::corners`] of a clipped piece: `v` at each of its vertices, by their weights `w`.
+pub(crate) fn weigh_corners(w: &[[i32; 3]; 3], v: [i64; 3]) -> [i64; 3] {
+    crate::math::map3(*w, |w| weigh(&w, v))
 }
 
 /// What every shading model provides to the span loop.
