@@ -685,7 +685,6 @@ fn front_end(
     back: &mut dyn BackEnd,
 ) -> (Stats, Option<Unbuilt>) {
     let mut stats = Stats::default();
-    let mut refused = None;
     // The smooth models read vertex normals; the flat ones make face normals.
     let smooth = parts.faces.is_none();
     let mesh = &object.mesh;
@@ -824,8 +823,7 @@ fn front_end(
             area2(map3(corner, |v| v.x as i64), map3(corner, |v| v.y as i64))
         } else {
             let Some(clip) = parts.clip else {
-                refused = Some(Unbuilt::Clipping);
-                break;
+                return (stats, Some(Unbuilt::Clipping));
             };
             let (what, cut) = clip(frame, persp, rows, corner, &mut clipped, &mut screen);
             // (Counted as clipped once its polygon has corners, culled or not.)
@@ -915,7 +913,7 @@ fn front_end(
             break;
         }
     }
-    (stats, refused)
+    (stats, None)
 }
 
 /// One run of shaded pixels into the target: the pixel loop, with the shader's `next` (or,
