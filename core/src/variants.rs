@@ -2,12 +2,14 @@
 //!
 //! The span loops are monomorphised per model, specular curve, light count and camera (see
 //! [`crate::shade`]), so a draw that may meet any of them links every one: the RP2040
-//! example's draw is 81 236 bytes of flash that way on Cortex-M0, and 32 072 with only the
-//! loops of its one material, one light and orthographic camera (`firmware/bench.sh`,
-//! `core_text_all` and `core_text`). A [`Variants`] type says at compile time which of
-//! them a call can meet; the others are not linked, and an input that would need one of them
-//! is refused with [`DrawError::NotBuilt`](crate::DrawError::NotBuilt) before anything is
-//! drawn. The pictures of what is built are the same bits either way.
+//! example's draw is 81 860 bytes of flash that way on Cortex-M0, and 24 420 with only the
+//! loops of its one material, one light and orthographic camera, and no clipper
+//! (`firmware/bench.sh`, `core_text_all` and `core_text`). A [`Variants`] type says at
+//! compile time which of them a call can meet; the others are not linked, and an input that
+//! would need one of them is refused with [`DrawError::NotBuilt`](crate::DrawError::NotBuilt)
+//! before anything is drawn. The pictures of what is built are the same bits either way.
+//! (The clipper is the exception: whether a draw needs it depends on its triangles, so it is
+//! found at the first triangle that does; see [`Built::clipping`].)
 
 use crate::frame::Frame;
 use crate::scene::Object;
@@ -142,9 +144,9 @@ pub enum Unbuilt {
 /// - The unit types of [`only`] each build one model's loops, for any camera, light count
 ///   and material: `canvas.draw::<Fast>(&frame, &object, only::Phong)`.
 /// - An application that knows more about its scenes says so in its own type, and links only
-///   what it says (the RP2040 example's one light and orthographic camera: 32 072 bytes of
-///   draw code on Cortex-M0 instead of 81 236, 29 176 instead of 77 088 on Cortex-M4F;
-///   `firmware/bench.sh`):
+///   what it says (the RP2040 example's one light, orthographic camera and no clipper:
+///   24 420 bytes of draw code on Cortex-M0 instead of 81 860, 21 220 instead of 77 756 on
+///   Cortex-M4F; `firmware/bench.sh`):
 ///
 /// ```
 /// use phong::{Built, Shading, Variants};
