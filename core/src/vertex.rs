@@ -509,7 +509,14 @@ fn depth_fraction(dist: i128, range: i128, recip: Option<(u64, u32)>) -> i128 {
             let n = crate::math::mul_u32(dist as u32, DEPTH_MAX as u32);
             (crate::math::mul_u64(n, m) >> s) as i128
         }
-        None => div_trunc(dist * DEPTH_MAX, range),
+        // A range of 2^30 or more (the frame's `Coord` bits: below 2^32). Then dist < range <
+        // 2^32 and DEPTH_MAX < 2^32, so the numerator fits a `u64`, and for positive operands
+        // the floor is the truncated quotient: exact, with no 128-bit division (which,
+        // inlined here, was about 1.4 KB of flash on Cortex-M0).
+        None => {
+            debug_assert!(dist < range && range < 1 << 32);
+            ((dist as u64 * DEPTH_MAX as u64) / range as u64) as i128
+        }
     }
 }
 
@@ -695,6 +702,41 @@ mod tests {
             for p in [0, 1, -1, i32::MAX as i64, i32::MIN as i64] {
                 check(p, k);
             }
+        }
+    }
+
+    /// Without a multiplier (ranges of 2^30 up to the largest a frame can have, below 2^32)
+    /// the depth is the 128-bit quotient it replaces, at the range's ends and at 20 000
+    /// seeded depths.
+    #[test]
+    fn depth_without_multiplier_is_the_wide_quotient() {
+        let mut x = 0x2545_f491_4f6c_dd1d_u64;
+        let mut next = || crate::math::xorshift64(&mut x);
+        let check = |range: i64, dist: i128| {
+            assert_eq!(depth_multiplier(range), None, "{range}");
+            let r = range as i128;
+            let want = (dist * DEPTH_MAX / r).clamp(0, DEPTH_MAX);
+            assert_eq!(
+                depth_fraction(dist, r, None),
+                want,
+                "range {range}, dist {dist}"
+            );
+        };
+        for range in [
+            1i64 << 30,
+            (1 << 30) + 1,
+            (1 << 31) - 1,
+            1 << 31,
+            (1 << 32) - 1,
+        ] {
+            let r = range as i128;
+            for d in [-1, 0, 1, 2, r / 2, r - 2, r - 1, r, r + 1] {
+                check(range, d);
+            }
+        }
+        for _ in 0..20_000 {
+            let range = (1i64 << 30) + (next() % (3 << 30)) as i64;
+            check(range, (next() % range as u64) as i128);
         }
     }
 
