@@ -963,8 +963,9 @@ struct PieceOf<'m> {
 }
 
 /// One drawn piece, its vertices the screen corners `k` of `s`: the back end's set-up with
-/// its depth plane, then the scan into spans. (Inline in both its callers, the scan with it:
-/// called out of line, a drawn triangle took about 190 instructions more on Cortex-M0.)
+/// its depth plane, then the scan into spans. (Inline in both its callers, with the scan and
+/// the piece's `Basis::new`: with the set-up's 72-byte basis and the corners' indices copied
+/// by `memcpy` calls, a drawn triangle took about 190 instructions more on Cortex-M0.)
 #[inline(always)]
 fn draw_piece(back: &mut dyn BackEnd, d: &Drawn, k: [usize; 3], s: &Corners, of: &PieceOf<'_>) {
     let tt = || TriangleTrace {

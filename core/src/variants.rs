@@ -48,7 +48,8 @@ pub struct Built {
     pub no_specular: bool,
     /// The clipper, for triangles that reach past the guard band (28 608 px from the frame's
     /// centre across or down, where screen coordinates would leave their 32-bit range) or,
-    /// in a perspective frame, behind the near plane (about 3.9 KB on Cortex-M0). Off: such
+    /// in a perspective frame, behind the near plane (on Cortex-M0 3.9 KB, and 1.1 KB more for
+    /// the clipped polygons' pieces and their weighing). Off: such
     /// a triangle stops the draw with [`Unbuilt::Clipping`]. Unlike the other parts, its
     /// need depends on the geometry, so it is found while drawing: at the first triangle that
     /// needs it, with the triangles before it drawn. An orthographic scene inside a few

@@ -36,8 +36,8 @@ pub(crate) trait SpanSink {
 /// and pixels outside are never visited: a triangle far off screen costs its set-up only.
 /// Which pixels a line covers does not depend on `rows`, so a frame drawn band by band is
 /// covered exactly as when drawn whole. (Inline: with two callers, the front end's and the
-/// clipped polygons' (`render::draw_pieces`), it was called out of line, about 40
-/// instructions a drawn piece more on Cortex-M0.)
+/// clipped polygons' (`render::draw_pieces`), it was called out of line: about 20
+/// instructions a drawn triangle more on Cortex-M0, `triangle_phong` 8 065 against 8 043.)
 #[inline(always)]
 pub(crate) fn scan(b: &Basis, width: i32, rows: Rows, sink: &mut impl SpanSink) {
     // By y, ties in their order (three compares written out: at opt-level "s" a slice sort is
