@@ -18,7 +18,7 @@ use crate::trace::{NoTrace, Trace, TriangleTrace};
 use crate::variants::{Built, Unbuilt, Variants};
 use crate::vertex::{
     clip_plane, clip_planes, project, project_perspective, ObjectConsts, Perspective,
-    RecentVertices, ViewVertex, OUT_CLIP, OUT_FRAME,
+    RecentVertices, ViewPos, ViewVertex, OUT_CLIP, OUT_FRAME,
 };
 
 mod sealed {
@@ -467,7 +467,6 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
             faces: (!smooth && (built.faceted || built.warnock))
                 .then_some(ObjectConsts::face_normal as FaceNormal),
             clip: built.clipping.then_some(clip_and_project as Clipper),
-            pieces: built.clipping.then_some(draw_pieces as Pieces),
         };
         let codes = self.codes;
         // The lighting constants are made in `run`, where the shader is built from them: made
@@ -604,7 +603,7 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
             vertices,
             trace,
         } = ctx;
-        let mut shader = shader(Lighting::new::<F>(frame, object.material, at_eye));
+        let mut shader = build_shader::<F, Sh>(frame, object.material, at_eye, shader);
         let mut back = Fill {
             shader: &mut shader,
             target: &mut self.target,
@@ -625,15 +624,38 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
         } else {
             None
         };
-        let (front, refused) = front_end(
-            frame, object, consts, parts, persp, rows, vertices, &mut back,
+        // The front end counts geometry into the canvas's counters, the back end spans and
+        // pixels into its own, added after: disjoint fields. (Returned by the front end, its
+        // counters took two copies in this frame, 116 bytes on Cortex-M0.)
+        let refused = front_end(
+            frame,
+            object,
+            consts,
+            parts,
+            persp,
+            rows,
+            vertices,
+            &mut back,
+            &mut self.stats,
         );
-        // The front end counts geometry, the back end spans and pixels: disjoint fields.
-        self.stats += front;
         self.stats += back.stats;
         self.failed = back.failed;
         refused
     }
+}
+
+/// The draw's shader from its constructor and the lighting constants, made out of line: the
+/// constants (264 bytes on Cortex-M0) and the constructor's temporaries live in this frame,
+/// which has returned before the front end runs. (Made in [`Canvas::run`], they held their
+/// slots in its frame under the whole draw.)
+#[inline(never)]
+fn build_shader<F: PixelFormat, Sh>(
+    frame: &Frame,
+    material: &crate::Material,
+    at_eye: bool,
+    make: impl FnOnce(Lighting) -> Sh,
+) -> Sh {
+    make(Lighting::new::<F>(frame, material, at_eye))
 }
 
 /// What the front end hands each triangle to: the draw's shader, span loop, depth test and
@@ -646,7 +668,7 @@ trait BackEnd {
     fn source(&mut self, src: &Source);
     /// Once per drawn piece: the shader's set-up, the depth plane, the trace.
     /// (`tt` assembles the triangle's trace record, called only by a trace that reads it.)
-    fn setup(&mut self, d: &Drawn, depth: Plane, tt: &dyn Fn() -> TriangleTrace);
+    fn setup(&mut self, d: &Drawn<'_>, depth: Plane, tt: &dyn Fn() -> TriangleTrace);
     /// One span of the current piece.
     fn span(&mut self, y: i32, x0: i32, x1: i32);
     /// The target refused a span: the draw stops.
@@ -665,7 +687,8 @@ impl SpanSink for ToBack<'_> {
 
 /// The geometry of a draw, the same code for every model, tier and format: vertices to view
 /// space (once each with a cache), clipping, projection, culling, triangle set-up and the
-/// edge walk. Returns its counters (vertices, triangles, culled, degenerate, clipped).
+/// edge walk. Adds its counters (vertices, triangles, culled, degenerate, clipped) to `stats`;
+/// returns the part it stopped for, if any ([`Unbuilt::Clipping`]).
 ///
 /// `persp`: its perspective projection, `None` where no perspective frame reaches it (the
 /// draw's [`Variants`] did not build them, and the draw refused such a frame before it got
@@ -683,8 +706,8 @@ fn front_end(
     rows: Rows,
     vertices: Vertices<'_>,
     back: &mut dyn BackEnd,
-) -> (Stats, Option<Unbuilt>) {
-    let mut stats = Stats::default();
+    stats: &mut Stats,
+) -> Option<Unbuilt> {
     // The smooth models read vertex normals; the flat ones make face normals.
     let smooth = parts.faces.is_none();
     let mesh = &object.mesh;
@@ -743,16 +766,14 @@ fn front_end(
             }
         };
     }
-    // The current triangle's (or polygon's) screen corners: only `..n` are read, each
-    // written for its triangle first. (Zeroed once here: zeroed for each triangle, even a
-    // culled one, they cost three `memclr` calls on Cortex-M0.)
+    // The current unclipped triangle's screen corners, written for each drawn one. (Zeroed
+    // once here: zeroed for each triangle, even a culled one, they cost three `memclr` calls
+    // on Cortex-M0.) A clipped triangle's polygon and corners are the clipper's own.
     let mut screen = Corners {
-        sx: [0; MAX_POLY],
-        sy: [0; MAX_POLY],
-        sd: [0; MAX_POLY],
+        sx: [0; 3],
+        sy: [0; 3],
+        sd: [0; 3],
     };
-    // The polygon of a triangle that reached past a clip plane (written by `clip_all`).
-    let mut clipped = Polygon::EMPTY;
     // Without a cache: the vertices the last triangles transformed.
     let mut recent = RecentVertices::EMPTY;
     for (t, tri) in mesh.triangles.iter().enumerate() {
@@ -784,10 +805,13 @@ fn front_end(
         // Read in place from the cache (a copy of three 56-byte vertices was 5 % of a culled
         // triangle's cost on Cortex-M0); without one, from the recent vertices, made there
         // where the triangles just before did not.
+        // (`slots`: where the recent vertices hold the corners, without a cache.)
+        let mut slots = [0; 3];
         let corner: [&ViewVertex; 3] = match cache {
             Some(c) => map3(*tri, |i| &c[i as usize]),
             None => {
-                let (slots, made) = recent.corners(*tri, |i| {
+                let made;
+                (slots, made) = recent.corners(*tri, |i| {
                     ViewVertex::new(persp, frame, consts, &mesh.positions[i], None)
                 });
                 stats.vertices += made;
@@ -804,85 +828,83 @@ fn front_end(
             stats.outside_band += 1;
             continue;
         }
-        // Only a triangle reaching past the guard band (or the near plane) becomes a polygon:
-        // the others keep their corners, with no 300-byte polygon built and copied.
-        // (Assigned in place: built as a tuple with the flag, the 336-byte polygon was moved
-        // through a temporary for every triangle, culled ones too: 300 instructions each on
-        // Cortex-M0.)
-        let mut poly = None;
-        let area = if unclipped {
-            // From the corners' outcodes, made once per vertex with a cache: all three left
-            // of the frame, or right, above or below it (the same test as on their bounds,
-            // with no minimum or maximum formed: about 25 instructions a triangle fewer on
-            // Cortex-M4F). (Inside the frame and outside the band, it was sorted out above.)
-            if off_frame {
-                stats.culled_offscreen += 1;
-                culled!(t);
-                continue;
-            }
-            area2(map3(corner, |v| v.x as i64), map3(corner, |v| v.y as i64))
-        } else {
+        // What makes the triangle's source corners ([`corner_source`]).
+        let held = Held {
+            smooth,
+            cache,
+            slots,
+            tri,
+        };
+        // Only a triangle reaching past the guard band (or the near plane) becomes a polygon,
+        // and the clipper draws it: its polygon and their corners (about 430 bytes on
+        // Cortex-M0) are in the clipper's frame, not under this one's deepest calls.
+        if !unclipped {
             let Some(clip) = parts.clip else {
-                return (stats, Some(Unbuilt::Clipping));
+                return Some(Unbuilt::Clipping);
             };
-            let (what, cut) = clip(frame, persp, rows, corner, &mut clipped, &mut screen);
+            // Its source corners before its orientation is known (the clipper turns them
+            // for a back face): wasted only on a clipped triangle that is then culled.
+            let src = corner_source(&held, &mut recent, consts, mesh, parts.faces);
+            let of = PieceOf {
+                triangle: t as u32,
+                corners: tri,
+                back_facing: false,
+                width: w,
+                rows,
+            };
+            let (what, cut) = clip(frame, persp, &src, of, object.two_sided, back);
             // (Counted as clipped once its polygon has corners, culled or not.)
             stats.clipped += cut as u32;
             match what {
-                Clipped::Off => {
-                    stats.culled_offscreen += 1;
-                    culled!(t);
-                    continue;
-                }
-                Clipped::OutsideBand => {
-                    stats.outside_band += 1;
-                    continue;
-                }
-                Clipped::Polygon { area } => {
-                    poly = Some(&clipped);
-                    area
-                }
+                Clipped::Off => stats.culled_offscreen += 1,
+                Clipped::OutsideBand => stats.outside_band += 1,
+                Clipped::Faced(Facing::Degenerate) => stats.degenerate += 1,
+                Clipped::Faced(Facing::Culled) => stats.culled_back += 1,
+                Clipped::Faced(Facing::Drawn { .. }) => {}
             }
-        };
-        // The orientation of the triangle, or of the whole polygon (its pieces share it):
-        // front faces are counter-clockwise seen from the front, so on screen (y down) their
-        // doubled signed area is negative; clockwise on screen (positive) faces away. (No
-        // `Basis` here: its reciprocal is a division, wasted on a culled face.)
-        if area == 0 {
-            stats.degenerate += 1;
+            if matches!(
+                what,
+                Clipped::Off | Clipped::Faced(Facing::Degenerate | Facing::Culled)
+            ) {
+                culled!(t);
+            }
+            if back.failed() {
+                break;
+            }
+            continue;
+        }
+        // From the corners' outcodes, made once per vertex with a cache: all three left of the
+        // frame, or right, above or below it (the same test as on their bounds, with no
+        // minimum or maximum formed: about 25 instructions a triangle fewer on Cortex-M4F).
+        // (Inside the frame and outside the band, it was sorted out above.)
+        if off_frame {
+            stats.culled_offscreen += 1;
             culled!(t);
             continue;
         }
-        let back_facing = area > 0;
-        if back_facing && !object.two_sided {
-            stats.culled_back += 1;
-            culled!(t);
-            continue;
-        }
-        if poly.is_none() {
-            for (i, v) in corner.iter().enumerate() {
-                let s = &mut screen;
-                (s.sx[i], s.sy[i], s.sd[i]) = (v.x, v.y, v.depth);
+        let area = area2(map3(corner, |v| v.x as i64), map3(corner, |v| v.y as i64));
+        let back_facing = match facing(area, object.two_sided) {
+            Facing::Degenerate => {
+                stats.degenerate += 1;
+                culled!(t);
+                continue;
             }
+            Facing::Culled => {
+                stats.culled_back += 1;
+                culled!(t);
+                continue;
+            }
+            Facing::Drawn { back_facing } => back_facing,
+        };
+        for (i, v) in corner.iter().enumerate() {
+            let s = &mut screen;
+            (s.sx[i], s.sy[i], s.sd[i]) = (v.x, v.y, v.depth);
         }
-        let pos = map3(corner, |v| v.pos);
-        let flip = |v: Raw3| if back_facing { map3(v, |c| -c) } else { v };
-        let normals = match (smooth, cache) {
-            (false, _) => [[0; 3]; 3],
-            (true, Some(_)) => map3(corner, |v| flip(v.normal)),
-            (true, None) => map3([0, 1, 2], |c| {
-                let i = tri[c] as usize;
-                flip(recent.normal(tri[c], || consts.normal(&mesh.normals[i])))
-            }),
-        };
-        let face = match parts.faces {
-            None => [0; 3],
-            Some(face_normal) => flip(face_normal(
-                consts,
-                tri.map(|i| &mesh.positions[i as usize]),
-            )),
-        };
-        back.source(&Source { pos, normals, face });
+        let mut src = corner_source(&held, &mut recent, consts, mesh, parts.faces);
+        if back_facing {
+            src.turn();
+        }
+        back.source(&src);
         let of = PieceOf {
             triangle: t as u32,
             corners: tri,
@@ -890,30 +912,97 @@ fn front_end(
             width: w,
             rows,
         };
-        match (poly, parts.pieces) {
-            (Some(p), Some(pieces)) => pieces(p, &screen, of, back),
-            _ => {
-                // Unclipped: the piece is the source triangle, its weights the identity (and
-                // its doubled area the triangle's, `area`, not 0).
-                let k = [0, 1, 2];
-                let (bx, by) = (
-                    map3(k, |j| screen.sx[j] as i64),
-                    map3(k, |j| screen.sy[j] as i64),
-                );
-                let d = Drawn {
-                    basis: Basis::new(bx, by),
-                    w: IDENTITY,
-                    weigh: None,
-                    pos,
-                };
-                draw_piece(back, &d, k, &screen, &of);
-            }
-        }
+        // The piece is the source triangle, its weights the identity (and its doubled area
+        // the triangle's, `area`, not 0).
+        let k = [0, 1, 2];
+        let (bx, by) = (
+            map3(k, |j| screen.sx[j] as i64),
+            map3(k, |j| screen.sy[j] as i64),
+        );
+        let d = Drawn {
+            basis: Basis::new(bx, by),
+            w: &IDENTITY,
+            weigh: None,
+            pos: &src.pos,
+        };
+        draw_piece(back, &d, k, &screen, &of);
         if back.failed() {
             break;
         }
     }
-    (stats, None)
+    None
+}
+
+/// Where the front end's current triangle's corners are held, for [`corner_source`].
+struct Held<'c> {
+    /// The model reads vertex normals.
+    smooth: bool,
+    /// The vertex cache, if the draw has one; else the corners are the recent vertices'
+    /// `slots`.
+    cache: Option<&'c [ViewVertex]>,
+    slots: [usize; 3],
+    tri: &'c [u16; 3],
+}
+
+/// A triangle's source corners for the back end (not yet turned for a back face:
+/// [`Source::turn`]): their view-space positions, the vertex normals for the smooth models
+/// (the cache's, else the recent vertices', made there once), the face normal for the flat
+/// ones. Built here in place: the positions and normals gathered first by the front end
+/// were 112 bytes more of its frame.
+fn corner_source(
+    held: &Held<'_>,
+    recent: &mut RecentVertices,
+    consts: &ObjectConsts,
+    mesh: &crate::Mesh<'_>,
+    faces: Option<FaceNormal>,
+) -> Source {
+    let tri = held.tri;
+    let normals = match (held.smooth, held.cache) {
+        (false, _) => [[0; 3]; 3],
+        (true, Some(c)) => map3(*tri, |i| c[i as usize].normal),
+        (true, None) => map3([0, 1, 2], |c| {
+            let i = tri[c] as usize;
+            recent.normal(tri[c], || consts.normal(&mesh.normals[i]))
+        }),
+    };
+    let pos = match held.cache {
+        Some(c) => map3(*tri, |i| c[i as usize].pos),
+        None => map3(held.slots, |s| recent.get(s).pos),
+    };
+    let face = match faces {
+        None => [0; 3],
+        Some(face_normal) => face_normal(consts, tri.map(|i| &mesh.positions[i as usize])),
+    };
+    Source { pos, normals, face }
+}
+
+/// How a triangle or clipped polygon faces, from its doubled signed screen `area`: front
+/// faces are counter-clockwise seen from the front, so on screen (y down) their area is
+/// negative; clockwise on screen (positive) faces away, and is culled unless the object is
+/// `two_sided`. (From the area alone, no `Basis`: its reciprocal is a division, wasted on a
+/// culled face.)
+#[inline(always)]
+fn facing(area: i64, two_sided: bool) -> Facing {
+    let back_facing = area > 0;
+    if area == 0 {
+        Facing::Degenerate
+    } else if back_facing && !two_sided {
+        Facing::Culled
+    } else {
+        Facing::Drawn { back_facing }
+    }
+}
+
+/// [`facing`]'s answer.
+#[derive(Clone, Copy)]
+enum Facing {
+    /// No area: not drawn.
+    Degenerate,
+    /// A back face of a one-sided object.
+    Culled,
+    Drawn {
+        back_facing: bool,
+    },
 }
 
 /// One run of shaded pixels into the target: the pixel loop, with the shader's `next` (or,
@@ -942,10 +1031,10 @@ fn fill_run<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, const PLAIN: bool>(
 
 /// The screen corners of the front end's current triangle or polygon: x and y in 1/256 px,
 /// the depth code in Q16.16 (only the first `n` are read).
-struct Corners {
-    sx: [i32; MAX_POLY],
-    sy: [i32; MAX_POLY],
-    sd: [u32; MAX_POLY],
+struct Corners<const N: usize> {
+    sx: [i32; N],
+    sy: [i32; N],
+    sd: [u32; N],
 }
 
 /// What the pieces of one source triangle share: its trace record's fields and the scan's
@@ -967,12 +1056,18 @@ struct PieceOf<'m> {
 /// the piece's `Basis::new`: with the set-up's 72-byte basis and the corners' indices copied
 /// by `memcpy` calls, a drawn triangle took about 190 instructions more on Cortex-M0.)
 #[inline(always)]
-fn draw_piece(back: &mut dyn BackEnd, d: &Drawn, k: [usize; 3], s: &Corners, of: &PieceOf<'_>) {
+fn draw_piece<const N: usize>(
+    back: &mut dyn BackEnd,
+    d: &Drawn<'_>,
+    k: [usize; 3],
+    s: &Corners<N>,
+    of: &PieceOf<'_>,
+) {
     let tt = || TriangleTrace {
         triangle: of.triangle,
         corners: *of.corners,
         screen: k.map(|j| [s.sx[j], s.sy[j]]),
-        weights: d.w,
+        weights: *d.w,
         back_facing: of.back_facing,
     };
     back.setup(d, Plane::new(&d.basis, map3(k, |j| s.sd[j] as i64)), &tt);
@@ -981,9 +1076,9 @@ fn draw_piece(back: &mut dyn BackEnd, d: &Drawn, k: [usize; 3], s: &Corners, of:
 
 /// The pieces of a clipped polygon `p` (a fan from its first corner), each weighed on the
 /// source corners ([`crate::shade::weigh_corners`]), its corners' screen positions in `s`
-/// ([`Parts::pieces`]: linked only with the clipper).
+/// (called by the clipper only, and so linked only with it).
 #[inline(never)]
-fn draw_pieces(p: &Polygon, s: &Corners, of: PieceOf<'_>, back: &mut dyn BackEnd) {
+fn draw_pieces(p: &Polygon, s: &Corners<MAX_POLY>, of: PieceOf<'_>, back: &mut dyn BackEnd) {
     for i in 1..p.n - 1 {
         let k = [0, i, i + 1];
         let (bx, by) = (map3(k, |j| s.sx[j] as i64), map3(k, |j| s.sy[j] as i64));
@@ -992,9 +1087,9 @@ fn draw_pieces(p: &Polygon, s: &Corners, of: PieceOf<'_>, back: &mut dyn BackEnd
         }
         let d = Drawn {
             basis: Basis::new(bx, by),
-            w: map3(k, |j| p.v[j].w),
+            w: &map3(k, |j| p.v[j].w),
             weigh: Some(crate::shade::weigh_corners),
-            pos: map3(k, |j| p.v[j].pos),
+            pos: &map3(k, |j| p.v[j].pos),
         };
         draw_piece(back, &d, k, s, &of);
     }
@@ -1006,35 +1101,57 @@ enum Clipped {
     Off,
     /// It is in the frame, but has no pixel centre on the band's lines.
     OutsideBand,
-    /// The polygon of its part inside the planes, its corners projected; `area`: its doubled
-    /// signed screen area.
-    Polygon { area: i64 },
+    /// Its polygon's corners projected, how the polygon faced ([`facing`]: drawn or not).
+    Faced(Facing),
 }
 
-/// The front end's clipper ([`Parts::clip`]): the polygon of the part of the triangle `corner`
-/// inside every clip plane, into `p`, with its corners projected into `s`, culled off the
-/// frame and outside the band on their bounds; with whether a plane cut a polygon that has
-/// corners (else the triangle was inside them after all). Everything here is for clipped
+/// The front end's clipper ([`Parts::clip`]), which draws the triangle of source corners
+/// `src` (not yet turned for a back face) that reached past a clip plane: the polygon of its
+/// part inside every clip plane, its corners projected, culled off the frame and outside the
+/// band on their bounds, then on its orientation (`two_sided` as the object's), and its
+/// pieces drawn; with whether a plane cut a polygon that has corners (else the triangle was
+/// inside them after all). The polygon and its screen corners live in this frame, which is
+/// on the stack only while a clipped triangle is drawn. Everything here is for clipped
 /// triangles only, so a draw that does not build the clipper ([`Built::clipping`]) links
 /// none of it.
 #[inline(never)]
 fn clip_and_project(
     frame: &Frame,
     persp: Perspective,
-    rows: Rows,
-    corner: [&ViewVertex; 3],
-    p: &mut Polygon,
-    s: &mut Corners,
+    src: &Source,
+    mut of: PieceOf<'_>,
+    two_sided: bool,
+    back: &mut dyn BackEnd,
 ) -> (Clipped, bool) {
-    let cut = clip_all(frame, corner, p);
+    let mut p = Polygon::EMPTY;
+    let cut = clip_all(frame, &src.pos, &mut p);
     if p.n < 3 {
         return (Clipped::Off, false);
     }
-    (project_polygon(frame, persp, rows, p, s), cut)
+    let mut s = Corners {
+        sx: [0; MAX_POLY],
+        sy: [0; MAX_POLY],
+        sd: [0; MAX_POLY],
+    };
+    let area = match project_polygon(frame, persp, of.rows, &p, &mut s) {
+        Ok(area) => area,
+        Err(what) => return (what, cut),
+    };
+    let faced = facing(area, two_sided);
+    if let Facing::Drawn { back_facing } = faced {
+        let mut src = *src;
+        if back_facing {
+            src.turn();
+        }
+        of.back_facing = back_facing;
+        back.source(&src);
+        draw_pieces(&p, &s, of, back);
+    }
+    (Clipped::Faced(faced), cut)
 }
 
 /// [`clip_and_project`] after the clip: the polygon's corners projected into `s`, its bounds
-/// tested and its area. (A function of its own, so that its locals are not on the stack under
+/// tested ([`Clipped::Off`], [`Clipped::OutsideBand`]) and its doubled signed area. (A function of its own, so that its locals are not on the stack under
 /// `clip_all`'s polygons, the deepest path of a draw that clips.)
 #[inline(never)]
 fn project_polygon(
@@ -1042,8 +1159,8 @@ fn project_polygon(
     persp: Perspective,
     rows: Rows,
     p: &Polygon,
-    s: &mut Corners,
-) -> Clipped {
+    s: &mut Corners<MAX_POLY>,
+) -> Result<i64, Clipped> {
     let n = p.n;
     for i in 0..n {
         let q = project(persp, frame, &p.v[i].pos);
@@ -1056,16 +1173,16 @@ fn project_polygon(
     let (miny, maxy) = (sy.iter().min(), sy.iter().max());
     let (Some(&x0), Some(&x1), Some(&y0), Some(&y1)) = (minx, maxx, miny, maxy) else {
         // (No corners: n >= 3 here.)
-        return Clipped::Off;
+        return Err(Clipped::Off);
     };
     let (w, h) = (frame.width as i64, frame.height as i64);
     let (x0, x1, y0, y1) = (x0 as i64, x1 as i64, y0 as i64, y1 as i64);
     if x1 < 0 || y1 < 0 || x0 >= w << 8 || y0 >= h << 8 {
-        return Clipped::Off;
+        return Err(Clipped::Off);
     }
     if centre_line(sat_i32(y1)) <= rows.first as i32 || centre_line(sat_i32(y0)) >= rows.end as i32
     {
-        return Clipped::OutsideBand;
+        return Err(Clipped::OutsideBand);
     }
     // Orientation of the whole polygon (its pieces share it). (Each piece's doubled area is
     // below 2^51, so the sum of at most `MAX_POLY - 2` fits an `i64`.)
@@ -1075,7 +1192,7 @@ fn project_polygon(
             area2(map3(k, |j| sx[j] as i64), map3(k, |j| sy[j] as i64))
         })
         .sum();
-    Clipped::Polygon { area }
+    Ok(area)
 }
 
 /// A triangle reaching past a clip plane, as the polygon of its part inside them all (and
@@ -1085,8 +1202,8 @@ fn project_polygon(
 /// [`clip_and_project`], too: inlined there, the polygons' frame held under the projection's
 /// calls made that path 200 bytes deeper than the set-up.)
 #[inline(never)]
-fn clip_all(frame: &Frame, corner: [&ViewVertex; 3], p: &mut Polygon) -> bool {
-    p.set_triangle(map3(corner, |v| v.pos));
+fn clip_all(frame: &Frame, pos: &[ViewPos; 3], p: &mut Polygon) -> bool {
+    p.set_triangle(*pos);
     // Each cut writes into the other polygon; the result is copied back only when it ended
     // in the scratch one.
     let mut scratch = Polygon::EMPTY;
@@ -1117,7 +1234,7 @@ fn clip_all(frame: &Frame, corner: [&ViewVertex; 3], p: &mut Polygon) -> bool {
 
 /// The clipper of a draw's front end ([`clip_and_project`]), as [`Parts::clip`].
 type Clipper =
-    fn(&Frame, Perspective, Rows, [&ViewVertex; 3], &mut Polygon, &mut Corners) -> (Clipped, bool);
+    fn(&Frame, Perspective, &Source, PieceOf<'_>, bool, &mut dyn BackEnd) -> (Clipped, bool);
 /// A flat model's face normal ([`ObjectConsts::face_normal`]), as [`Parts::faces`].
 type FaceNormal = fn(&ObjectConsts, [&crate::Point; 3]) -> Raw3;
 
@@ -1130,17 +1247,11 @@ struct Parts {
     /// The face normals of the flat models; `None` for the smooth ones (vertex normals), and
     /// where no flat model is built.
     faces: Option<FaceNormal>,
-    /// The clipper ([`clip_and_project`]); `None` where [`Built::clipping`] is off: a
-    /// triangle that needs it then stops the draw ([`Unbuilt::Clipping`]).
+    /// The clipper, which draws the triangles that need it ([`clip_and_project`], with
+    /// [`draw_pieces`]); `None` where [`Built::clipping`] is off: a triangle that needs it
+    /// then stops the draw ([`Unbuilt::Clipping`]).
     clip: Option<Clipper>,
-    /// The drawing of a clipped polygon's pieces ([`draw_pieces`]), with the clipper. (An
-    /// option of its own: as a second pointer in the clipper's option, whose `None` is the
-    /// first one's null, it was stored there anyway, and so linked.)
-    pieces: Option<Pieces>,
 }
-
-/// [`Parts::pieces`].
-type Pieces = fn(&Polygon, &Corners, PieceOf<'_>, &mut dyn BackEnd);
 
 /// (`PERSP`: the front end is built for perspective frames.)
 struct Ctx<'f, 't, Tr, const PERSP: bool> {
@@ -1231,7 +1342,7 @@ impl<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, Tr: Trace> BackEnd
         self.shader.source(src);
     }
 
-    fn setup(&mut self, d: &Drawn, depth: Plane, tt: &dyn Fn() -> TriangleTrace) {
+    fn setup(&mut self, d: &Drawn<'_>, depth: Plane, tt: &dyn Fn() -> TriangleTrace) {
         self.solid = if self.choose {
             self.shader.solid(d.whole())
         } else {

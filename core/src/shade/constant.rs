@@ -48,7 +48,7 @@ impl<F: PixelFormat> Shader<F> for ConstantShader<'_, F> {
         self.raw = encode::<F>(&self.codes, &s);
     }
 
-    fn setup(&mut self, _d: &Drawn) {}
+    fn setup(&mut self, _d: &Drawn<'_>) {}
 
     #[inline(always)]
     fn go(&mut self, _m: Move) {}

@@ -64,7 +64,7 @@ impl<F: PixelFormat> Shader<F> for GouraudShader<'_, F> {
             .then(|| encode32::<F>(&self.codes, level(0), level(1), level(2)))
     }
 
-    fn setup(&mut self, d: &Drawn) {
+    fn setup(&mut self, d: &Drawn<'_>) {
         let anchor = d.basis.anchor();
         for c in 0..F::CHANNELS {
             let a = d.corners(self.corner[c]);

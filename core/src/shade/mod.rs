@@ -21,7 +21,7 @@ pub(crate) use lighting::{Lighting, Spec};
 pub(crate) use phong_exact::PhongExact;
 pub(crate) use phong_fast::PhongFast;
 
-use crate::math::Raw3;
+use crate::math::{map3, Raw3};
 use crate::pixels::PixelFormat;
 use crate::raster::plane::{Basis, Move};
 use crate::rom::gamma::Compensation;
@@ -137,17 +137,29 @@ pub(crate) struct Source {
     pub face: Raw3,
 }
 
+impl Source {
+    /// The normals negated, for a back face drawn two-sided.
+    pub fn turn(&mut self) {
+        let neg = |v: Raw3| map3(v, |c| -c);
+        self.normals = map3(self.normals, neg);
+        self.face = neg(self.face);
+    }
+}
+
 /// A drawn (clipped, snapped) piece of a source triangle.
 #[derive(Clone, Copy, Debug)]
-pub(crate) struct Drawn {
+pub(crate) struct Drawn<'p> {
     pub basis: Basis,
     /// Each vertex's weights on the source corners, Q2.30.
-    pub w: [[i32; 3]; 3],
+    /// (By reference, as `pos`: the unclipped piece's are [`IDENTITY`].)
+    pub w: &'p [[i32; 3]; 3],
     /// How per-corner values are weighed at the piece's vertices: `None` for the whole
     /// source triangle (unclipped: `w` is [`IDENTITY`]), else [`weigh_corners`], set by the
     /// clipper, so that a draw without one does not link the weighing.
     pub weigh: Option<Weigh>,
-    pub pos: [ViewPos; 3],
+    /// The piece's vertices in view space. (By reference: the unclipped piece's are the
+    /// source triangle's, and a copy took 72 bytes of the front end's frame.)
+    pub pos: &'p [ViewPos; 3],
 }
 
 /// The weights of an unclipped triangle's corners on themselves.
@@ -156,7 +168,7 @@ pub(crate) const IDENTITY: [[i32; 3]; 3] = {
     [[one, 0, 0], [0, one, 0], [0, 0, one]]
 };
 
-impl Drawn {
+impl Drawn<'_> {
     /// Per-corner values `v` of the source triangle at the piece's vertices. For a whole
     /// triangle that is `v` itself, which [`weigh`] with the identity would also give,
     /// exactly, after nine 64-bit products.
@@ -164,7 +176,7 @@ impl Drawn {
     pub fn corners(&self, v: [i64; 3]) -> [i64; 3] {
         match self.weigh {
             None => v,
-            Some(weigh) => weigh(&self.w, v),
+            Some(weigh) => weigh(self.w, v),
         }
     }
 
@@ -197,7 +209,7 @@ pub(crate) trait Shader<F: PixelFormat> {
     }
     /// Once per drawn piece: its planes, each as a [`Walk`](crate::raster::plane::Walk)
     /// from the basis' anchor pixel.
-    fn setup(&mut self, d: &Drawn);
+    fn setup(&mut self, d: &Drawn<'_>);
     /// The next span of the piece starts where the cursor moved: every plane follows.
     fn go(&mut self, m: Move);
     /// A run of `n >= 1` pixels starts `k` pixels into the current span (after hidden ones):
@@ -224,10 +236,9 @@ pub(crate) trait Shader<F: PixelFormat> {
     }
 }
 
-/// The vertex normals (Q2.30) back from the Phong shaders' per-component corner values
+/// The vertex normals (Q2.30) back from the fast Phong shader's per-component corner values
 /// (`corner_n[c][k]`: component `c` of corner `k`, widened from these `i32`s by `source`).
 pub(crate) fn vertex_normals(corner_n: &[[i64; 3]; 3]) -> [Raw3; 3] {
-    use crate::math::map3;
     map3([0, 1, 2], |k| map3(*corner_n, |n| n[k] as i32))
 }
 

@@ -164,9 +164,9 @@ impl<F: PixelFormat, const PERSP: bool, const S: u8, const N: usize> Shader<F>
             .then(|| encode::<F>(&self.codes, &l.ambient))
     }
 
-    fn setup(&mut self, d: &Drawn) {
+    fn setup(&mut self, d: &Drawn<'_>) {
         self.plain = false;
-        let shift = if PERSP { position_scale(&d.pos) } else { 0 };
+        let shift = if PERSP { position_scale(d.pos) } else { 0 };
         let anchor = d.basis.anchor();
         let dn: [i64; 3] = core::array::from_fn(|c| {
             let n = d.corners(self.corner_n[c]);

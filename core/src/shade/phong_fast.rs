@@ -51,6 +51,10 @@ pub(crate) struct PhongFast<'a, F: PixelFormat, const S: u8, const N: usize> {
     plain: bool,
     /// `Cp_c d` in Q.30 plus 32, the final rounding's half, saturated to `u32` (see `next`).
     ambient: [u32; 3],
+    /// The vertex normals per component, widened once a source triangle. (Kept as the
+    /// normals' `i32`s, as the exact shader keeps them, the struct's layout changed and the
+    /// Cortex-M4F pixel loop took 5 instructions more, 195 -> 200: 36 bytes of stack are
+    /// not worth that.)
     corner_n: [[i64; 3]; 3],
     planes: [Walk; 3],
     /// The triangle's per-pixel steps, the same for each of its spans: of `N` (for `N.N`),
@@ -220,7 +224,7 @@ impl<F: PixelFormat, const S: u8, const N: usize> Shader<F> for PhongFast<'_, F,
             .then(|| encode32::<F>(&self.codes, a0, a1, a2))
     }
 
-    fn setup(&mut self, d: &Drawn) {
+    fn setup(&mut self, d: &Drawn<'_>) {
         self.plain = false;
         let anchor = d.basis.anchor();
         let dn: [i64; 3] = core::array::from_fn(|c| {
