@@ -665,7 +665,7 @@ fn build_shader<F: PixelFormat, Sh>(
 /// copied into every variant).
 trait BackEnd {
     /// Once per source triangle that survives culling.
-    fn source(&mut self, src: &Source);
+    fn source(&mut self, src: &Source<'_>);
     /// Once per drawn piece: the shader's set-up, the depth plane, the trace.
     /// (`tt` assembles the triangle's trace record, called only by a trace that reads it.)
     fn setup(&mut self, d: &Drawn<'_>, depth: Plane, tt: &dyn Fn() -> TriangleTrace);
@@ -842,9 +842,6 @@ fn front_end(
             let Some(clip) = parts.clip else {
                 return Some(Unbuilt::Clipping);
             };
-            // Its source corners before its orientation is known (the clipper turns them
-            // for a back face): wasted only on a clipped triangle that is then culled.
-            let src = corner_source(&held, &mut recent, consts, mesh, parts.faces);
             let of = PieceOf {
                 triangle: t as u32,
                 corners: tri,
@@ -852,7 +849,14 @@ fn front_end(
                 width: w,
                 rows,
             };
-            let (what, cut) = clip(frame, persp, &src, of, object.two_sided, back);
+            let source = Sources {
+                held: &held,
+                recent: &mut recent,
+                consts,
+                mesh,
+                faces: parts.faces,
+            };
+            let (what, cut) = clip(frame, persp, source, of, object.two_sided, back);
             // (Counted as clipped once its polygon has corners, culled or not.)
             stats.clipped += cut as u32;
             match what {
@@ -923,7 +927,7 @@ fn front_end(
             basis: Basis::new(bx, by),
             w: &IDENTITY,
             weigh: None,
-            pos: &src.pos,
+            pos: src.pos,
         };
         draw_piece(back, &d, k, &screen, &of);
         if back.failed() {
@@ -944,18 +948,33 @@ struct Held<'c> {
     tri: &'c [u16; 3],
 }
 
+impl<'c> Held<'c> {
+    /// The corners' view-space positions.
+    fn positions<'a>(&self, recent: &'a RecentVertices) -> [&'a ViewPos; 3]
+    where
+        'c: 'a,
+    {
+        match self.cache {
+            Some(c) => map3(*self.tri, |i| &c[i as usize].pos),
+            None => map3(self.slots, |s| &recent.get(s).pos),
+        }
+    }
+}
+
 /// A triangle's source corners for the back end (not yet turned for a back face:
 /// [`Source::turn`]): their view-space positions, the vertex normals for the smooth models
 /// (the cache's, else the recent vertices', made there once), the face normal for the flat
-/// ones. Built here in place: the positions and normals gathered first by the front end
-/// were 112 bytes more of its frame.
-fn corner_source(
-    held: &Held<'_>,
-    recent: &mut RecentVertices,
+/// ones. (The positions by reference: the normals are made first, in `recent`, which the
+/// source then borrows. Inline: out of line, its frame was on the deepest path, under the
+/// normals' `rsqrt`.)
+#[inline(always)]
+fn corner_source<'a>(
+    held: &Held<'a>,
+    recent: &'a mut RecentVertices,
     consts: &ObjectConsts,
     mesh: &crate::Mesh<'_>,
     faces: Option<FaceNormal>,
-) -> Source {
+) -> Source<'a> {
     let tri = held.tri;
     let normals = match (held.smooth, held.cache) {
         (false, _) => [[0; 3]; 3],
@@ -965,10 +984,8 @@ fn corner_source(
             recent.normal(tri[c], || consts.normal(&mesh.normals[i]))
         }),
     };
-    let pos = match held.cache {
-        Some(c) => map3(*tri, |i| c[i as usize].pos),
-        None => map3(held.slots, |s| recent.get(s).pos),
-    };
+    let recent: &'a RecentVertices = recent;
+    let pos = held.positions(recent);
     let face = match faces {
         None => [0; 3],
         Some(face_normal) => face_normal(consts, tri.map(|i| &mesh.positions[i as usize])),
@@ -1089,7 +1106,7 @@ fn draw_pieces(p: &Polygon, s: &Corners<MAX_POLY>, of: PieceOf<'_>, back: &mut d
             basis: Basis::new(bx, by),
             w: &map3(k, |j| p.v[j].w),
             weigh: Some(crate::shade::weigh_corners),
-            pos: &map3(k, |j| p.v[j].pos),
+            pos: map3(k, |j| &p.v[j].pos),
         };
         draw_piece(back, &d, k, s, &of);
     }
@@ -1118,13 +1135,13 @@ enum Clipped {
 fn clip_and_project(
     frame: &Frame,
     persp: Perspective,
-    src: &Source,
+    source: Sources<'_, '_>,
     mut of: PieceOf<'_>,
     two_sided: bool,
     back: &mut dyn BackEnd,
 ) -> (Clipped, bool) {
     let mut p = Polygon::EMPTY;
-    let cut = clip_all(frame, &src.pos, &mut p);
+    let cut = clip_all(frame, source.held.positions(source.recent), &mut p);
     if p.n < 3 {
         return (Clipped::Off, false);
     }
@@ -1139,7 +1156,14 @@ fn clip_and_project(
     };
     let faced = facing(area, two_sided);
     if let Facing::Drawn { back_facing } = faced {
-        let mut src = *src;
+        let Sources {
+            held,
+            recent,
+            consts,
+            mesh,
+            faces,
+        } = source;
+        let mut src = corner_source(held, recent, consts, mesh, faces);
         if back_facing {
             src.turn();
         }
@@ -1202,8 +1226,8 @@ fn project_polygon(
 /// [`clip_and_project`], too: inlined there, the polygons' frame held under the projection's
 /// calls made that path 200 bytes deeper than the set-up.)
 #[inline(never)]
-fn clip_all(frame: &Frame, pos: &[ViewPos; 3], p: &mut Polygon) -> bool {
-    p.set_triangle(*pos);
+fn clip_all(frame: &Frame, pos: [&ViewPos; 3], p: &mut Polygon) -> bool {
+    p.set_triangle(map3(pos, |p| *p));
     // Each cut writes into the other polygon; the result is copied back only when it ended
     // in the scratch one.
     let mut scratch = Polygon::EMPTY;
@@ -1233,8 +1257,23 @@ fn clip_all(frame: &Frame, pos: &[ViewPos; 3], p: &mut Polygon) -> bool {
 }
 
 /// The clipper of a draw's front end ([`clip_and_project`]), as [`Parts::clip`].
-type Clipper =
-    fn(&Frame, Perspective, &Source, PieceOf<'_>, bool, &mut dyn BackEnd) -> (Clipped, bool);
+type Clipper = fn(
+    &Frame,
+    Perspective,
+    Sources<'_, '_>,
+    PieceOf<'_>,
+    bool,
+    &mut dyn BackEnd,
+) -> (Clipped, bool);
+
+/// What makes a clipped triangle's source corners ([`corner_source`]), for the clipper.
+struct Sources<'s, 'c> {
+    held: &'s Held<'c>,
+    recent: &'s mut RecentVertices,
+    consts: &'s ObjectConsts,
+    mesh: &'s crate::Mesh<'c>,
+    faces: Option<FaceNormal>,
+}
 /// A flat model's face normal ([`ObjectConsts::face_normal`]), as [`Parts::faces`].
 type FaceNormal = fn(&ObjectConsts, [&crate::Point; 3]) -> Raw3;
 
@@ -1338,7 +1377,7 @@ impl<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, Tr: Trace> BackEnd
         self.failed.is_some()
     }
 
-    fn source(&mut self, src: &Source) {
+    fn source(&mut self, src: &Source<'_>) {
         self.shader.source(src);
     }
 

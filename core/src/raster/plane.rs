@@ -142,7 +142,7 @@ impl Basis {
     /// `num * 2^(8 + G) / area2`, rounded toward minus infinity; `|num| < 2^60`, so the
     /// product with the reciprocal (at most 2^63) stays inside an i128. Relative error
     /// below 2^-61.
-    #[inline]
+    #[inline(always)]
     fn per_pixel(&self, num: i64) -> i128 {
         // As magnitudes (|num| < 2^60, recip <= 2^63: one 64 x 64 -> 128 product), the sign
         // put back before the shift, so that the arithmetic shift is the floor of either

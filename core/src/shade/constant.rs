@@ -29,7 +29,7 @@ impl<'a, F: PixelFormat> ConstantShader<'a, F> {
 }
 
 impl<F: PixelFormat> Shader<F> for ConstantShader<'_, F> {
-    fn source(&mut self, src: &Source) {
+    fn source(&mut self, src: &Source<'_>) {
         let centroid: [i64; 3] =
             core::array::from_fn(|i| (src.pos[0][i] + src.pos[1][i] + src.pos[2][i]) / 3);
         let v = if self.perspective {

@@ -39,7 +39,7 @@ impl<'a, F: PixelFormat> GouraudShader<'a, F> {
 }
 
 impl<F: PixelFormat> Shader<F> for GouraudShader<'_, F> {
-    fn source(&mut self, src: &Source) {
+    fn source(&mut self, src: &Source<'_>) {
         for k in 0..3 {
             let v = if self.perspective {
                 toward_eye(&src.pos[k])

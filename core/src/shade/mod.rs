@@ -129,15 +129,17 @@ impl<'a> Compensations<'a> {
 
 /// A source triangle, in view space, before clipping.
 #[derive(Clone, Copy, Debug)]
-pub(crate) struct Source {
-    pub pos: [ViewPos; 3],
+pub(crate) struct Source<'v> {
+    /// View-space positions, by reference (the vertex cache's or the recent vertices'): a
+    /// copy took 72 bytes of the front end's frame.
+    pub pos: [&'v ViewPos; 3],
     /// Unit vertex normals (negated for a back face drawn two-sided), Q2.30.
     pub normals: [Raw3; 3],
     /// The unit face normal (negated likewise), Q2.30.
     pub face: Raw3,
 }
 
-impl Source {
+impl Source<'_> {
     /// The normals negated, for a back face drawn two-sided.
     pub fn turn(&mut self) {
         let neg = |v: Raw3| map3(v, |c| -c);
@@ -157,9 +159,8 @@ pub(crate) struct Drawn<'p> {
     /// source triangle (unclipped: `w` is [`IDENTITY`]), else [`weigh_corners`], set by the
     /// clipper, so that a draw without one does not link the weighing.
     pub weigh: Option<Weigh>,
-    /// The piece's vertices in view space. (By reference: the unclipped piece's are the
-    /// source triangle's, and a copy took 72 bytes of the front end's frame.)
-    pub pos: &'p [ViewPos; 3],
+    /// The piece's vertices in view space (by reference, as [`Source::pos`]).
+    pub pos: [&'p ViewPos; 3],
 }
 
 /// The weights of an unclipped triangle's corners on themselves.
@@ -198,7 +199,7 @@ pub(crate) fn weigh_corners(w: &[[i32; 3]; 3], v: [i64; 3]) -> [i64; 3] {
 /// What every shading model provides to the span loop.
 pub(crate) trait Shader<F: PixelFormat> {
     /// Once per source triangle.
-    fn source(&mut self, src: &Source);
+    fn source(&mut self, src: &Source<'_>);
     /// After [`Shader::source`], for one drawn piece of the triangle (`whole`: the piece is
     /// the unclipped triangle itself): the one colour that every pixel of the piece provably
     /// gets from this shader's own loop, where the shader can prove it. The piece is then

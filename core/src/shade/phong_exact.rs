@@ -15,6 +15,7 @@ use crate::pixels::PixelFormat;
 use crate::raster::plane::{Move, Plane, Walk, G};
 use crate::raster::span::{dot_differences, Linear, Quadratic, SquareSteps};
 use crate::rom::rsqrt::rsqrt;
+use crate::vertex::ViewPos;
 
 /// Largest per-pixel step a span of two or more pixels can need: a unit-vector component
 /// changes by at most 2 across the triangle. Steps are clamped to it (with `G` extra bits).
@@ -31,14 +32,15 @@ pub(crate) const POSITION_LIMIT: i64 = 1 << 30;
 
 /// The right shift that brings every component of `pos` below [`POSITION_LIMIT`]; 0 for
 /// every triangle within 16 384 units of the eye, so ordinary scenes are unchanged.
-pub(crate) fn position_scale(pos: &[[i64; 3]; 3]) -> u32 {
+pub(crate) fn position_scale(pos: [&ViewPos; 3]) -> u32 {
     let big = pos
         .iter()
+        .copied()
         .flatten()
         .map(|c| c.unsigned_abs())
         .max()
         .unwrap_or(0);
-    (64 - big.leading_zeros()).saturating_sub(30)
+    (64 - big.leading_zeros() as u32).saturating_sub(30)
 }
 
 /// `N`: room for the lights' steppers, 1 (one light: its loops unroll) or
@@ -135,7 +137,7 @@ fn dot_linear(v: &[i64; 3], d: &[i64; 3], l: &[i32; 3]) -> Linear<i64> {
 impl<F: PixelFormat, const PERSP: bool, const S: u8, const N: usize> Shader<F>
     for PhongExact<'_, F, PERSP, S, N>
 {
-    fn source(&mut self, src: &Source) {
+    fn source(&mut self, src: &Source<'_>) {
         self.corner_n = map3([0, 1, 2], |c| map3(src.normals, |n| n[c] as i64));
     }
 

@@ -200,7 +200,7 @@ impl<F: PixelFormat, const S: u8, const N: usize> PhongFast<'_, F, S, N> {
 }
 
 impl<F: PixelFormat, const S: u8, const N: usize> Shader<F> for PhongFast<'_, F, S, N> {
-    fn source(&mut self, src: &Source) {
+    fn source(&mut self, src: &Source<'_>) {
         self.corner_n = map3([0, 1, 2], |c| map3(src.normals, |n| n[c] as i64));
     }
 
@@ -227,7 +227,7 @@ impl<F: PixelFormat, const S: u8, const N: usize> Shader<F> for PhongFast<'_, F,
     fn setup(&mut self, d: &Drawn<'_>) {
         self.plain = false;
         let anchor = d.basis.anchor();
-        let dn: [i64; 3] = core::array::from_fn(|c| {
+        let dn: [i64; 3] = map3([0, 1, 2], |c| {
             let n = d.corners(self.corner_n[c]);
             let p = Plane::new(&d.basis, n);
             self.planes[c] = Walk::new(&p, anchor);
