@@ -13,7 +13,7 @@ use crate::shade::{
     Compensations, ConstantShader, Drawn, GouraudShader, Lighting, PhongExact, PhongFast, Shader,
     Shading, Source, IDENTITY,
 };
-use crate::stats::Stats;
+use crate::stats::{GeometryCounts, SpanCounts, Stats};
 use crate::trace::{NoTrace, Trace, TriangleTrace};
 use crate::variants::{Built, Unbuilt, Variants};
 use crate::vertex::{
@@ -503,7 +503,7 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
             Shading::Phong if built.phong => {
                 let s = crate::shade::spec_kind(object.material);
                 if !Ti::EXACT && persp {
-                    self.stats.fast_as_exact += 1;
+                    self.stats.fast_as_exact = self.stats.fast_as_exact.saturating_add(1);
                 }
                 if Ti::EXACT || persp {
                     // One light, orthographic, exact tier: the steppers' loops unroll
@@ -612,7 +612,7 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
             depth_plane: Walk::default(),
             depth_step: 0,
             cursor: Cursor::default(),
-            stats: Stats::default(),
+            stats: SpanCounts::default(),
             failed: None,
             choose: self.choose,
             solid: None,
@@ -624,9 +624,9 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
         } else {
             None
         };
-        // The front end counts geometry into the canvas's counters, the back end spans and
-        // pixels into its own, added after: disjoint fields. (Returned by the front end, its
-        // counters took two copies in this frame, 116 bytes on Cortex-M0.)
+        // The front end adds its counts of geometry to the canvas's counters, the back end
+        // spans and pixels to its own, added after: disjoint fields. (Returned by the front
+        // end, its counters took two copies in this frame, 116 bytes on Cortex-M0.)
         let refused = front_end(
             frame,
             object,
@@ -706,8 +706,11 @@ fn front_end(
     rows: Rows,
     vertices: Vertices<'_>,
     back: &mut dyn BackEnd,
-    stats: &mut Stats,
+    total: &mut Stats,
 ) -> Option<Unbuilt> {
+    // This draw's counters, from 0 (so that none can overflow), added to the canvas's
+    // (which saturate) where the draw ends.
+    let mut stats = GeometryCounts::default();
     // The smooth models read vertex normals; the flat ones make face normals.
     let smooth = parts.faces.is_none();
     let mesh = &object.mesh;
@@ -840,6 +843,7 @@ fn front_end(
         // Cortex-M0) are in the clipper's frame, not under this one's deepest calls.
         if !unclipped {
             let Some(clip) = parts.clip else {
+                *total += stats;
                 return Some(Unbuilt::Clipping);
             };
             let of = PieceOf {
@@ -934,6 +938,7 @@ fn front_end(
             break;
         }
     }
+    *total += stats;
     None
 }
 
@@ -1359,7 +1364,7 @@ struct Fill<'x, 'a, F: PixelFormat, T: SpanTarget<F>, Sh, Tr> {
     /// follow it there by adds.
     cursor: Cursor,
     /// Drawn pieces, spans, pixels, hidden pixels.
-    stats: Stats,
+    stats: SpanCounts,
     /// The target's error, once it refused a span (no span is written after it).
     failed: Option<T::Error>,
     /// Whether pieces may take a cheaper loop that gives the same pixels

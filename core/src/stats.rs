@@ -104,3 +104,51 @@ impl core::ops::AddAssign for Stats {
         self.fast_as_exact = self.fast_as_exact.saturating_add(o.fast_as_exact);
     }
 }
+
+/// The counters a draw's geometry front end keeps, from 0 for each draw, added to the
+/// canvas's [`Stats`] (saturating) where the draw ends: 28 bytes of its frame where a whole
+/// `Stats` took 56.
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct GeometryCounts {
+    pub vertices: u32,
+    pub triangles: u32,
+    pub culled_back: u32,
+    pub culled_offscreen: u32,
+    pub degenerate: u32,
+    pub outside_band: u32,
+    pub clipped: u32,
+}
+
+/// The counters a draw's back end keeps (pieces, spans, pixels), as [`GeometryCounts`].
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct SpanCounts {
+    pub drawn: u32,
+    pub spans: u32,
+    pub pixels: u32,
+    pub solid: u32,
+    pub plain: u32,
+    pub hidden: u32,
+}
+
+impl core::ops::AddAssign<GeometryCounts> for Stats {
+    fn add_assign(&mut self, o: GeometryCounts) {
+        self.vertices = self.vertices.saturating_add(o.vertices);
+        self.triangles = self.triangles.saturating_add(o.triangles);
+        self.culled_back = self.culled_back.saturating_add(o.culled_back);
+        self.culled_offscreen = self.culled_offscreen.saturating_add(o.culled_offscreen);
+        self.outside_band = self.outside_band.saturating_add(o.outside_band);
+        self.degenerate = self.degenerate.saturating_add(o.degenerate);
+        self.clipped = self.clipped.saturating_add(o.clipped);
+    }
+}
+
+impl core::ops::AddAssign<SpanCounts> for Stats {
+    fn add_assign(&mut self, o: SpanCounts) {
+        self.drawn = self.drawn.saturating_add(o.drawn);
+        self.spans = self.spans.saturating_add(o.spans);
+        self.pixels = self.pixels.saturating_add(o.pixels);
+        self.solid = self.solid.saturating_add(o.solid);
+        self.plain = self.plain.saturating_add(o.plain);
+        self.hidden = self.hidden.saturating_add(o.hidden);
+    }
+}

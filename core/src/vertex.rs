@@ -150,10 +150,11 @@ impl RecentVertices {
         (slot, made)
     }
 
-    /// The vertex in slot `s` (of [`Self::corners`]).
+    /// The vertex in slot `s` (of [`Self::corners`], so below `RECENT`; another is read as
+    /// slot 0, with no bounds check: a `% RECENT` here was a library division on ARMv6-M).
     #[inline]
     pub fn get(&self, s: usize) -> &ViewVertex {
-        &self.v[s % RECENT]
+        self.v.get(s).unwrap_or(&self.v[0])
     }
 
     /// The normal of mesh vertex `i` (a corner of the triangle [`Self::corners`] was last

@@ -42,7 +42,7 @@ impl<F: PixelFormat> Shader<F> for GouraudShader<'_, F> {
     fn source(&mut self, src: &Source<'_>) {
         for k in 0..3 {
             let v = if self.perspective {
-                toward_eye(&src.pos[k])
+                toward_eye(src.pos[k])
             } else {
                 V_ORTHO
             };

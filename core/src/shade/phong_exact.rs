@@ -40,7 +40,7 @@ pub(crate) fn position_scale(pos: [&ViewPos; 3]) -> u32 {
         .map(|c| c.unsigned_abs())
         .max()
         .unwrap_or(0);
-    (64 - big.leading_zeros() as u32).saturating_sub(30)
+    (64u32 - big.leading_zeros()).saturating_sub(30)
 }
 
 /// `N`: room for the lights' steppers, 1 (one light: its loops unroll) or
