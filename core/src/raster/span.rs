@@ -130,10 +130,7 @@ pub(crate) struct SquareSteps {
 
 impl SquareSteps {
     /// For the step `da` (raw bits with `G` extra fraction bits, each within
-    /// `+-2^(32 + G)`: the shaders' `NORMAL_STEP_LIMIT`). Out of line: its 128-bit sums'
-    /// temporaries were in the Phong shaders' set-up frame, under the planes' divisions, the
-    /// deepest calls of a draw.
-    #[inline(never)]
+    /// `+-2^(32 + G)`: the shaders' `NORMAL_STEP_LIMIT`).
     pub fn new(da: [i64; 3]) -> SquareSteps {
         use super::plane::G;
         debug_assert!(da.iter().all(|d| d.unsigned_abs() <= 1 << (32 + G)));
