@@ -831,13 +831,6 @@ fn front_end(
             stats.outside_band += 1;
             continue;
         }
-        // What makes the triangle's source corners ([`corner_source`]).
-        let held = Held {
-            smooth,
-            cache,
-            slots,
-            tri,
-        };
         // Only a triangle reaching past the guard band (or the near plane) becomes a polygon,
         // and the clipper draws it: its polygon and their corners (about 430 bytes on
         // Cortex-M0) are in the clipper's frame, not under this one's deepest calls.
@@ -852,6 +845,13 @@ fn front_end(
                 back_facing: false,
                 width: w,
                 rows,
+            };
+            // What makes the clipped triangle's source corners ([`corner_source`]).
+            let held = Held {
+                smooth,
+                cache,
+                slots,
+                tri,
             };
             let source = Sources {
                 held: &held,
@@ -908,6 +908,14 @@ fn front_end(
             let s = &mut screen;
             (s.sx[i], s.sy[i], s.sd[i]) = (v.x, v.y, v.depth);
         }
+        // What makes the triangle's source corners ([`corner_source`]), here after the
+        // culling tests.
+        let held = Held {
+            smooth,
+            cache,
+            slots,
+            tri,
+        };
         let mut src = corner_source(&held, &mut recent, consts, mesh, parts.faces);
         if back_facing {
             src.turn();
