@@ -940,6 +940,7 @@ fn front_end(
             w: &IDENTITY,
             weigh: None,
             pos: src.pos,
+            normals: &src.normals,
         };
         draw_piece(back, &d, k, &screen, &of);
         if back.failed() {
@@ -1108,7 +1109,13 @@ fn draw_piece<const N: usize>(
 /// source corners ([`crate::shade::weigh_corners`]), its corners' screen positions in `s`
 /// (called by the clipper only, and so linked only with it).
 #[inline(never)]
-fn draw_pieces(p: &Polygon, s: &Corners<MAX_POLY>, of: PieceOf<'_>, back: &mut dyn BackEnd) {
+fn draw_pieces(
+    p: &Polygon,
+    s: &Corners<MAX_POLY>,
+    of: PieceOf<'_>,
+    normals: &[Raw3; 3],
+    back: &mut dyn BackEnd,
+) {
     for i in 1..p.n - 1 {
         let k = [0, i, i + 1];
         let (bx, by) = (map3(k, |j| s.sx[j] as i64), map3(k, |j| s.sy[j] as i64));
@@ -1120,6 +1127,7 @@ fn draw_pieces(p: &Polygon, s: &Corners<MAX_POLY>, of: PieceOf<'_>, back: &mut d
             w: &map3(k, |j| p.v[j].w),
             weigh: Some(crate::shade::weigh_corners),
             pos: map3(k, |j| &p.v[j].pos),
+            normals,
         };
         draw_piece(back, &d, k, s, &of);
     }
@@ -1182,7 +1190,7 @@ fn clip_and_project(
         }
         of.back_facing = back_facing;
         back.source(&src);
-        draw_pieces(&p, &s, of, back);
+        draw_pieces(&p, &s, of, &src.normals, back);
     }
     (Clipped::Faced(faced), cut)
 }
@@ -1396,7 +1404,7 @@ impl<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, Tr: Trace> BackEnd
 
     fn setup(&mut self, d: &Drawn<'_>, depth: Plane, tt: &dyn Fn() -> TriangleTrace) {
         self.solid = if self.choose {
-            self.shader.solid(d.whole())
+            self.shader.solid(d)
         } else {
             None
         };
@@ -1404,7 +1412,7 @@ impl<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, Tr: Trace> BackEnd
             Some(_) => self.stats.solid += 1,
             None => {
                 self.shader.setup(d);
-                if self.choose && self.shader.choose_plain() {
+                if self.choose && self.shader.choose_plain(d) {
                     self.stats.plain += 1;
                 }
             }

@@ -54,7 +54,8 @@ impl<F: PixelFormat> Shader<F> for GouraudShader<'_, F> {
         }
     }
 
-    fn solid(&self, whole: bool) -> Option<F::Raw> {
+    fn solid(&self, d: &Drawn<'_>) -> Option<F::Raw> {
+        let whole = d.whole();
         // Equal corner values make exactly constant planes (zero gradients), so every pixel
         // is the corners' shade. Only for the whole triangle: a clipped piece's corners are
         // weighed from these, rounded, and may differ by an LSB.

@@ -161,6 +161,10 @@ pub(crate) struct Drawn<'p> {
     pub weigh: Option<Weigh>,
     /// The piece's vertices in view space (by reference, as [`Source::pos`]).
     pub pos: [&'p ViewPos; 3],
+    /// The source triangle's vertex normals ([`Source::normals`], turned for a back face),
+    /// for the Phong shaders, which read them here at set-up instead of keeping a copy of
+    /// their own from [`Shader::source`] (72 bytes of the draw's stack each).
+    pub normals: &'p [Raw3; 3],
 }
 
 /// The weights of an unclipped triangle's corners on themselves.
@@ -200,12 +204,12 @@ pub(crate) fn weigh_corners(w: &[[i32; 3]; 3], v: [i64; 3]) -> [i64; 3] {
 pub(crate) trait Shader<F: PixelFormat> {
     /// Once per source triangle.
     fn source(&mut self, src: &Source<'_>);
-    /// After [`Shader::source`], for one drawn piece of the triangle (`whole`: the piece is
-    /// the unclipped triangle itself): the one colour that every pixel of the piece provably
+    /// After [`Shader::source`], for the drawn piece `d` of the triangle: the one colour that
+    /// every pixel of the piece provably
     /// gets from this shader's own loop, where the shader can prove it. The piece is then
     /// filled with it, and [`Shader::setup`], `go`, `begin` and `next` are not called for it
     /// ([`crate::Canvas::loop_choice`]). `None`: shade it.
-    fn solid(&self, _whole: bool) -> Option<F::Raw> {
+    fn solid(&self, _d: &Drawn<'_>) -> Option<F::Raw> {
         None
     }
     /// Once per drawn piece: its planes, each as a [`Walk`](crate::raster::plane::Walk)
@@ -223,7 +227,7 @@ pub(crate) trait Shader<F: PixelFormat> {
     /// ([`crate::Canvas::loop_choice`]): whether this piece provably gives the same pixels
     /// in the shader's plain loop ([`Shader::next_plain`]: the Phong loop without its specular
     /// term), which it then runs. `setup` turns it off again.
-    fn choose_plain(&mut self) -> bool {
+    fn choose_plain(&mut self, _d: &Drawn<'_>) -> bool {
         false
     }
     /// Whether the current piece runs the plain loop.
@@ -235,12 +239,6 @@ pub(crate) trait Shader<F: PixelFormat> {
     fn next_plain(&mut self) -> F::Raw {
         self.next()
     }
-}
-
-/// The vertex normals (Q2.30) back from the fast Phong shader's per-component corner values
-/// (`corner_n[c][k]`: component `c` of corner `k`, widened from these `i32`s by `source`).
-pub(crate) fn vertex_normals(corner_n: &[[i64; 3]; 3]) -> [Raw3; 3] {
-    map3([0, 1, 2], |k| map3(*corner_n, |n| n[k] as i32))
 }
 
 /// Interpolates per-corner values with Q2.30 weights.

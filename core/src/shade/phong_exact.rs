@@ -48,7 +48,6 @@ pub(crate) fn position_scale(pos: [&ViewPos; 3]) -> u32 {
 pub(crate) struct PhongExact<'a, F: PixelFormat, const PERSP: bool, const S: u8, const N: usize> {
     pub(crate) lighting: Lighting,
     codes: Compensations<'a>,
-    corner_n: [[i64; 3]; 3],
     n_planes: [Walk; 3],
     p_planes: [Walk; 3],
     /// The triangle's per-pixel steps, the same for each of its spans: of `N` (and `N.N`),
@@ -106,7 +105,6 @@ impl<'a, F: PixelFormat, const PERSP: bool, const S: u8, const N: usize>
             plain: false,
             lighting,
             codes,
-            corner_n: [[0; 3]; 3],
             n_planes: [Walk::default(); 3],
             p_planes: [Walk::default(); 3],
             dn: [0; 3],
@@ -137,15 +135,14 @@ fn dot_linear(v: &[i64; 3], d: &[i64; 3], l: &[i32; 3]) -> Linear<i64> {
 impl<F: PixelFormat, const PERSP: bool, const S: u8, const N: usize> Shader<F>
     for PhongExact<'_, F, PERSP, S, N>
 {
-    fn source(&mut self, src: &Source<'_>) {
-        self.corner_n = map3([0, 1, 2], |c| map3(src.normals, |n| n[c] as i64));
-    }
+    // The vertex normals are read from the piece at set-up ([`Drawn::normals`]).
+    fn source(&mut self, _src: &Source<'_>) {}
 
-    fn choose_plain(&mut self) -> bool {
+    fn choose_plain(&mut self, d: &Drawn<'_>) -> bool {
         self.plain = self
             .highlight
             .as_ref()
-            .is_some_and(|lim| no_highlight(lim, &super::vertex_normals(&self.corner_n)));
+            .is_some_and(|lim| no_highlight(lim, d.normals));
         self.plain
     }
 
@@ -159,8 +156,8 @@ impl<F: PixelFormat, const PERSP: bool, const S: u8, const N: usize> Shader<F>
         self.shade::<false>()
     }
 
-    fn solid(&self, _whole: bool) -> Option<F::Raw> {
-        let (l, normals) = (&self.lighting, super::vertex_normals(&self.corner_n));
+    fn solid(&self, d: &Drawn<'_>) -> Option<F::Raw> {
+        let (l, normals) = (&self.lighting, *d.normals);
         // What `next` gives where every `N.L <= 0`: the ambient sum alone.
         super::lighting::unlit(&l.dir[..l.n], &normals)
             .then(|| encode::<F>(&self.codes, &l.ambient))
@@ -171,7 +168,7 @@ impl<F: PixelFormat, const PERSP: bool, const S: u8, const N: usize> Shader<F>
         let shift = if PERSP { position_scale(d.pos) } else { 0 };
         let anchor = d.basis.anchor();
         let dn: [i64; 3] = core::array::from_fn(|c| {
-            let n = d.corners(self.corner_n[c]);
+            let n = d.corners(map3(*d.normals, |n| n[c] as i64));
             let pn = Plane::new(&d.basis, n);
             self.n_planes[c] = Walk::new(&pn, anchor);
             if PERSP {

@@ -33,7 +33,26 @@ const Q16_MAX: i32 = (1 << 16) - 1;
 /// `N`: room for the lights, 1 (the common case: one light, whose loop unrolls) or
 /// [`MAX_LIGHTS`](crate::MAX_LIGHTS) (up to that many). Sized by it, the one-light shader's per-light arrays
 /// take no stack for lights it cannot have (144 bytes of the draw's deepest frame).
+///
+/// `repr(C)`, in this order, because the pixel loops' code depends on where the fields lie,
+/// and differently on each core: laid out by the compiler, the shader without its copy of
+/// the vertex normals (read from the piece since stage 64) took the Cortex-M4F Rgb565 loop
+/// from 194.9 to 199.8 instructions a pixel. Of fourteen orders measured (the Rgb565 span
+/// loop on both cores, the best three in all three formats), this one is the fastest Rgb565
+/// loop on both (237.3 on M0, 191.9 on M4F).
+#[repr(C)]
 pub(crate) struct PhongFast<'a, F: PixelFormat, const S: u8, const N: usize> {
+    planes: [Walk; 3],
+    /// The steppers (wrapping: see [`crate::raster::span::Accum`]), `nn` here and `nl`, `nv`
+    /// after the steps. At a covered pixel `N` is a convex combination of unit vertex
+    /// normals, so `N.N` in Q.60 is at most about 2^60 and `N.L`, `N.V` in Q.30 at most
+    /// about 2^30: far inside their types.
+    nn: Quadratic<i64>,
+    /// The triangle's per-pixel steps, the same for each of its spans: of `N` (for `N.N`)
+    /// here, of `N.L` per light and of `N.V` below.
+    nn_steps: SquareSteps,
+    nl: [Linear<i32>; N],
+    nv: Linear<i32>,
     codes: Compensations<'a>,
     pow: &'a PowTable,
     n: usize,
@@ -42,6 +61,10 @@ pub(crate) struct PhongFast<'a, F: PixelFormat, const S: u8, const N: usize> {
     wi: [u32; N],
     wi1: [u32; N],
     lv: [i32; N],
+    /// `Cp_c d` in Q.30 plus 32, the final rounding's half, saturated to `u32` (see `next`).
+    ambient: [u32; 3],
+    nl_step: [i32; N],
+    nv_step: i32,
     /// What proves a piece free of the one light's highlight ([`no_highlight`]); `None`
     /// where the draw has no specular term to skip, more than one light, or a light that is
     /// not a unit vector.
@@ -49,25 +72,6 @@ pub(crate) struct PhongFast<'a, F: PixelFormat, const S: u8, const N: usize> {
     /// The current piece provably has no specular term at any pixel: it runs the loop
     /// without it ([`Shader::plain`]).
     plain: bool,
-    /// `Cp_c d` in Q.30 plus 32, the final rounding's half, saturated to `u32` (see `next`).
-    ambient: [u32; 3],
-    /// The vertex normals per component, widened once a source triangle. (Kept as the
-    /// normals' `i32`s, as the exact shader keeps them, the struct's layout changed and the
-    /// Cortex-M4F pixel loop took 5 instructions more, 195 -> 200: 36 bytes of stack are
-    /// not worth that.)
-    corner_n: [[i64; 3]; 3],
-    planes: [Walk; 3],
-    /// The triangle's per-pixel steps, the same for each of its spans: of `N` (for `N.N`),
-    /// of `N.L` per light and of `N.V`.
-    nn_steps: SquareSteps,
-    nl_step: [i32; N],
-    nv_step: i32,
-    /// The steppers (wrapping: see [`crate::raster::span::Accum`]). At a covered pixel `N` is
-    /// a convex combination of unit vertex normals, so `N.N` in Q.60 is at most about 2^60
-    /// and `N.L`, `N.V` in Q.30 at most about 2^30: far inside their types.
-    nn: Quadratic<i64>,
-    nl: [Linear<i32>; N],
-    nv: Linear<i32>,
     _f: core::marker::PhantomData<F>,
 }
 
@@ -94,7 +98,6 @@ impl<'a, F: PixelFormat, const S: u8, const N: usize> PhongFast<'a, F, S, N> {
             ambient: l
                 .ambient
                 .map(|a| ((a << 6) + 32).min(u32::MAX as u64) as u32),
-            corner_n: [[0; 3]; 3],
             planes: [Walk::default(); 3],
             nn_steps: SquareSteps::default(),
             nl_step: [0; N],
@@ -200,23 +203,22 @@ impl<F: PixelFormat, const S: u8, const N: usize> PhongFast<'_, F, S, N> {
 }
 
 impl<F: PixelFormat, const S: u8, const N: usize> Shader<F> for PhongFast<'_, F, S, N> {
-    fn source(&mut self, src: &Source<'_>) {
-        self.corner_n = map3([0, 1, 2], |c| map3(src.normals, |n| n[c] as i64));
-    }
+    // The vertex normals are read from the piece at set-up ([`Drawn::normals`]).
+    fn source(&mut self, _src: &Source<'_>) {}
 
     // One light only: with more, the pieces free of every highlight are fewer, and each
     // plain loop is another copy of the pixel loop in flash.
-    fn choose_plain(&mut self) -> bool {
+    fn choose_plain(&mut self, d: &Drawn<'_>) -> bool {
         self.plain = N == 1
             && self
                 .highlight
                 .as_ref()
-                .is_some_and(|lim| no_highlight(lim, &super::vertex_normals(&self.corner_n)));
+                .is_some_and(|lim| no_highlight(lim, d.normals));
         self.plain
     }
 
-    fn solid(&self, _whole: bool) -> Option<F::Raw> {
-        let normals = super::vertex_normals(&self.corner_n);
+    fn solid(&self, d: &Drawn<'_>) -> Option<F::Raw> {
+        let normals = *d.normals;
         // What `next` gives where every `N.L <= 0`: the ambient sum alone, through its final
         // shift.
         let [a0, a1, a2] = self.ambient.map(|s| s >> 6);
@@ -228,7 +230,7 @@ impl<F: PixelFormat, const S: u8, const N: usize> Shader<F> for PhongFast<'_, F,
         self.plain = false;
         let anchor = d.basis.anchor();
         let dn: [i64; 3] = map3([0, 1, 2], |c| {
-            let n = d.corners(self.corner_n[c]);
+            let n = d.corners(map3(*d.normals, |n| n[c] as i64));
             let p = Plane::new(&d.basis, n);
             self.planes[c] = Walk::new(&p, anchor);
             p.step_x(NORMAL_STEP_LIMIT)
