@@ -979,9 +979,9 @@ impl<'c> Held<'c> {
 /// [`Source::turn`]): their view-space positions, the vertex normals for the smooth models
 /// (the cache's, else the recent vertices', made there once), the face normal for the flat
 /// ones. (The positions by reference: the normals are made first, in `recent`, which the
-/// source then borrows. Inline: out of line, its frame was on the deepest path, under the
-/// normals' `rsqrt`.)
-#[inline(always)]
+/// source then borrows. Out of line: inline, its temporaries were in the front end's frame,
+/// under every call of a draw.)
+#[inline(never)]
 fn corner_source<'a>(
     held: &Held<'a>,
     recent: &'a mut RecentVertices,

@@ -496,19 +496,23 @@ pub(crate) fn depth_multiplier(range: i64) -> Option<(u64, u32)> {
 
 /// `trunc(dist * DEPTH_MAX / range)` clamped to `[0, DEPTH_MAX]`: outside `(0, range)` the
 /// clamp decides alone; inside, by the frame's multiplier when it has one.
+/// In `i64` words: `range` is below 2^32 (see [`project_ortho`]), so every value formed here
+/// fits one. (In `i128`, the operands and their tests took the vertex transform's deepest
+/// frame 128 bytes on Cortex-M0.)
 #[inline]
-fn depth_fraction(dist: i128, range: i128, recip: Option<(u64, u32)>) -> i128 {
+fn depth_fraction(dist: i64, range: i64, recip: Option<(u64, u32)>) -> i64 {
+    const MAX: i64 = DEPTH_MAX as i64;
     if dist <= 0 {
         return 0;
     }
     if dist >= range {
-        return DEPTH_MAX;
+        return MAX;
     }
     match recip {
         // dist < range < 2^30: the numerator is below 2^62.
         Some((m, s)) => {
             let n = crate::math::mul_u32(dist as u32, DEPTH_MAX as u32);
-            (crate::math::mul_u64(n, m) >> s) as i128
+            (crate::math::mul_u64(n, m) >> s) as i64
         }
         // A range of 2^30 or more (the frame's `Coord` bits: below 2^32). Then dist < range <
         // 2^32 and DEPTH_MAX < 2^32, so the numerator fits a `u64`, and for positive operands
@@ -516,7 +520,7 @@ fn depth_fraction(dist: i128, range: i128, recip: Option<(u64, u32)>) -> i128 {
         // inlined here, was about 1.4 KB of flash on Cortex-M0).
         None => {
             debug_assert!(dist < range && range < 1 << 32);
-            ((dist as u64 * DEPTH_MAX as u64) / range as u64) as i128
+            ((dist as u64 * DEPTH_MAX as u64) / range as u64) as i64
         }
     }
 }
@@ -569,15 +573,17 @@ impl OrthoWords {
 fn project_ortho(frame: &Frame, p: &ViewPos, ox: i64, oy: i64) -> ScreenPos {
     let cx = (frame.width as i64) << (SUBPIXEL_BITS - 1);
     let cy = (frame.height as i64) << (SUBPIXEL_BITS - 1);
-    let range = (frame.depth_far - frame.depth_near) as i128;
-    // Nearer is larger z; depth grows with the distance -z along the view axis.
-    let dist = -(p[2] as i128) - frame.depth_near as i128;
+    // The frame's depth range in Coord bits (`i32`s, `near < far`): in `1..2^32`.
+    let range = frame.depth_far - frame.depth_near;
+    // Nearer is larger z; depth grows with the distance -z along the view axis. Saturated,
+    // the distance still falls on the right side of 0 and of `range`, which is all the
+    // clamp reads where the exact one would not fit an `i64`.
+    let dist = p[2].saturating_neg().saturating_sub(frame.depth_near);
     let recip = Some(frame.depth_recip).filter(|r| r.0 != 0);
-    let depth = depth_fraction(dist, range, recip);
     ScreenPos {
         x: cx + ox,
         y: cy - oy,
-        depth: depth as i64,
+        depth: depth_fraction(dist, range, recip),
     }
 }
 
@@ -706,6 +712,45 @@ mod tests {
         }
     }
 
+    /// The orthographic depth's distance in saturating `i64` words clamps as the exact
+    /// `i128` one does, for view depths and near planes at and past their extremes.
+    #[test]
+    fn saturated_distance_clamps_as_the_exact_one() {
+        let zs = [
+            i64::MIN,
+            i64::MIN + 1,
+            -(1 << 62),
+            -(1 << 40),
+            -1,
+            0,
+            1,
+            1 << 40,
+            i64::MAX,
+        ];
+        let nears = [i32::MIN as i64, -(1 << 20), 0, 1 << 20, i32::MAX as i64 - 1];
+        for &near in &nears {
+            for range in [1i64, 1 << 20, (1 << 30) - 1, 1 << 30, (1i64 << 32) - 1] {
+                let recip = depth_multiplier(range);
+                for &z in &zs {
+                    let exact = -(z as i128) - near as i128;
+                    let want = if exact <= 0 {
+                        0
+                    } else if exact >= range as i128 {
+                        DEPTH_MAX
+                    } else {
+                        depth_fraction(exact as i64, range, recip) as i128
+                    };
+                    let dist = z.saturating_neg().saturating_sub(near);
+                    assert_eq!(
+                        depth_fraction(dist, range, recip) as i128,
+                        want,
+                        "z {z}, near {near}, range {range}"
+                    );
+                }
+            }
+        }
+    }
+
     /// Without a multiplier (ranges of 2^30 up to the largest a frame can have, below 2^32)
     /// the depth is the 128-bit quotient it replaces, at the range's ends and at 20 000
     /// seeded depths.
@@ -718,7 +763,7 @@ mod tests {
             let r = range as i128;
             let want = (dist * DEPTH_MAX / r).clamp(0, DEPTH_MAX);
             assert_eq!(
-                depth_fraction(dist, r, None),
+                depth_fraction(dist as i64, range, None) as i128,
                 want,
                 "range {range}, dist {dist}"
             );
@@ -756,7 +801,7 @@ mod tests {
             let r = range as i128;
             let want = div_trunc(dist * DEPTH_MAX, r).clamp(0, DEPTH_MAX);
             assert_eq!(
-                depth_fraction(dist, r, recip),
+                depth_fraction(dist as i64, range, recip) as i128,
                 want,
                 "range {range}, dist {dist}"
             );
