@@ -931,12 +931,8 @@ fn front_end(
         // The piece is the source triangle, its weights the identity (and its doubled area
         // the triangle's, `area`, not 0).
         let k = [0, 1, 2];
-        let (bx, by) = (
-            map3(k, |j| screen.sx[j] as i64),
-            map3(k, |j| screen.sy[j] as i64),
-        );
         let d = Drawn {
-            basis: Basis::new(bx, by),
+            basis: Basis::new(screen.sx, screen.sy),
             w: &IDENTITY,
             weigh: None,
             pos: src.pos,
@@ -1123,7 +1119,7 @@ fn draw_pieces(
             continue;
         }
         let d = Drawn {
-            basis: Basis::new(bx, by),
+            basis: Basis::new(map3(k, |j| s.sx[j]), map3(k, |j| s.sy[j])),
             w: &map3(k, |j| p.v[j].w),
             weigh: Some(crate::shade::weigh_corners),
             pos: map3(k, |j| &p.v[j].pos),

@@ -5,7 +5,7 @@ pub(crate) mod edge;
 pub(crate) mod plane;
 pub(crate) mod span;
 
-use crate::math::mul_31_32;
+use crate::math::{map3, mul_31_32};
 use edge::{first_centre_at_or_after, Edge};
 use plane::Basis;
 
@@ -42,7 +42,8 @@ pub(crate) trait SpanSink {
 pub(crate) fn scan(b: &Basis, width: i32, rows: Rows, sink: &mut impl SpanSink) {
     // By y, ties in their order (three compares written out: at opt-level "s" a slice sort is
     // a call and a loop).
-    let (mut t, mut m, mut bot) = ((b.x[0], b.y[0]), (b.x[1], b.y[1]), (b.x[2], b.y[2]));
+    let (x, y) = (map3(b.x, |c| c as i64), map3(b.y, |c| c as i64));
+    let (mut t, mut m, mut bot) = ((x[0], y[0]), (x[1], y[1]), (x[2], y[2]));
     if m.1 < t.1 {
         (t, m) = (m, t);
     }

@@ -4,7 +4,7 @@
 //! exact value at its first pixel centre (rounded once) and a 4096-pixel span stepped with
 //! them drifts by less than 2^-12 of the attribute's LSB.
 
-use crate::math::{mul_31_63, mul_31_64, mul_short, mul_short_u};
+use crate::math::{map3, mul_31_63, mul_31_64, mul_short, mul_short_u};
 
 /// Extra fraction bits of a gradient: a 4096-pixel span stepped with them drifts by under
 /// 2^-(G - 13) of the attribute's LSB.
@@ -25,8 +25,10 @@ pub(crate) struct Plane {
 /// The drawn triangle's screen geometry, shared by all its planes.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Basis {
-    pub x: [i64; 3],
-    pub y: [i64; 3],
+    /// The vertices in 1/256 px, inside the guard band (below 2^24 in magnitude), so in
+    /// `i32` words: as `i64`s they were 24 bytes more of every drawn piece's stack.
+    pub x: [i32; 3],
+    pub y: [i32; 3],
     /// Twice the signed area, in (1/256 px)^2; non-zero for a basis that planes are made on.
     pub area2: i64,
     /// `2^recip_shift / |area2|` in [2^62, 2^63]: one division per triangle, so each plane
@@ -118,8 +120,8 @@ impl Basis {
     /// (Inline: with the clipped polygons' pieces as a second caller it was called out of
     /// line, its 72-byte result then copied into the piece by `memcpy`.)
     #[inline(always)]
-    pub fn new(x: [i64; 3], y: [i64; 3]) -> Basis {
-        let area2 = area2(x, y);
+    pub fn new(x: [i32; 3], y: [i32; 3]) -> Basis {
+        let area2 = area2(map3(x, |c| c as i64), map3(y, |c| c as i64));
         // |area2| < 2^51 (coordinates within the guard band), so the shift is at most 113.
         let a = area2.unsigned_abs().max(1);
         let (recip, bits) = reciprocal(a);
@@ -136,7 +138,7 @@ impl Basis {
     /// The pixel whose square holds the first vertex: where a triangle's [`Cursor`] and
     /// [`Walk`]s start (inside the guard band, so `Plane::at_fine` is defined there).
     pub fn anchor(&self) -> (i64, i64) {
-        (self.x[0] >> 8, self.y[0] >> 8)
+        (self.x[0] as i64 >> 8, self.y[0] as i64 >> 8)
     }
 
     /// `num * 2^(8 + G) / area2`, rounded toward minus infinity; `|num| < 2^60`, so the
@@ -168,15 +170,17 @@ impl Plane {
     /// [`Basis::per_pixel`]) and a gradient below 2^60 * 2^32.
     pub fn new(b: &Basis, a: [i64; 3]) -> Plane {
         let (da1, da2) = (a[1] - a[0], a[2] - a[0]);
-        let (dx1, dx2) = (b.x[1] - b.x[0], b.x[2] - b.x[0]);
-        let (dy1, dy2) = (b.y[1] - b.y[0], b.y[2] - b.y[0]);
+        let [x0, x1, x2] = map3(b.x, |c| c as i64);
+        let [y0, y1, y2] = map3(b.y, |c| c as i64);
+        let (dx1, dx2) = (x1 - x0, x2 - x0);
+        let (dy1, dy2) = (y1 - y0, y2 - y0);
         // Each cross term below 2^34 * 2^25, their difference below 2^60: exact in an `i64`.
         let gx = b.per_pixel(mul_31_63(dy2, da1) - mul_31_63(dy1, da2));
         let gy = b.per_pixel(mul_31_63(dx1, da2) - mul_31_63(dx2, da1));
         Plane {
             a0: a[0],
-            x0: b.x[0],
-            y0: b.y[0],
+            x0,
+            y0,
             gx,
             gy,
         }
@@ -484,7 +488,7 @@ mod tests {
             } else {
                 ([0, 0, a], [0, c, 0])
             };
-            let b = Basis::new(x, y);
+            let b = Basis::new(map3(x, |c| c as i32), map3(y, |c| c as i32));
             let num = (r.next() as i64) >> (3 + r.next() % 61);
             for n in [num, -num, 1, -1, 0, (1 << 60) - 1, 1 - (1 << 60)] {
                 assert_eq!(b.per_pixel(n), want(&b, n), "{x:?} {y:?} {n}");
@@ -587,7 +591,7 @@ mod tests {
                 continue;
             }
             let a = core::array::from_fn(|_| r.range(-(1 << 33) + 1, 1 << 33));
-            let basis = Basis::new(x, y);
+            let basis = Basis::new(map3(x, |c| c as i32), map3(y, |c| c as i32));
             let plane = Plane::new(&basis, a);
             wrapped +=
                 (i64::try_from(plane.gx).is_err() || i64::try_from(plane.gy).is_err()) as u32;
