@@ -519,7 +519,10 @@ pub(crate) fn normalize64(v: [i64; 3]) -> UnitVec {
     }))
 }
 
-/// The unit vector of `c`, whose largest component is in [2^30, 2^31).
+/// The unit vector of `c`, whose largest component is in [2^30, 2^31). (Inline in its two
+/// callers: a frame of its own was 72 bytes of the deepest stack of a draw without a vertex
+/// cache, where vertex normals are made as their triangles draw.)
+#[inline(always)]
 fn normalize_top(c: [i64; 3]) -> UnitVec {
     // |x| < 2^31: each square fits an i64, their sum (< 3 * 2^62) a u64.
     let [x, y, z] = map3(c, |x| mul_i32(x as i32, x as i32) as u64);

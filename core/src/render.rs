@@ -814,8 +814,8 @@ fn front_end(
             Some(c) => map3(*tri, |i| &c[i as usize]),
             None => {
                 let made;
-                (slots, made) = recent.corners(*tri, |i| {
-                    ViewVertex::new(persp, frame, consts, &mesh.positions[i], None)
+                (slots, made) = recent.corners(*tri, |i, v| {
+                    v.set(persp, frame, consts, &mesh.positions[i], None)
                 });
                 stats.vertices += made;
                 map3(slots, |s| recent.get(s))
@@ -1420,7 +1420,7 @@ impl<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, Tr: Trace> BackEnd
         let anchor = d.basis.anchor();
         self.cursor = Cursor::new(anchor);
         if self.depth.is_some() {
-            self.depth_plane = Walk::new(&depth, anchor);
+            self.depth_plane.start(&depth, anchor);
             // Depth changes by at most its whole range (2^32 in Q16.16) a stepped pixel.
             self.depth_step = depth.step_x(1 << (32 + G));
         }

@@ -121,7 +121,7 @@ impl RecentVertices {
     pub fn corners(
         &mut self,
         tri: [u16; 3],
-        mut make: impl FnMut(usize) -> ViewVertex,
+        mut make: impl FnMut(usize, &mut ViewVertex),
     ) -> ([usize; 3], u32) {
         const NONE: usize = usize::MAX;
         let find = |index: &[u32; RECENT], i: u16| index.iter().position(|&x| x == i as u32);
@@ -141,7 +141,7 @@ impl RecentVertices {
                 s = (s + 1) % RECENT;
             }
             self.next = (s + 1) % RECENT;
-            self.v[s] = make(tri[c] as usize);
+            make(tri[c] as usize, &mut self.v[s]);
             self.index[s] = tri[c] as u32;
             self.has_normal[s] = false;
             slot[c] = s;
@@ -212,9 +212,25 @@ impl ViewVertex {
         p: &Point,
         n: Option<&UnitVec>,
     ) -> Self {
-        let pos = consts.position(p);
-        let s = inside_and_project(persp, frame, &pos);
-        let out = s.as_ref().map_or(OUT_CLIP, |s| {
+        let mut v = ViewVertex::EMPTY;
+        v.set(persp, frame, consts, p, n);
+        v
+    }
+
+    /// [`Self::new`] in place: the recent vertices make theirs in their slots (returned, a
+    /// vertex took a 56-byte temporary under the transform's calls, the deepest of a draw
+    /// without a vertex cache).
+    pub(crate) fn set(
+        &mut self,
+        persp: Perspective,
+        frame: &Frame,
+        consts: &ObjectConsts,
+        p: &Point,
+        n: Option<&UnitVec>,
+    ) {
+        self.pos = consts.position(p);
+        let s = inside_and_project(persp, frame, &self.pos);
+        self.out = s.as_ref().map_or(OUT_CLIP, |s| {
             frame_outcode(s.x, s.y, frame.width, frame.height)
         });
         let s = s.unwrap_or(ScreenPos {
@@ -222,14 +238,8 @@ impl ViewVertex {
             y: 0,
             depth: 0,
         });
-        ViewVertex {
-            pos,
-            normal: n.map_or([0; 3], |n| consts.normal(n)),
-            x: s.x as i32,
-            y: s.y as i32,
-            depth: s.depth as u32,
-            out,
-        }
+        self.normal = n.map_or([0; 3], |n| consts.normal(n));
+        (self.x, self.y, self.depth) = (s.x as i32, s.y as i32, s.depth as u32);
     }
 }
 

@@ -305,8 +305,19 @@ pub(crate) struct Walk {
 }
 
 impl Walk {
-    /// The plane `p` at the anchor pixel `(x, y)`: one evaluation per triangle.
-    pub fn new(p: &Plane, (x, y): (i64, i64)) -> Walk {
+    /// The plane `p` at the anchor pixel `(x, y)`: one evaluation per triangle (the tests'
+    /// form of [`Self::start`]).
+    #[cfg(test)]
+    pub fn new(p: &Plane, anchor: (i64, i64)) -> Walk {
+        let mut w = Walk::default();
+        w.start(p, anchor);
+        w
+    }
+
+    /// [`Self::new`] in place: the shaders' set-up starts its walks where they are kept
+    /// (returned, each walk took a 32-byte temporary in the set-up's frame, under the
+    /// planes' divisions, the deepest calls of a draw).
+    pub fn start(&mut self, p: &Plane, (x, y): (i64, i64)) {
         let (px, py) = (x * 256 + 128, y * 256 + 128);
         // The truncating casts are reductions modulo 2^64 (see above).
         let (gx, gy) = (p.gx as i64, p.gy as i64);
@@ -327,7 +338,7 @@ impl Walk {
         } else {
             p.at_fine(px, py) as i64
         };
-        Walk { v, gx, gy, row: gy }
+        *self = Walk { v, gx, gy, row: gy };
     }
 
     /// Follows the cursor's move.

@@ -70,7 +70,7 @@ impl<F: PixelFormat> Shader<F> for GouraudShader<'_, F> {
         for c in 0..F::CHANNELS {
             let a = d.corners(self.corner[c]);
             let p = Plane::new(&d.basis, a);
-            self.planes[c] = Walk::new(&p, anchor);
+            self.planes[c].start(&p, anchor);
             // A span of two or more pixels inside the triangle changes by at most 1.0 a pixel.
             self.step[c] = (p.step_x(1 << (30 + G)) >> G) as i32;
         }

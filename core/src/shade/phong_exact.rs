@@ -170,11 +170,11 @@ impl<F: PixelFormat, const PERSP: bool, const S: u8, const N: usize> Shader<F>
         let dn: [i64; 3] = core::array::from_fn(|c| {
             let n = d.corners(map3(*d.normals, |n| n[c] as i64));
             let pn = Plane::new(&d.basis, n);
-            self.n_planes[c] = Walk::new(&pn, anchor);
+            self.n_planes[c].start(&pn, anchor);
             if PERSP {
                 let p = core::array::from_fn(|j| d.pos[j][c] >> shift);
                 let pp = Plane::new(&d.basis, p);
-                self.p_planes[c] = Walk::new(&pp, anchor);
+                self.p_planes[c].start(&pp, anchor);
                 self.dp[c] = pp.step_x(POSITION_STEP_LIMIT);
             }
             pn.step_x(NORMAL_STEP_LIMIT)

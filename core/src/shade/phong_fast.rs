@@ -232,7 +232,7 @@ impl<F: PixelFormat, const S: u8, const N: usize> Shader<F> for PhongFast<'_, F,
         let dn: [i64; 3] = map3([0, 1, 2], |c| {
             let n = d.corners(map3(*d.normals, |n| n[c] as i64));
             let p = Plane::new(&d.basis, n);
-            self.planes[c] = Walk::new(&p, anchor);
+            self.planes[c].start(&p, anchor);
             p.step_x(NORMAL_STEP_LIMIT)
         });
         self.nn_steps = SquareSteps::new(dn);
