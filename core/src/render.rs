@@ -668,7 +668,8 @@ trait BackEnd {
     fn source(&mut self, src: &Source<'_>);
     /// Once per drawn piece: the shader's set-up, the depth plane, the trace.
     /// (`tt` assembles the triangle's trace record, called only by a trace that reads it.)
-    fn setup(&mut self, d: &Drawn<'_>, depth: Plane, tt: &dyn Fn() -> TriangleTrace);
+    /// (`depth`: the piece's vertices' depth codes, Q16.16.)
+    fn setup(&mut self, d: &Drawn<'_>, depth: [u32; 3], tt: &dyn Fn() -> TriangleTrace);
     /// One span of the current piece.
     fn span(&mut self, y: i32, x0: i32, x1: i32);
     /// The target refused a span: the draw stops.
@@ -769,14 +770,6 @@ fn front_end(
             }
         };
     }
-    // The current unclipped triangle's screen corners, written for each drawn one. (Zeroed
-    // once here: zeroed for each triangle, even a culled one, they cost three `memclr` calls
-    // on Cortex-M0.) A clipped triangle's polygon and corners are the clipper's own.
-    let mut screen = Corners {
-        sx: [0; 3],
-        sy: [0; 3],
-        sd: [0; 3],
-    };
     // Without a cache: the vertices the last triangles transformed.
     let mut recent = RecentVertices::EMPTY;
     for (t, tri) in mesh.triangles.iter().enumerate() {
@@ -809,7 +802,7 @@ fn front_end(
         // triangle's cost on Cortex-M0); without one, from the recent vertices, made there
         // where the triangles just before did not.
         // (`slots`: where the recent vertices hold the corners, without a cache.)
-        let mut slots = [0; 3];
+        let mut slots = [0u8; 3];
         let corner: [&ViewVertex; 3] = match cache {
             Some(c) => map3(*tri, |i| &c[i as usize]),
             None => {
@@ -839,28 +832,17 @@ fn front_end(
                 *total += stats;
                 return Some(Unbuilt::Clipping);
             };
-            let of = PieceOf {
-                triangle: t as u32,
-                corners: tri,
-                back_facing: false,
-                width: w,
+            let at = ClipAt {
+                frame,
+                object,
+                consts,
+                persp,
+                faces: parts.faces,
                 rows,
-            };
-            // What makes the clipped triangle's source corners ([`corner_source`]).
-            let held = Held {
                 smooth,
                 cache,
-                slots,
-                tri,
             };
-            let source = Sources {
-                held: &held,
-                recent: &mut recent,
-                consts,
-                mesh,
-                faces: parts.faces,
-            };
-            let (what, cut) = clip(frame, persp, source, of, object.two_sided, back);
+            let (what, cut) = clip_triangle(clip, &at, t, slots, &mut recent, back);
             // (Counted as clipped once its polygon has corners, culled or not.)
             stats.clipped += cut as u32;
             match what {
@@ -904,10 +886,6 @@ fn front_end(
             }
             Facing::Drawn { back_facing } => back_facing,
         };
-        for (i, v) in corner.iter().enumerate() {
-            let s = &mut screen;
-            (s.sx[i], s.sy[i], s.sd[i]) = (v.x, v.y, v.depth);
-        }
         // What makes the triangle's source corners ([`corner_source`]), here after the
         // culling tests.
         let held = Held {
@@ -916,7 +894,7 @@ fn front_end(
             slots,
             tri,
         };
-        let mut src = corner_source(&held, &mut recent, consts, mesh, parts.faces);
+        let (mut src, corner) = corner_source(&held, &mut recent, consts, mesh, parts.faces);
         if back_facing {
             src.turn();
         }
@@ -929,16 +907,16 @@ fn front_end(
             rows,
         };
         // The piece is the source triangle, its weights the identity (and its doubled area
-        // the triangle's, `area`, not 0).
-        let k = [0, 1, 2];
+        // the triangle's, `area`, not 0), its screen corners the vertices' own (read in
+        // place: a copy took 36 bytes of this frame).
         let d = Drawn {
-            basis: Basis::new(screen.sx, screen.sy),
+            basis: Basis::new(map3(corner, |v| v.x), map3(corner, |v| v.y)),
             w: &IDENTITY,
             weigh: None,
             pos: src.pos,
             normals: &src.normals,
         };
-        draw_piece(back, &d, k, &screen, &of);
+        draw_piece(back, &d, map3(corner, |v| v.depth), of);
         if back.failed() {
             break;
         }
@@ -954,20 +932,28 @@ struct Held<'c> {
     /// The vertex cache, if the draw has one; else the corners are the recent vertices'
     /// `slots`.
     cache: Option<&'c [ViewVertex]>,
-    slots: [usize; 3],
+    slots: [u8; 3],
     tri: &'c [u16; 3],
 }
 
 impl<'c> Held<'c> {
+    /// The corners' vertices.
+    fn vertices<'a>(&self, recent: &'a RecentVertices) -> [&'a ViewVertex; 3]
+    where
+        'c: 'a,
+    {
+        match self.cache {
+            Some(c) => map3(*self.tri, |i| &c[i as usize]),
+            None => map3(self.slots, |s| recent.get(s)),
+        }
+    }
+
     /// The corners' view-space positions.
     fn positions<'a>(&self, recent: &'a RecentVertices) -> [&'a ViewPos; 3]
     where
         'c: 'a,
     {
-        match self.cache {
-            Some(c) => map3(*self.tri, |i| &c[i as usize].pos),
-            None => map3(self.slots, |s| &recent.get(s).pos),
-        }
+        map3(self.vertices(recent), |v| &v.pos)
     }
 }
 
@@ -984,7 +970,7 @@ fn corner_source<'a>(
     consts: &ObjectConsts,
     mesh: &crate::Mesh<'_>,
     faces: Option<FaceNormal>,
-) -> Source<'a> {
+) -> (Source<'a>, [&'a ViewVertex; 3]) {
     let tri = held.tri;
     let normals = match (held.smooth, held.cache) {
         (false, _) => [[0; 3]; 3],
@@ -995,12 +981,13 @@ fn corner_source<'a>(
         }),
     };
     let recent: &'a RecentVertices = recent;
-    let pos = held.positions(recent);
+    let corner = held.vertices(recent);
+    let pos = map3(corner, |v| &v.pos);
     let face = match faces {
         None => [0; 3],
         Some(face_normal) => face_normal(consts, tri.map(|i| &mesh.positions[i as usize])),
     };
-    Source { pos, normals, face }
+    (Source { pos, normals, face }, corner)
 }
 
 /// How a triangle or clipped polygon faces, from its doubled signed screen `area`: front
@@ -1078,26 +1065,22 @@ struct PieceOf<'m> {
     rows: Rows,
 }
 
-/// One drawn piece, its vertices the screen corners `k` of `s`: the back end's set-up with
-/// its depth plane, then the scan into spans. (Inline in both its callers, with the scan and
-/// the piece's `Basis::new`: with the set-up's 72-byte basis and the corners' indices copied
-/// by `memcpy` calls, a drawn triangle took about 190 instructions more on Cortex-M0.)
+/// One drawn piece `d`, its vertices' depth codes `depth`: the back end's set-up, then the
+/// scan into spans. (Inline in both its callers, with the scan and the piece's `Basis::new`:
+/// with the set-up's 72-byte basis and the corners' indices copied by `memcpy` calls, a
+/// drawn triangle took about 190 instructions more on Cortex-M0.)
 #[inline(always)]
-fn draw_piece<const N: usize>(
-    back: &mut dyn BackEnd,
-    d: &Drawn<'_>,
-    k: [usize; 3],
-    s: &Corners<N>,
-    of: &PieceOf<'_>,
-) {
-    let tt = || TriangleTrace {
-        triangle: of.triangle,
-        corners: *of.corners,
-        screen: k.map(|j| [s.sx[j], s.sy[j]]),
+fn draw_piece(back: &mut dyn BackEnd, d: &Drawn<'_>, depth: [u32; 3], of: PieceOf<'_>) {
+    // (The piece's fields moved into the closure: borrowed, `of` took a slot of its own.)
+    let (triangle, corners, back_facing) = (of.triangle, of.corners, of.back_facing);
+    let tt = move || TriangleTrace {
+        triangle,
+        corners: *corners,
+        screen: map3([0, 1, 2], |j| [d.basis.x[j], d.basis.y[j]]),
         weights: *d.w,
-        back_facing: of.back_facing,
+        back_facing,
     };
-    back.setup(d, Plane::new(&d.basis, map3(k, |j| s.sd[j] as i64)), &tt);
+    back.setup(d, depth, &tt);
     scan(&d.basis, of.width, of.rows, &mut ToBack(back));
 }
 
@@ -1125,7 +1108,7 @@ fn draw_pieces(
             pos: map3(k, |j| &p.v[j].pos),
             normals,
         };
-        draw_piece(back, &d, k, s, &of);
+        draw_piece(back, &d, map3(k, |j| s.sd[j]), of);
     }
 }
 
@@ -1180,7 +1163,7 @@ fn clip_and_project(
             mesh,
             faces,
         } = source;
-        let mut src = corner_source(held, recent, consts, mesh, faces);
+        let (mut src, _) = corner_source(held, recent, consts, mesh, faces);
         if back_facing {
             src.turn();
         }
@@ -1282,6 +1265,56 @@ type Clipper = fn(
     bool,
     &mut dyn BackEnd,
 ) -> (Clipped, bool);
+
+/// What the front end hands [`clip_triangle`] (the draw's, not the triangle's).
+struct ClipAt<'a> {
+    frame: &'a Frame,
+    object: &'a Object<'a>,
+    consts: &'a ObjectConsts,
+    persp: Perspective,
+    faces: Option<FaceNormal>,
+    rows: Rows,
+    smooth: bool,
+    cache: Option<&'a [ViewVertex]>,
+}
+
+/// Triangle `t` (its corners the recent vertices' `slots`, or the cache's) through the
+/// clipper `clip`. Out of line: the clipper's arguments built in the front end took about
+/// 70 bytes of its frame, under every call of a draw.
+#[inline(never)]
+fn clip_triangle(
+    clip: Clipper,
+    at: &ClipAt<'_>,
+    t: usize,
+    slots: [u8; 3],
+    recent: &mut RecentVertices,
+    back: &mut dyn BackEnd,
+) -> (Clipped, bool) {
+    let mesh = &at.object.mesh;
+    let tri = &mesh.triangles[t];
+    let of = PieceOf {
+        triangle: t as u32,
+        corners: tri,
+        back_facing: false,
+        width: at.frame.width,
+        rows: at.rows,
+    };
+    // What makes the clipped triangle's source corners ([`corner_source`]).
+    let held = Held {
+        smooth: at.smooth,
+        cache: at.cache,
+        slots,
+        tri,
+    };
+    let source = Sources {
+        held: &held,
+        recent,
+        consts: at.consts,
+        mesh,
+        faces: at.faces,
+    };
+    clip(at.frame, at.persp, source, of, at.object.two_sided, back)
+}
 
 /// What makes a clipped triangle's source corners ([`corner_source`]), for the clipper.
 struct Sources<'s, 'c> {
@@ -1398,7 +1431,7 @@ impl<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, Tr: Trace> BackEnd
         self.shader.source(src);
     }
 
-    fn setup(&mut self, d: &Drawn<'_>, depth: Plane, tt: &dyn Fn() -> TriangleTrace) {
+    fn setup(&mut self, d: &Drawn<'_>, depth: [u32; 3], tt: &dyn Fn() -> TriangleTrace) {
         self.solid = if self.choose {
             self.shader.solid(d)
         } else {
@@ -1420,9 +1453,7 @@ impl<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, Tr: Trace> BackEnd
         let anchor = d.basis.anchor();
         self.cursor = Cursor::new(anchor);
         if self.depth.is_some() {
-            self.depth_plane.start(&depth, anchor);
-            // Depth changes by at most its whole range (2^32 in Q16.16) a stepped pixel.
-            self.depth_step = depth.step_x(1 << (32 + G));
+            self.start_depth(&d.basis, depth, anchor);
         }
     }
 
@@ -1432,6 +1463,19 @@ impl<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, Tr: Trace> BackEnd
 }
 
 impl<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, Tr: Trace> Fill<'_, '_, F, T, Sh, Tr> {
+    /// The depth plane of the piece on `basis` through its vertices' `depth` codes, walked
+    /// from `anchor`: only where the draw has a depth buffer, and out of line, after the
+    /// shader's set-up, so that the plane is not on the stack under the shader's plane
+    /// divisions (the deepest calls of a draw; made by the front end for every piece, it
+    /// was 56 bytes of its frame, and a plane's work for a draw without depth).
+    #[inline(never)]
+    fn start_depth(&mut self, basis: &Basis, depth: [u32; 3], anchor: (i64, i64)) {
+        let depth = Plane::new(basis, map3(depth, |c| c as i64));
+        self.depth_plane.start(&depth, anchor);
+        // Depth changes by at most its whole range (2^32 in Q16.16) a stepped pixel.
+        self.depth_step = depth.step_x(1 << (32 + G));
+    }
+
     /// One span's pixels (the loop itself is [`fill_run`]). Out of line, so each back end has
     /// exactly one copy of the pixel loop whatever the inliner's budget says: with `emit`
     /// inlined into both paths of `span`, `next` was left a per-pixel call (about 40

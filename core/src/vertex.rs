@@ -116,13 +116,14 @@ impl RecentVertices {
     /// corner's slot is taken for another corner of the same triangle (at most two are held
     /// while one is made, of `RECENT >= 4`). Out of line: inlined, it took registers from
     /// the front end's loop where a vertex cache is read instead (the culled triangle's
-    /// test, 8 instructions more on Cortex-M4F).
+    /// test, 8 instructions more on Cortex-M4F). The slots as bytes (below `RECENT`): the
+    /// front end keeps them, and passes them on, with its triangle.
     #[inline(never)]
     pub fn corners(
         &mut self,
         tri: [u16; 3],
         mut make: impl FnMut(usize, &mut ViewVertex),
-    ) -> ([usize; 3], u32) {
+    ) -> ([u8; 3], u32) {
         const NONE: usize = usize::MAX;
         let find = |index: &[u32; RECENT], i: u16| index.iter().position(|&x| x == i as u32);
         let mut slot = map3(tri, |i| find(&self.index, i).unwrap_or(NONE));
@@ -147,14 +148,14 @@ impl RecentVertices {
             slot[c] = s;
             made += 1;
         }
-        (slot, made)
+        (map3(slot, |s| s as u8), made)
     }
 
     /// The vertex in slot `s` (of [`Self::corners`], so below `RECENT`; another is read as
     /// slot 0, with no bounds check: a `% RECENT` here was a library division on ARMv6-M).
     #[inline]
-    pub fn get(&self, s: usize) -> &ViewVertex {
-        self.v.get(s).unwrap_or(&self.v[0])
+    pub fn get(&self, s: u8) -> &ViewVertex {
+        self.v.get(s as usize).unwrap_or(&self.v[0])
     }
 
     /// The normal of mesh vertex `i` (a corner of the triangle [`Self::corners`] was last

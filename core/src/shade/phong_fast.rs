@@ -208,6 +208,9 @@ impl<F: PixelFormat, const S: u8, const N: usize> Shader<F> for PhongFast<'_, F,
 
     // One light only: with more, the pieces free of every highlight are fewer, and each
     // plain loop is another copy of the pixel loop in flash.
+    // (Out of line, as `solid`: inlined into the back end's set-up, their temporaries were
+    // in its frame, under the planes' divisions, the deepest calls of a draw.)
+    #[inline(never)]
     fn choose_plain(&mut self, d: &Drawn<'_>) -> bool {
         self.plain = N == 1
             && self
@@ -217,6 +220,7 @@ impl<F: PixelFormat, const S: u8, const N: usize> Shader<F> for PhongFast<'_, F,
         self.plain
     }
 
+    #[inline(never)]
     fn solid(&self, d: &Drawn<'_>) -> Option<F::Raw> {
         let normals = *d.normals;
         // What `next` gives where every `N.L <= 0`: the ambient sum alone, through its final
