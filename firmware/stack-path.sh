@@ -5,6 +5,8 @@
 #   ./stack-path.sh                                   # tiny Phong fast, rgb565 image, micro:bit
 #   ./stack-path.sh "scene=sphere model=gouraud tier=fast"
 #   FEATURE=rgb888 ./stack-path.sh "scene=cone model=phong tier=exact"
+#   FEATURE=frame240 MACHINE=mps2-an385 ./stack-path.sh "scene=sphere240 model=phong tier=fast"
+#                                         (a 240 x 240 frame: a log of a few GB, minutes)
 #
 # QEMU logs the registers at the start of every translated block (`-d cpu,nochain`), so the
 # run gives the stack pointer at every block the case executed. Replaying them, the chain
@@ -18,12 +20,13 @@ set -euo pipefail
 cd "$(dirname "$0")"
 filter=${1:-"scene=tiny model=phong tier=fast"}
 feature=${FEATURE:-rgb565}
+machine=${MACHINE:-microbit}
 out=target/stack-path
 mkdir -p "$out"
 BENCH_ONLY="$filter" cargo build --locked --release -p qemu-bench --target thumbv6m-none-eabi \
     --no-default-features --features "$feature"
 cp target/thumbv6m-none-eabi/release/qemu-bench "$out/image.elf"
-timeout 600 qemu-system-arm -machine microbit -nographic -monitor none -serial none \
+timeout 1800 qemu-system-arm -machine "$machine" -nographic -monitor none -serial none \
     -semihosting-config enable=on,target=native -icount shift=0 \
     -d cpu,nochain -D "$out/cpu.log" -kernel "$out/image.elf" > "$out/stdout.log"
 grep '^STACK' "$out/stdout.log" || { echo "no case matched \"$filter\"" >&2; exit 1; }

@@ -729,8 +729,9 @@ fn front_end(
         } => {
             if fill {
                 // Positions only (no normals): the screen line of every vertex, once a frame.
+                let mut v = ViewVertex::EMPTY;
                 for (i, p) in mesh.positions.iter().enumerate() {
-                    let v = ViewVertex::new(persp, frame, consts, p, None);
+                    v.set(persp, frame, consts, p);
                     ix.set(i, (v.out & OUT_CLIP == 0).then_some(v.y));
                 }
                 ix.culled.fill(0);
@@ -742,9 +743,14 @@ fn front_end(
         }
         Vertices::Fill(c) => {
             let c = &mut c[..mesh.positions.len()];
+            // (Each made in place, as the recent vertices' are.)
             for (i, v) in c.iter_mut().enumerate() {
-                let n = if smooth { Some(&mesh.normals[i]) } else { None };
-                *v = ViewVertex::new(persp, frame, consts, &mesh.positions[i], n);
+                v.set(persp, frame, consts, &mesh.positions[i]);
+                v.normal = if smooth {
+                    consts.normal(&mesh.normals[i])
+                } else {
+                    [0; 3]
+                };
             }
             stats.vertices += c.len() as u32;
             Some(c)
@@ -808,7 +814,8 @@ fn front_end(
             None => {
                 let made;
                 (slots, made) = recent.corners(*tri, |i, v| {
-                    v.set(persp, frame, consts, &mesh.positions[i], None)
+                    // (Its normal is made once its triangle draws: `RecentVertices::normal`.)
+                    v.set(persp, frame, consts, &mesh.positions[i])
                 });
                 stats.vertices += made;
                 map3(slots, |s| recent.get(s))
@@ -1189,7 +1196,7 @@ fn project_polygon(
     for i in 0..n {
         let q = project(persp, frame, &p.v[i].pos);
         // Inside every clip plane: the same ranges as a cached vertex's words
-        // (`ViewVertex::new`), so the narrowing loses nothing.
+        // (`ViewVertex::set`), so the narrowing loses nothing.
         (s.sx[i], s.sy[i], s.sd[i]) = (sat_i32(q.x), sat_i32(q.y), q.depth as u32);
     }
     let (sx, sy) = (&s.sx[..n], &s.sy[..n]);

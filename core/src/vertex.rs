@@ -203,31 +203,18 @@ impl ViewVertex {
         out: OUT_CLIP,
     };
 
-    /// Position `p` and normal `n` (when the draw needs normals) for this draw, by a front
-    /// end built for perspective frames or not (`persp`, see [`Perspective`]).
-    #[inline]
-    pub(crate) fn new(
-        persp: Perspective,
-        frame: &Frame,
-        consts: &ObjectConsts,
-        p: &Point,
-        n: Option<&UnitVec>,
-    ) -> Self {
-        let mut v = ViewVertex::EMPTY;
-        v.set(persp, frame, consts, p, n);
-        v
-    }
-
-    /// [`Self::new`] in place: the recent vertices make theirs in their slots (returned, a
-    /// vertex took a 56-byte temporary under the transform's calls, the deepest of a draw
-    /// without a vertex cache).
+    /// Position `p` for this draw (its normal is the caller's: [`ObjectConsts::normal`]), by a
+    /// front end built for perspective frames or not (`persp`, see [`Perspective`]), made in
+    /// place: the recent vertices make theirs in their slots, the cache in its entries
+    /// (returned, a vertex took a 56-byte temporary under the transform's calls, the deepest
+    /// of a draw without a vertex cache; with the normal made here too, this frame was under
+    /// the normal's, the deepest of a draw with one).
     pub(crate) fn set(
         &mut self,
         persp: Perspective,
         frame: &Frame,
         consts: &ObjectConsts,
         p: &Point,
-        n: Option<&UnitVec>,
     ) {
         self.pos = consts.position(p);
         let s = inside_and_project(persp, frame, &self.pos);
@@ -239,7 +226,6 @@ impl ViewVertex {
             y: 0,
             depth: 0,
         });
-        self.normal = n.map_or([0; 3], |n| consts.normal(n));
         (self.x, self.y, self.depth) = (s.x as i32, s.y as i32, s.depth as u32);
     }
 }
