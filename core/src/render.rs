@@ -487,19 +487,27 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
             vertices,
             trace,
         };
+        // What the shaders are built from, for constructors that capture nothing (capturing
+        // closures, one per shader a draw builds, each took a stack slot of its own under
+        // the draw).
+        let with = ShaderInputs {
+            frame,
+            pow: &object.material.pow,
+            codes,
+            warnock: shading == Shading::Warnock,
+        };
         let refused = match shading {
             Shading::Faceted | Shading::Warnock if built.faceted || built.warnock => {
                 if !built.has(shading) {
                     return not_built(Unbuilt::Model(shading));
                 }
-                let warnock = shading == Shading::Warnock;
-                self.run(ctx, move |l| {
-                    ConstantShader::<F>::new(frame, l, codes, warnock)
+                self.run(ctx, &with, |l, w| {
+                    ConstantShader::<F>::new(w.frame, l, w.codes, w.warnock)
                 })
             }
-            Shading::Gouraud if built.gouraud => {
-                self.run(ctx, move |l| GouraudShader::<F>::new(frame, l, codes))
-            }
+            Shading::Gouraud if built.gouraud => self.run(ctx, &with, |l, w| {
+                GouraudShader::<F>::new(w.frame, l, w.codes)
+            }),
             Shading::Phong if built.phong => {
                 let s = crate::shade::spec_kind(object.material);
                 if !Ti::EXACT && persp {
@@ -515,12 +523,12 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
                     macro_rules! exact {
                         ($persp:literal, $s:literal) => {
                             if one {
-                                self.run(ctx, move |l| {
-                                    PhongExact::<F, $persp, $s, 1>::new(l, codes)
+                                self.run(ctx, &with, |l, w| {
+                                    PhongExact::<F, $persp, $s, 1>::new(l, w.codes)
                                 })
                             } else if $persp || built.many_lights {
-                                self.run(ctx, move |l| {
-                                    PhongExact::<F, $persp, $s, { MAX_LIGHTS }>::new(l, codes)
+                                self.run(ctx, &with, |l, w| {
+                                    PhongExact::<F, $persp, $s, { MAX_LIGHTS }>::new(l, w.codes)
                                 })
                             } else {
                                 return not_built(Unbuilt::LightCount);
@@ -539,27 +547,26 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
                         _ => return not_built(Unbuilt::Fresnel),
                     }
                 } else {
-                    let pow = &object.material.pow;
                     let (none, fresnel, many) =
                         (built.no_specular, built.fresnel, built.many_lights);
                     match (s, lights == 1) {
-                        (0, true) if none => {
-                            self.run(ctx, move |l| PhongFast::<F, 0, 1>::new(&l, pow, codes))
-                        }
-                        (1, true) => {
-                            self.run(ctx, move |l| PhongFast::<F, 1, 1>::new(&l, pow, codes))
-                        }
-                        (_, true) if fresnel => {
-                            self.run(ctx, move |l| PhongFast::<F, 2, 1>::new(&l, pow, codes))
-                        }
-                        (0, false) if none && many => self.run(ctx, move |l| {
-                            PhongFast::<F, 0, { MAX_LIGHTS }>::new(&l, pow, codes)
+                        (0, true) if none => self.run(ctx, &with, |l, w| {
+                            PhongFast::<F, 0, 1>::new(&l, w.pow, w.codes)
                         }),
-                        (1, false) if many => self.run(ctx, move |l| {
-                            PhongFast::<F, 1, { MAX_LIGHTS }>::new(&l, pow, codes)
+                        (1, true) => self.run(ctx, &with, |l, w| {
+                            PhongFast::<F, 1, 1>::new(&l, w.pow, w.codes)
                         }),
-                        (_, false) if fresnel && many => self.run(ctx, move |l| {
-                            PhongFast::<F, 2, { MAX_LIGHTS }>::new(&l, pow, codes)
+                        (_, true) if fresnel => self.run(ctx, &with, |l, w| {
+                            PhongFast::<F, 2, 1>::new(&l, w.pow, w.codes)
+                        }),
+                        (0, false) if none && many => self.run(ctx, &with, |l, w| {
+                            PhongFast::<F, 0, { MAX_LIGHTS }>::new(&l, w.pow, w.codes)
+                        }),
+                        (1, false) if many => self.run(ctx, &with, |l, w| {
+                            PhongFast::<F, 1, { MAX_LIGHTS }>::new(&l, w.pow, w.codes)
+                        }),
+                        (_, false) if fresnel && many => self.run(ctx, &with, |l, w| {
+                            PhongFast::<F, 2, { MAX_LIGHTS }>::new(&l, w.pow, w.codes)
                         }),
                         (_, false) if !many => return not_built(Unbuilt::LightCount),
                         (0, _) => return not_built(Unbuilt::NoSpecular),
@@ -588,10 +595,11 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
     /// stack slot in the one frame. Returns the part the front end stopped for, if any
     /// ([`Unbuilt::Clipping`]).
     #[inline(never)]
-    fn run<Sh: Shader<F>, Tr: Trace, const PERSP: bool>(
+    fn run<'w, Sh: Shader<F>, Tr: Trace, const PERSP: bool>(
         &mut self,
         ctx: Ctx<'_, '_, Tr, PERSP>,
-        shader: impl FnOnce(Lighting) -> Sh,
+        with: &ShaderInputs<'w>,
+        shader: impl FnOnce(Lighting, &ShaderInputs<'w>) -> Sh,
     ) -> Option<Unbuilt> {
         let Ctx {
             frame,
@@ -603,7 +611,7 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
             vertices,
             trace,
         } = ctx;
-        let mut shader = build_shader::<F, Sh>(frame, object.material, at_eye, shader);
+        let mut shader = build_shader::<F, Sh>(frame, object.material, at_eye, with, shader);
         let mut back = Fill {
             shader: &mut shader,
             target: &mut self.target,
@@ -649,13 +657,24 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
 /// which has returned before the front end runs. (Made in [`Canvas::run`], they held their
 /// slots in its frame under the whole draw.)
 #[inline(never)]
-fn build_shader<F: PixelFormat, Sh>(
+fn build_shader<'w, F: PixelFormat, Sh>(
     frame: &Frame,
     material: &crate::Material,
     at_eye: bool,
-    make: impl FnOnce(Lighting) -> Sh,
+    with: &ShaderInputs<'w>,
+    make: impl FnOnce(Lighting, &ShaderInputs<'w>) -> Sh,
 ) -> Sh {
-    make(Lighting::new::<F>(frame, material, at_eye))
+    make(Lighting::new::<F>(frame, material, at_eye), with)
+}
+
+/// What a draw's shader is built from besides the lighting constants ([`build_shader`]).
+struct ShaderInputs<'w> {
+    frame: &'w Frame,
+    /// The material's power table (the fast Phong shader's).
+    pow: &'w crate::rom::pow::PowTable,
+    codes: Compensations<'w>,
+    /// The constant shader as Warnock's (the light at the eye).
+    warnock: bool,
 }
 
 /// What the front end hands each triangle to: the draw's shader, span loop, depth test and
