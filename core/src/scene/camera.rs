@@ -8,7 +8,7 @@ use crate::fixed_point::{Angle, Coord, WorldPoint};
 /// for every pixel and the [`crate::Fast`] tier runs its 32-bit loop; with `Perspective` it
 /// changes per pixel, and a fast-tier Phong draw runs the exact tier's loop instead
 /// ([`crate::Stats::fast_as_exact`]): on Cortex-M0, Rgb565, about 980 instructions a pixel
-/// instead of 241.48 (`firmware/bench.sh`, span loops of Phong exact and fast; those are
+/// instead of 237.28 (`firmware/bench.sh`, span loops of Phong exact and fast; those are
 /// measured with the orthographic camera and one light). Gouraud, faceted and Warnock loops are the same
 /// for both.
 ///

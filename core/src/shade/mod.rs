@@ -36,11 +36,11 @@ use crate::vertex::ViewPos;
 ///
 /// | model | M0 rgb565 | M0 rgb888 | M0 gray8 | M4F rgb565 | M4F rgb888 | M4F gray8 |
 /// |---|---|---|---|---|---|---|
-/// | `Faceted` | 6.04 | 9.03 | 0.09 | 2.97 | 5.98 | 0.00 |
-/// | `Warnock` | 6.07 | 9.03 | 0.09 | 2.97 | 5.98 | 0.00 |
-/// | `Gouraud` | 84.69 | 98.43 | 33.06 | 51.31 | 62.20 | 18.28 |
-/// | `Phong` (fast) | 241.48 | 255.12 | 179.60 | 194.92 | 203.54 | 143.69 |
-/// | `Phong` (exact, one light) | 978.52 | 992.16 | 781.28 | 443.73 | 456.88 | 310.08 |
+/// | `Faceted` | 6.01 | 9.06 | 0.12 | 2.99 | 5.97 | 0.00 |
+/// | `Warnock` | 6.04 | 9.06 | 0.09 | 2.99 | 5.97 | 0.00 |
+/// | `Gouraud` | 84.69 | 98.40 | 33.08 | 51.31 | 62.20 | 18.28 |
+/// | `Phong` (fast) | 237.28 | 257.01 | 179.84 | 191.91 | 209.15 | 139.70 |
+/// | `Phong` (exact, one light) | 979.46 | 991.18 | 780.63 | 443.73 | 456.88 | 310.06 |
 ///
 /// The faceted and Warnock loops only store one colour (gray8 is a byte fill); the exact
 /// tier's faceted, Warnock and Gouraud loops measure within 0.06 instructions a pixel of the
@@ -49,10 +49,10 @@ use crate::vertex::ViewPos;
 ///
 /// | model | M0 per span | M0 per triangle | M4F per span | M4F per triangle |
 /// |---|---|---|---|---|
-/// | `Faceted` | 164 | 8005 | 142 | 2825 |
-/// | `Warnock` | 163 | 10976 | 143 | 5023 |
-/// | `Gouraud` | 405 | 9396 | 263 | 3902 |
-/// | `Phong` | 884 | 7878 | 393 | 3303 |
+/// | `Faceted` | 164 | 7001 | 140 | 2337 |
+/// | `Warnock` | 165 | 9975 | 142 | 4532 |
+/// | `Gouraud` | 405 | 8119 | 262 | 3372 |
+/// | `Phong` | 885 | 6525 | 388 | 2729 |
 ///
 /// ```
 /// use phong::Shading;
