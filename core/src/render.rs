@@ -986,7 +986,8 @@ impl<'c> Held<'c> {
 /// A triangle's source corners for the back end (not yet turned for a back face:
 /// [`Source::turn`]): their view-space positions, the vertex normals for the smooth models
 /// (the cache's, else the recent vertices', made there once), the face normal for the flat
-/// ones. (The positions by reference: the normals are made first, in `recent`, which the
+/// ones; with the corners' vertices, whose screen positions the unclipped piece reads in
+/// place. (The positions by reference: the normals are made first, in `recent`, which the
 /// source then borrows. Out of line: inline, its temporaries were in the front end's frame,
 /// under every call of a draw.)
 #[inline(never)]
