@@ -1070,12 +1070,12 @@ fn fill_run<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, const PLAIN: bool>(
     }
 }
 
-/// The screen corners of the front end's current triangle or polygon: x and y in 1/256 px,
-/// the depth code in Q16.16 (only the first `n` are read).
-struct Corners<const N: usize> {
-    sx: [i32; N],
-    sy: [i32; N],
-    sd: [u32; N],
+/// The screen corners of a clipped polygon (the clipper's): x and y in 1/256 px, the depth
+/// code in Q16.16 (only the first `n` are read).
+struct Corners {
+    sx: [i32; MAX_POLY],
+    sy: [i32; MAX_POLY],
+    sd: [u32; MAX_POLY],
 }
 
 /// What the pieces of one source triangle share: its trace record's fields and the scan's
@@ -1117,7 +1117,7 @@ fn draw_piece(back: &mut dyn BackEnd, d: &Drawn<'_>, depth: [u32; 3], of: PieceO
 #[inline(never)]
 fn draw_pieces(
     p: &Polygon,
-    s: &Corners<MAX_POLY>,
+    s: &Corners,
     of: PieceOf<'_>,
     normals: &[Raw3; 3],
     back: &mut dyn BackEnd,
@@ -1210,7 +1210,7 @@ fn project_polygon(
     persp: Perspective,
     rows: Rows,
     p: &Polygon,
-    s: &mut Corners<MAX_POLY>,
+    s: &mut Corners,
 ) -> Result<i64, Clipped> {
     let n = p.n;
     for i in 0..n {

@@ -85,22 +85,27 @@ pub struct Stats {
     pub fast_as_exact: u32,
 }
 
-/// Sums counters (saturating: a counter stops at `u32::MAX`).
+/// Sums counters (saturating: a counter stops at `u32::MAX`): the geometry's, the spans'
+/// (the two parts a draw counts, [`GeometryCounts`] and [`SpanCounts`]) and the rest.
 impl core::ops::AddAssign for Stats {
     fn add_assign(&mut self, o: Stats) {
-        self.vertices = self.vertices.saturating_add(o.vertices);
-        self.triangles = self.triangles.saturating_add(o.triangles);
-        self.culled_back = self.culled_back.saturating_add(o.culled_back);
-        self.culled_offscreen = self.culled_offscreen.saturating_add(o.culled_offscreen);
-        self.outside_band = self.outside_band.saturating_add(o.outside_band);
-        self.degenerate = self.degenerate.saturating_add(o.degenerate);
-        self.clipped = self.clipped.saturating_add(o.clipped);
-        self.drawn = self.drawn.saturating_add(o.drawn);
-        self.spans = self.spans.saturating_add(o.spans);
-        self.pixels = self.pixels.saturating_add(o.pixels);
-        self.solid = self.solid.saturating_add(o.solid);
-        self.plain = self.plain.saturating_add(o.plain);
-        self.hidden = self.hidden.saturating_add(o.hidden);
+        *self += GeometryCounts {
+            vertices: o.vertices,
+            triangles: o.triangles,
+            culled_back: o.culled_back,
+            culled_offscreen: o.culled_offscreen,
+            degenerate: o.degenerate,
+            outside_band: o.outside_band,
+            clipped: o.clipped,
+        };
+        *self += SpanCounts {
+            drawn: o.drawn,
+            spans: o.spans,
+            pixels: o.pixels,
+            solid: o.solid,
+            plain: o.plain,
+            hidden: o.hidden,
+        };
         self.fast_as_exact = self.fast_as_exact.saturating_add(o.fast_as_exact);
     }
 }
