@@ -85,8 +85,8 @@ pub struct Stats {
     pub fast_as_exact: u32,
 }
 
-/// Sums counters (saturating: a counter stops at `u32::MAX`): the geometry's, the spans'
-/// (the two parts a draw counts, [`GeometryCounts`] and [`SpanCounts`]) and the rest.
+/// Sums counters (saturating: a counter stops at `u32::MAX`): the geometry's and the spans'
+/// (the two parts a draw counts on its own) and the rest.
 impl core::ops::AddAssign for Stats {
     fn add_assign(&mut self, o: Stats) {
         *self += GeometryCounts {
