@@ -8,12 +8,13 @@
 #   ./profile-frame.sh m0 "sphere240 model=phong tier=fast"
 #   ./profile-frame.sh m0 "torus240 vertices=cache"          # banded, with the vertex cache
 #   ./profile-frame.sh m0 "torus240 vertices=index" bands    # banded on the micro:bit
+#   ./profile-frame.sh m4f "scene=cone model=phong tier=exact" gray8   # a format image's case
 #   CALLS=__aeabi_lmul ./profile-frame.sh m0 torus240          # and who calls a function
 #   HOT=phong::render::front_end ./profile-frame.sh m0 torus240  # a function's source lines
 #   TOP=60 ./profile-frame.sh m0 torus240                           # more functions (25 by default)
 set -euo pipefail
 cd "$(dirname "$0")"
-[ $# -eq 2 ] || [ $# -eq 3 ] || { echo "usage: $0 m0|m4f FILTER [frame240|bands]" >&2; exit 2; }
+[ $# -eq 2 ] || [ $# -eq 3 ] || { echo "usage: $0 m0|m4f FILTER [frame240|bands|rgb565|rgb888|gray8]" >&2; exit 2; }
 image=${3:-frame240}
 case $1 in
     m0) triple=thumbv6m-none-eabi machine=mps2-an385 ;;
@@ -23,7 +24,9 @@ esac
 case $image in
     frame240) ;;
     bands) [ "$1" = m0 ] || { echo "the bands image is Cortex-M0 only" >&2; exit 2; }; machine=microbit ;;
-    *) echo "image must be frame240 or bands" >&2; exit 2 ;;
+    # A format image's small cases (48 x 48 frames, spans), on the machines bench.sh uses.
+    rgb565|rgb888|gray8) [ "$1" = m0 ] && machine=microbit ;;
+    *) echo "image must be frame240, bands, rgb565, rgb888 or gray8" >&2; exit 2 ;;
 esac
 out=target/profile-frame/$1-$image
 mkdir -p "$out"

@@ -10,8 +10,8 @@ use crate::raster::plane::{area2, Basis, Cursor, Plane, Walk, G};
 use crate::raster::{centre_line, scan, Rows, SpanSink};
 use crate::scene::Object;
 use crate::shade::{
-    Compensations, ConstantShader, Drawn, GouraudShader, Lighting, PhongExact, PhongFast, Shader,
-    Shading, Source, IDENTITY,
+    light_count, Compensations, ConstantShader, Drawn, GouraudShader, Lighting, PhongExact,
+    PhongFast, Shader, Shading, Source, IDENTITY,
 };
 use crate::stats::{GeometryCounts, SpanCounts, Stats};
 use crate::trace::{NoTrace, Trace, TriangleTrace};
@@ -472,7 +472,7 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
         // The lighting constants are made in `run`, where the shader is built from them: made
         // here, they sat in this frame under the whole draw (264 bytes on Cortex-M0).
         let at_eye = shading == Shading::Warnock;
-        let lights = Lighting::count(frame, at_eye);
+        let lights = light_count(frame, at_eye);
         let persp = PERSP && frame.is_perspective();
         if !PERSP && frame.is_perspective() {
             return not_built(Unbuilt::Perspective);
@@ -501,13 +501,33 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
                 if !built.has(shading) {
                     return not_built(Unbuilt::Model(shading));
                 }
-                self.run(ctx, &with, |l, w| {
-                    ConstantShader::<F>::new(w.frame, l, w.codes, w.warnock)
-                })
+                // One light (Warnock's always): the shader's lighting sized for one, 168
+                // bytes less under the draw than for `MAX_LIGHTS` (as for Gouraud below).
+                if lights == 1 {
+                    self.run(ctx, &with, |l, w| {
+                        ConstantShader::<F, 1>::new(w.frame, l, w.codes, w.warnock)
+                    })
+                } else if built.many_lights {
+                    self.run(ctx, &with, |l, w| {
+                        ConstantShader::<F, { MAX_LIGHTS }>::new(w.frame, l, w.codes, w.warnock)
+                    })
+                } else {
+                    return not_built(Unbuilt::LightCount);
+                }
             }
-            Shading::Gouraud if built.gouraud => self.run(ctx, &with, |l, w| {
-                GouraudShader::<F>::new(w.frame, l, w.codes)
-            }),
+            Shading::Gouraud if built.gouraud => {
+                if lights == 1 {
+                    self.run(ctx, &with, |l, w| {
+                        GouraudShader::<F, 1>::new(w.frame, l, w.codes)
+                    })
+                } else if built.many_lights {
+                    self.run(ctx, &with, |l, w| {
+                        GouraudShader::<F, { MAX_LIGHTS }>::new(w.frame, l, w.codes)
+                    })
+                } else {
+                    return not_built(Unbuilt::LightCount);
+                }
+            }
             Shading::Phong if built.phong => {
                 let s = crate::shade::spec_kind(object.material);
                 if !Ti::EXACT && persp {
@@ -595,11 +615,11 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
     /// stack slot in the one frame. Returns the part the front end stopped for, if any
     /// ([`Unbuilt::Clipping`]).
     #[inline(never)]
-    fn run<'w, Sh: Shader<F>, Tr: Trace, const PERSP: bool>(
+    fn run<'w, Sh: Shader<F>, Tr: Trace, const PERSP: bool, const N: usize>(
         &mut self,
         ctx: Ctx<'_, '_, Tr, PERSP>,
         with: &ShaderInputs<'w>,
-        shader: impl FnOnce(Lighting, &ShaderInputs<'w>) -> Sh,
+        shader: impl FnOnce(Lighting<N>, &ShaderInputs<'w>) -> Sh,
     ) -> Option<Unbuilt> {
         let Ctx {
             frame,
@@ -611,7 +631,7 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
             vertices,
             trace,
         } = ctx;
-        let mut shader = build_shader::<F, Sh>(frame, object.material, at_eye, with, shader);
+        let mut shader = build_shader::<F, Sh, N>(frame, object.material, at_eye, with, shader);
         let mut back = Fill {
             shader: &mut shader,
             target: &mut self.target,
@@ -657,12 +677,12 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
 /// which has returned before the front end runs. (Made in [`Canvas::run`], they held their
 /// slots in its frame under the whole draw.)
 #[inline(never)]
-fn build_shader<'w, F: PixelFormat, Sh>(
+fn build_shader<'w, F: PixelFormat, Sh, const N: usize>(
     frame: &Frame,
     material: &crate::Material,
     at_eye: bool,
     with: &ShaderInputs<'w>,
-    make: impl FnOnce(Lighting, &ShaderInputs<'w>) -> Sh,
+    make: impl FnOnce(Lighting<N>, &ShaderInputs<'w>) -> Sh,
 ) -> Sh {
     make(Lighting::new::<F>(frame, material, at_eye), with)
 }

@@ -13,7 +13,7 @@
 
 use crate::frame::Frame;
 use crate::scene::Object;
-use crate::shade::{Lighting, Shading, Spec};
+use crate::shade::{spec_of, Shading, Spec};
 
 /// The loops a draw call builds (a [`Variants`] type's [`Variants::BUILT`]).
 ///
@@ -104,7 +104,7 @@ impl Built {
     #[inline]
     pub fn missing(&self, frame: &Frame, object: &Object<'_>, shading: Shading) -> Option<Unbuilt> {
         // The material's specular kind as the draw's loops are chosen by it.
-        let spec = Lighting::spec_of(object.material);
+        let spec = spec_of(object.material);
         if !self.has(shading) {
             Some(Unbuilt::Model(shading))
         } else if !self.perspective && frame.is_perspective() {

@@ -7,8 +7,9 @@ use crate::pixels::PixelFormat;
 use crate::raster::plane::Move;
 
 /// A shade per triangle, at its centroid, with its own normal.
-pub(crate) struct ConstantShader<'a, F: PixelFormat> {
-    lighting: Lighting,
+/// `N`: the lights' room ([`Lighting`]).
+pub(crate) struct ConstantShader<'a, F: PixelFormat, const N: usize> {
+    lighting: Lighting<N>,
     codes: Compensations<'a>,
     perspective: bool,
     /// Warnock's depth cue: `[near, far]` distances, Q.16.
@@ -16,8 +17,13 @@ pub(crate) struct ConstantShader<'a, F: PixelFormat> {
     raw: F::Raw,
 }
 
-impl<'a, F: PixelFormat> ConstantShader<'a, F> {
-    pub fn new(frame: &Frame, lighting: Lighting, codes: Compensations<'a>, warnock: bool) -> Self {
+impl<'a, F: PixelFormat, const N: usize> ConstantShader<'a, F, N> {
+    pub fn new(
+        frame: &Frame,
+        lighting: Lighting<N>,
+        codes: Compensations<'a>,
+        warnock: bool,
+    ) -> Self {
         ConstantShader {
             lighting,
             codes,
@@ -28,7 +34,7 @@ impl<'a, F: PixelFormat> ConstantShader<'a, F> {
     }
 }
 
-impl<F: PixelFormat> Shader<F> for ConstantShader<'_, F> {
+impl<F: PixelFormat, const N: usize> Shader<F> for ConstantShader<'_, F, N> {
     fn source(&mut self, src: &Source<'_>) {
         let centroid: [i64; 3] =
             core::array::from_fn(|i| (src.pos[0][i] + src.pos[1][i] + src.pos[2][i]) / 3);

@@ -8,8 +8,9 @@ use crate::pixels::PixelFormat;
 use crate::raster::plane::{Move, Plane, Walk, G};
 use crate::raster::span::Linear;
 
-pub(crate) struct GouraudShader<'a, F: PixelFormat> {
-    lighting: Lighting,
+/// `N`: the lights' room ([`Lighting`]).
+pub(crate) struct GouraudShader<'a, F: PixelFormat, const N: usize> {
+    lighting: Lighting<N>,
     codes: Compensations<'a>,
     perspective: bool,
     /// Clamped vertex shades of the source triangle, Q2.30, per channel.
@@ -23,8 +24,8 @@ pub(crate) struct GouraudShader<'a, F: PixelFormat> {
     _f: core::marker::PhantomData<F>,
 }
 
-impl<'a, F: PixelFormat> GouraudShader<'a, F> {
-    pub fn new(frame: &Frame, lighting: Lighting, codes: Compensations<'a>) -> Self {
+impl<'a, F: PixelFormat, const N: usize> GouraudShader<'a, F, N> {
+    pub fn new(frame: &Frame, lighting: Lighting<N>, codes: Compensations<'a>) -> Self {
         GouraudShader {
             lighting,
             codes,
@@ -38,7 +39,7 @@ impl<'a, F: PixelFormat> GouraudShader<'a, F> {
     }
 }
 
-impl<F: PixelFormat> Shader<F> for GouraudShader<'_, F> {
+impl<F: PixelFormat, const N: usize> Shader<F> for GouraudShader<'_, F, N> {
     fn source(&mut self, src: &Source<'_>) {
         for k in 0..3 {
             let v = if self.perspective {

@@ -4,7 +4,7 @@
 
 use super::LUMA;
 use crate::fixed_point::UNIT_ONE;
-use crate::frame::{Frame, MAX_LIGHTS, V_ORTHO};
+use crate::frame::{Frame, V_ORTHO};
 use crate::math::{dot30, Raw3};
 use crate::pixels::PixelFormat;
 use crate::rom::pow::pow_unit;
@@ -158,19 +158,22 @@ pub(crate) fn no_highlight(lim: &HighlightLimit, normals: &[Raw3; 3]) -> bool {
         && b_ij(a1, b2, a2, b1, dot(&n1, &n2))
 }
 
-/// Per-draw constants: one object's material under the frame's lights.
+/// Per-draw constants: one object's material under the frame's lights, with room for `N`
+/// of them: 1 where the frame has one light (or the model is Warnock's, whose one light is
+/// at the eye), else [`MAX_LIGHTS`](crate::MAX_LIGHTS). A shader that keeps its lighting holds it under the
+/// whole draw: sized for four lights it is 264 bytes on Cortex-M0, for one 96.
 #[derive(Clone, Debug)]
-pub(crate) struct Lighting {
+pub(crate) struct Lighting<const N: usize> {
     pub n: usize,
     /// Unit directions toward the lights, view space, Q2.30.
-    pub dir: [Raw3; MAX_LIGHTS],
+    pub dir: [Raw3; N],
     /// `I Cp_c`, Q8.24 (gray: channel 0 is the luminance of `Cp`).
-    pub di: [[u64; 3]; MAX_LIGHTS],
+    pub di: [[u64; 3]; N],
     /// `I W` and `I (1 - W)`, Q8.24.
-    pub wi: [u64; MAX_LIGHTS],
-    pub wi1: [u64; MAX_LIGHTS],
+    pub wi: [u64; N],
+    pub wi1: [u64; N],
     /// `L.V` for the orthographic camera, Q2.30.
-    pub lv: [i32; MAX_LIGHTS],
+    pub lv: [i32; N],
     /// `Cp_c d`, Q8.24.
     pub ambient: [u64; 3],
     pub exponent: u32,
@@ -179,7 +182,25 @@ pub(crate) struct Lighting {
     pub at_eye: bool,
 }
 
-impl Lighting {
+/// How many lights [`Lighting::new`] makes: Warnock's one at the eye, else the frame's.
+pub(crate) fn light_count(frame: &Frame, at_eye: bool) -> usize {
+    if at_eye {
+        1
+    } else {
+        frame.lights.len()
+    }
+}
+
+/// The specular kind [`Lighting::new`] makes for `material`.
+pub(crate) fn spec_of(material: &Material) -> Spec {
+    match material.reflectance {
+        Reflectance::Constant if material.specular.to_bits() == 0 => Spec::None,
+        Reflectance::Constant => Spec::Constant,
+        Reflectance::Fresnel => Spec::Fresnel,
+    }
+}
+
+impl<const N: usize> Lighting<N> {
     /// For the exact tier's plain loop: the largest `c` (Q1.15) such that light `k`'s
     /// specular term rounds to exactly 0 wherever `R.V <= c` (what [`HighlightLimit::new`]
     /// takes as its cut-off). `add_light` adds `(w p) >> 30` with `w = W(i) I <= wmax` and `p
@@ -208,26 +229,9 @@ impl Lighting {
         lo
     }
 
-    /// How many lights [`Lighting::new`] makes: Warnock's one at the eye, else the frame's.
-    pub fn count(frame: &Frame, at_eye: bool) -> usize {
-        if at_eye {
-            1
-        } else {
-            frame.lights.len()
-        }
-    }
-
-    /// The specular kind [`Lighting::new`] makes for `material`.
-    pub fn spec_of(material: &Material) -> Spec {
-        match material.reflectance {
-            Reflectance::Constant if material.specular.to_bits() == 0 => Spec::None,
-            Reflectance::Constant => Spec::Constant,
-            Reflectance::Fresnel => Spec::Fresnel,
-        }
-    }
-
-    /// The constants for `material` in `frame`; `at_eye` makes Warnock's single light.
-    pub fn new<F: PixelFormat>(frame: &Frame, material: &Material, at_eye: bool) -> Lighting {
+    /// The constants for `material` in `frame`; `at_eye` makes Warnock's single light. The
+    /// first `N` lights: the draw makes a `Lighting<1>` only for a frame with one.
+    pub fn new<F: PixelFormat>(frame: &Frame, material: &Material, at_eye: bool) -> Self {
         let mut cp = material.color.map(|c| c.to_bits() as u64);
         if F::CHANNELS == 1 {
             cp[0] = (0..3).map(|c| LUMA[c] * cp[c]).sum::<u64>() >> 24;
@@ -236,14 +240,14 @@ impl Lighting {
         let one = 1u64 << 24;
         let mut l = Lighting {
             n: 0,
-            dir: [[0; 3]; MAX_LIGHTS],
-            di: [[0; 3]; MAX_LIGHTS],
-            wi: [0; MAX_LIGHTS],
-            wi1: [0; MAX_LIGHTS],
-            lv: [0; MAX_LIGHTS],
+            dir: [[0; 3]; N],
+            di: [[0; 3]; N],
+            wi: [0; N],
+            wi1: [0; N],
+            lv: [0; N],
             ambient: cp.map(|c| (c * frame.ambient as u64) >> 24),
             exponent: material.exponent as u32,
-            spec: Lighting::spec_of(material),
+            spec: spec_of(material),
             at_eye,
         };
         let mut add = |dir: Raw3, intensity: u64| {
@@ -259,7 +263,8 @@ impl Lighting {
         if at_eye {
             add(V_ORTHO, frame.light_sum as u64);
         } else {
-            for fl in frame.lights.iter() {
+            // (A frame holds at most `MAX_LIGHTS`; a `Lighting<1>` takes the first.)
+            for fl in frame.lights.iter().take(N) {
                 add(fl.dir, fl.intensity as u64);
             }
         }
@@ -291,8 +296,13 @@ impl Lighting {
     fn point_with<const S: u8>(&self, ch: usize, n: &Raw3, v: &Raw3) -> [u64; 3] {
         let mut s = self.ambient;
         // Dot products of unit vectors: at most 1 but for the last bit of each rounding.
+        // (The bounds are constants in the closure, not captured: called out of line, a
+        // captured bound was an argument, and `clamp`'s check of its bounds a panic path
+        // with its formatting, 108 bytes of stack under a Gouraud or faceted draw.)
         let one = UNIT_ONE as i64;
-        let unit_dot = |a: &Raw3, b: &Raw3| (dot30(a, b) as i64).clamp(-one, one);
+        let unit_dot = |a: &Raw3, b: &Raw3| {
+            (dot30(a, b) as i64).clamp(-(UNIT_ONE as i64), UNIT_ONE as i64)
+        };
         let nv = unit_dot(n, v);
         for k in 0..self.n {
             let (ci, lv) = if self.at_eye {
@@ -450,13 +460,13 @@ mod tests {
         for spec in [Spec::Constant, Spec::Fresnel] {
             for w in [1, 1 << 8, one / 3, one / 2, one] {
                 for exponent in [1, 2, 3, 8, 24, 100, 1024] {
-                    let l = Lighting {
+                    let l = Lighting::<1> {
                         n: 1,
-                        dir: [[0, 0, UNIT_ONE]; MAX_LIGHTS],
-                        di: [[one; 3]; MAX_LIGHTS],
-                        wi: [w; MAX_LIGHTS],
-                        wi1: [one - w; MAX_LIGHTS],
-                        lv: [UNIT_ONE; MAX_LIGHTS],
+                        dir: [[0, 0, UNIT_ONE]],
+                        di: [[one; 3]],
+                        wi: [w],
+                        wi1: [one - w],
+                        lv: [UNIT_ONE],
                         ambient: [0; 3],
                         exponent,
                         spec,

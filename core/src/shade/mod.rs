@@ -17,7 +17,7 @@ mod phong_fast;
 
 pub(crate) use constant::ConstantShader;
 pub(crate) use gouraud::GouraudShader;
-pub(crate) use lighting::{Lighting, Spec};
+pub(crate) use lighting::{light_count, spec_of, Lighting, Spec};
 pub(crate) use phong_exact::PhongExact;
 pub(crate) use phong_fast::PhongFast;
 
@@ -293,5 +293,5 @@ pub(crate) fn toward_eye(p: &ViewPos) -> Raw3 {
 
 /// The specular kind of `material` as the `u8` the shaders' const parameter takes.
 pub(crate) fn spec_kind(material: &crate::scene::Material) -> u8 {
-    Lighting::spec_of(material) as u8
+    spec_of(material) as u8
 }

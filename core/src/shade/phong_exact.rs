@@ -46,7 +46,7 @@ pub(crate) fn position_scale(pos: [&ViewPos; 3]) -> u32 {
 /// `N`: room for the lights' steppers, 1 (one light: its loops unroll) or
 /// [`MAX_LIGHTS`](crate::MAX_LIGHTS), as in [`super::phong_fast::PhongFast`].
 pub(crate) struct PhongExact<'a, F: PixelFormat, const PERSP: bool, const S: u8, const N: usize> {
-    pub(crate) lighting: Lighting,
+    pub(crate) lighting: Lighting<N>,
     codes: Compensations<'a>,
     n_planes: [Walk; 3],
     p_planes: [Walk; 3],
@@ -93,7 +93,7 @@ impl<'a, F: PixelFormat, const PERSP: bool, const S: u8, const N: usize>
         }
     }
 
-    pub fn new(lighting: Lighting, codes: Compensations<'a>) -> Self {
+    pub fn new(lighting: Lighting<N>, codes: Compensations<'a>) -> Self {
         let highlight = (!PERSP && S != Spec::None as u8 && lighting.n == 1)
             .then(|| {
                 let cut = lighting.exact_cut(0);

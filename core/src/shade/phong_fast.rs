@@ -80,7 +80,7 @@ fn q14(x: u64) -> u32 {
 }
 
 impl<'a, F: PixelFormat, const S: u8, const N: usize> PhongFast<'a, F, S, N> {
-    pub fn new(l: &Lighting, pow: &'a PowTable, codes: Compensations<'a>) -> Self {
+    pub fn new(l: &Lighting<N>, pow: &'a PowTable, codes: Compensations<'a>) -> Self {
         PhongFast {
             codes,
             pow,
