@@ -132,6 +132,10 @@ const fn segment(m: u32, width_lo: u32, octave_bit: u32) -> (u32, u32, u32) {
 ///
 /// Method: the table's interpolation (2^-16.4 relative), then one Newton step
 /// `y += y (1 - m y^2) / 2` in u64 products, which squares the relative error.
+// Inline: called once a pixel by the exact tier's loop (18 instructions a pixel of the call
+// and its moves on Cortex-M0, 6 on M4F) and once a vertex; 1.4 KB more flash with every
+// loop built.
+#[inline(always)]
 pub const fn rsqrt(m: u32) -> u32 {
     let m = if m < 1 << 29 {
         1 << 29
