@@ -76,6 +76,65 @@ pub(crate) const fn mul_u32(a: u32, b: u32) -> u64 {
 /// ARMv6-M: no 32 x 32 -> 64 multiply (see [`mul_u32`]).
 pub(crate) const THUMB1: bool = cfg!(all(target_arch = "arm", not(target_has_atomic = "32")));
 
+/// `x.leading_zeros()`. ARMv6-M has no `clz`: there the count is a call to the library's
+/// `__clzsi2` (its generic loop, and twice for a 64-bit word), which took 73 instructions a
+/// vertex on Cortex-M0 in `normalize64`; five halvings inline take about 20.
+#[inline(always)]
+pub(crate) const fn leading_zeros32(x: u32) -> u32 {
+    if THUMB1 {
+        leading_zeros_halving(x)
+    } else {
+        x.leading_zeros()
+    }
+}
+
+/// [`leading_zeros32`] of a 64-bit word.
+#[inline(always)]
+pub(crate) const fn leading_zeros64(x: u64) -> u32 {
+    if THUMB1 {
+        leading_zeros64_halving(x)
+    } else {
+        x.leading_zeros()
+    }
+}
+
+/// [`leading_zeros_halving`] of a 64-bit word: of its high word, or of its low one past 32.
+#[inline(always)]
+pub(crate) const fn leading_zeros64_halving(x: u64) -> u32 {
+    let hi = (x >> 32) as u32;
+    if hi != 0 {
+        leading_zeros_halving(hi)
+    } else {
+        32 + leading_zeros_halving(x as u32)
+    }
+}
+
+/// The leading zeros of `x` by halving the range of the top bit: what ARMv6-M runs (and the
+/// test, on every target).
+#[inline(always)]
+pub(crate) const fn leading_zeros_halving(x: u32) -> u32 {
+    let (mut v, mut n) = (x, 0);
+    if v >> 16 == 0 {
+        n += 16;
+        v <<= 16;
+    }
+    if v >> 24 == 0 {
+        n += 8;
+        v <<= 8;
+    }
+    if v >> 28 == 0 {
+        n += 4;
+        v <<= 4;
+    }
+    if v >> 30 == 0 {
+        n += 2;
+        v <<= 2;
+    }
+    // The top two bits of v: 1x -> no more zeros, 01 -> one, 00 (only for x = 0, after 30) ->
+    // two, so 32 in all.
+    n + 2u32.saturating_sub(v >> 30)
+}
+
 /// [`mul_u32`] from 16-bit halves: what ARMv6-M runs (and the tests, on every target).
 #[inline(always)]
 const fn mul_u32_halves(a: u32, b: u32) -> u64 {
@@ -508,7 +567,7 @@ pub(crate) fn normalize64(v: [i64; 3]) -> UnitVec {
     if big == 0 {
         return [Unit::ZERO; 3];
     }
-    let bits = 64 - big.leading_zeros() as i32; // bit length of the largest component
+    let bits = 64 - leading_zeros64(big) as i32; // bit length of the largest component
     let shift = bits - 31; // bring it into [2^30, 2^31)
     normalize_top(map3(v, |c| {
         if shift >= 0 {
@@ -596,6 +655,38 @@ pub(crate) fn xorshift64(state: &mut u64) -> u64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The halving count is `leading_zeros` for 0, every power of two, every run of ones
+    /// from the top and from the bottom, and seeded words of every bit length, and the
+    /// 64-bit form likewise on both words.
+    #[test]
+    fn leading_zeros_by_halving() {
+        let check = |w: u32| {
+            assert_eq!(leading_zeros_halving(w), w.leading_zeros(), "{w:#x}");
+            assert_eq!(leading_zeros32(w), w.leading_zeros(), "{w:#x}");
+            for v in [
+                w as u64,
+                (w as u64) << 32,
+                ((w as u64) << 32) | 1,
+                (w as u64) << 7,
+            ] {
+                assert_eq!(leading_zeros64_halving(v), v.leading_zeros(), "{v:#x}");
+                assert_eq!(leading_zeros64(v), v.leading_zeros(), "{v:#x}");
+            }
+        };
+        check(0);
+        check(u32::MAX);
+        for b in 0..32 {
+            for w in [1 << b, (1 << b) - 1, !((1u32 << b) - 1), (1 << b) | 1] {
+                check(w);
+            }
+        }
+        let mut x = 0x9e37_79b9_7f4a_7c15_u64;
+        for _ in 0..100_000 {
+            let w = xorshift64(&mut x);
+            check((w as u32) >> (w >> 59));
+        }
+    }
 
     /// `normalise_shift`'s fast paths and word shifts give the plain formula's split, at
     /// every bit length (the top one included: a `u64` at or above 2^63).

@@ -61,7 +61,7 @@ pub(crate) fn area2(x: [i64; 3], y: [i64; 3]) -> i64 {
 /// triangle's set-up).
 pub(crate) fn reciprocal(a: u64) -> (u64, u32) {
     debug_assert!(a > 0 && a < 1 << 62);
-    let bits = 64 - a.leading_zeros();
+    let bits = 64 - crate::math::leading_zeros64(a);
     if let Ok(a) = u32::try_from(a) {
         return (reciprocal32(a, bits), bits);
     }

@@ -64,7 +64,7 @@ pub const fn recip(x: u32) -> (u32, u32) {
     if x == 0 {
         return (u32::MAX, 0);
     }
-    let lz = x.leading_zeros();
+    let lz = crate::math::leading_zeros32(x);
     let d = x << lz; // [2^31, 2^32): d / 2^32 in [1/2, 1)
     if d == 1 << 31 {
         return (1 << 31, 62 - lz);

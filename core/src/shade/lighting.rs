@@ -300,9 +300,8 @@ impl<const N: usize> Lighting<N> {
         // captured bound was an argument, and `clamp`'s check of its bounds a panic path
         // with its formatting, 108 bytes of stack under a Gouraud or faceted draw.)
         let one = UNIT_ONE as i64;
-        let unit_dot = |a: &Raw3, b: &Raw3| {
-            (dot30(a, b) as i64).clamp(-(UNIT_ONE as i64), UNIT_ONE as i64)
-        };
+        let unit_dot =
+            |a: &Raw3, b: &Raw3| (dot30(a, b) as i64).clamp(-(UNIT_ONE as i64), UNIT_ONE as i64);
         let nv = unit_dot(n, v);
         for k in 0..self.n {
             let (ci, lv) = if self.at_eye {
