@@ -29,7 +29,7 @@ use crate::vertex::ViewVertex;
 /// The memory of a frame drawn in bands, and the loop that draws it ([`Bands::draw`]).
 ///
 /// RAM (caller's): a band buffer of `width * rows * F::BYTES` (two to overlap sending), a
-/// depth band of `2 * width * rows` bytes, and a vertex cache (56 bytes a vertex) or a row
+/// depth band of `2 * width * rows` bytes, and a vertex cache (48 bytes a vertex) or a row
 /// index (a byte a vertex up to 254 lines, two beyond, and 1 bit a triangle). Instructions,
 /// as a ratio to the whole frame (`firmware/bench.sh`, Cortex-M0, Phong fast, Rgb565, depth
 /// on, 240 x 240): 24-line bands with a cache 1.151 (sphere) and 1.213 (torus); 10-line
@@ -140,7 +140,7 @@ impl<'a, F: PixelFormat> Bands<'a, F> {
         self
     }
 
-    /// A vertex cache with one entry per position of all the objects together (56 bytes a
+    /// A vertex cache with one entry per position of all the objects together (48 bytes a
     /// vertex): the vertices are transformed once per frame instead of once per band, and a
     /// triangle outside a band costs a bounds test on its cached screen coordinates.
     pub fn with_vertex_cache(mut self, cache: &'a mut [ViewVertex]) -> Self {
@@ -171,7 +171,7 @@ impl<'a, F: PixelFormat> Bands<'a, F> {
     /// band, or culled before, costs a bounds test on a byte or two per corner, and only the
     /// triangles a band draws transform their corners again. (A vertex cache, if also given,
     /// takes precedence.) A 1 152-vertex, 2 304-triangle torus in a 240-line frame needs
-    /// 1 440 bytes, where its vertex cache would take 64 512.
+    /// 1 440 bytes, where its vertex cache would take 55 296.
     pub fn with_row_index(mut self, index: &'a mut [u16]) -> Self {
         self.index = Some(index);
         self

@@ -16,7 +16,7 @@
 //!    material.
 //! 3. **Per vertex**: object to view space, normals by the inverse transpose (cofactors, no
 //!    division) and renormalised; projected to a 1/256-pixel grid. With a vertex cache
-//!    ([`Canvas::with_vertex_cache`], 56 bytes a [`ViewVertex`]) once per mesh vertex per
+//!    ([`Canvas::with_vertex_cache`], 48 bytes a [`ViewVertex`]) once per mesh vertex per
 //!    draw; without one, per triangle corner (same pictures, no RAM).
 //! 4. **Per triangle**: clipped in view space (near plane; a guard band that keeps every
 //!    coordinate inside the range where the set-up is proven not to overflow), back faces

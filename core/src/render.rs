@@ -108,7 +108,7 @@ impl DrawError {
 ///
 /// Holds no pixels of its own (with a [`Framebuffer`](crate::Framebuffer): 96 bytes on a
 /// 32-bit target, 144 on a 64-bit host): the RAM is the target's, plus 2 bytes a pixel of
-/// depth buffer and 56 bytes a vertex of cache if given. A 240 x 240 Phong fast frame of a
+/// depth buffer and 48 bytes a vertex of cache if given. A 240 x 240 Phong fast frame of a
 /// sphere (33659 pixels, 112 triangles drawn, 28 of them in one colour, depth on) takes
 /// 12629800 instructions on Cortex-M0, 8497520 on Cortex-M4F (`firmware/bench.sh`,
 /// `sphere240`); the loops' own
@@ -340,7 +340,7 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
     /// each mesh vertex once, into `cache`, instead of each triangle's three corners (a
     /// closed mesh has about twice as many triangles as vertices, so this is about 6 times
     /// fewer vertex transforms). `cache` needs one entry per position of the largest mesh
-    /// drawn ([`DrawError::VertexCacheTooSmall`] otherwise): 56 bytes a vertex. The pictures
+    /// drawn ([`DrawError::VertexCacheTooSmall`] otherwise): 48 bytes a vertex. The pictures
     /// are the same with and without it.
     pub fn with_vertex_cache(mut self, cache: &'a mut [ViewVertex]) -> Self {
         self.vertices = Some(cache);
@@ -771,7 +771,7 @@ fn front_end(
                 let mut v = ViewVertex::EMPTY;
                 for (i, p) in mesh.positions.iter().enumerate() {
                     v.set(persp, frame, consts, p);
-                    ix.set(i, (v.out & OUT_CLIP == 0).then_some(v.y));
+                    ix.set(i, (v.out() & OUT_CLIP == 0).then_some(v.y()));
                 }
                 ix.culled.fill(0);
                 stats.vertices += mesh.positions.len() as u32;
@@ -838,7 +838,9 @@ fn front_end(
             // With a cache the test reads it in place: a triangle outside the band costs no
             // copy, no polygon and no set-up.
             let v = map3(*tri, |i| &c[i as usize]);
-            if (v[0].out | v[1].out | v[2].out) & OUT_CLIP == 0 && outside_band(map3(v, |v| v.y)) {
+            if (v[0].out() | v[1].out() | v[2].out()) & OUT_CLIP == 0
+                && outside_band(map3(v, |v| v.y()))
+            {
                 stats.outside_band += 1;
                 continue;
             }
@@ -862,11 +864,11 @@ fn front_end(
         };
         // Every corner projected (none outside a clip plane), and the off-frame bits they share.
         let [a, b, c] = corner;
-        let unclipped = (a.out | b.out | c.out) & OUT_CLIP == 0;
-        let off_frame = a.out & b.out & c.out & OUT_FRAME != 0;
+        let unclipped = (a.out() | b.out() | c.out()) & OUT_CLIP == 0;
+        let off_frame = a.out() & b.out() & c.out() & OUT_FRAME != 0;
         // Without a cache the corners had to be transformed first; the same test, before the
         // polygon is built.
-        if banded && cache.is_none() && unclipped && outside_band(map3(corner, |v| v.y)) {
+        if banded && cache.is_none() && unclipped && outside_band(map3(corner, |v| v.y())) {
             stats.outside_band += 1;
             continue;
         }
@@ -918,7 +920,7 @@ fn front_end(
             culled!(t);
             continue;
         }
-        let area = area2(map3(corner, |v| v.x as i64), map3(corner, |v| v.y as i64));
+        let area = area2(map3(corner, |v| v.x as i64), map3(corner, |v| v.y() as i64));
         let back_facing = match facing(area, object.two_sided) {
             Facing::Degenerate => {
                 stats.degenerate += 1;
@@ -956,7 +958,7 @@ fn front_end(
         // the triangle's, `area`, not 0), its screen corners the vertices' own (read in
         // place: a copy took 36 bytes of this frame).
         let d = Drawn {
-            basis: Basis::new(map3(corner, |v| v.x), map3(corner, |v| v.y)),
+            basis: Basis::new(map3(corner, |v| v.x), map3(corner, |v| v.y())),
             w: &IDENTITY,
             weigh: None,
             pos: src.pos,

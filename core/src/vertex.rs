@@ -20,14 +20,15 @@ pub(crate) struct ScreenPos {
 
 /// One mesh vertex as a draw uses it, worked out once per draw: its view-space position,
 /// its unit view-space normal, whether it is inside every clip plane and, if so, its screen
-/// position and depth. 56 bytes.
+/// position and depth. 48 bytes.
 ///
 /// A draw reads each vertex from a caller-provided cache of these
 /// ([`crate::Canvas::with_vertex_cache`]), one per mesh position, so a vertex shared by six
 /// triangles is transformed, normalised and projected once instead of six times. Without a
 /// cache the draw works each triangle's three corners out afresh (same pictures, no RAM).
 ///
-/// 56 bytes on both a 32-bit target and a 64-bit host. What the cache saves
+/// 48 bytes on both a 32-bit target and a 64-bit host (56 until the outcode moved into the
+/// screen `y`'s spare bits: a byte that padded the vertex to the next 8). What the cache saves
 /// (`firmware/bench.sh`): 1834 instructions a vertex on Cortex-M0 (612 on Cortex-M4F) to fill
 /// it, against 3391 (1426) per triangle culled off screen without it and 105 (90) with it;
 /// it keeps the 240 x 240 sphere frame drawn in 24-line bands at 1.186 times the whole
@@ -59,7 +60,7 @@ pub(crate) struct ScreenPos {
 /// #     depth_range: [Coord::from_num(8), Coord::from_num(12)],
 /// # })?;
 /// let mut cache = [ViewVertex::EMPTY; 3]; // one per position of the largest mesh
-/// assert_eq!(core::mem::size_of_val(&cache), 3 * 56);
+/// assert_eq!(core::mem::size_of_val(&cache), 3 * 48);
 /// let mut pixels = [0u8; Framebuffer::<Rgb565Be>::bytes(32, 32)];
 /// let target = Framebuffer::<Rgb565Be>::new(&mut pixels, 32, 32)?;
 /// let mut canvas =
@@ -76,11 +77,16 @@ pub struct ViewVertex {
     /// Screen position in 1/256 px and depth (valid unless the outcode has [`OUT_CLIP`]):
     /// inside the guard band both coordinates are below 2^24 and the depth below 2^32.
     pub(crate) x: i32,
-    pub(crate) y: i32,
+    /// The screen `y` ([`Self::y`]) times 2^OUT_BITS plus the outcode ([`Self::out`]):
+    /// `|y| < 2^24`, so the product is far inside an `i32`. (As a byte of its own the
+    /// outcode padded the vertex from 49 to 56 bytes: a seventh more vertex cache, and 40
+    /// bytes of every draw's recent vertices.)
+    y_out: i32,
     pub(crate) depth: u32,
-    /// Where the vertex lies: [`OUT_CLIP`], or any of [`OUT_FRAME`]'s bits.
-    pub(crate) out: u8,
 }
+
+/// Bits of [`ViewVertex`]'s outcode: [`OUT_CLIP`] and [`OUT_FRAME`]'s.
+const OUT_BITS: u32 = 5;
 
 /// How many recently transformed vertices a draw without a vertex cache keeps
 /// ([`RecentVertices`]).
@@ -198,10 +204,21 @@ impl ViewVertex {
         pos: [0; 3],
         normal: [0; 3],
         x: 0,
-        y: 0,
+        y_out: OUT_CLIP as i32,
         depth: 0,
-        out: OUT_CLIP,
     };
+
+    /// The screen `y` in 1/256 px (valid unless [`Self::out`] has [`OUT_CLIP`]).
+    #[inline(always)]
+    pub(crate) fn y(&self) -> i32 {
+        self.y_out >> OUT_BITS
+    }
+
+    /// Where the vertex lies: [`OUT_CLIP`], or any of [`OUT_FRAME`]'s bits.
+    #[inline(always)]
+    pub(crate) fn out(&self) -> u8 {
+        (self.y_out & ((1 << OUT_BITS) - 1)) as u8
+    }
 
     /// Position `p` for this draw (its normal is the caller's: [`ObjectConsts::normal`]), by a
     /// front end built for perspective frames or not (`persp`, see [`Perspective`]), made in
@@ -218,7 +235,7 @@ impl ViewVertex {
     ) {
         self.pos = consts.position(p);
         let s = inside_and_project(persp, frame, &self.pos);
-        self.out = s.as_ref().map_or(OUT_CLIP, |s| {
+        let out = s.as_ref().map_or(OUT_CLIP, |s| {
             frame_outcode(s.x, s.y, frame.width, frame.height)
         });
         let s = s.unwrap_or(ScreenPos {
@@ -226,7 +243,11 @@ impl ViewVertex {
             y: 0,
             depth: 0,
         });
-        (self.x, self.y, self.depth) = (s.x as i32, s.y as i32, s.depth as u32);
+        // Inside the guard band (`inside_and_project`), |y| < 2^24: the shift cannot
+        // overflow.
+        debug_assert!(s.y.unsigned_abs() < 1 << 24);
+        let y_out = ((s.y as i32) << OUT_BITS) | out as i32;
+        (self.x, self.y_out, self.depth) = (s.x as i32, y_out, s.depth as u32);
     }
 }
 

@@ -145,7 +145,7 @@ pub enum Drawing {
 pub enum BandVertices {
     /// No RAM: every band transforms the three corners of every triangle again.
     Corners,
-    /// A vertex cache (56 bytes a vertex): transformed once, in the first band.
+    /// A vertex cache (48 bytes a vertex): transformed once, in the first band.
     Cache,
     /// The core's row index ([`phong::Bands::with_row_index`]: a byte a vertex in these
     /// 240-line frames, a bit a triangle): each vertex's screen line once a frame, then each band transforms the

@@ -42,7 +42,7 @@ pub const FRAME_BYTES: usize = 96 * 6 * FRAME_PIXEL_BYTES;
 pub const FULL_FRAME_BYTES: usize = 240 * 240 * 2;
 /// Values of their 16-bit depth buffer.
 pub const FULL_DEPTH_LEN: usize = 240 * 240;
-/// Entries of their vertex cache: the torus' 1 152 vertices (56 bytes each).
+/// Entries of their vertex cache: the torus' 1 152 vertices (48 bytes each).
 pub const FULL_VERTEX_LEN: usize = 1152;
 
 /// Lines of a band of the banded 240 x 240 frames ([`case::band_cases`]): as many as fit

@@ -16,7 +16,7 @@
 //!   transfer ends before the handler returns and the second buffer only pays once the send
 //!   is a DMA transfer; it is here to show the arrangement.
 //! - A depth band (240 x 24 `u16`, 11 520 bytes): the knot passes in front of itself.
-//! - A vertex cache for the knot's 1 536 vertices (56 bytes each, 86 KB of the RP2040's
+//! - A vertex cache for the knot's 1 536 vertices (48 bytes each, 74 KB of the RP2040's
 //!   264 KB): the vertices are transformed once a frame, in the first band, instead of once
 //!   per band. (A board without that RAM gives `Bands::with_row_index` 3.3 KB instead.)
 //!
@@ -90,7 +90,7 @@ static mut DEPTH_BAND: [u16; W as usize * ROWS as usize] = [0; W as usize * ROWS
 mod model {
     include!("../../models/torus_knot.rs");
 }
-/// Vertices of the model (the vertex cache has one entry each: 56 bytes a vertex, 86 KB).
+/// Vertices of the model (the vertex cache has one entry each: 48 bytes a vertex, 74 KB).
 #[cfg(not(feature = "direct"))]
 const MODEL_VERTS: usize = model::POSITIONS.len();
 
