@@ -540,15 +540,16 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
                     // each set of these shaders is about 15 KB of code (a second set for
                     // the fallback was 20 KB of an application's).
                     let one = Ti::EXACT && !persp && lights == 1;
+                    // (`$p`: the camera, 0 orthographic, 1 perspective: see `PhongExact`.)
                     macro_rules! exact {
-                        ($persp:literal, $s:literal) => {
+                        ($p:literal, $s:literal) => {
                             if one {
                                 self.run(ctx, &with, |l, w| {
-                                    PhongExact::<F, $persp, $s, 1>::new(l, w.codes)
+                                    PhongExact::<F, $p, $s, 1>::new(l, w.codes)
                                 })
-                            } else if $persp || built.many_lights {
+                            } else if $p == 1 || built.many_lights {
                                 self.run(ctx, &with, |l, w| {
-                                    PhongExact::<F, $persp, $s, { MAX_LIGHTS }>::new(l, w.codes)
+                                    PhongExact::<F, $p, $s, { MAX_LIGHTS }>::new(l, w.codes)
                                 })
                             } else {
                                 return not_built(Unbuilt::LightCount);
@@ -557,12 +558,12 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
                     }
                     let (none, fresnel) = (built.no_specular, built.fresnel);
                     match (persp, s) {
-                        (false, 0) if none => exact!(false, 0),
-                        (false, 1) => exact!(false, 1),
-                        (false, _) if fresnel => exact!(false, 2),
-                        (true, 0) if none => exact!(true, 0),
-                        (true, 1) => exact!(true, 1),
-                        (true, _) if fresnel => exact!(true, 2),
+                        (false, 0) if none => exact!(0, 0),
+                        (false, 1) => exact!(0, 1),
+                        (false, _) if fresnel => exact!(0, 2),
+                        (true, 0) if none => exact!(1, 0),
+                        (true, 1) => exact!(1, 1),
+                        (true, _) if fresnel => exact!(1, 2),
                         (_, 0) => return not_built(Unbuilt::NoSpecular),
                         _ => return not_built(Unbuilt::Fresnel),
                     }

@@ -155,7 +155,16 @@ const fn exp2_neg(z: u64) -> u32 {
     // (a - b) < 2^24 and r < 2^20: below 2^44 (a mull).
     let y =
         a - ((crate::math::mul_u32(a - b, r) + (1 << (26 - EXP_BITS))) >> (27 - EXP_BITS)) as u32;
-    ((y as u64 + (1 << k)) >> (k + 1)) as u32
+    round_half(y, k as u32)
+}
+
+/// `y / 2^(k + 1)` rounded half up (`(y + 2^k) >> (k + 1)`) for `y <= 2^31`, `k <= 31`, in
+/// 32-bit words: with `q = y >> k`, the sum is `(q + 1) 2^k` plus a remainder below `2^k`,
+/// so its shift is `(q + 1) >> 1` (`q + 1 <= 2^31 + 1`). (In a `u64`, a variable shift is a
+/// library call on ARMv6-M, under the exact tier's pixel loop.)
+#[inline(always)]
+const fn round_half(y: u32, k: u32) -> u32 {
+    ((y >> k) + 1) >> 1
 }
 
 /// `x^n` for x in Q2.30 [0, 2^30] (values above 2^30 are taken as 1.0), n clamped to
@@ -453,5 +462,24 @@ mod tests {
         static T: PowTable = PowTable::new(8);
         assert_eq!(T, PowTable::new(8));
         assert_eq!(T.eval(1 << 14), 1 << 7); // 2^-8 exactly, up to rounding
+    }
+
+    /// `round_half` is the 64-bit rounding it replaces, for every shift and the values at
+    /// and around each multiple of its divisor's half, up to 2^31.
+    #[test]
+    fn round_half_is_the_wide_rounding() {
+        for k in 0..=31u32 {
+            let d = 1u64 << k;
+            for m in [0u64, 1, 2, 3, 5, 1 << 10, (1 << 31) >> k] {
+                for e in [-1i64, 0, 1] {
+                    let y = (m * d) as i64 + e;
+                    if !(0..=1 << 31).contains(&y) {
+                        continue;
+                    }
+                    let want = ((y as u64 + d) >> (k + 1)) as u32;
+                    assert_eq!(round_half(y as u32, k), want, "{y} {k}");
+                }
+            }
+        }
     }
 }

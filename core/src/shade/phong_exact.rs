@@ -43,18 +43,47 @@ pub(crate) fn position_scale(pos: [&ViewPos; 3]) -> u32 {
     (64u32 - big.leading_zeros()).saturating_sub(30)
 }
 
+/// What only a perspective camera's loop steps: the view-space position's planes and the
+/// products with it (an orthographic draw's shader holds none of it: 184 bytes of its stack
+/// on Cortex-M0 with one light).
+#[derive(Clone, Copy)]
+pub(crate) struct PerspSteps<const N: usize> {
+    p_planes: [Walk; 3],
+    /// The normal's per-pixel steps (for `N.P`) and the position planes', the same for each
+    /// span of the triangle.
+    dn: [i64; 3],
+    dp: [i64; 3],
+    /// `N.P` (Q.46), `P.P` (Q.32), `L.P` per light (Q.46), each `s` or `2 s` bits fewer for
+    /// a triangle scaled by [`position_scale`] `s`; the per-pixel normalisation by `|P|`
+    /// cancels the scale. (Wrapping steppers; see `PhongExact::nn` for their bounds.)
+    np: Quadratic<i64>,
+    pp: Quadratic<i64>,
+    lp: [Linear<i64>; N],
+}
+
+impl<const N: usize> PerspSteps<N> {
+    fn new() -> Self {
+        PerspSteps {
+            p_planes: [Walk::default(); 3],
+            dn: [0; 3],
+            dp: [0; 3],
+            np: Quadratic::default(),
+            pp: Quadratic::default(),
+            lp: [Linear::default(); N],
+        }
+    }
+}
+
+/// `P`: the camera, 0 for orthographic (the eye at infinity) or 1 for perspective, the
+/// length of the shader's [`PerspSteps`] (so that an orthographic shader has none).
 /// `N`: room for the lights' steppers, 1 (one light: its loops unroll) or
 /// [`MAX_LIGHTS`](crate::MAX_LIGHTS), as in [`super::phong_fast::PhongFast`].
-pub(crate) struct PhongExact<'a, F: PixelFormat, const PERSP: bool, const S: u8, const N: usize> {
+pub(crate) struct PhongExact<'a, F: PixelFormat, const P: usize, const S: u8, const N: usize> {
     pub(crate) lighting: Lighting<N>,
     codes: Compensations<'a>,
     n_planes: [Walk; 3],
-    p_planes: [Walk; 3],
-    /// The triangle's per-pixel steps, the same for each of its spans: of `N` (and `N.N`),
-    /// of `N.L` per light, and of `N.V` for the orthographic camera.
-    dn: [i64; 3],
-    /// The position planes' steps (perspective).
-    dp: [i64; 3],
+    /// The triangle's per-pixel steps, the same for each of its spans: of `N.N` here, of
+    /// `N.L` per light, and of `N.V` for the orthographic camera.
     nn_steps: SquareSteps,
     nl_step: [i64; N],
     nv_step: i64,
@@ -65,12 +94,7 @@ pub(crate) struct PhongExact<'a, F: PixelFormat, const PERSP: bool, const S: u8,
     nl: [Linear<i64>; N],
     /// Orthographic: `N.V = Nz`, Q.60.
     nv: Linear<i64>,
-    /// Perspective: `N.P` (Q.46), `P.P` (Q.32), `L.P` per light (Q.46), each `s` or `2 s`
-    /// bits fewer for a triangle scaled by [`position_scale`] `s`; the per-pixel
-    /// normalisation by `|P|` cancels the scale.
-    np: Quadratic<i64>,
-    pp: Quadratic<i64>,
-    lp: [Linear<i64>; N],
+    persp: [PerspSteps<N>; P],
     /// What proves a piece free of the one light's highlight ([`no_highlight`]), with the
     /// exact loop's own cut-off; `None` for perspective (the view vector changes per pixel),
     /// several lights, or no specular term.
@@ -80,9 +104,10 @@ pub(crate) struct PhongExact<'a, F: PixelFormat, const PERSP: bool, const S: u8,
     _f: core::marker::PhantomData<F>,
 }
 
-impl<'a, F: PixelFormat, const PERSP: bool, const S: u8, const N: usize>
-    PhongExact<'a, F, PERSP, S, N>
-{
+impl<'a, F: PixelFormat, const P: usize, const S: u8, const N: usize> PhongExact<'a, F, P, S, N> {
+    /// The camera is perspective.
+    const PERSP: bool = P != 0;
+
     /// The lights the loops run over: a constant 1 for `N = 1`, so they unroll.
     #[inline(always)]
     fn lights(&self) -> usize {
@@ -94,7 +119,7 @@ impl<'a, F: PixelFormat, const PERSP: bool, const S: u8, const N: usize>
     }
 
     pub fn new(lighting: Lighting<N>, codes: Compensations<'a>) -> Self {
-        let highlight = (!PERSP && S != Spec::None as u8 && lighting.n == 1)
+        let highlight = (!Self::PERSP && S != Spec::None as u8 && lighting.n == 1)
             .then(|| {
                 let cut = lighting.exact_cut(0);
                 HighlightLimit::new(&lighting.dir[0], lighting.lv[0], cut)
@@ -106,18 +131,13 @@ impl<'a, F: PixelFormat, const PERSP: bool, const S: u8, const N: usize>
             lighting,
             codes,
             n_planes: [Walk::default(); 3],
-            p_planes: [Walk::default(); 3],
-            dn: [0; 3],
-            dp: [0; 3],
             nn_steps: SquareSteps::default(),
             nl_step: [0; N],
             nv_step: 0,
             nn: Quadratic::default(),
             nl: [Linear::default(); N],
             nv: Linear::default(),
-            np: Quadratic::default(),
-            pp: Quadratic::default(),
-            lp: [Linear::default(); N],
+            persp: [PerspSteps::new(); P],
             _f: core::marker::PhantomData,
         }
     }
@@ -132,8 +152,8 @@ fn dot_linear(v: &[i64; 3], d: &[i64; 3], l: &[i32; 3]) -> Linear<i64> {
     Linear::new(sat(dot(v)), sat(dot(d) >> G))
 }
 
-impl<F: PixelFormat, const PERSP: bool, const S: u8, const N: usize> Shader<F>
-    for PhongExact<'_, F, PERSP, S, N>
+impl<F: PixelFormat, const P: usize, const S: u8, const N: usize> Shader<F>
+    for PhongExact<'_, F, P, S, N>
 {
     // The vertex normals are read from the piece at set-up ([`Drawn::normals`]).
     fn source(&mut self, _src: &Source<'_>) {}
@@ -148,7 +168,7 @@ impl<F: PixelFormat, const PERSP: bool, const S: u8, const N: usize> Shader<F>
 
     fn plain(&self) -> bool {
         // A constant `false` where there is no plain loop.
-        !PERSP && S != Spec::None as u8 && self.plain
+        !Self::PERSP && S != Spec::None as u8 && self.plain
     }
 
     #[inline]
@@ -165,21 +185,27 @@ impl<F: PixelFormat, const PERSP: bool, const S: u8, const N: usize> Shader<F>
 
     fn setup(&mut self, d: &Drawn<'_>) {
         self.plain = false;
-        let shift = if PERSP { position_scale(d.pos) } else { 0 };
+        let shift = if Self::PERSP {
+            position_scale(d.pos)
+        } else {
+            0
+        };
         let anchor = d.basis.anchor();
         let dn: [i64; 3] = core::array::from_fn(|c| {
             let n = d.corners(map3(*d.normals, |n| n[c] as i64));
             let pn = Plane::new(&d.basis, n);
             self.n_planes[c].start(&pn, anchor);
-            if PERSP {
+            if let Some(ps) = self.persp.first_mut() {
                 let p = core::array::from_fn(|j| d.pos[j][c] >> shift);
                 let pp = Plane::new(&d.basis, p);
-                self.p_planes[c].start(&pp, anchor);
-                self.dp[c] = pp.step_x(POSITION_STEP_LIMIT);
+                ps.p_planes[c].start(&pp, anchor);
+                ps.dp[c] = pp.step_x(POSITION_STEP_LIMIT);
             }
             pn.step_x(NORMAL_STEP_LIMIT)
         });
-        self.dn = dn;
+        if let Some(ps) = self.persp.first_mut() {
+            ps.dn = dn;
+        }
         self.nn_steps = SquareSteps::new(dn);
         for k in 0..self.lights() {
             self.nl_step[k] = dot_linear(&[0; 3], &dn, &self.lighting.dir[k]).d;
@@ -190,31 +216,34 @@ impl<F: PixelFormat, const PERSP: bool, const S: u8, const N: usize> Shader<F>
     #[inline]
     fn go(&mut self, m: Move) {
         Walk::go3(&mut self.n_planes, m);
-        if PERSP {
-            Walk::go3(&mut self.p_planes, m);
+        if let Some(ps) = self.persp.first_mut() {
+            Walk::go3(&mut ps.p_planes, m);
         }
     }
 
-    #[inline]
+    // Out of line: inlined into the back end's `emit`, its temporaries (the start's squares
+    // and products) took 104 bytes of the frame under the pixel loop, the deepest path of an
+    // exact draw. The call is once a run.
+    #[inline(never)]
     fn begin(&mut self, run: i32, n: u32) {
         // (The clamp never binds at a covered pixel, where a component is an interpolation of
         // unit vertex normals' and so within about 2^30: it only keeps the value an `i32`.)
         let n32 = map3([0, 1, 2], |i| self.n_planes[i].at_i32(run));
         let n0 = map3(n32, |c| c as i64);
-        let dn = self.dn;
         self.nn = self.nn_steps.at(&n32, n);
-        for k in 0..self.lights() {
+        let lights = self.lights();
+        for k in 0..lights {
             let v = crate::math::dot_unit(&n32, &self.lighting.dir[k]);
             self.nl[k] = Linear::new(v, self.nl_step[k]);
         }
-        if PERSP {
+        if let Some(ps) = self.persp.first_mut() {
             let lim = POSITION_LIMIT;
-            let p0: [i64; 3] = map3([0, 1, 2], |i| self.p_planes[i].at(run, -lim, lim));
-            let dp = self.dp;
-            self.np = dot_differences(&n0, &dn, &p0, &dp, 0);
-            self.pp = dot_differences(&p0, &dp, &p0, &dp, 0);
-            for k in 0..self.lights() {
-                self.lp[k] = dot_linear(&p0, &dp, &self.lighting.dir[k]);
+            let p0: [i64; 3] = map3([0, 1, 2], |i| ps.p_planes[i].at(run, -lim, lim));
+            let (dn, dp) = (ps.dn, ps.dp);
+            ps.np = dot_differences(&n0, &dn, &p0, &dp, 0);
+            ps.pp = dot_differences(&p0, &dp, &p0, &dp, 0);
+            for k in 0..lights {
+                ps.lp[k] = dot_linear(&p0, &dp, &self.lighting.dir[k]);
             }
         } else {
             self.nv = Linear::new(n0[2] << 30, self.nv_step);
@@ -227,9 +256,7 @@ impl<F: PixelFormat, const PERSP: bool, const S: u8, const N: usize> Shader<F>
     }
 }
 
-impl<F: PixelFormat, const PERSP: bool, const S: u8, const N: usize>
-    PhongExact<'_, F, PERSP, S, N>
-{
+impl<F: PixelFormat, const P: usize, const S: u8, const N: usize> PhongExact<'_, F, P, S, N> {
     /// The current pixel (with the specular term, or, `SPEC` false, without it: the plain
     /// loop), then one pixel right.
     #[inline(always)]
@@ -246,11 +273,12 @@ impl<F: PixelFormat, const PERSP: bool, const S: u8, const N: usize>
             // (|x >> sh| is about |x| / |N| * 2^15.5, within 2^31 but where a stepped value
             // ran past a needle's end: `mul_small` is exact either way.)
             let unit = |x: i64| crate::math::mul_small(x >> sh, r) >> 30;
-            let (nv, pinv) = if PERSP {
-                let pp = self.pp.v.max(1) as u64;
+            let persp = self.persp.first();
+            let (nv, pinv) = if let Some(ps) = persp {
+                let pp = ps.pp.v.max(1) as u64;
                 let (mp, hp) = normalise_shift(pp);
                 let rp = rsqrt(mp) as i128;
-                let cv = -((self.np.v as i128 * r as i128 * rp) >> (60 + half + hp));
+                let cv = -((ps.np.v as i128 * r as i128 * rp) >> (60 + half + hp));
                 // |N.V| <= 1 (Cauchy-Schwarz); beyond it only by rounding, or where `N.N` or
                 // `P.P` was stepped past a needle's end. Clamped here, so `2 ci nv` in
                 // `add_light` is below 2^61.
@@ -265,10 +293,10 @@ impl<F: PixelFormat, const PERSP: bool, const S: u8, const N: usize>
                 (nv as i64, (0, 0))
             };
             for k in 0..lights {
-                let lv = if PERSP {
+                let lv = if let Some(ps) = persp {
                     // |L.V| <= 1 likewise.
                     let one = crate::fixed_point::UNIT_ONE as i128;
-                    (-((self.lp[k].v as i128 * pinv.0) >> (45 + pinv.1))).clamp(-one, one) as i64
+                    (-((ps.lp[k].v as i128 * pinv.0) >> (45 + pinv.1))).clamp(-one, one) as i64
                 } else {
                     l.lv[k] as i64
                 };
@@ -290,11 +318,11 @@ impl<F: PixelFormat, const PERSP: bool, const S: u8, const N: usize>
         for k in 0..lights {
             self.nl[k].step();
         }
-        if PERSP {
-            self.np.step();
-            self.pp.step();
+        if let Some(ps) = self.persp.first_mut() {
+            ps.np.step();
+            ps.pp.step();
             for k in 0..lights {
-                self.lp[k].step();
+                ps.lp[k].step();
             }
         } else if SPEC {
             // (The eye cosine only feeds the specular term: the plain loop leaves it, as a
