@@ -349,22 +349,43 @@ pub(crate) fn dot_unit(a: &[i32; 3], l: &Raw3) -> i64 {
 /// always are), the library product otherwise.
 #[inline(always)]
 pub(crate) fn mul_small(a: i64, b: i64) -> i64 {
-    if THUMB1 && a.unsigned_abs() <= 1 << 31 {
+    if !THUMB1 {
+        a * b
+    } else if a.unsigned_abs() <= 1 << 31 {
         mul_31_32(a, b)
     } else {
-        a * b
+        mul_i64_cold(a, b)
     }
+}
+
+/// `a * b`, the library's 64-bit product, out of line: the rare operands of [`mul_small`]
+/// and [`mul_u64_small`] on ARMv6-M. (Written in place, the compiler computed the library
+/// product beside the inline one and chose between them, so the exact tier's pixel loop
+/// called `__aeabi_lmul` every pixel; it does not speculate a call to this.)
+#[cold]
+#[inline(never)]
+fn mul_i64_cold(a: i64, b: i64) -> i64 {
+    a * b
 }
 
 /// `a * b` for `b < 2^32` and a product below 2^64 (the caller's bound), exact: one inline
 /// 32 x 32 -> 64 product on ARMv6-M when `a < 2^32`, the library product otherwise.
 #[inline(always)]
 pub(crate) const fn mul_u64_small(a: u64, b: u32) -> u64 {
-    if THUMB1 && a < 1 << 32 {
+    if !THUMB1 {
+        a * b as u64
+    } else if a < 1 << 32 {
         mul_u32(a as u32, b)
     } else {
-        a * b as u64
+        mul_u64_cold(a, b)
     }
+}
+
+/// [`mul_i64_cold`] for [`mul_u64_small`]'s unsigned words.
+#[cold]
+#[inline(never)]
+const fn mul_u64_cold(a: u64, b: u32) -> u64 {
+    a * b as u64
 }
 
 /// [`mul_31_32`] from one [`mul_u32`] on the magnitudes (ARMv6-M; tested everywhere).

@@ -123,9 +123,9 @@ const fn build_exp2() -> [u32; EXP_SEGS + 1] {
 /// `-log2(x)` for x in Q2.30, 1 <= x < 2^30, in Q5.27 (so up to 30.0).
 #[inline(always)]
 const fn neg_log2(x: u32) -> u32 {
-    // (The library count on ARMv6-M: `math::leading_zeros32` inline here made the exact
-    // tier's loop 1.6 instructions a pixel slower on Cortex-M0, by its registers.)
-    let lz = x.leading_zeros(); // 2..=31
+    // (Not the library's `__clzsi2` on ARMv6-M, whose frame was the deepest of an exact
+    // draw by 8 bytes; the halving count is 3.6 instructions a highlight pixel more.)
+    let lz = crate::math::leading_zeros32(x); // 2..=31
     let m = x << (lz - 1); // [2^30, 2^31): the mantissa in Q1.30
                            // j < 512 since m < 2^31; the mask drops the bounds check.
     let j = ((m >> 21) - 512) as usize & (LOG_SEGS - 1);

@@ -272,7 +272,7 @@ impl<F: PixelFormat, const P: usize, const S: u8, const N: usize> PhongExact<'_,
             let sh = (half + 15) as u32;
             // (|x >> sh| is about |x| / |N| * 2^15.5, within 2^31 but where a stepped value
             // ran past a needle's end: `mul_small` is exact either way.)
-            let unit = |x: i64| crate::math::mul_small(x >> sh, r) >> 30;
+            let unit = |x: i64| crate::math::mul_small(crate::math::shr64(x, sh), r) >> 30;
             let persp = self.persp.first();
             let (nv, pinv) = if let Some(ps) = persp {
                 let pp = ps.pp.v.max(1) as u64;
