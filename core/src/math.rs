@@ -471,9 +471,15 @@ pub(crate) fn mul_u64(a: u64, b: u64) -> u128 {
 }
 
 /// `x / 2^s`, rounded to nearest (halves up). `s` in 1..=62.
+///
+/// From `q = floor(x / 2^(s - 1))`: with `x = q 2^(s - 1) + r`, `0 <= r < 2^(s - 1)`,
+/// `floor((x + 2^(s - 1)) / 2^s)` is `floor((q + 1) / 2)` (the `r / 2^s` left over is below a
+/// half), that is `(q >> 1) + (q & 1)`, which cannot overflow. (The half `1 << (s - 1)` for
+/// a variable `s` was a call to `__aeabi_llsl` on ARMv6-M, twice a vertex's normal.)
 #[inline]
 pub(crate) const fn round_shift(x: i64, s: u32) -> i64 {
-    shr64(x + (1 << (s - 1)), s)
+    let q = shr64(x, s - 1);
+    (q >> 1) + (q & 1)
 }
 
 /// `x >> s` (arithmetic) for `s` in 0..64. On ARMv6-M a 64-bit shift by a variable amount
@@ -680,6 +686,38 @@ mod tests {
     /// The halving count is `leading_zeros` for 0, every power of two, every run of ones
     /// from the top and from the bottom, and seeded words of every bit length, and the
     /// 64-bit form likewise on both words.
+    /// `round_shift` is the rounding of the exact quotient (halves up) for every shift, at
+    /// and around the halves and at the extremes of an `i64` (where the sum with the half
+    /// would overflow, the quotient does not).
+    #[test]
+    fn round_shift_is_the_rounded_quotient() {
+        let mut x = 0x2545_f491_4f6c_dd1d_u64;
+        for s in 1..=62u32 {
+            let want = |v: i64| ((v as i128 + (1i128 << (s - 1))) >> s) as i64;
+            let half = 1i64 << (s - 1);
+            for v in [
+                0,
+                1,
+                -1,
+                half,
+                half - 1,
+                -half,
+                -half - 1,
+                3 * half,
+                -3 * half,
+            ] {
+                assert_eq!(round_shift(v, s), want(v), "{v} >> {s}");
+            }
+            for v in [i64::MAX, i64::MIN, i64::MAX - half, i64::MIN + half] {
+                assert_eq!(round_shift(v, s), want(v), "{v} >> {s}");
+            }
+            for _ in 0..2_000 {
+                let v = xorshift64(&mut x) as i64 >> (xorshift64(&mut x) % 64);
+                assert_eq!(round_shift(v, s), want(v), "{v} >> {s}");
+            }
+        }
+    }
+
     #[test]
     fn leading_zeros_by_halving() {
         let check = |w: u32| {

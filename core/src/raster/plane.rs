@@ -250,9 +250,9 @@ pub(crate) enum Move {
     /// held at the screen's left edge.
     Row(i8),
     /// One line down, with a new slope `dx` (the left edge changed at the middle vertex).
-    Slope(i64),
+    Slope(i32),
     /// Anything else (the first span of a triangle, a band's first line).
-    Jump(i64, i64),
+    Jump(i32, i32),
 }
 
 impl Cursor {
@@ -272,7 +272,7 @@ impl Cursor {
         let (dx, dy) = (x - self.x, y - self.y);
         (self.x, self.y) = (x, y);
         if dy != 1 {
-            return Move::Jump(dx as i64, dy as i64);
+            return Move::Jump(dx, dy);
         }
         match dx - self.slope {
             -1 => Move::Row(-1),
@@ -280,7 +280,7 @@ impl Cursor {
             1 => Move::Row(1),
             _ => {
                 self.slope = dx;
-                Move::Slope(dx as i64)
+                Move::Slope(dx)
             }
         }
     }
@@ -353,14 +353,18 @@ impl Walk {
                     _ => v,
                 }
             }
+            // (A move is a difference of cursor positions, in `i32`s (see `Cursor`): the
+            // product with a sign-extended word is shorter than a full 64 x 64-bit one on
+            // Cortex-M4F, 5 instructions a span. On ARMv6-M it is `__aeabi_lmul` either way;
+            // as inline 32-bit pieces at these nine sites it was 40 a span more, and 1.1 KB.)
             Move::Slope(dx) => {
-                self.row = self.gy.wrapping_add(self.gx.wrapping_mul(dx));
+                self.row = self.gy.wrapping_add(self.gx.wrapping_mul(dx as i64));
                 self.v.wrapping_add(self.row)
             }
             Move::Jump(dx, dy) => self
                 .v
-                .wrapping_add(self.gx.wrapping_mul(dx))
-                .wrapping_add(self.gy.wrapping_mul(dy)),
+                .wrapping_add(self.gx.wrapping_mul(dx as i64))
+                .wrapping_add(self.gy.wrapping_mul(dy as i64)),
         };
     }
 
