@@ -32,12 +32,12 @@ use crate::vertex::ViewVertex;
 /// depth band of `2 * width * rows` bytes, and a vertex cache (48 bytes a vertex) or a row
 /// index (a byte a vertex up to 254 lines, two beyond, and 1 bit a triangle). Instructions,
 /// as a ratio to the whole frame (`firmware/bench.sh`, Cortex-M0, Phong fast, Rgb565, depth
-/// on, 240 x 240): 24-line bands with a cache 1.151 (sphere) and 1.213 (torus); 10-line
-/// bands with a cache 1.318 and 1.502, with the row index 1.441 and 1.795, with neither
-/// 2.139 and 4.515. The micro:bit image (10-line bands, row index) runs in 11 060 bytes of
-/// `.bss` with a measured stack peak of 4 656 bytes, harness included (4 320 of it the draw's); the deepest chain of
-/// direct calls under the draw (`firmware/stack-frames.py`: the division fallback of a
-/// vertex's projection, which those scenes do not take) is about 1.2 KB deeper, so budget
+/// on, 240 x 240): 24-line bands with a cache 1.139 (sphere) and 1.201 (torus); 10-line
+/// bands with a cache 1.291 and 1.473, with the row index 1.410 and 1.776, with neither
+/// 2.056 and 4.338. The micro:bit image (10-line bands, row index) runs in 11 060 bytes of
+/// `.bss` with a measured stack peak of 3 380 bytes, harness included (3 044 of it the
+/// draw's); a draw that clips is about 1.2 KB deeper (`firmware/stack-frames.py`: the
+/// clipper's frames, which those scenes do not reach), so budget
 /// for it where a scene clips or uses a perspective camera.
 ///
 /// ```

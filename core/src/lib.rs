@@ -79,27 +79,28 @@
 //!
 //! | what | M0 | M4F |
 //! |---|---|---|
-//! | span loop, Phong fast, per pixel | 237.28 | 191.91 |
-//! | span loop, Phong exact, per pixel | 979.46 | 443.73 |
-//! | span loop, Gouraud, per pixel | 84.69 | 51.31 |
+//! | span loop, Phong fast, per pixel | 237.30 | 191.91 |
+//! | span loop, Phong exact, per pixel | 866.15 | 423.71 |
+//! | span loop, Gouraud, per pixel | 84.69 | 51.33 |
 //! | span loop, faceted, per pixel | 6.01 | 2.99 |
-//! | per span, Phong / Gouraud | 885 / 404 | 388 / 261 |
-//! | per drawn triangle beyond transform and cull, Phong / Gouraud (without a cache) | 6525 / 8119 | 2729 / 3372 |
-//! | per triangle culled off screen, without / with a vertex cache | 1642 / 93 | 774 / 77 |
-//! | per vertex into the vertex cache | 1780 | 584 |
-//! | [`Frame::new`] | 8070 | 2525 |
-//! | [`Material::new`] at run time (nothing as a `static`) | 220836 | 93605 |
-//! | 240 x 240 sphere (33659 px, 112 triangles drawn: 28 one colour, 53 in the plain loop), depth on, a frame | 10627680 | 7120200 |
-//! | the same frame in [`Bands`] of 24 lines, with a vertex cache | 12126120 | 7914520 |
-//! | the same frame in [`Bands`] of 10 lines with a row index, micro:bit (16 KB of RAM) | 15037438 | - |
-//! | core draw code, flash (RP2040 example less the same without its draw; its [`Variants`]: Phong, one light, orthographic, no clipper) | 23816 bytes | 19980 bytes |
-//! | the same with every loop built (a draw with a run-time [`Shading`]) | 79464 bytes | 74136 bytes |
+//! | per span, Phong / Gouraud | 876 / 401 | 385 / 255 |
+//! | per drawn triangle beyond transform and cull, Phong / Gouraud (without a cache) | 6415 / 7580 | 2729 / 3307 |
+//! | per triangle culled off screen, without / with a vertex cache | 1626 / 90 | 774 / 76 |
+//! | per vertex into the vertex cache | 1718 | 577 |
+//! | [`Frame::new`] | 7836 | 2495 |
+//! | [`Material::new`] at run time (nothing as a `static`) | 210797 | 89755 |
+//! | 240 x 240 sphere (33659 px, 112 triangles drawn: 28 one colour, 53 in the plain loop), depth on, a frame | 10600560 | 7113840 |
+//! | the same frame in [`Bands`] of 24 lines, with a vertex cache | 12078360 | 7895360 |
+//! | the same frame in [`Bands`] of 10 lines with a row index, micro:bit (16 KB of RAM) | 14951125 | - |
+//! | core draw code, flash (RP2040 example less the same without its draw; its [`Variants`]: Phong, one light, orthographic, no clipper) | 23580 bytes | 19696 bytes |
+//! | the same with every loop built (a draw with a run-time [`Shading`]) | 77084 bytes | 71192 bytes |
 //! | core ROM tables in the benchmark image (`rsqrt`, `pow`, `recip`, `sine`) | 3597 bytes | 3597 bytes |
-//! | stack peak of the benchmark image (harness and draw) | 5348 bytes | 5024 bytes |
-//! | one Phong fast draw's stack, with its frame and canvas (the deepest of the image's cases) | 3012 bytes | 2828 bytes |
-//! | the same, the 240 x 240 frames with depth / the micro:bit's bands | 3036 / 3084 bytes | 2828 bytes / - |
+//! | stack peak of the benchmark image (harness and draw) | 5116 bytes | 4800 bytes |
+//! | one Phong fast draw's stack, with its frame and canvas (the deepest of the image's cases) | 2972 bytes | 2804 bytes |
+//! | the same, the 240 x 240 frames with depth / the micro:bit's bands | 2996 / 3044 bytes | 2796 bytes / - |
+//! | one exact / Gouraud / faceted draw's stack | 3064 / 3004 / 3004 bytes | 2884 / 2796 / 2808 bytes |
 //!
-//! RAM is the caller's: the target's pixels, 2 bytes a pixel of [`DepthBuffer`], 56 bytes a
+//! RAM is the caller's: the target's pixels, 2 bytes a pixel of [`DepthBuffer`], 48 bytes a
 //! vertex of [`ViewVertex`] cache, 2052 bytes per [`Compensation`] table built at run time
 //! (in flash as a `static`).
 //!

@@ -28,10 +28,11 @@ pub(crate) struct ScreenPos {
 /// cache the draw works each triangle's three corners out afresh (same pictures, no RAM).
 ///
 /// 48 bytes on both a 32-bit target and a 64-bit host (56 until the outcode moved into the
-/// screen `y`'s spare bits: a byte that padded the vertex to the next 8). What the cache saves
-/// (`firmware/bench.sh`): 1834 instructions a vertex on Cortex-M0 (612 on Cortex-M4F) to fill
-/// it, against 3391 (1426) per triangle culled off screen without it and 105 (90) with it;
-/// it keeps the 240 x 240 sphere frame drawn in 24-line bands at 1.186 times the whole
+/// screen `y`'s spare bits: a byte that padded the vertex to the next 8). What the cache costs
+/// and saves (`firmware/bench.sh`): 1718 instructions a vertex on Cortex-M0 (577 on
+/// Cortex-M4F) to fill it, against 1626 (774) per triangle culled off screen without it (its
+/// corners transformed but where the triangles just before share them) and 90 (76) with it;
+/// it keeps the 240 x 240 sphere frame drawn in 24-line bands at 1.139 times the whole
 /// frame's instructions on Cortex-M0 (see [`crate::Bands`]).
 ///
 /// ```

@@ -36,11 +36,11 @@ use crate::vertex::ViewPos;
 ///
 /// | model | M0 rgb565 | M0 rgb888 | M0 gray8 | M4F rgb565 | M4F rgb888 | M4F gray8 |
 /// |---|---|---|---|---|---|---|
-/// | `Faceted` | 6.01 | 9.06 | 0.12 | 2.99 | 5.97 | 0.00 |
-/// | `Warnock` | 6.04 | 9.06 | 0.09 | 2.99 | 5.97 | 0.00 |
-/// | `Gouraud` | 84.69 | 98.40 | 33.08 | 51.31 | 62.20 | 18.28 |
-/// | `Phong` (fast) | 237.28 | 257.01 | 179.84 | 191.91 | 209.15 | 139.70 |
-/// | `Phong` (exact, one light) | 979.46 | 991.18 | 780.63 | 443.73 | 456.88 | 310.06 |
+/// | `Faceted` | 6.04 | 9.03 | 0.06 | 2.99 | 5.98 | 0.00 |
+/// | `Warnock` | 6.01 | 9.03 | 0.06 | 2.99 | 5.98 | 0.00 |
+/// | `Gouraud` | 84.69 | 98.37 | 33.08 | 51.33 | 62.29 | 18.28 |
+/// | `Phong` (fast) | 237.30 | 257.01 | 179.84 | 191.91 | 209.15 | 139.72 |
+/// | `Phong` (exact, one light) | 866.15 | 877.07 | 671.88 | 423.71 | 433.66 | 294.13 |
 ///
 /// The faceted and Warnock loops only store one colour (gray8 is a byte fill); the exact
 /// tier's faceted, Warnock and Gouraud loops measure within 0.06 instructions a pixel of the
@@ -49,10 +49,10 @@ use crate::vertex::ViewPos;
 ///
 /// | model | M0 per span | M0 per triangle | M4F per span | M4F per triangle |
 /// |---|---|---|---|---|
-/// | `Faceted` | 164 | 7001 | 140 | 2337 |
-/// | `Warnock` | 165 | 9975 | 142 | 4532 |
-/// | `Gouraud` | 405 | 8119 | 262 | 3372 |
-/// | `Phong` | 885 | 6525 | 388 | 2729 |
+/// | `Faceted` | 158 | 6702 | 143 | 2309 |
+/// | `Warnock` | 160 | 9990 | 145 | 4552 |
+/// | `Gouraud` | 401 | 7580 | 255 | 3307 |
+/// | `Phong` | 876 | 6415 | 385 | 2729 |
 ///
 /// ```
 /// use phong::Shading;

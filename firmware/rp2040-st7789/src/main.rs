@@ -104,7 +104,7 @@ const MODEL_VERTS: usize = model::POSITIONS.len();
 /// Phong, one light, an orthographic camera, a material with a constant specular term, and
 /// no clipper (the knot stays within the frame, far inside the guard band; a triangle past it
 /// would stop the draw with `NotBuilt(Clipping)`).
-/// The draw code is 23 816 bytes of flash this way, 79 464 with every loop built (the
+/// The draw code is 23 580 bytes of flash this way, 77 084 with every loop built (the
 /// `all-variants` feature, as a draw with a run-time `phong::Shading` builds them;
 /// `firmware/bench.sh`, `core_text` and `core_text_all` on Cortex-M0).
 #[derive(Clone, Copy)]
