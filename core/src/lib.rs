@@ -83,8 +83,8 @@
 //! | span loop, Phong exact, per pixel | 866.15 | 423.71 |
 //! | span loop, Gouraud, per pixel | 84.69 | 51.33 |
 //! | span loop, faceted, per pixel | 6.01 | 2.99 |
-//! | per span, Phong / Gouraud | 876 / 401 | 385 / 255 |
-//! | per drawn triangle beyond transform and cull, Phong / Gouraud (without a cache) | 6415 / 7580 | 2729 / 3307 |
+//! | per span, Phong / Gouraud | 875 / 401 | 383 / 257 |
+//! | per drawn triangle beyond transform and cull, Phong / Gouraud (without a cache) | 6416 / 7582 | 2727 / 3307 |
 //! | per triangle culled off screen, without / with a vertex cache | 1626 / 90 | 774 / 76 |
 //! | per vertex into the vertex cache | 1718 | 577 |
 //! | [`Frame::new`] | 7836 | 2495 |

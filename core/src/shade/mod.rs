@@ -50,9 +50,9 @@ use crate::vertex::ViewPos;
 /// | model | M0 per span | M0 per triangle | M4F per span | M4F per triangle |
 /// |---|---|---|---|---|
 /// | `Faceted` | 158 | 6702 | 143 | 2309 |
-/// | `Warnock` | 160 | 9990 | 145 | 4552 |
-/// | `Gouraud` | 401 | 7580 | 255 | 3307 |
-/// | `Phong` | 876 | 6415 | 385 | 2729 |
+/// | `Warnock` | 154 | 7485 | 144 | 2640 |
+/// | `Gouraud` | 401 | 7582 | 257 | 3307 |
+/// | `Phong` | 875 | 6416 | 383 | 2727 |
 ///
 /// ```
 /// use phong::Shading;
