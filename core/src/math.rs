@@ -683,9 +683,6 @@ pub(crate) fn xorshift64(state: &mut u64) -> u64 {
 mod tests {
     use super::*;
 
-    /// The halving count is `leading_zeros` for 0, every power of two, every run of ones
-    /// from the top and from the bottom, and seeded words of every bit length, and the
-    /// 64-bit form likewise on both words.
     /// `round_shift` is the rounding of the exact quotient (halves up) for every shift, at
     /// and around the halves and at the extremes of an `i64` (where the sum with the half
     /// would overflow, the quotient does not).
@@ -718,6 +715,9 @@ mod tests {
         }
     }
 
+    /// The halving count is `leading_zeros` for 0, every power of two, every run of ones
+    /// from the top and from the bottom, and seeded words of every bit length, and the
+    /// 64-bit form likewise on both words.
     #[test]
     fn leading_zeros_by_halving() {
         let check = |w: u32| {

@@ -160,8 +160,9 @@ const fn exp2_neg(z: u64) -> u32 {
 
 /// `y / 2^(k + 1)` rounded half up (`(y + 2^k) >> (k + 1)`) for `y <= 2^31`, `k <= 31`, in
 /// 32-bit words: with `q = y >> k`, the sum is `(q + 1) 2^k` plus a remainder below `2^k`,
-/// so its shift is `(q + 1) >> 1` (`q + 1 <= 2^31 + 1`). (In a `u64`, a variable shift is a
-/// library call on ARMv6-M, under the exact tier's pixel loop.)
+/// so its shift is `(q + 1) >> 1` (`q + 1 <= 2^31 + 1`): the identity of
+/// [`crate::math::round_shift`], whose `i64` words this unsigned one does not need. (In a
+/// `u64`, a variable shift is a library call on ARMv6-M, under the exact tier's pixel loop.)
 #[inline(always)]
 const fn round_half(y: u32, k: u32) -> u32 {
     ((y >> k) + 1) >> 1

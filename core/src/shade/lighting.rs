@@ -296,16 +296,15 @@ impl<const N: usize> Lighting<N> {
     fn point_with<const S: u8>(&self, ch: usize, n: &Raw3, v: &Raw3) -> [u64; 3] {
         let mut s = self.ambient;
         // Dot products of unit vectors: at most 1 but for the last bit of each rounding.
-        // (The bounds are constants in the closure, not captured: called out of line, a
-        // captured bound was an argument, and `clamp`'s check of its bounds a panic path
-        // with its formatting, 108 bytes of stack under a Gouraud or faceted draw.)
-        let one = UNIT_ONE as i64;
-        let unit_dot =
-            |a: &Raw3, b: &Raw3| (dot30(a, b) as i64).clamp(-(UNIT_ONE as i64), UNIT_ONE as i64);
+        // (A constant, which the closure does not capture: called out of line, a captured
+        // bound was an argument, and `clamp`'s check of its bounds a panic path with its
+        // formatting, 108 bytes of stack under a Gouraud or faceted draw.)
+        const ONE: i64 = UNIT_ONE as i64;
+        let unit_dot = |a: &Raw3, b: &Raw3| (dot30(a, b) as i64).clamp(-ONE, ONE);
         let nv = unit_dot(n, v);
         for k in 0..self.n {
             let (ci, lv) = if self.at_eye {
-                (nv, one)
+                (nv, ONE)
             } else {
                 (unit_dot(n, &self.dir[k]), unit_dot(&self.dir[k], v))
             };
