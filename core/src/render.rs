@@ -1077,19 +1077,26 @@ enum Facing {
 /// shader, the loop reloaded it after every store: 18 instructions a pixel more on
 /// Cortex-M0; inlined into `emit`, the same.) The plain loop is a copy of its own, a second
 /// instance of this function: as a second loop in the same function it changed the full
-/// loop's registers (5 instructions a pixel more on Cortex-M4F).
+/// loop's registers (5 instructions a pixel more on Cortex-M4F). The steppers come as
+/// `run` ([`Shader::Run`]), copied into a local here: the shader's fields are not written in
+/// the loop, so nothing is stored back per pixel (the fast tier's fields were, twice, to the
+/// stack and to the shader, around its out-of-line `lit_slow`: 7 instructions a pixel on
+/// Cortex-M0, 6 on M4F). (Taken by value, the M4F span set-up was 3 instructions more and the
+/// pixel 3 more; made by `begin` in here, the exact draw's stack grew 164 bytes.)
 #[inline(never)]
 fn fill_run<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, const PLAIN: bool>(
     target: &mut T,
     shader: &mut Sh,
+    run: &Sh::Run,
     x: u16,
     row: u16,
     n: u16,
 ) -> Result<(), T::Error> {
+    let mut run = *run;
     if PLAIN {
-        target.fill_span(x, row, n, || shader.next_plain())
+        target.fill_span(x, row, n, || shader.next_plain(&mut run))
     } else {
-        target.fill_span(x, row, n, || shader.next())
+        target.fill_span(x, row, n, || shader.next(&mut run))
     }
 }
 
@@ -1540,14 +1547,14 @@ impl<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, Tr: Trace> Fill<'_, '_, F,
         let n = (x1 - x0) as u32;
         self.stats.spans += 1;
         self.stats.pixels += n;
-        self.shader.begin(x0 - span_start, n);
+        let run = self.shader.begin(x0 - span_start, n);
         let row = (y - self.first_row) as u16;
         // (For the shaders without a plain loop `plain` is a constant `false`.)
         let (target, shader) = (&mut *self.target, &mut *self.shader);
         let written = if shader.plain() {
-            fill_run::<F, T, Sh, true>(target, shader, x0 as u16, row, n as u16)
+            fill_run::<F, T, Sh, true>(target, shader, &run, x0 as u16, row, n as u16)
         } else {
-            fill_run::<F, T, Sh, false>(target, shader, x0 as u16, row, n as u16)
+            fill_run::<F, T, Sh, false>(target, shader, &run, x0 as u16, row, n as u16)
         };
         self.written(written, y, x0, x1);
     }

@@ -55,6 +55,8 @@ fn cue_fraction(dist: i128, near: i64, far: i64) -> i128 {
 }
 
 impl<F: PixelFormat, const N: usize> Shader<F> for ConstantShader<'_, F, N> {
+    type Run = ();
+
     fn source(&mut self, src: &Source<'_>) {
         let centroid: [i64; 3] =
             core::array::from_fn(|i| (src.pos[0][i] + src.pos[1][i] + src.pos[2][i]) / 3);
@@ -83,7 +85,7 @@ impl<F: PixelFormat, const N: usize> Shader<F> for ConstantShader<'_, F, N> {
     fn begin(&mut self, _k: i32, _n: u32) {}
 
     #[inline(always)]
-    fn next(&mut self) -> F::Raw {
+    fn next(&mut self, _: &mut ()) -> F::Raw {
         self.raw
     }
 }

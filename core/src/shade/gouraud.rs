@@ -40,6 +40,8 @@ impl<'a, F: PixelFormat, const N: usize> GouraudShader<'a, F, N> {
 }
 
 impl<F: PixelFormat, const N: usize> Shader<F> for GouraudShader<'_, F, N> {
+    type Run = ();
+
     fn source(&mut self, src: &Source<'_>) {
         for k in 0..3 {
             let v = if self.perspective {
@@ -98,7 +100,7 @@ impl<F: PixelFormat, const N: usize> Shader<F> for GouraudShader<'_, F, N> {
     }
 
     #[inline(always)]
-    fn next(&mut self) -> F::Raw {
+    fn next(&mut self, _: &mut ()) -> F::Raw {
         // Per channel, written out (no zeroed array per pixel: the Cortex-M0 build spent a
         // `memclr` call on it).
         // Q2.30 in 0..=1 (the planes clamp their start values there) to Q8.24: a `u32`.

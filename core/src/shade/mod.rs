@@ -217,12 +217,20 @@ pub(crate) trait Shader<F: PixelFormat> {
     fn setup(&mut self, d: &Drawn<'_>);
     /// The next span of the piece starts where the cursor moved: every plane follows.
     fn go(&mut self, m: Move);
+    /// What the pixel loop changes from pixel to pixel: the steppers, or `()` for a shader
+    /// that keeps them in its own fields. Held by the loop as a local value, it lives in
+    /// registers and the stack slots of the loop's own frame: a shader's fields, where the
+    /// loop calls out of line (the fast tier's `lit_slow`), were stored back every pixel.
+    /// (The exact tier and Gouraud keep `()`: with steppers of their own here the exact loop
+    /// measured 868 instructions a pixel on Cortex-M0 instead of 866, 428.6 instead of 423.7
+    /// on M4F, and Gouraud's was unchanged.)
+    type Run: Copy;
     /// A run of `n >= 1` pixels starts `k` pixels into the current span (after hidden ones):
     /// the steppers from the planes' exact values at its first pixel centre. (A one-pixel
     /// run is never stepped: its steps need not be worked out.)
-    fn begin(&mut self, k: i32, n: u32);
+    fn begin(&mut self, k: i32, n: u32) -> Self::Run;
     /// The current pixel, then one pixel right.
-    fn next(&mut self) -> F::Raw;
+    fn next(&mut self, run: &mut Self::Run) -> F::Raw;
     /// After [`Shader::setup`], when pieces may take a cheaper loop
     /// ([`crate::Canvas::loop_choice`]): whether this piece provably gives the same pixels
     /// in the shader's plain loop ([`Shader::next_plain`]: the Phong loop without its specular
@@ -236,8 +244,8 @@ pub(crate) trait Shader<F: PixelFormat> {
     }
     /// [`Shader::next`] in the plain loop: the same pixel, where [`Shader::choose_plain`]
     /// said so.
-    fn next_plain(&mut self) -> F::Raw {
-        self.next()
+    fn next_plain(&mut self, run: &mut Self::Run) -> F::Raw {
+        self.next(run)
     }
 }
 

@@ -155,6 +155,8 @@ fn dot_linear(v: &[i64; 3], d: &[i64; 3], l: &[i32; 3]) -> Linear<i64> {
 impl<F: PixelFormat, const P: usize, const S: u8, const N: usize> Shader<F>
     for PhongExact<'_, F, P, S, N>
 {
+    type Run = ();
+
     // The vertex normals are read from the piece at set-up ([`Drawn::normals`]).
     fn source(&mut self, _src: &Source<'_>) {}
 
@@ -172,7 +174,7 @@ impl<F: PixelFormat, const P: usize, const S: u8, const N: usize> Shader<F>
     }
 
     #[inline]
-    fn next_plain(&mut self) -> F::Raw {
+    fn next_plain(&mut self, _: &mut ()) -> F::Raw {
         self.shade::<false>()
     }
 
@@ -251,7 +253,7 @@ impl<F: PixelFormat, const P: usize, const S: u8, const N: usize> Shader<F>
     }
 
     #[inline]
-    fn next(&mut self) -> F::Raw {
+    fn next(&mut self, _: &mut ()) -> F::Raw {
         self.shade::<true>()
     }
 }

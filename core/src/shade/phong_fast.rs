@@ -39,20 +39,15 @@ const Q16_MAX: i32 = (1 << 16) - 1;
 /// the vertex normals (read from the piece since stage 64) took the Cortex-M4F Rgb565 loop
 /// from 194.9 to 199.8 instructions a pixel. Of fourteen orders measured (the Rgb565 span
 /// loop on both cores, the best three in all three formats), this one is the fastest Rgb565
-/// loop on both (237.3 on M0, 191.9 on M4F).
+/// loop on both (237.3 on M0, 191.9 on M4F, with the steppers still among the fields). Since
+/// stage 78 the steppers are the loop's own ([`FastRun`]); the compiler's order then costs
+/// the M0 frames 1 % (`sphere240` 10.41 -> 10.50 M), so the order stays.
 #[repr(C)]
 pub(crate) struct PhongFast<'a, F: PixelFormat, const S: u8, const N: usize> {
     planes: [Walk; 3],
-    /// The steppers (wrapping: see [`crate::raster::span::Accum`]), `nn` here and `nl`, `nv`
-    /// after the steps. At a covered pixel `N` is a convex combination of unit vertex
-    /// normals, so `N.N` in Q.60 is at most about 2^60 and `N.L`, `N.V` in Q.30 at most
-    /// about 2^30: far inside their types.
-    nn: Quadratic<i64>,
     /// The triangle's per-pixel steps, the same for each of its spans: of `N` (for `N.N`)
     /// here, of `N.L` per light and of `N.V` below.
     nn_steps: SquareSteps,
-    nl: [Linear<i32>; N],
-    nv: Linear<i32>,
     codes: Compensations<'a>,
     pow: &'a PowTable,
     n: usize,
@@ -73,6 +68,36 @@ pub(crate) struct PhongFast<'a, F: PixelFormat, const S: u8, const N: usize> {
     /// without it ([`Shader::plain`]).
     plain: bool,
     _f: core::marker::PhantomData<F>,
+}
+
+/// The fast loop's steppers ([`Shader::Run`]: a local of the pixel loop, not the shader's
+/// fields), wrapping (see [`crate::raster::span::Accum`]). At a covered pixel `N` is a convex
+/// combination of unit vertex normals, so `N.N` in Q.60 is at most about 2^60 and `N.L`,
+/// `N.V` in Q.30 at most about 2^30: far inside their types.
+#[derive(Clone, Copy)]
+pub(crate) struct FastRun<const N: usize> {
+    nn: Quadratic<i64>,
+    nl: [Linear<i32>; N],
+    nv: Linear<i32>,
+}
+
+/// The stepped cosines' numerators at one pixel, by value (so that the out-of-line
+/// [`PhongFast::lit_slow`] does not take the loop's steppers by reference, which would keep
+/// them in memory): `N.L` per light and `N.V`, Q.30.
+#[derive(Clone, Copy)]
+struct Cosines<const N: usize> {
+    nl: [i32; N],
+    nv: i32,
+}
+
+impl<const N: usize> FastRun<N> {
+    #[inline(always)]
+    fn cosines(&self) -> Cosines<N> {
+        Cosines {
+            nl: from_fn(|k| self.nl[k].v),
+            nv: self.nv.v,
+        }
+    }
 }
 
 fn q14(x: u64) -> u32 {
@@ -102,9 +127,6 @@ impl<'a, F: PixelFormat, const S: u8, const N: usize> PhongFast<'a, F, S, N> {
             nn_steps: SquareSteps::default(),
             nl_step: [0; N],
             nv_step: 0,
-            nn: Quadratic::default(),
-            nl: [Linear::default(); N],
-            nv: Linear::default(),
             _f: core::marker::PhantomData,
         }
     }
@@ -116,12 +138,12 @@ impl<F: PixelFormat, const S: u8, const N: usize> PhongFast<'_, F, S, N> {
     /// [`Self::lit`]'s, at run time: one copy for the full and the plain loop (as two, 360
     /// bytes more flash on Cortex-M0 for a path that few pixels take).
     #[inline(never)]
-    fn lit_slow(&self, nn: i64, spec: bool) -> [u32; 3] {
+    fn lit_slow(&self, nn: i64, c: Cosines<N>, spec: bool) -> [u32; 3] {
         let (m30, half) = normalise_shift(nn as u64);
         // m30 in [2^29, 2^31): m in [2^13, 2^15).
         let (m, up) = (m30 >> 16, 15 - half);
         let r = rsqrt_fast_in(m);
-        self.lit(r, spec, |x: i32| -> i32 {
+        self.lit(r, c, spec, |x: i32| -> i32 {
             if up <= 14 {
                 x >> (14 - up)
             } else {
@@ -136,7 +158,7 @@ impl<F: PixelFormat, const S: u8, const N: usize> PhongFast<'_, F, S, N> {
     /// `shift_in(x) * r >> 14` (below 2^16 * 2^14.5). `spec`: with the specular term (the
     /// plain loop, for pieces proven to have none, leaves it out; a constant where inlined).
     #[inline(always)]
-    fn lit(&self, r: u32, spec: bool, shift_in: impl Fn(i32) -> i32) -> [u32; 3] {
+    fn lit(&self, r: u32, c: Cosines<N>, spec: bool, shift_in: impl Fn(i32) -> i32) -> [u32; 3] {
         // The shade accumulates in Q.30 (no 64-bit products): a Q.14 constant times a Q.16
         // cosine is below 2^32, so no term is rounded before the final shift. (Accumulating
         // in Q.14 lost up to 4 codes near black at gamma 2.2.) The sums saturate at 2^32 - 1
@@ -149,7 +171,7 @@ impl<F: PixelFormat, const S: u8, const N: usize> PhongFast<'_, F, S, N> {
         // sqrt(m) < 1.42 * 2^16; on magnitudes clamped to 2^17 the product with r
         // (< 23171) is below 2^32 in a u32. (The clamp on the magnitude, before the sign.)
         let cv = {
-            let xs = shift_in(self.nv.v);
+            let xs = shift_in(c.nv);
             let mag = (((xs.unsigned_abs().min(X_MAX) * r) >> 14) as i32).min(Q16_MAX);
             if xs < 0 {
                 -mag
@@ -163,10 +185,10 @@ impl<F: PixelFormat, const S: u8, const N: usize> PhongFast<'_, F, S, N> {
             // The contract adds the specular term wherever N.L > 0, and with the light
             // behind the eye it does not vanish as N.L -> 0+: decide on the stepped Q.30
             // value, not on the Q.16 cosine, which rounds the terminator's last pixels to 0.
-            if self.nl[k].v <= 0 {
+            if c.nl[k] <= 0 {
                 continue;
             }
-            let ci = unit_pos(self.nl[k].v).min(1 << 16);
+            let ci = unit_pos(c.nl[k]).min(1 << 16);
             // Q.14 (< 2^16) times Q.16 (<= 2^16): below 2^32.
             let di = self.di[k];
             s0 = s0.saturating_add(di[0] * ci);
@@ -203,6 +225,8 @@ impl<F: PixelFormat, const S: u8, const N: usize> PhongFast<'_, F, S, N> {
 }
 
 impl<F: PixelFormat, const S: u8, const N: usize> Shader<F> for PhongFast<'_, F, S, N> {
+    type Run = FastRun<N>;
+
     // The vertex normals are read from the piece at set-up ([`Drawn::normals`]).
     fn source(&mut self, _src: &Source<'_>) {}
 
@@ -258,24 +282,28 @@ impl<F: PixelFormat, const S: u8, const N: usize> Shader<F> for PhongFast<'_, F,
     }
 
     #[inline]
-    fn begin(&mut self, k: i32, n: u32) {
+    fn begin(&mut self, k: i32, n: u32) -> FastRun<N> {
         // (The clamp never binds at a covered pixel, where a component is an interpolation of
         // unit vertex normals' and so within about 2^30: it only keeps the value an `i32`.)
         let n32 = map3([0, 1, 2], |i| self.planes[i].at_i32(k));
-        self.nn = self.nn_steps.at(&n32, n);
         let lights = if N == 1 { 1 } else { self.n };
-        let per_light = self.nl.iter_mut().zip(&self.dir).zip(&self.nl_step);
+        let mut nl = [Linear::default(); N];
+        let per_light = nl.iter_mut().zip(&self.dir).zip(&self.nl_step);
         for ((nl, dir), &step) in per_light.take(lights) {
             *nl = Linear::new(sat_i32(dot_unit(&n32, dir) >> 30), step);
         }
-        self.nv = Linear::new(n32[2], self.nv_step);
+        FastRun {
+            nn: self.nn_steps.at(&n32, n),
+            nl,
+            nv: Linear::new(n32[2], self.nv_step),
+        }
     }
 
     // Always inline: each is called from one place per back end (`fill_run`'s pixel loops),
     // and a call per pixel costs more than the pixel's shading spills.
     #[inline(always)]
-    fn next(&mut self) -> F::Raw {
-        self.shade::<true>()
+    fn next(&mut self, run: &mut FastRun<N>) -> F::Raw {
+        self.shade::<true>(run)
     }
 
     fn plain(&self) -> bool {
@@ -285,8 +313,8 @@ impl<F: PixelFormat, const S: u8, const N: usize> Shader<F> for PhongFast<'_, F,
     }
 
     #[inline(always)]
-    fn next_plain(&mut self) -> F::Raw {
-        self.shade::<false>()
+    fn next_plain(&mut self, run: &mut FastRun<N>) -> F::Raw {
+        self.shade::<false>(run)
     }
 }
 
@@ -294,30 +322,31 @@ impl<F: PixelFormat, const S: u8, const N: usize> PhongFast<'_, F, S, N> {
     /// The current pixel (with the specular term, or, `SPEC` false, without it: the plain
     /// loop), then one pixel right.
     #[inline(always)]
-    fn shade<const SPEC: bool>(&mut self) -> F::Raw {
-        let nn = self.nn.v;
+    fn shade<const SPEC: bool>(&self, run: &mut FastRun<N>) -> F::Raw {
+        let nn = run.nn.v;
+        let c = run.cosines();
         // |N| in [0.707, 1.41): N.N in Q.60 is in [2^59, 2^61), the table's domain after one
         // fixed shift (m in [2^13, 2^15), so no clamp is needed). Only normals interpolated
         // across more than 90 degrees leave it: their shift is worked out out of line, so the
         // common path's shift is a constant.
         let [s0, s1, s2] = if ((1 << 59)..(1 << 61)).contains(&nn) {
             let r = rsqrt_fast_in((nn >> 46) as u32);
-            self.lit(r, SPEC, |x| x >> 14)
+            self.lit(r, c, SPEC, |x| x >> 14)
         } else if nn > 0 {
-            self.lit_slow(nn, SPEC)
+            self.lit_slow(nn, c, SPEC)
         } else {
             self.ambient
         };
         // One light: a constant trip count, so the loop unrolls and its state stays in locals.
         let lights = if N == 1 { 1 } else { self.n };
-        self.nn.step();
+        run.nn.step();
         for k in 0..lights {
-            self.nl[k].step();
+            run.nl[k].step();
         }
         // The eye cosine only feeds the specular term: the plain loop leaves it (a run starts
         // every stepper afresh in `begin`).
         if SPEC {
-            self.nv.step();
+            run.nv.step();
         }
         // Q.30 to Q.24, rounded: the sums started from the ambient term plus 32, so this is
         // (s + 32) >> 6 of the shade s. Where the sum saturated, s + 32 >= 2^32 - 1 and so
