@@ -212,9 +212,16 @@ for t in m0 m4f; do
     log="$OUT/$t-rgb565.log"
     line="BENCH target=$t stack"
     for m in "phong tier=fast" "phong tier=exact" "gouraud tier=fast" "faceted tier=fast"; do
-        b=$(stack_of "$log" "model=$m ")
+        b=$(stack_of "$log" "model=$m " "scene=(clip|near) ")
         [ "$b" -gt 0 ] || die "no STACK line for $m in $log"
         line="$line ${m%% *}_${m##*=}=$b"
+    done
+    # The draws that clip, over every model and tier: to the guard band (orthographic), and
+    # to the near plane (perspective).
+    for c in clip near; do
+        b=$(stack_of "$log" "scene=$c ")
+        [ "$b" -gt 0 ] || die "no STACK line for scene=$c in $log"
+        [ $c = clip ] && line="$line clip_ortho=$b" || line="$line clip_near=$b"
     done
     b=$(stack_of "$OUT/$t-frame240.log" "scene=(sphere|torus)240 model=phong tier=fast " " bands=")
     [ "$b" -gt 0 ] || die "no STACK line for the 240 x 240 Phong fast frames in $OUT/$t-frame240.log"

@@ -242,7 +242,7 @@ pub fn cases() -> impl Iterator<Item = Case> {
             })
         })
     };
-    let frames = [Scene::Sphere, Scene::Cone]
+    let frames = [Scene::Sphere, Scene::Cone, Scene::Clip, Scene::Near]
         .into_iter()
         .flat_map(move |s| grid(s, 1));
     let patches = PATCHES
@@ -361,13 +361,14 @@ impl fmt::Display for Outcome {
         let s = &self.stats;
         write!(
             f,
-            "ticks={} px={} spans={} verts={} tris={} drawn={} solid={} plain={} back={} off={} band_out={} sum={:08x}",
+            "ticks={} px={} spans={} verts={} tris={} drawn={} clipped={} solid={} plain={} back={} off={} band_out={} sum={:08x}",
             self.ticks,
             s.pixels,
             s.spans,
             s.vertices,
             s.triangles,
             s.drawn,
+            s.clipped,
             s.solid,
             s.plain,
             s.culled_back,
@@ -478,7 +479,7 @@ fn render<F: PixelFormat, Ti: Tier>(
 ) -> Outcome {
     let def = case.scene.def();
     let lights = [LIGHT];
-    let settings = settings(&def, &lights);
+    let settings = settings(case.scene, &def, &lights);
     let object = Object {
         mesh: def.mesh,
         transform: def.transform,
@@ -605,7 +606,7 @@ fn render_bands<F: PixelFormat, Ti: Tier>(
 ) -> Outcome {
     let def = case.scene.def();
     let lights = [LIGHT];
-    let settings = settings(&def, &lights);
+    let settings = settings(case.scene, &def, &lights);
     let objects = [Object {
         mesh: def.mesh,
         transform: def.transform,
@@ -704,7 +705,7 @@ impl<F: PixelFormat> SpanTarget<F> for Band<'_, F> {
 pub fn time_frame_setup(n: u32, clock: &mut impl Clock) -> u64 {
     let def = Scene::Sphere.def();
     let lights = [LIGHT];
-    let settings = settings(&def, &lights);
+    let settings = settings(Scene::Sphere, &def, &lights);
     let t0 = clock.now();
     for _ in 0..n {
         let f = Frame::new(core::hint::black_box(&settings)).expect("frame set-up");

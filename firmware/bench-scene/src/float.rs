@@ -219,7 +219,7 @@ pub fn render<F: PixelFormat>(
     let def = case.scene.def();
     let (w, h) = (def.width, def.height);
     let lights = [LIGHT];
-    let frame = Frame::new(&settings(&def, &lights)).expect("frame set-up");
+    let frame = Frame::new(&settings(case.scene, &def, &lights)).expect("frame set-up");
     let object = Object {
         mesh: def.mesh,
         transform: def.transform,

@@ -30,6 +30,15 @@ pub enum Scene {
     Offscreen,
     /// The sphere at 1/8 scale (radius 2.7 px): triangle set-up with hardly any pixel.
     Tiny,
+    /// The sphere scaled by 4 000 (its radius about 85 000 px) behind the 48 x 48 frame: every
+    /// triangle that covers the frame reaches past the guard band and is clipped to it. The
+    /// clipper's stack (the `clip_ortho` figure).
+    Clip,
+    /// The sphere seen by a perspective camera 5 units out (`fov_y` 25 degrees) with the near
+    /// plane 4.1 from the eye, which cuts off its front cap (nearest at 4; one-sided, so the
+    /// picture is a ring): the near plane's clipping, and the perspective loops (the
+    /// `clip_near` figure).
+    Near,
     /// The sphere in a 240 x 240 frame (radius 105 px), depth buffer on.
     #[cfg(feature = "frame240")]
     Sphere240,
@@ -77,6 +86,7 @@ const SPHERE_VIEW: Coord = Coord::lit("2.25");
 const CONE_VIEW: Coord = Coord::lit("2.5");
 const OFFSCREEN_X: Coord = Coord::lit("10");
 const TINY_SCALE: Coord = Coord::lit("0.125");
+const CLIP_SCALE: Coord = Coord::lit("4000");
 /// Near and far of the 48 x 48 and patch scenes (the unit sphere touches both).
 const DEPTH: [Coord; 2] = [Coord::lit("4"), Coord::lit("6")];
 /// 240 / 105: the unit sphere's radius is 105 px in a 240-line frame.
@@ -136,6 +146,19 @@ impl Scene {
                 scale: [TINY_SCALE; 3],
                 ..SPHERE_TRANSFORM
             }),
+            Scene::Clip => SceneDef {
+                // The sphere's centre 4 000 units behind the frame's: the frame sees its front.
+                depth_range: [Coord::lit("4"), Coord::lit("8010")],
+                ..sphere(Transform {
+                    scale: [CLIP_SCALE; 3],
+                    translate: [Coord::ZERO, Coord::ZERO, Coord::lit("-4000")],
+                    ..SPHERE_TRANSFORM
+                })
+            },
+            Scene::Near => SceneDef {
+                depth_range: [Coord::lit("4.1"), Coord::lit("6")],
+                ..sphere(SPHERE_TRANSFORM)
+            },
             Scene::Cone => SceneDef {
                 width: 48,
                 height: 48,
@@ -201,6 +224,14 @@ impl Scene {
         }
     }
 
+    /// The perspective camera's vertical field of view and near plane, for the scene that
+    /// has one ([`Scene::Near`]; the others are orthographic, [`SceneDef::view_height`]).
+    /// (Not a field of `SceneDef`: 12 bytes more of it were 8 more in every case's stack
+    /// figure, which counts the harness's frames.)
+    pub fn perspective(self) -> Option<(Angle, Coord)> {
+        (self == Scene::Near).then_some((deg(25), Coord::lit("4.1")))
+    }
+
     /// The material's exponent `n` in this scene.
     pub fn exponent(self) -> u16 {
         match self {
@@ -220,6 +251,8 @@ impl Scene {
             Scene::Cone => "cone",
             Scene::Offscreen => "offscreen",
             Scene::Tiny => "tiny",
+            Scene::Clip => "clip",
+            Scene::Near => "near",
             #[cfg(feature = "frame240")]
             Scene::Sphere240 => "sphere240",
             #[cfg(feature = "frame240")]
@@ -296,8 +329,8 @@ pub const COLOR: [Ratio; 3] = [Ratio::lit("0.8"), Ratio::lit("0.55"), Ratio::lit
 /// The material's `W`.
 pub const SPECULAR: Ratio = Ratio::lit("0.5");
 
-/// The camera: on +z, 5 units out, looking at the origin.
-pub fn settings<'a>(def: &SceneDef, lights: &'a [Light]) -> FrameSettings<'a> {
+/// The camera of `scene` (its frame `def`): on +z, 5 units out, looking at the origin.
+pub fn settings<'a>(scene: Scene, def: &SceneDef, lights: &'a [Light]) -> FrameSettings<'a> {
     const EYE_Z: Coord = Coord::lit("5");
     FrameSettings {
         width: def.width,
@@ -306,8 +339,11 @@ pub fn settings<'a>(def: &SceneDef, lights: &'a [Light]) -> FrameSettings<'a> {
             eye: [Coord::ZERO, Coord::ZERO, EYE_Z],
             target: [Coord::ZERO; 3],
             up: [Coord::ZERO, Coord::ONE, Coord::ZERO],
-            projection: Projection::Orthographic {
-                view_height: def.view_height,
+            projection: match scene.perspective() {
+                None => Projection::Orthographic {
+                    view_height: def.view_height,
+                },
+                Some((fov_y, near)) => Projection::Perspective { fov_y, near },
             },
         },
         lights,

@@ -31,6 +31,8 @@ fn scene_from(name: &str) -> Option<Scene> {
         "cone" => Scene::Cone,
         "offscreen" => Scene::Offscreen,
         "tiny" => Scene::Tiny,
+        "clip" => Scene::Clip,
+        "near" => Scene::Near,
         "sphere240" => Scene::Sphere240,
         "torus240" => Scene::Torus240,
         "torus240-verts" => Scene::Torus240Vertices,
@@ -129,6 +131,7 @@ fn parse_case(line: &str) -> Result<Measured, String> {
     out.stats.vertices = num("verts")? as u32;
     out.stats.triangles = num("tris")? as u32;
     out.stats.drawn = num("drawn")? as u32;
+    out.stats.clipped = num("clipped")? as u32;
     out.stats.solid = num("solid")? as u32;
     out.stats.plain = num("plain")? as u32;
     out.stats.culled_back = num("back")? as u32;
@@ -316,6 +319,7 @@ fn check(
             && a.vertices == b.vertices
             && a.triangles == b.triangles
             && a.drawn == b.drawn
+            && a.clipped == b.clipped
             && a.solid == b.solid
             && a.plain == b.plain
             && a.culled_back == b.culled_back
@@ -323,9 +327,9 @@ fn check(
             && a.outside_band == b.outside_band;
         if !same {
             errors.push(format!(
-                "{target}: MISMATCH {}: board sum={:08x} px={} spans={} verts={} tris={} drawn={} solid={} plain={} back={} off={} band_out={}, host sum={:08x} px={} spans={} verts={} tris={} drawn={} solid={} plain={} back={} off={} band_out={}",
-                m.case, m.out.checksum, a.pixels, a.spans, a.vertices, a.triangles, a.drawn, a.solid, a.plain, a.culled_back, a.culled_offscreen, a.outside_band,
-                h.checksum, b.pixels, b.spans, b.vertices, b.triangles, b.drawn, b.solid, b.plain, b.culled_back, b.culled_offscreen, b.outside_band
+                "{target}: MISMATCH {}: board sum={:08x} px={} spans={} verts={} tris={} drawn={} clipped={} solid={} plain={} back={} off={} band_out={}, host sum={:08x} px={} spans={} verts={} tris={} drawn={} clipped={} solid={} plain={} back={} off={} band_out={}",
+                m.case, m.out.checksum, a.pixels, a.spans, a.vertices, a.triangles, a.drawn, a.clipped, a.solid, a.plain, a.culled_back, a.culled_offscreen, a.outside_band,
+                h.checksum, b.pixels, b.spans, b.vertices, b.triangles, b.drawn, b.clipped, b.solid, b.plain, b.culled_back, b.culled_offscreen, b.outside_band
             ));
             continue;
         }
