@@ -1143,8 +1143,10 @@ fn draw_piece(back: &mut dyn BackEnd, d: &Drawn<'_>, depth: [u32; 3], of: PieceO
 
 /// The pieces of a clipped polygon `p` (a fan from its first corner), each weighed on the
 /// source corners ([`crate::shade::weigh_corners`]), its corners' screen positions in `s`
-/// (called by the clipper only, and so linked only with it).
-#[inline(never)]
+/// (called by the clipper only, and so linked only with it). (Inline in
+/// [`project_and_draw`]: as a frame of its own under that one, a perspective draw that clips
+/// took 16 bytes more.)
+#[inline(always)]
 fn draw_pieces(
     p: &Polygon,
     s: &Corners,
@@ -1193,7 +1195,7 @@ fn clip_and_project(
     frame: &Frame,
     persp: Perspective,
     source: Sources<'_, '_>,
-    mut of: PieceOf<'_>,
+    of: PieceOf<'_>,
     two_sided: bool,
     back: &mut dyn BackEnd,
 ) -> (Clipped, bool) {
@@ -1202,14 +1204,34 @@ fn clip_and_project(
     if p.n < 3 {
         return (Clipped::Off, false);
     }
+    (
+        project_and_draw(frame, persp, source, of, two_sided, back, &p),
+        cut,
+    )
+}
+
+/// [`clip_and_project`] after the clip: the clipped polygon `p`'s corners projected, culled
+/// and drawn. (A function of its own, so that the screen corners and the source triangle are
+/// not on the stack under [`clip_all`]'s polygons and its intersections, the deepest path
+/// of an orthographic draw that clips: 4 276 -> 4 044 bytes on Cortex-M0, `clip_ortho`.)
+#[inline(never)]
+fn project_and_draw(
+    frame: &Frame,
+    persp: Perspective,
+    source: Sources<'_, '_>,
+    mut of: PieceOf<'_>,
+    two_sided: bool,
+    back: &mut dyn BackEnd,
+    p: &Polygon,
+) -> Clipped {
     let mut s = Corners {
         sx: [0; MAX_POLY],
         sy: [0; MAX_POLY],
         sd: [0; MAX_POLY],
     };
-    let area = match project_polygon(frame, persp, of.rows, &p, &mut s) {
+    let area = match project_polygon(frame, persp, of.rows, p, &mut s) {
         Ok(area) => area,
-        Err(what) => return (what, cut),
+        Err(what) => return what,
     };
     let faced = facing(area, two_sided);
     if let Facing::Drawn { back_facing } = faced {
@@ -1226,9 +1248,9 @@ fn clip_and_project(
         }
         of.back_facing = back_facing;
         back.source(&src);
-        draw_pieces(&p, &s, of, &src.normals, back);
+        draw_pieces(p, &s, of, &src.normals, back);
     }
-    (Clipped::Faced(faced), cut)
+    Clipped::Faced(faced)
 }
 
 /// [`clip_and_project`] after the clip: the polygon's corners projected into `s`, its bounds

@@ -491,8 +491,17 @@ pub(crate) fn plane_side(pl: &Plane, p: &ViewPos) -> i128 {
 fn div_trunc(n: i128, d: i128) -> i128 {
     match (i64::try_from(n), i64::try_from(d)) {
         (Ok(n), Ok(d)) if d != 0 && !(n == i64::MIN && d == -1) => (n / d) as i128,
-        _ => n / d,
+        _ => div_wide(n, d),
     }
+}
+
+/// [`div_trunc`]'s 128-bit division, out of line: inlined into the perspective projection
+/// (three of them), its registers made that frame 472 bytes on Cortex-M0, under every
+/// perspective vertex and a clipped polygon's corners.
+#[cold]
+#[inline(never)]
+fn div_wide(n: i128, d: i128) -> i128 {
+    n / d
 }
 
 /// The orthographic depth scale, `DEPTH_MAX = 65535 * 2^16` (Q16.16 of the last code).
