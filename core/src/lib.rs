@@ -79,26 +79,27 @@
 //!
 //! | what | M0 | M4F |
 //! |---|---|---|
-//! | span loop, Phong fast, per pixel | 237.30 | 191.91 |
-//! | span loop, Phong exact, per pixel | 866.15 | 423.71 |
-//! | span loop, Gouraud, per pixel | 84.69 | 51.33 |
-//! | span loop, faceted, per pixel | 6.01 | 2.99 |
-//! | per span, Phong / Gouraud | 875 / 401 | 383 / 257 |
-//! | per drawn triangle beyond transform and cull, Phong / Gouraud (without a cache) | 6416 / 7582 | 2727 / 3307 |
+//! | span loop, Phong fast, per pixel | 230.44 | 185.70 |
+//! | span loop, Phong exact, per pixel | 866.15 | 423.73 |
+//! | span loop, Gouraud, per pixel | 84.67 | 51.33 |
+//! | span loop, faceted, per pixel | 6.07 | 3.01 |
+//! | per span, Phong / Gouraud | 870 / 402 | 402 / 254 |
+//! | per drawn triangle beyond transform and cull, Phong / Gouraud (without a cache) | 6417 / 7582 | 2727 / 3307 |
 //! | per triangle culled off screen, without / with a vertex cache | 1626 / 90 | 774 / 76 |
 //! | per vertex into the vertex cache | 1718 | 577 |
 //! | [`Frame::new`] | 7836 | 2495 |
 //! | [`Material::new`] at run time (nothing as a `static`) | 210797 | 89755 |
-//! | 240 x 240 sphere (33659 px, 112 triangles drawn: 28 one colour, 53 in the plain loop), depth on, a frame | 10600560 | 7113840 |
-//! | the same frame in [`Bands`] of 24 lines, with a vertex cache | 12078360 | 7895360 |
-//! | the same frame in [`Bands`] of 10 lines with a row index, micro:bit (16 KB of RAM) | 14951125 | - |
-//! | core draw code, flash (RP2040 example less the same without its draw; its [`Variants`]: Phong, one light, orthographic, no clipper) | 23580 bytes | 19696 bytes |
-//! | the same with every loop built (a draw with a run-time [`Shading`]) | 77084 bytes | 71192 bytes |
+//! | 240 x 240 sphere (33659 px, 112 triangles drawn: 28 one colour, 53 in the plain loop), depth on, a frame | 10408440 | 6949360 |
+//! | the same frame in [`Bands`] of 24 lines, with a vertex cache | 11892440 | 7687880 |
+//! | the same frame in [`Bands`] of 10 lines with a row index, micro:bit (16 KB of RAM) | 14764438 | - |
+//! | core draw code, flash (RP2040 example less the same without its draw; its [`Variants`]: Phong, one light, orthographic, no clipper) | 23380 bytes | 19504 bytes |
+//! | the same with every loop built (a draw with a run-time [`Shading`]) | 74348 bytes | 68548 bytes |
 //! | core ROM tables in the benchmark image (`rsqrt`, `pow`, `recip`, `sine`) | 3597 bytes | 3597 bytes |
-//! | stack peak of the benchmark image (harness and draw) | 5116 bytes | 4800 bytes |
-//! | one Phong fast draw's stack, with its frame and canvas (the deepest of the image's cases) | 2972 bytes | 2804 bytes |
-//! | the same, the 240 x 240 frames with depth / the micro:bit's bands | 2996 / 3044 bytes | 2796 bytes / - |
-//! | one exact / Gouraud / faceted draw's stack | 3064 / 3004 / 3004 bytes | 2884 / 2796 / 2808 bytes |
+//! | stack peak of the benchmark image (harness and draw; its deepest case a perspective draw that clips) | 6208 bytes | 5772 bytes |
+//! | one Phong fast draw's stack, with its frame and canvas (the deepest of the image's cases that do not clip) | 2924 bytes | 2764 bytes |
+//! | the same, the 240 x 240 frames with depth / the micro:bit's bands | 2956 / 3004 bytes | 2756 bytes / - |
+//! | one exact / Gouraud / faceted draw's stack | 3056 / 2996 / 2996 bytes | 2884 / 2796 / 2808 bytes |
+//! | a draw that clips, any model: to the guard band (orthographic) / to the near plane (perspective) | 4044 / 4920 bytes | 3864 / 4548 bytes |
 //!
 //! RAM is the caller's: the target's pixels, 2 bytes a pixel of [`DepthBuffer`], 48 bytes a
 //! vertex of [`ViewVertex`] cache, 2052 bytes per [`Compensation`] table built at run time
