@@ -90,7 +90,7 @@ const fn unpack565(v: u16) -> [u8; 3] {
 }
 
 macro_rules! rgb565 {
-    ($t:ty, $to:ident, $from:ident) => {
+    ($t:ty, $to:ident, $from:ident, $big:expr) => {
         impl PixelFormat for $t {
             type Raw = u16;
             type Color = EgRgb565;
@@ -106,7 +106,19 @@ macro_rules! rgb565 {
             }
             #[inline(always)]
             fn store(raw: u16, out: &mut [u8]) {
-                out[..2].copy_from_slice(&raw.$to());
+                if crate::math::THUMB1 {
+                    // Byte by byte on ARMv6-M, which has no unaligned halfword store: the
+                    // array of `to_be_bytes` was a byte reverse and two shifts there, and
+                    // the Phong fast loop's registers with it 12 instructions a pixel worse
+                    // (Gouraud 3). (On Cortex-M4F the array's `rev16` and one store are
+                    // shorter: this form cost its Phong fast loop 1.3 a pixel.)
+                    let first = if $big { raw >> 8 } else { raw };
+                    let second = if $big { raw } else { raw >> 8 };
+                    out[0] = first as u8;
+                    out[1] = second as u8;
+                } else {
+                    out[..2].copy_from_slice(&raw.$to());
+                }
             }
             fn load(b: &[u8]) -> u16 {
                 u16::$from([b[0], b[1]])
@@ -121,8 +133,8 @@ macro_rules! rgb565 {
         }
     };
 }
-rgb565!(Rgb565Be, to_be_bytes, from_be_bytes);
-rgb565!(Rgb565Le, to_le_bytes, from_le_bytes);
+rgb565!(Rgb565Be, to_be_bytes, from_be_bytes, true);
+rgb565!(Rgb565Le, to_le_bytes, from_le_bytes, false);
 
 impl PixelFormat for Rgb888 {
     type Raw = [u8; 3];
