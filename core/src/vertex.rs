@@ -32,7 +32,7 @@ pub(crate) struct ScreenPos {
 /// and saves (`firmware/bench.sh`): 1718 instructions a vertex on Cortex-M0 (577 on
 /// Cortex-M4F) to fill it, against 1626 (774) per triangle culled off screen without it (its
 /// corners transformed but where the triangles just before share them) and 90 (76) with it;
-/// it keeps the 240 x 240 sphere frame drawn in 24-line bands at 1.143 times the whole
+/// it keeps the 240 x 240 sphere frame drawn in 24-line bands at 1.146 times the whole
 /// frame's instructions on Cortex-M0 (see [`crate::Bands`]).
 ///
 /// ```

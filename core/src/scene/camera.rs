@@ -7,8 +7,8 @@ use crate::fixed_point::{Angle, Coord, WorldPoint};
 /// The choice matters most to Phong shading: with `Orthographic` the view vector is the same
 /// for every pixel and the [`crate::Fast`] tier runs its 32-bit loop; with `Perspective` it
 /// changes per pixel, and a fast-tier Phong draw runs the exact tier's loop instead
-/// ([`crate::Stats::fast_as_exact`]): on Cortex-M0, Rgb565, about 870 instructions a pixel
-/// instead of 230 (`firmware/bench.sh`, span loops of Phong exact and fast; those are
+/// ([`crate::Stats::fast_as_exact`]): on Cortex-M0, Rgb565, about 860 instructions a pixel
+/// instead of 219 (`firmware/bench.sh`, span loops of Phong exact and fast; those are
 /// measured with the orthographic camera and one light). Gouraud, faceted and Warnock loops are the same
 /// for both.
 ///

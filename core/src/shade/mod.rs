@@ -36,11 +36,11 @@ use crate::vertex::ViewPos;
 ///
 /// | model | M0 rgb565 | M0 rgb888 | M0 gray8 | M4F rgb565 | M4F rgb888 | M4F gray8 |
 /// |---|---|---|---|---|---|---|
-/// | `Faceted` | 6.07 | 9.03 | 0.06 | 3.01 | 6.00 | 0.00 |
-/// | `Warnock` | 6.04 | 9.06 | 0.09 | 3.01 | 6.00 | 0.00 |
-/// | `Gouraud` | 84.67 | 98.40 | 33.08 | 51.33 | 62.29 | 18.28 |
-/// | `Phong` (fast) | 230.44 | 250.98 | 169.71 | 185.70 | 198.45 | 129.72 |
-/// | `Phong` (exact, one light) | 866.15 | 877.04 | 671.93 | 423.73 | 433.66 | 294.15 |
+/// | `Faceted` | 5.03 | 9.03 | 0.06 | 3.01 | 6.00 | 0.00 |
+/// | `Warnock` | 5.03 | 9.06 | 0.09 | 3.01 | 6.00 | 0.00 |
+/// | `Gouraud` | 81.65 | 98.40 | 33.08 | 51.33 | 62.29 | 18.28 |
+/// | `Phong` (fast) | 218.63 | 250.98 | 169.71 | 185.70 | 198.45 | 129.72 |
+/// | `Phong` (exact, one light) | 862.16 | 877.04 | 671.93 | 423.73 | 433.66 | 294.15 |
 ///
 /// The faceted and Warnock loops only store one colour (gray8 is a byte fill); the exact
 /// tier's faceted, Warnock and Gouraud loops measure within 0.06 instructions a pixel of the
@@ -49,10 +49,10 @@ use crate::vertex::ViewPos;
 ///
 /// | model | M0 per span | M0 per triangle | M4F per span | M4F per triangle |
 /// |---|---|---|---|---|
-/// | `Faceted` | 158 | 6702 | 144 | 2308 |
-/// | `Warnock` | 155 | 7488 | 144 | 2641 |
-/// | `Gouraud` | 402 | 7582 | 254 | 3307 |
-/// | `Phong` | 870 | 6417 | 402 | 2727 |
+/// | `Faceted` | 158 | 6700 | 144 | 2308 |
+/// | `Warnock` | 158 | 7485 | 144 | 2641 |
+/// | `Gouraud` | 406 | 7578 | 254 | 3307 |
+/// | `Phong` | 870 | 6415 | 402 | 2727 |
 ///
 /// ```
 /// use phong::Shading;
