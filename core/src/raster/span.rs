@@ -179,11 +179,19 @@ impl SquareSteps {
         let d1 = if x.unsigned_abs() < 1 << (62 - WIDE) {
             (x << WIDE) + y
         } else {
-            // Beyond any covered pixel's (|N| <= 1): clamped exactly, as dot_differences does.
-            (((x as i128) << WIDE) + y as i128).clamp(i64::MIN as i128, i64::MAX as i128) as i64
+            wide_first_difference(x, y, WIDE)
         };
         Quadratic::new(q0, d1, self.d2)
     }
+}
+
+/// [`SquareSteps::at`]'s first difference `2^wide x + y` where it is beyond any covered
+/// pixel's (|N| <= 1): clamped exactly, as [`dot_differences`] does. Out of line and cold:
+/// inlined, its 128-bit words were register pressure on every span's start.
+#[cold]
+#[inline(never)]
+fn wide_first_difference(x: i64, y: i64, wide: u32) -> i64 {
+    (((x as i128) << wide) + y as i128).clamp(i64::MIN as i128, i64::MAX as i128) as i64
 }
 
 /// `v / 2^s` rounded to nearest (halves up), clamped to `i64`: [`dot_differences`]'s rounding.
