@@ -33,8 +33,8 @@ use crate::vertex::ViewVertex;
 /// index (a byte a vertex up to 254 lines, two beyond, and 1 bit a triangle). Instructions,
 /// as a ratio to the whole frame (`firmware/bench.sh`, Cortex-M0, Phong fast, Rgb565, depth
 /// on, 240 x 240): 24-line bands with a cache 1.146 (sphere) and 1.205 (torus); 10-line
-/// bands with a cache 1.304 and 1.481, with the row index 1.428 and 1.788, with neither
-/// 2.102 and 4.388. The micro:bit image (10-line bands, row index) runs in 11 060 bytes of
+/// bands with a cache 1.305 and 1.482, with the row index 1.429 and 1.789, with neither
+/// 2.103 and 4.393. The micro:bit image (10-line bands, row index) runs in 11 060 bytes of
 /// `.bss` with a measured stack peak of 3 340 bytes, harness included (3 004 of it the
 /// draw's). A draw that clips is deeper: measured, 4 044 bytes for an orthographic one
 /// (the guard band) and 4 920 for a perspective one (the near plane) on Cortex-M0, its

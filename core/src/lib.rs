@@ -83,17 +83,17 @@
 //! | span loop, Phong exact, per pixel | 862.16 | 423.73 |
 //! | span loop, Gouraud, per pixel | 81.65 | 51.33 |
 //! | span loop, faceted, per pixel | 5.03 | 3.01 |
-//! | per span, Phong / Gouraud | 870 / 406 | 402 / 254 |
-//! | per drawn triangle beyond transform and cull, Phong / Gouraud (without a cache) | 6415 / 7578 | 2727 / 3307 |
+//! | per span, Phong / Gouraud | 863 / 405 | 398 / 253 |
+//! | per drawn triangle beyond transform and cull, Phong / Gouraud (without a cache) | 6413 / 7579 | 2727 / 3308 |
 //! | per triangle culled off screen, without / with a vertex cache | 1626 / 90 | 774 / 76 |
 //! | per vertex into the vertex cache | 1718 | 577 |
 //! | [`Frame::new`] | 7836 | 2495 |
 //! | [`Material::new`] at run time (nothing as a `static`) | 210797 | 89755 |
-//! | 240 x 240 sphere (33659 px, 112 triangles drawn: 28 one colour, 53 in the plain loop), depth on, a frame | 10169800 | 6949360 |
-//! | the same frame in [`Bands`] of 24 lines, with a vertex cache | 11654160 | 7687880 |
-//! | the same frame in [`Bands`] of 10 lines with a row index, micro:bit (16 KB of RAM) | 14526000 | - |
-//! | core draw code, flash (RP2040 example less the same without its draw; its [`Variants`]: Phong, one light, orthographic, no clipper) | 23308 bytes | 19504 bytes |
-//! | the same with every loop built (a draw with a run-time [`Shading`]) | 74244 bytes | 68548 bytes |
+//! | 240 x 240 sphere (33659 px, 112 triangles drawn: 28 one colour, 53 in the plain loop), depth on, a frame | 10155640 | 6938080 |
+//! | the same frame in [`Bands`] of 24 lines, with a vertex cache | 11640040 | 7676600 |
+//! | the same frame in [`Bands`] of 10 lines with a row index, micro:bit (16 KB of RAM) | 14511813 | - |
+//! | core draw code, flash (RP2040 example less the same without its draw; its [`Variants`]: Phong, one light, orthographic, no clipper) | 23324 bytes | 19536 bytes |
+//! | the same with every loop built (a draw with a run-time [`Shading`]) | 74260 bytes | 67976 bytes |
 //! | core ROM tables in the benchmark image (`rsqrt`, `pow`, `recip`, `sine`) | 3597 bytes | 3597 bytes |
 //! | stack peak of the benchmark image (harness and draw; its deepest case a perspective draw that clips) | 6208 bytes | 5772 bytes |
 //! | one Phong fast draw's stack, with its frame and canvas (the deepest of the image's cases that do not clip) | 2924 bytes | 2764 bytes |
