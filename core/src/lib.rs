@@ -79,10 +79,10 @@
 //!
 //! | what | M0 | M4F |
 //! |---|---|---|
-//! | span loop, Phong fast, per pixel | 218.63 | 185.70 |
-//! | span loop, Phong exact, per pixel | 862.16 | 423.73 |
-//! | span loop, Gouraud, per pixel | 81.65 | 51.33 |
-//! | span loop, faceted, per pixel | 5.03 | 3.01 |
+//! | span loop, Phong fast, per pixel | 218.66 | 185.70 |
+//! | span loop, Phong exact, per pixel | 862.13 | 423.71 |
+//! | span loop, Gouraud, per pixel | 81.68 | 51.34 |
+//! | span loop, faceted, per pixel | 5.03 | 2.99 |
 //! | per span, Phong / Gouraud | 863 / 405 | 398 / 253 |
 //! | per drawn triangle beyond transform and cull, Phong / Gouraud (without a cache) | 6413 / 7579 | 2727 / 3308 |
 //! | per triangle culled off screen, without / with a vertex cache | 1626 / 90 | 774 / 76 |

@@ -36,11 +36,11 @@ use crate::vertex::ViewPos;
 ///
 /// | model | M0 rgb565 | M0 rgb888 | M0 gray8 | M4F rgb565 | M4F rgb888 | M4F gray8 |
 /// |---|---|---|---|---|---|---|
-/// | `Faceted` | 5.03 | 9.03 | 0.06 | 3.01 | 6.00 | 0.00 |
-/// | `Warnock` | 5.03 | 9.06 | 0.09 | 3.01 | 6.00 | 0.00 |
-/// | `Gouraud` | 81.65 | 98.40 | 33.08 | 51.33 | 62.29 | 18.28 |
-/// | `Phong` (fast) | 218.63 | 250.98 | 169.71 | 185.70 | 198.45 | 129.72 |
-/// | `Phong` (exact, one light) | 862.16 | 877.04 | 671.93 | 423.73 | 433.66 | 294.15 |
+/// | `Faceted` | 5.03 | 9.06 | 0.09 | 2.99 | 6.00 | 0.00 |
+/// | `Warnock` | 5.03 | 9.03 | 0.06 | 3.03 | 5.98 | 0.00 |
+/// | `Gouraud` | 81.68 | 98.40 | 33.06 | 51.34 | 62.27 | 18.28 |
+/// | `Phong` (fast) | 218.66 | 251.01 | 169.71 | 185.70 | 198.47 | 129.72 |
+/// | `Phong` (exact, one light) | 862.13 | 877.07 | 671.90 | 423.71 | 433.64 | 294.13 |
 ///
 /// The faceted and Warnock loops only store one colour (gray8 is a byte fill); the exact
 /// tier's faceted, Warnock and Gouraud loops measure within 0.06 instructions a pixel of the
