@@ -87,8 +87,6 @@ const CONE_VIEW: Coord = Coord::lit("2.5");
 const OFFSCREEN_X: Coord = Coord::lit("10");
 const TINY_SCALE: Coord = Coord::lit("0.125");
 const CLIP_SCALE: Coord = Coord::lit("4000");
-/// The near plane of [`Scene::Near`]'s perspective camera, and so its depth range's near end.
-const NEAR_PLANE: Coord = Coord::lit("4.1");
 /// Near and far of the 48 x 48 and patch scenes (the unit sphere touches both).
 const DEPTH: [Coord; 2] = [Coord::lit("4"), Coord::lit("6")];
 /// 240 / 105: the unit sphere's radius is 105 px in a 240-line frame.
@@ -158,7 +156,7 @@ impl Scene {
                 })
             },
             Scene::Near => SceneDef {
-                depth_range: [NEAR_PLANE, Coord::lit("6")],
+                depth_range: [Coord::lit("4.1"), Coord::lit("6")],
                 ..sphere(SPHERE_TRANSFORM)
             },
             Scene::Cone => SceneDef {
@@ -231,7 +229,7 @@ impl Scene {
     /// (Not a field of `SceneDef`: 12 bytes more of it were 8 more in every case's stack
     /// figure, which counts the harness's frames.)
     pub fn perspective(self) -> Option<(Angle, Coord)> {
-        (self == Scene::Near).then_some((deg(25), NEAR_PLANE))
+        (self == Scene::Near).then_some((deg(25), Coord::lit("4.1")))
     }
 
     /// The material's exponent `n` in this scene.
