@@ -65,6 +65,7 @@ fn bands_give_the_whole_frame_picture() {
                     bands: None,
                     two_buffers: false,
                     loop_choice: true,
+                    diffuse: false,
                     variants: VariantChoice::Runtime,
                 };
                 let (want, ws) = render_plain(&scene, &core, tier, whole).unwrap();
@@ -82,6 +83,8 @@ fn bands_give_the_whole_frame_picture() {
                     two_buffers: case.is_multiple_of(2),
                     // Against the whole frame's draw with the loop choice on.
                     loop_choice: case % 4 != 3,
+                    // Every other one with the plain loop's colour table.
+                    diffuse: case % 2 == 1,
                     // Two in five with the model's loops alone (`phong::only`).
                     variants: if case % 5 < 2 {
                         VariantChoice::Only
@@ -119,6 +122,7 @@ fn triangles_outside_a_band_are_skipped_and_counted() {
         bands,
         two_buffers: false,
         loop_choice: true,
+        diffuse: true,
         variants: VariantChoice::Runtime,
     };
     let (_, whole) = render_plain(&scene, &core, TierChoice::Fast, how(None)).unwrap();
@@ -277,6 +281,7 @@ fn a_row_index_of_either_width_gives_the_whole_frame_picture() {
             bands: None,
             two_buffers: false,
             loop_choice: true,
+            diffuse: false,
             variants: VariantChoice::Runtime,
         };
         let (want, ws) = render_plain(&scene, &core, TierChoice::Fast, whole).unwrap();
@@ -285,6 +290,7 @@ fn a_row_index_of_either_width_gives_the_whole_frame_picture() {
                 cache: false,
                 index: true,
                 bands: Some(rows),
+                diffuse: rows == 24,
                 ..whole
             };
             let (got, bs) = render_plain(&scene, &core, TierChoice::Fast, banded).unwrap();

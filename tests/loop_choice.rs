@@ -1,6 +1,6 @@
 //! The per-piece loop choice ([`phong::Canvas::loop_choice`]) changes no pixel: every built-in
 //! scene under every model, tier, pixel format, with and without depth, drawn with the choice
-//! on and off; and triangles whose vertex normals sit on either side of the unlit margin, on
+//! on (with and without the plain loop's colour table, [`phong::DiffuseTable`]) and off; and triangles whose vertex normals sit on either side of the unlit margin, on
 //! spans as long as a frame allows, where the rounding the margin covers is largest.
 
 mod common;
@@ -21,21 +21,31 @@ fn the_choice_changes_no_pixel_of_any_builtin_scene() {
         let m = MODELS.iter().position(|&x| x == model).unwrap();
         for tier in [TierChoice::Exact, TierChoice::Fast] {
             for depth in [true, false] {
-                let how = |loop_choice| Drawing {
+                let how = |loop_choice, diffuse| Drawing {
                     depth,
                     cache: true,
                     index: false,
                     bands: None,
                     two_buffers: false,
                     loop_choice,
+                    diffuse,
                     variants: VariantChoice::Runtime,
                 };
-                let (on, son) = render_plain(&scene, &core, tier, how(true)).unwrap();
-                let (off, soff) = render_plain(&scene, &core, tier, how(false)).unwrap();
+                let (on, son) = render_plain(&scene, &core, tier, how(true, false)).unwrap();
+                let (off, soff) = render_plain(&scene, &core, tier, how(false, false)).unwrap();
+                // The plain loop with its colours from a table: the same again.
+                let (tab, stab) = render_plain(&scene, &core, tier, how(true, true)).unwrap();
                 let label = format!("{name} {model:?} {format:?} {tier:?} depth {depth}");
-                if on != off {
-                    let first = on.iter().zip(&off).position(|(a, b)| a != b);
-                    failures.push(format!("{label}: first differing pixel {first:?}"));
+                for (got, what) in [(&on, "on"), (&tab, "on, with a diffuse table")] {
+                    if *got != off {
+                        let first = got.iter().zip(&off).position(|(a, b)| a != b);
+                        failures.push(format!("{label} {what}: first differing pixel {first:?}"));
+                    }
+                }
+                if stab != son {
+                    failures.push(format!(
+                        "{label}: counters {son:?} vs {stab:?} with a table"
+                    ));
                 }
                 let unchosen = Stats {
                     solid: 0,
@@ -143,10 +153,13 @@ fn one_triangle(
     };
     let c5 = Compensation::new(Gamma::lit("2.2"), 31);
     let c6 = Compensation::new(Gamma::lit("2.2"), 63);
-    let draw = |choose: bool| {
+    let draw = |choose: bool, table: Option<&mut DiffuseTable<Rgb565Le>>| {
         let mut canvas = Canvas::new(Strict::new(w, h), Compensations::rgb565(&c5, &c6), None)
             .unwrap()
             .loop_choice(choose);
+        if let Some(t) = table {
+            canvas = canvas.with_diffuse_table(t);
+        }
         if fast {
             canvas.draw::<Fast>(&frame, &object, shading).unwrap();
         } else {
@@ -154,7 +167,16 @@ fn one_triangle(
         }
         ((canvas.target.written, canvas.target.sum), canvas.stats)
     };
-    [draw(true), draw(false)]
+    let on = draw(true, None);
+    // The plain loop with its colours from a table gives the same pixels, at the margins too.
+    let mut table = DiffuseTable::new();
+    let (picture, stats) = draw(true, Some(&mut table));
+    assert_eq!(picture, on.0, "with a diffuse table");
+    assert_eq!(stats, on.1);
+    // (Made by a fast Phong draw that has a plain piece: Rgb565 always fits.)
+    let tabled = fast && shading == Shading::Phong && stats.plain > 0;
+    assert!(!tabled || table.made(), "{stats:?}");
+    [on, draw(false, None)]
 }
 
 #[test]

@@ -5,6 +5,7 @@
 
 mod common;
 
+use phong::Stats;
 use phong_sim::builtin;
 use phong_sim::core_render::{render_plain, Drawing, TierChoice, VariantChoice};
 use phong_sim::scene::{Projection, Reflectance, Scene, Shading};
@@ -44,6 +45,7 @@ fn narrower_builds_draw_the_same_pictures() {
                     bands,
                     two_buffers: false,
                     loop_choice: true,
+                    diffuse: bands.is_none(),
                     variants,
                 };
                 let label = format!("{name} {model:?} {format:?} {tier:?} bands {bands:?}");
@@ -58,7 +60,17 @@ fn narrower_builds_draw_the_same_pictures() {
                 let narrow = render_plain(&scene, &core, tier, how(VariantChoice::Lean));
                 match lean_refuses(&scene) {
                     None => {
-                        assert!(narrow.as_ref().ok() == Some(&all), "{label}: lean");
+                        // (Lean has no plain loop without a diffuse table, and the banded
+                        // draws have none: their plain pieces run the full loop.)
+                        let plainless =
+                            |(p, s): &(Vec<[u8; 3]>, Stats)| (p.clone(), Stats { plain: 0, ..*s });
+                        let narrow = narrow.expect("lean draws");
+                        assert!(plainless(&narrow) == plainless(&all), "{label}: lean");
+                        // (Rgb565's shades always fit the table; 8-bit ones often do not.)
+                        let rgb565 = format!("{format:?}") == "Rgb565";
+                        if bands.is_none() && rgb565 {
+                            assert!(narrow == all, "{label}: lean, with a table");
+                        }
                         lean += 1;
                     }
                     Some(why) => {

@@ -19,7 +19,7 @@ use crate::frame::Frame;
 use crate::pixels::{BufferTooSmall, Framebuffer, PixelFormat};
 use crate::render::{check_draw, Canvas, DrawError, RowIndex, Tier, Vertices};
 use crate::scene::Object;
-use crate::shade::Compensations;
+use crate::shade::{Compensations, DiffuseTable};
 use crate::stats::Stats;
 use crate::trace::NoTrace;
 use crate::variants::Variants;
@@ -65,6 +65,7 @@ pub struct Bands<'a, F: PixelFormat> {
     depth: Option<&'a mut [u16]>,
     cache: Option<&'a mut [ViewVertex]>,
     index: Option<&'a mut [u16]>,
+    diffuse: Option<&'a mut DiffuseTable<F>>,
     codes: Compensations<'a>,
     background: F::Raw,
     /// [`Bands::loop_choice`].
@@ -119,6 +120,7 @@ impl<'a, F: PixelFormat> Bands<'a, F> {
             depth: None,
             cache: None,
             index: None,
+            diffuse: None,
             codes,
             background: F::Raw::default(),
             choose: true,
@@ -181,6 +183,13 @@ impl<'a, F: PixelFormat> Bands<'a, F> {
     /// The colour each band is cleared to before it is drawn.
     pub fn with_background(mut self, raw: F::Raw) -> Self {
         self.background = raw;
+        self
+    }
+
+    /// [`Canvas::with_diffuse_table`] for every band's draws: the table is made in the first
+    /// band (for each material and light) and kept for the others.
+    pub fn with_diffuse_table(mut self, table: &'a mut DiffuseTable<F>) -> Self {
+        self.diffuse = Some(table);
         self
     }
 
@@ -263,6 +272,9 @@ impl<'a, F: PixelFormat> Bands<'a, F> {
                 .map_err(BandsError::Draw)?
                 .band(first_row)
                 .loop_choice(self.choose);
+            if let Some(t) = self.diffuse.as_deref_mut() {
+                canvas = canvas.with_diffuse_table(t);
+            }
             let mut offset = 0usize;
             // The index: every object's vertex lines, then every object's triangle bits
             // (each object's bits start on a new word).

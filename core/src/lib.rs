@@ -172,7 +172,7 @@ pub use scene::{
     LUCKIESH_GREEN, LUCKIESH_ORANGE, LUCKIESH_RED, LUCKIESH_RED_PURPLE, LUCKIESH_VIOLET,
     LUCKIESH_WHITE, LUCKIESH_YELLOW, LUCKIESH_YELLOW_GREEN,
 };
-pub use shade::{Compensations, Shading};
+pub use shade::{Compensations, DiffuseTable, Shading};
 pub use stats::Stats;
 pub use variants::{only, Built, Unbuilt, Variants};
 pub use vertex::ViewVertex;

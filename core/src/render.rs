@@ -10,8 +10,8 @@ use crate::raster::plane::{area2, Basis, Cursor, Plane, Walk, G};
 use crate::raster::{centre_line, scan, Rows, SpanSink};
 use crate::scene::Object;
 use crate::shade::{
-    light_count, Compensations, ConstantShader, Drawn, GouraudShader, Lighting, PhongExact,
-    PhongFast, Shader, Shading, Source, IDENTITY,
+    light_count, Compensations, ConstantShader, DiffuseTable, Drawn, GouraudShader, Lighting,
+    PhongExact, PhongFast, Shader, Shading, Source, IDENTITY,
 };
 use crate::stats::{GeometryCounts, SpanCounts, Stats};
 use crate::trace::{NoTrace, Trace, TriangleTrace};
@@ -158,6 +158,8 @@ pub struct Canvas<'a, F: PixelFormat, T: SpanTarget<F>> {
     pub stats: Stats,
     codes: Compensations<'a>,
     vertices: Option<&'a mut [ViewVertex]>,
+    /// [`Canvas::with_diffuse_table`].
+    diffuse: Option<&'a mut DiffuseTable<F>>,
     /// The frame line the target's first row shows, when drawing a band ([`Canvas::band`]).
     band: Option<u16>,
     /// The target's error from the last draw's back end, handed back by `draw_from`.
@@ -288,6 +290,7 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
             stats: Stats::default(),
             codes,
             vertices: None,
+            diffuse: None,
             band: None,
             failed: None,
             choose: true,
@@ -344,6 +347,18 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
     /// are the same with and without it.
     pub fn with_vertex_cache(mut self, cache: &'a mut [ViewVertex]) -> Self {
         self.vertices = Some(cache);
+        self
+    }
+
+    /// Gives the draws a table of the plain loop's colours by diffuse cosine (see
+    /// [`DiffuseTable`]): a piece of the fast Phong tier that runs the plain loop
+    /// ([`Canvas::loop_choice`]) then reads each pixel's colour from it instead of working out
+    /// and encoding three channels. A draw makes the table for its material and light, or
+    /// keeps it where the last draw made it for the same ones; one that steps through more
+    /// colours than it holds ([`DiffuseTable::refused`]) draws with the ordinary plain loop.
+    /// The pictures are the same with and without it.
+    pub fn with_diffuse_table(mut self, table: &'a mut DiffuseTable<F>) -> Self {
+        self.diffuse = Some(table);
         self
     }
 
@@ -574,9 +589,17 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
                         (0, true) if none => self.run(ctx, &with, |l, w| {
                             PhongFast::<F, 0, 1>::new(&l, w.pow, w.codes)
                         }),
+                        (1, true) if !built.plain_without_table => self.run(ctx, &with, |l, w| {
+                            PhongFast::<F, 1, 1, false>::new(&l, w.pow, w.codes)
+                        }),
                         (1, true) => self.run(ctx, &with, |l, w| {
                             PhongFast::<F, 1, 1>::new(&l, w.pow, w.codes)
                         }),
+                        (_, true) if fresnel && !built.plain_without_table => {
+                            self.run(ctx, &with, |l, w| {
+                                PhongFast::<F, 2, 1, false>::new(&l, w.pow, w.codes)
+                            })
+                        }
                         (_, true) if fresnel => self.run(ctx, &with, |l, w| {
                             PhongFast::<F, 2, 1>::new(&l, w.pow, w.codes)
                         }),
@@ -633,6 +656,13 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
             trace,
         } = ctx;
         let mut shader = build_shader::<F, Sh, N>(frame, object.material, at_eye, with, shader);
+        // The plain loop's colour table, where this shader's plain loop can read one.
+        let diffuse = match self.diffuse.as_deref_mut() {
+            Some(t) if Sh::TABLED && self.choose => shader
+                .diffuse_key()
+                .and_then(|k| t.prepare(&k, &self.codes)),
+            _ => None,
+        };
         let mut back = Fill {
             shader: &mut shader,
             target: &mut self.target,
@@ -645,6 +675,7 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
             failed: None,
             choose: self.choose,
             solid: None,
+            diffuse,
             trace,
             _f: core::marker::PhantomData,
         };
@@ -1100,6 +1131,23 @@ fn fill_run<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, const PLAIN: bool>(
     }
 }
 
+/// [`fill_run`]'s plain loop with its colours from `table` ([`Shader::next_tabled`]): a
+/// third instance, linked only for the shaders whose plain loop can read a table
+/// ([`Shader::TABLED`]).
+#[inline(never)]
+fn fill_run_tabled<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>>(
+    target: &mut T,
+    shader: &mut Sh,
+    run: &Sh::Run,
+    table: &DiffuseTable<F>,
+    x: u16,
+    row: u16,
+    n: u16,
+) -> Result<(), T::Error> {
+    let mut run = *run;
+    target.fill_span(x, row, n, || shader.next_tabled(&mut run, table))
+}
+
 /// The screen corners of a clipped polygon (the clipper's): x and y in 1/256 px, the depth
 /// code in Q16.16 (only the first `n` are read).
 struct Corners {
@@ -1495,6 +1543,9 @@ struct Fill<'x, 'a, F: PixelFormat, T: SpanTarget<F>, Sh, Tr> {
     /// ([`Canvas::loop_choice`]), and the current piece's one colour if it took one.
     choose: bool,
     solid: Option<F::Raw>,
+    /// The plain loop's colour table ([`Canvas::with_diffuse_table`]), made for this draw's
+    /// shader; `None` where there is none or the shader's plain loop cannot read one.
+    diffuse: Option<&'x DiffuseTable<F>>,
     trace: &'x mut Tr,
     _f: core::marker::PhantomData<F>,
 }
@@ -1520,7 +1571,9 @@ impl<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, Tr: Trace> BackEnd
             Some(_) => self.stats.solid += 1,
             None => {
                 self.shader.setup(d);
-                if self.choose && self.shader.choose_plain(d) {
+                // (Without the untabled plain loop, a draw without a table has no plain loop.)
+                let plain = Sh::PLAIN_UNTABLED || self.diffuse.is_some();
+                if self.choose && plain && self.shader.choose_plain(d) {
                     self.stats.plain += 1;
                 }
             }
@@ -1574,7 +1627,15 @@ impl<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, Tr: Trace> Fill<'_, '_, F,
         // (For the shaders without a plain loop `plain` is a constant `false`.)
         let (target, shader) = (&mut *self.target, &mut *self.shader);
         let written = if shader.plain() {
-            fill_run::<F, T, Sh, true>(target, shader, &run, x0 as u16, row, n as u16)
+            match self.diffuse {
+                Some(table) if Sh::TABLED => {
+                    fill_run_tabled(target, shader, &run, table, x0 as u16, row, n as u16)
+                }
+                _ if Sh::PLAIN_UNTABLED => {
+                    fill_run::<F, T, Sh, true>(target, shader, &run, x0 as u16, row, n as u16)
+                }
+                _ => fill_run::<F, T, Sh, false>(target, shader, &run, x0 as u16, row, n as u16),
+            }
         } else {
             fill_run::<F, T, Sh, false>(target, shader, &run, x0 as u16, row, n as u16)
         };

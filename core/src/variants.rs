@@ -55,6 +55,12 @@ pub struct Built {
     /// needs it, with the triangles before it drawn. An orthographic scene inside a few
     /// frames of the screen never needs it.
     pub clipping: bool,
+    /// The fast Phong tier's plain loop for draws without a [`crate::DiffuseTable`] (or
+    /// whose shade steps through more colours than it holds: Rgb888 and Gray8 often do).
+    /// Off: such a draw runs those pieces in the full loop (the same pixels, about 2 % slower
+    /// frames), and a draw with a table reads its plain pixels from it; for applications that
+    /// give every Rgb565 draw a table, 1.7 KB less flash on Cortex-M0.
+    pub plain_without_table: bool,
 }
 
 impl Built {
@@ -69,6 +75,7 @@ impl Built {
         fresnel: true,
         no_specular: true,
         clipping: true,
+        plain_without_table: true,
     };
 
     /// One model's loops, for every camera, light count and material.

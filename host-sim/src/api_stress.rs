@@ -533,8 +533,13 @@ fn draw<F: PixelFormat>(
         _f: core::marker::PhantomData,
     };
     let mut vertices = vec![ViewVertex::EMPTY; cache.unwrap_or(0)];
+    // With a cache, the plain loop's colour table too (`check` compares the pictures with
+    // and without both).
+    let mut table = phong::DiffuseTable::<F>::new();
     let mut canvas = match Canvas::new(target, codes, depth) {
-        Ok(c) if cache.is_some() => c.with_vertex_cache(&mut vertices),
+        Ok(c) if cache.is_some() => c
+            .with_vertex_cache(&mut vertices)
+            .with_diffuse_table(&mut table),
         Ok(c) => c,
         Err(err) => return Outcome::Canvas(err),
     }
@@ -703,6 +708,18 @@ pub fn outcome_with(
     }
 }
 
+/// `o` with its counters of plain pieces zeroed (a draw without the plain loop runs them in
+/// the full loop: the same picture).
+fn without_plain(o: &Outcome) -> Outcome {
+    match o {
+        Outcome::Picture { hash, stats } => Outcome::Picture {
+            hash: *hash,
+            stats: Stats { plain: 0, ..*stats },
+        },
+        o => o.clone(),
+    }
+}
+
 /// What [`Lean`] does not build that a Phong `case` needs, predicted from its inputs (the
 /// order `phong::Built::missing` tests them in), or `None`.
 fn lean_refuses(case: &Case) -> Option<phong::Unbuilt> {
@@ -764,7 +781,9 @@ pub fn check(case: &Case) -> Result<Outcome, String> {
         let agrees = if refused_clip {
             may_clip
         } else {
-            lean == want && !clipped(&want)
+            // (Lean has no plain loop without a diffuse table, and this draw has none: its
+            // plain pieces run the full loop, the same pixels.)
+            without_plain(&lean) == without_plain(&want) && !clipped(&want)
         };
         if !agrees {
             return Err(format!(
@@ -803,7 +822,10 @@ pub fn check(case: &Case) -> Result<Outcome, String> {
                 hash: h2,
                 stats: s2,
             },
-        ) => h1 == h2 && Stats { vertices: 0, ..*s1 } == Stats { vertices: 0, ..*s2 },
+        ) => {
+            // (The cached draw has the plain loop's table, too: the same counters.)
+            h1 == h2 && Stats { vertices: 0, ..*s1 } == Stats { vertices: 0, ..*s2 }
+        }
         (x, y) => x == y,
     };
     if !same {

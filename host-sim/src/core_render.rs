@@ -161,6 +161,8 @@ pub struct Drawing {
     /// With the core's per-piece loop choice ([`phong::Canvas::loop_choice`]; on in a plain
     /// draw).
     pub loop_choice: bool,
+    /// With a table of the plain loop's colours ([`phong::Canvas::with_diffuse_table`]).
+    pub diffuse: bool,
     /// What the draw call builds ([`phong::Variants`]; every loop in a plain draw).
     pub variants: VariantChoice,
 }
@@ -192,6 +194,8 @@ impl phong::Variants for Lean {
         fresnel: false,
         no_specular: false,
         clipping: false,
+        // Every draw has a diffuse table (Rgb565): no plain loop without one.
+        plain_without_table: false,
         ..phong::Built::phong()
     };
     fn shading(self) -> phong::Shading {
@@ -284,6 +288,7 @@ fn plain_with<F: phong::PixelFormat, Ti: Tier, V: phong::Variants>(
         .map(|o| Bands::<F>::row_index_len_for(h, o.mesh.positions.len(), o.mesh.triangles.len()))
         .sum();
     let mut index = vec![0u16; if how.index { index_len } else { 0 }];
+    let mut table = phong::DiffuseTable::<F>::new();
     let mut out = Vec::with_capacity(w as usize * h as usize);
     let unpack = |out: &mut Vec<[u8; 3]>, b: &[u8]| {
         out.extend(b.chunks_exact(F::BYTES).map(|p| F::unpack(F::load(p))));
@@ -301,6 +306,9 @@ fn plain_with<F: phong::PixelFormat, Ti: Tier, V: phong::Variants>(
             .loop_choice(how.loop_choice);
         if how.cache {
             canvas = canvas.with_vertex_cache(&mut vertices);
+        }
+        if how.diffuse {
+            canvas = canvas.with_diffuse_table(&mut table);
         }
         for o in &objects {
             canvas.draw::<Ti>(&frame, o, model).map_err(|e| err(&e))?;
@@ -322,6 +330,9 @@ fn plain_with<F: phong::PixelFormat, Ti: Tier, V: phong::Variants>(
     }
     if how.index {
         bands = bands.with_row_index(&mut index);
+    }
+    if how.diffuse {
+        bands = bands.with_diffuse_table(&mut table);
     }
     let stats = bands
         .draw::<Ti, CoreError>(&frame, &objects, model, |band| {
@@ -366,8 +377,11 @@ fn render_as<F: phong::PixelFormat, Ti: Tier>(
         .iter()
         .map(|o| o.as_object().mesh.positions.len());
     let mut vertices = vec![phong::ViewVertex::EMPTY; largest.max().unwrap_or(0)];
+    // And the plain loop's colour table, as such firmware would (the pictures are the same).
+    let mut table = phong::DiffuseTable::<F>::new();
     let mut canvas = canvas
         .with_vertex_cache(&mut vertices)
+        .with_diffuse_table(&mut table)
         .loop_choice(loop_choice());
     let n = w as usize * h as usize;
     let mut rec = Recorder {

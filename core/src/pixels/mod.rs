@@ -42,6 +42,9 @@ pub trait PixelFormat {
     const MAX_CODES: [u8; 3];
     /// Bytes per pixel in a framebuffer.
     const BYTES: usize;
+    /// The packed codes `[0, 0, 0]` (black): what a `const` table of pixels starts as
+    /// ([`crate::DiffuseTable::new`]).
+    const ZERO: Self::Raw;
     /// Packs display codes (gray: `codes[0]`).
     fn pack(codes: [u8; 3]) -> Self::Raw;
     /// Unpacks to display codes (gray: all three equal).
@@ -97,6 +100,7 @@ macro_rules! rgb565 {
             const CHANNELS: usize = 3;
             const MAX_CODES: [u8; 3] = [31, 63, 31];
             const BYTES: usize = 2;
+            const ZERO: u16 = 0;
             #[inline(always)]
             fn pack(codes: [u8; 3]) -> u16 {
                 pack565(codes)
@@ -142,6 +146,7 @@ impl PixelFormat for Rgb888 {
     const CHANNELS: usize = 3;
     const MAX_CODES: [u8; 3] = [255; 3];
     const BYTES: usize = 3;
+    const ZERO: [u8; 3] = [0; 3];
     #[inline(always)]
     fn pack(codes: [u8; 3]) -> [u8; 3] {
         codes
@@ -170,6 +175,7 @@ impl PixelFormat for Gray8 {
     const CHANNELS: usize = 1;
     const MAX_CODES: [u8; 3] = [255; 3];
     const BYTES: usize = 1;
+    const ZERO: u8 = 0;
     #[inline(always)]
     fn pack(codes: [u8; 3]) -> u8 {
         codes[0]

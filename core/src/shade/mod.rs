@@ -10,12 +10,15 @@
 //! direction) written with `Zn = N.L` and `V` expressed in the light's frame.
 
 mod constant;
+mod diffuse_table;
 mod gouraud;
 mod lighting;
 mod phong_exact;
 mod phong_fast;
 
 pub(crate) use constant::ConstantShader;
+pub(crate) use diffuse_table::DiffuseKey;
+pub use diffuse_table::DiffuseTable;
 pub(crate) use gouraud::GouraudShader;
 pub(crate) use lighting::{light_count, spec_of, Lighting, Spec};
 pub(crate) use phong_exact::PhongExact;
@@ -246,6 +249,22 @@ pub(crate) trait Shader<F: PixelFormat> {
     /// said so.
     fn next_plain(&mut self, run: &mut Self::Run) -> F::Raw {
         self.next(run)
+    }
+    /// Whether the plain loop can read its colours from a [`DiffuseTable`] (the fast Phong
+    /// tier with one light and a specular term): a constant, so that the other shaders'
+    /// back ends have no table loop.
+    const TABLED: bool = false;
+    /// What this draw's table is made from ([`DiffuseTable`]), where `TABLED`.
+    fn diffuse_key(&self) -> Option<DiffuseKey> {
+        None
+    }
+    /// Whether the plain loop without a table is built: where not
+    /// ([`crate::Built::plain_without_table`]), a piece of a draw without a table runs the
+    /// full loop.
+    const PLAIN_UNTABLED: bool = true;
+    /// [`Shader::next_plain`] with its colour from `table`, made for [`Shader::diffuse_key`].
+    fn next_tabled(&mut self, run: &mut Self::Run, _table: &DiffuseTable<F>) -> F::Raw {
+        self.next_plain(run)
     }
 }
 

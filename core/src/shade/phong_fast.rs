@@ -9,7 +9,7 @@
 
 use super::lighting::{no_highlight, HighlightLimit, Lighting, Spec};
 use super::phong_exact::NORMAL_STEP_LIMIT;
-use super::{encode32, Compensations, Drawn, Shader, Source};
+use super::{encode32, Compensations, DiffuseKey, DiffuseTable, Drawn, Shader, Source};
 use crate::math::{dot_unit, map3, mul_31_64, normalise_shift, sat_i32};
 use crate::pixels::PixelFormat;
 use crate::raster::plane::{Move, Plane, Walk, G};
@@ -34,6 +34,8 @@ const Q16_MAX: i32 = (1 << 16) - 1;
 /// [`MAX_LIGHTS`](crate::MAX_LIGHTS) (up to that many). Sized by it, the one-light shader's per-light arrays
 /// take no stack for lights it cannot have (144 bytes of the draw's deepest frame).
 ///
+/// `U`: the plain loop without a [`DiffuseTable`] is built ([`crate::Built::plain_without_table`]).
+///
 /// `repr(C)`, in this order, because the pixel loops' code depends on where the fields lie,
 /// and differently on each core: laid out by the compiler, the shader without its copy of
 /// the vertex normals (read from the piece since stage 64) took the Cortex-M4F Rgb565 loop
@@ -43,7 +45,7 @@ const Q16_MAX: i32 = (1 << 16) - 1;
 /// stage 78 the steppers are the loop's own ([`FastRun`]); the compiler's order then costs
 /// the M0 frames 1 % (`sphere240` 10.41 -> 10.50 M), so the order stays.
 #[repr(C)]
-pub(crate) struct PhongFast<'a, F: PixelFormat, const S: u8, const N: usize> {
+pub(crate) struct PhongFast<'a, F: PixelFormat, const S: u8, const N: usize, const U: bool = true> {
     planes: [Walk; 3],
     /// The triangle's per-pixel steps, the same for each of its spans: of `N` (for `N.N`)
     /// here, of `N.L` per light and of `N.V` below.
@@ -104,7 +106,41 @@ fn q14(x: u64) -> u32 {
     (x >> 10).min(Q14_MAX as u64) as u32
 }
 
-impl<'a, F: PixelFormat, const S: u8, const N: usize> PhongFast<'a, F, S, N> {
+/// The diffuse cosine, Q.16 (at most 2^16), of the stepped `N.L > 0` (Q.30) for the
+/// reciprocal length `r` (Q2.14) and the cosines' first shift `shift_in` (see
+/// [`PhongFast::lit`]): `shift_in(nl)` is below about 1.42 * 2^16, clamped to 2^17 so that
+/// the product with `r` (below 23171) fits a `u32`. One function for the shaded loops and the
+/// diffuse table's ([`super::DiffuseTable`]), so that both take the same cosine.
+#[inline(always)]
+fn diffuse(r: u32, nl: i32, shift_in: impl Fn(i32) -> i32) -> u32 {
+    (((shift_in(nl) as u32).min(X_MAX) * r) >> 14).min(1 << 16)
+}
+
+/// A normal whose `N.N` is outside [2^59, 2^61) (but positive): its reciprocal length and
+/// the extra factor `2^up` for [`slow_shift`]. (Out of line: one copy for the shaded loops'
+/// rare path and the diffuse table's.)
+#[inline(never)]
+fn slow_scale(nn: i64) -> (u32, i32) {
+    let (m30, half) = normalise_shift(nn as u64);
+    // m30 in [2^29, 2^31): m in [2^13, 2^15).
+    let (m, up) = (m30 >> 16, 15 - half);
+    (rsqrt_fast_in(m), up)
+}
+
+/// The cosines' first shift for [`slow_scale`]'s `up`.
+#[inline(always)]
+fn slow_shift(up: i32) -> impl Fn(i32) -> i32 {
+    move |x: i32| -> i32 {
+        if up <= 14 {
+            x >> (14 - up)
+        } else {
+            // |x| < 2^(30 - up) here (|N| < 2^-up), so the shift cannot overflow.
+            x << (up - 14).min(16)
+        }
+    }
+}
+
+impl<'a, F: PixelFormat, const S: u8, const N: usize, const U: bool> PhongFast<'a, F, S, N, U> {
     pub fn new(l: &Lighting<N>, pow: &'a PowTable, codes: Compensations<'a>) -> Self {
         PhongFast {
             codes,
@@ -132,25 +168,23 @@ impl<'a, F: PixelFormat, const S: u8, const N: usize> PhongFast<'a, F, S, N> {
     }
 }
 
-impl<F: PixelFormat, const S: u8, const N: usize> PhongFast<'_, F, S, N> {
+impl<F: PixelFormat, const S: u8, const N: usize, const U: bool> PhongFast<'_, F, S, N, U> {
     /// A normal whose `N.N` is outside [2^59, 2^61) (but positive): its table input by an even
     /// shift, and the extra factor 2^up folded into the cosines' first shift. `spec` as
     /// [`Self::lit`]'s, at run time: one copy for the full and the plain loop (as two, 360
     /// bytes more flash on Cortex-M0 for a path that few pixels take).
     #[inline(never)]
     fn lit_slow(&self, nn: i64, c: Cosines<N>, spec: bool) -> [u32; 3] {
-        let (m30, half) = normalise_shift(nn as u64);
-        // m30 in [2^29, 2^31): m in [2^13, 2^15).
-        let (m, up) = (m30 >> 16, 15 - half);
-        let r = rsqrt_fast_in(m);
-        self.lit(r, c, spec, |x: i32| -> i32 {
-            if up <= 14 {
-                x >> (14 - up)
-            } else {
-                // |x| < 2^(30 - up) here (|N| < 2^-up), so the shift cannot overflow.
-                x << (up - 14).min(16)
-            }
-        })
+        let (r, up) = slow_scale(nn);
+        self.lit(r, c, spec, slow_shift(up))
+    }
+
+    /// [`diffuse`] for a normal outside the common range, as [`Self::lit_slow`] (the
+    /// diffuse table's loop: [`Self::shade_tabled`]).
+    #[inline(never)]
+    fn diffuse_slow(nn: i64, nl: i32) -> u32 {
+        let (r, up) = slow_scale(nn);
+        diffuse(r, nl, slow_shift(up))
     }
 
     /// The shade in Q.30 (plus the rounding half, see `next`) for the reciprocal length `r`
@@ -179,8 +213,6 @@ impl<F: PixelFormat, const S: u8, const N: usize> PhongFast<'_, F, S, N> {
                 mag
             }
         };
-        // The same for x > 0 (then xs >= 0): the magnitude alone.
-        let unit_pos = |x: i32| -> u32 { ((shift_in(x) as u32).min(X_MAX) * r) >> 14 };
         for k in 0..lights {
             // The contract adds the specular term wherever N.L > 0, and with the light
             // behind the eye it does not vanish as N.L -> 0+: decide on the stepped Q.30
@@ -188,7 +220,7 @@ impl<F: PixelFormat, const S: u8, const N: usize> PhongFast<'_, F, S, N> {
             if c.nl[k] <= 0 {
                 continue;
             }
-            let ci = unit_pos(c.nl[k]).min(1 << 16);
+            let ci = diffuse(r, c.nl[k], &shift_in);
             // Q.14 (< 2^16) times Q.16 (<= 2^16): below 2^32.
             let di = self.di[k];
             s0 = s0.saturating_add(di[0] * ci);
@@ -224,7 +256,9 @@ impl<F: PixelFormat, const S: u8, const N: usize> PhongFast<'_, F, S, N> {
     }
 }
 
-impl<F: PixelFormat, const S: u8, const N: usize> Shader<F> for PhongFast<'_, F, S, N> {
+impl<F: PixelFormat, const S: u8, const N: usize, const U: bool> Shader<F>
+    for PhongFast<'_, F, S, N, U>
+{
     type Run = FastRun<N>;
 
     // The vertex normals are read from the piece at set-up ([`Drawn::normals`]).
@@ -316,9 +350,47 @@ impl<F: PixelFormat, const S: u8, const N: usize> Shader<F> for PhongFast<'_, F,
     fn next_plain(&mut self, run: &mut FastRun<N>) -> F::Raw {
         self.shade::<false>(run)
     }
+
+    const TABLED: bool = S != Spec::None as u8 && N == 1;
+    const PLAIN_UNTABLED: bool = U;
+
+    fn diffuse_key(&self) -> Option<DiffuseKey> {
+        // Only where a piece can take the plain loop ([`Self::choose_plain`]).
+        (Self::TABLED && self.highlight.is_some()).then(|| DiffuseKey {
+            ambient: self.ambient,
+            di: self.di[0],
+        })
+    }
+
+    #[inline(always)]
+    fn next_tabled(&mut self, run: &mut FastRun<N>, table: &DiffuseTable<F>) -> F::Raw {
+        self.shade_tabled(run, table)
+    }
 }
 
-impl<F: PixelFormat, const S: u8, const N: usize> PhongFast<'_, F, S, N> {
+impl<F: PixelFormat, const S: u8, const N: usize, const U: bool> PhongFast<'_, F, S, N, U> {
+    /// The plain loop's pixel with its colour from `table` (made for this shader's
+    /// [`Shader::diffuse_key`]), then one pixel right: the diffuse cosine as [`Self::lit`]
+    /// takes it (0 where the light is behind the normal, or the normal has no length: the
+    /// ambient colour), then the table's colour for it, which is what `lit` and the encode
+    /// give for it (see [`DiffuseTable`]).
+    #[inline(always)]
+    fn shade_tabled(&self, run: &mut FastRun<N>, table: &DiffuseTable<F>) -> F::Raw {
+        let (nn, nl) = (run.nn.v, run.nl[0].v);
+        let ci = if nl <= 0 {
+            0
+        } else if ((1 << 59)..(1 << 61)).contains(&nn) {
+            diffuse(rsqrt_fast_in((nn >> 46) as u32), nl, |x| x >> 14)
+        } else if nn > 0 {
+            Self::diffuse_slow(nn, nl)
+        } else {
+            0
+        };
+        run.nn.step();
+        run.nl[0].step();
+        table.colour(ci)
+    }
+
     /// The current pixel (with the specular term, or, `SPEC` false, without it: the plain
     /// loop), then one pixel right.
     #[inline(always)]

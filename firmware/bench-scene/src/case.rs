@@ -12,8 +12,8 @@ use phong::Rgb565Be;
 #[cfg(feature = "rgb888")]
 use phong::Rgb888;
 use phong::{
-    Canvas, Compensations, DepthBuffer, Exact, Fast, Frame, Framebuffer, Material, Object,
-    PixelFormat, Shading, SpanTarget, Stats, Tier, ViewVertex,
+    Canvas, Compensations, DepthBuffer, DiffuseTable, Exact, Fast, Frame, Framebuffer, Material,
+    Object, PixelFormat, Shading, SpanTarget, Stats, Tier, ViewVertex,
 };
 
 /// Reads a free-running timer (the firmware's SysTick, in ticks) or nothing (the host).
@@ -405,6 +405,7 @@ pub fn run(
     depth: &mut [u16],
     vertices: &mut [ViewVertex],
     index: &mut [u16],
+    diffuse: Option<&mut DiffuseTable<phong::Rgb565Be>>,
     clock: &mut impl Clock,
 ) -> Outcome {
     #[cfg(feature = "frame240")]
@@ -421,9 +422,9 @@ pub fn run(
         // The core's band loop in Phong fast, Rgb565 only (the figure): one more
         // copy of the back ends (for `Framebuffer` targets) is all it adds to an image.
         return match (case.format, case.tier) {
-            (Format::Rgb565, TierSel::Fast) => {
-                render_bands::<Rgb565Be, Fast>(case, rows, material, buf, depth, from, clock)
-            }
+            (Format::Rgb565, TierSel::Fast) => render_bands::<Rgb565Be, Fast>(
+                case, rows, material, buf, depth, from, diffuse, clock,
+            ),
             _ => panic!("banded cases are Rgb565 fast only: {case}"),
         };
     }
@@ -432,31 +433,31 @@ pub fn run(
     match (case.format, case.tier) {
         #[cfg(feature = "rgb565")]
         (Format::Rgb565, TierSel::Fast) => {
-            render::<Rgb565Be, Fast>(case, material, buf, depth, vertices, clock)
+            render::<Rgb565Be, Fast>(case, material, buf, depth, vertices, diffuse, clock)
         }
         #[cfg(feature = "rgb565")]
         (Format::Rgb565, TierSel::Exact) => {
-            render::<Rgb565Be, Exact>(case, material, buf, depth, vertices, clock)
+            render::<Rgb565Be, Exact>(case, material, buf, depth, vertices, diffuse, clock)
         }
         #[cfg(feature = "rgb565")]
         (Format::Rgb565, TierSel::F32) => float::render::<Rgb565Be>(case, material, buf, clock),
         #[cfg(feature = "rgb888")]
         (Format::Rgb888, TierSel::Fast) => {
-            render::<Rgb888, Fast>(case, material, buf, depth, vertices, clock)
+            render::<Rgb888, Fast>(case, material, buf, depth, vertices, None, clock)
         }
         #[cfg(feature = "rgb888")]
         (Format::Rgb888, TierSel::Exact) => {
-            render::<Rgb888, Exact>(case, material, buf, depth, vertices, clock)
+            render::<Rgb888, Exact>(case, material, buf, depth, vertices, None, clock)
         }
         #[cfg(feature = "rgb888")]
         (Format::Rgb888, TierSel::F32) => float::render::<Rgb888>(case, material, buf, clock),
         #[cfg(feature = "gray8")]
         (Format::Gray8, TierSel::Fast) => {
-            render::<Gray8, Fast>(case, material, buf, depth, vertices, clock)
+            render::<Gray8, Fast>(case, material, buf, depth, vertices, None, clock)
         }
         #[cfg(feature = "gray8")]
         (Format::Gray8, TierSel::Exact) => {
-            render::<Gray8, Exact>(case, material, buf, depth, vertices, clock)
+            render::<Gray8, Exact>(case, material, buf, depth, vertices, None, clock)
         }
         #[cfg(feature = "gray8")]
         (Format::Gray8, TierSel::F32) => float::render::<Gray8>(case, material, buf, clock),
@@ -475,6 +476,7 @@ fn render<F: PixelFormat, Ti: Tier>(
     buf: &mut [u8],
     depth: &mut [u16],
     vertices: &mut [ViewVertex],
+    mut diffuse: Option<&mut DiffuseTable<F>>,
     clock: &mut impl Clock,
 ) -> Outcome {
     let def = case.scene.def();
@@ -530,16 +532,19 @@ fn render<F: PixelFormat, Ti: Tier>(
         // The per-unit scenes (48 x 48 frames, patches, set-up cases) measure each model's
         // full loops, so the loop choice is off there; the 240 x 240 frames (the ones with a
         // depth buffer) draw as a user's would, with it on.
-        let canvas = Canvas::new(target, codes_for::<F>(), zbuf)
-            .expect("canvas")
-            .loop_choice(with_depth);
         // The full frames (the ones with a depth buffer) draw with a vertex cache, as a board
-        // with RAM to spare would; the micro:bit cases have no room for one.
-        let mut canvas = if with_depth && vertices.len() >= object.mesh.positions.len() {
-            canvas.with_vertex_cache(&mut *vertices)
-        } else {
-            canvas
-        };
+        // with RAM to spare would, and with the plain loop's colour table where the image has
+        // one (the `frame240` image); the micro:bit cases have no room for either.
+        let cache =
+            (with_depth && vertices.len() >= object.mesh.positions.len()).then_some(&mut *vertices);
+        let table = diffuse.as_deref_mut().filter(|_| with_depth);
+        let mut canvas = equip(
+            Canvas::new(target, codes_for::<F>(), zbuf)
+                .expect("canvas")
+                .loop_choice(with_depth),
+            cache,
+            table,
+        );
         for _ in 0..case.repeats {
             canvas
                 .draw::<Ti>(&frame, &object, case.model.shading())
@@ -572,6 +577,29 @@ fn render<F: PixelFormat, Ti: Tier>(
     out
 }
 
+/// `canvas` with the vertex cache and the colour table, where given. The table is made in
+/// the timed draw: forgotten first, so that no frame finds it made. (One builder chain: each
+/// `let canvas = ...` of its own was a copy of the canvas in the caller's frame, under the
+/// draw.)
+#[inline(always)]
+fn equip<'a, F: PixelFormat, T: SpanTarget<F>>(
+    canvas: Canvas<'a, F, T>,
+    cache: Option<&'a mut [ViewVertex]>,
+    table: Option<&'a mut DiffuseTable<F>>,
+) -> Canvas<'a, F, T> {
+    let canvas = match cache {
+        Some(c) => canvas.with_vertex_cache(c),
+        None => canvas,
+    };
+    match table {
+        Some(t) => {
+            t.forget();
+            canvas.with_diffuse_table(t)
+        }
+        None => canvas,
+    }
+}
+
 /// A banded draw's vertex memory.
 #[cfg(feature = "frame240")]
 enum VertexMemory<'m> {
@@ -602,6 +630,7 @@ fn render_bands<F: PixelFormat, Ti: Tier>(
     buf: &mut [u8],
     depth: &mut [u16],
     from: VertexMemory<'_>,
+    diffuse: Option<&mut DiffuseTable<F>>,
     clock: &mut impl Clock,
 ) -> Outcome {
     let def = case.scene.def();
@@ -619,6 +648,10 @@ fn render_bands<F: PixelFormat, Ti: Tier>(
         .with_background(F::background([0, 0, 0]));
     if def.depth {
         bands = bands.with_depth(&mut depth[..band_depth]);
+    }
+    if let Some(t) = diffuse {
+        t.forget();
+        bands = bands.with_diffuse_table(t);
     }
     bands = match from {
         VertexMemory::Corners => bands,

@@ -253,6 +253,9 @@ impl Host {
                 &mut depth,
                 &mut verts,
                 &mut index,
+                // (No table on the host: the boards' pictures, drawn with one, must still
+                // match.)
+                None,
                 &mut NoClock,
             )
         })
@@ -458,6 +461,7 @@ fn compare_tiers(case: Case, other: TierSel) -> (u32, f64, f64) {
             &mut depth,
             &mut verts,
             &mut [],
+            None,
             &mut NoClock,
         );
         match c.format {
@@ -1019,6 +1023,7 @@ fn picture(args: &[String]) -> Result<(), String> {
         &mut depth,
         &mut verts,
         &mut [],
+        None,
         &mut NoClock,
     );
     let pixels = match case.format {

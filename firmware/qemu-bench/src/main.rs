@@ -312,6 +312,10 @@ static mut DEPTH: [u16; DEPTH_LEN] = [0; DEPTH_LEN];
 static mut VERTICES: [phong::ViewVertex; VERTEX_LEN] = [phong::ViewVertex::EMPTY; VERTEX_LEN];
 /// The row index of the banded frames (in .bss; empty but in the `bands` image).
 static mut INDEX: [u16; INDEX_LEN] = [0; INDEX_LEN];
+/// The plain loop's colour table of the full frames (in .bss; in the `frame240` image only,
+/// as a board with RAM to spare would have it: 1 KB).
+#[cfg(feature = "frame240")]
+static mut DIFFUSE: phong::DiffuseTable<phong::Rgb565Be> = phong::DiffuseTable::new();
 
 /// The run's first lines (machine, ROM sizes, calibration, the small images' set-up
 /// timings). Out of line, like [`run_cases`]: `main`'s frame is under every case, so what
@@ -377,6 +381,12 @@ fn run_cases(clock: &mut SysTickClock) -> usize {
     let index_ptr = &raw mut INDEX;
     // SAFETY: the only reference to INDEX, taken once.
     let index: &mut [u16] = unsafe { &mut *index_ptr };
+    #[cfg(feature = "frame240")]
+    let mut diffuse = {
+        let diffuse_ptr = &raw mut DIFFUSE;
+        // SAFETY: the only reference to DIFFUSE, taken once.
+        Some(unsafe { &mut *diffuse_ptr })
+    };
     let mut case_sp = usize::MAX;
     for mut case in image_cases() {
         if let Some(only) = ONLY {
@@ -385,7 +395,11 @@ fn run_cases(clock: &mut SysTickClock) -> usize {
             }
             case.repeats = 1;
         }
-        let sp = run_case(&case, buf, depth, vertices, index, clock);
+        #[cfg(feature = "frame240")]
+        let table = diffuse.as_deref_mut();
+        #[cfg(not(feature = "frame240"))]
+        let table = None;
+        let sp = run_case(&case, buf, depth, vertices, index, table, clock);
         case_sp = case_sp.min(sp);
     }
     case_sp
@@ -400,13 +414,14 @@ fn run_case(
     depth: &mut [u16],
     vertices: &mut [phong::ViewVertex],
     index: &mut [u16],
+    diffuse: Option<&mut phong::DiffuseTable<phong::Rgb565Be>>,
     clock: &mut SysTickClock,
 ) -> usize {
     let material = bench_scene::scene::material_static(case.scene);
     case_stack_start();
     let sp = cortex_m::register::msp::read() as usize;
     bench_mark();
-    let out = run(case, material, buf, depth, vertices, index, clock);
+    let out = run(case, material, buf, depth, vertices, index, diffuse, clock);
     bench_mark_end();
     let low = lowest_touched();
     hprintln!("CASE {} {}", case, out);

@@ -84,6 +84,10 @@ static mut CACHE: [ViewVertex; MODEL_VERTS] = [ViewVertex::EMPTY; MODEL_VERTS];
 /// The depth band (the torus knot hides parts of itself).
 #[cfg(not(feature = "direct"))]
 static mut DEPTH_BAND: [u16; W as usize * ROWS as usize] = [0; W as usize * ROWS as usize];
+/// The plain loop's colours by diffuse cosine (1 KB): made in the first frame's first band,
+/// kept while the material and the light stay the same.
+#[cfg(not(feature = "direct"))]
+static mut DIFFUSE: phong::DiffuseTable<Rgb565Be> = phong::DiffuseTable::new();
 
 /// The model, baked from `host-sim/tests/data/models/torus-knot.obj` by `phong-sim bake`
 /// (the file's header has the command): 1 536 vertices and 3 072 triangles in flash.
@@ -117,6 +121,8 @@ impl phong::Variants for Scene {
         fresnel: false,
         no_specular: false,
         clipping: false,
+        // Every draw has a diffuse table (Rgb565): no plain loop without one.
+        plain_without_table: false,
         ..phong::Built::phong()
     };
     #[cfg(feature = "all-variants")]
@@ -244,19 +250,22 @@ fn main() -> ! {
 
     #[cfg(not(feature = "direct"))]
     let mut bands = {
-        let (a, b, cache, depth) = (
+        let (a, b, cache, depth, diffuse) = (
             &raw mut BAND_A,
             &raw mut BAND_B,
             &raw mut CACHE,
             &raw mut DEPTH_BAND,
+            &raw mut DIFFUSE,
         );
-        // SAFETY: the only references to the band buffers, the cache and the depth band,
-        // taken once before the loop.
-        let (a, b, cache, depth) = unsafe { (&mut *a, &mut *b, &mut *cache, &mut *depth) };
+        // SAFETY: the only references to the band buffers, the cache, the depth band and the
+        // colour table, taken once before the loop.
+        let (a, b, cache, depth, diffuse) =
+            unsafe { (&mut *a, &mut *b, &mut *cache, &mut *depth, &mut *diffuse) };
         Bands::<Rgb565Be>::new(codes, ROWS, a)
             .with_second_buffer(b)
             .with_depth(depth)
             .with_vertex_cache(cache)
+            .with_diffuse_table(diffuse)
     };
 
     loop {
