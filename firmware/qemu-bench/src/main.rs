@@ -312,9 +312,10 @@ static mut DEPTH: [u16; DEPTH_LEN] = [0; DEPTH_LEN];
 static mut VERTICES: [phong::ViewVertex; VERTEX_LEN] = [phong::ViewVertex::EMPTY; VERTEX_LEN];
 /// The row index of the banded frames (in .bss; empty but in the `bands` image).
 static mut INDEX: [u16; INDEX_LEN] = [0; INDEX_LEN];
-/// The plain loop's colour table of the full frames (in .bss; in the `frame240` image only,
-/// as a board with RAM to spare would have it: 1 KB).
-#[cfg(feature = "frame240")]
+/// The plain loop's colour table of the 240 x 240 frames (in .bss; in the `frame240` and
+/// `bands` images only: 1 KB, which the micro:bit's 16 KB hold beside its bands, row index
+/// and stack).
+#[cfg(any(feature = "frame240", feature = "bands"))]
 static mut DIFFUSE: phong::DiffuseTable<phong::Rgb565Be> = phong::DiffuseTable::new();
 
 /// The run's first lines (machine, ROM sizes, calibration, the small images' set-up
@@ -381,7 +382,7 @@ fn run_cases(clock: &mut SysTickClock) -> usize {
     let index_ptr = &raw mut INDEX;
     // SAFETY: the only reference to INDEX, taken once.
     let index: &mut [u16] = unsafe { &mut *index_ptr };
-    #[cfg(feature = "frame240")]
+    #[cfg(any(feature = "frame240", feature = "bands"))]
     let mut diffuse = {
         let diffuse_ptr = &raw mut DIFFUSE;
         // SAFETY: the only reference to DIFFUSE, taken once.
@@ -395,9 +396,9 @@ fn run_cases(clock: &mut SysTickClock) -> usize {
             }
             case.repeats = 1;
         }
-        #[cfg(feature = "frame240")]
+        #[cfg(any(feature = "frame240", feature = "bands"))]
         let table = diffuse.as_deref_mut();
-        #[cfg(not(feature = "frame240"))]
+        #[cfg(not(any(feature = "frame240", feature = "bands")))]
         let table = None;
         let sp = run_case(&case, buf, depth, vertices, index, table, clock);
         case_sp = case_sp.min(sp);
