@@ -32,12 +32,12 @@ use crate::vertex::ViewVertex;
 /// depth band of `2 * width * rows` bytes, and a vertex cache (48 bytes a vertex) or a row
 /// index (a byte a vertex up to 254 lines, two beyond, and 1 bit a triangle). Instructions,
 /// as a ratio to the whole frame (`firmware/bench.sh`, Cortex-M0, Phong fast, Rgb565, depth
-/// on, 240 x 240): 24-line bands with a cache 1.146 (sphere) and 1.205 (torus); 10-line
-/// bands with a cache 1.305 and 1.482, with the row index 1.429 and 1.789, with neither
-/// 2.103 and 4.393. The micro:bit image (10-line bands, row index) runs in 11 060 bytes of
-/// `.bss` with a measured stack peak of 3 340 bytes, harness included (3 004 of it the
-/// draw's). A draw that clips is deeper: measured, 4 044 bytes for an orthographic one
-/// (the guard band) and 4 920 for a perspective one (the near plane) on Cortex-M0, its
+/// on, 240 x 240, every draw with a [`crate::DiffuseTable`]): 24-line bands with a cache
+/// 1.160 (sphere) and 1.219 (torus); 10-line bands with a cache 1.331 and 1.515, with the
+/// row index 1.465 and 1.842, with neither 2.192 and 4.615. The micro:bit image (10-line
+/// bands, row index, the table) runs in 12 124 bytes of `.bss` with a measured stack peak of
+/// 3 388 bytes, harness included (3 052 of it the draw's). A draw that clips is deeper:
+/// measured, 4 068 bytes for an orthographic one (the guard band) and 4 944 for a perspective one (the near plane) on Cortex-M0, its
 /// `Frame` and `Canvas` included (`firmware/bench.sh`, `clip_ortho` and `clip_near`), so
 /// budget for that where a scene clips or uses a perspective camera.
 ///
