@@ -47,7 +47,11 @@
 //!    [`SpanTarget::fill_solid`]; [`Stats::solid`] counts them. A Phong piece under one light
 //!    (orthographic, either tier) whose specular term is proven to be exactly 0 at every pixel
 //!    runs step 6's plain loop, without the term; [`Stats::plain`] counts them. The pictures
-//!    are the same with the choice on and off.
+//!    are the same with the choice on and off. Given a [`DiffuseTable`]
+//!    ([`Canvas::with_diffuse_table`], 1 KB for Rgb565), the fast tier's plain loop reads each
+//!    pixel's colour from it by the pixel's diffuse cosine (the colour is a step function of
+//!    that one number there), instead of shading and encoding three channels: the same
+//!    pixels again.
 //!
 //! ## From a mesh to pixels on a panel
 //!
@@ -83,26 +87,27 @@
 //! | span loop, Phong exact, per pixel | 862.13 | 423.71 |
 //! | span loop, Gouraud, per pixel | 81.68 | 51.34 |
 //! | span loop, faceted, per pixel | 5.03 | 2.99 |
-//! | per span, Phong / Gouraud | 863 / 405 | 398 / 253 |
-//! | per drawn triangle beyond transform and cull, Phong / Gouraud (without a cache) | 6413 / 7579 | 2727 / 3308 |
+//! | per span, Phong / Gouraud | 865 / 401 | 398 / 254 |
+//! | per drawn triangle beyond transform and cull, Phong / Gouraud (without a cache) | 6415 / 7581 | 2726 / 3308 |
 //! | per triangle culled off screen, without / with a vertex cache | 1626 / 90 | 774 / 76 |
 //! | per vertex into the vertex cache | 1718 | 577 |
 //! | [`Frame::new`] | 7836 | 2495 |
 //! | [`Material::new`] at run time (nothing as a `static`) | 210797 | 89755 |
-//! | 240 x 240 sphere (33659 px, 112 triangles drawn: 28 one colour, 53 in the plain loop), depth on, a frame | 10155640 | 6938080 |
-//! | the same frame in [`Bands`] of 24 lines, with a vertex cache | 11640040 | 7676600 |
-//! | the same frame in [`Bands`] of 10 lines with a row index, micro:bit (16 KB of RAM) | 14511813 | - |
-//! | core draw code, flash (RP2040 example less the same without its draw; its [`Variants`]: Phong, one light, orthographic, no clipper) | 23324 bytes | 19536 bytes |
-//! | the same with every loop built (a draw with a run-time [`Shading`]) | 74260 bytes | 67976 bytes |
+//! | 240 x 240 sphere (33659 px, 112 triangles drawn: 28 one colour, 53 in the plain loop), depth on, a [`DiffuseTable`], a frame | 9423720 | 6387160 |
+//! | the same frame in [`Bands`] of 24 lines, with a vertex cache | 10932480 | 7159320 |
+//! | the same frame in [`Bands`] of 10 lines with a row index, micro:bit (16 KB of RAM) | 13809875 | - |
+//! | core draw code, flash (RP2040 example less the same without its draw; its [`Variants`]: Phong, one light, orthographic, no clipper, no plain loop without a table) | 24248 bytes | 20448 bytes |
+//! | the same with every loop built (a draw with a run-time [`Shading`]) | 74908 bytes | 68604 bytes |
 //! | core ROM tables in the benchmark image (`rsqrt`, `pow`, `recip`, `sine`) | 3597 bytes | 3597 bytes |
-//! | stack peak of the benchmark image (harness and draw; its deepest case a perspective draw that clips) | 6208 bytes | 5772 bytes |
-//! | one Phong fast draw's stack, with its frame and canvas (the deepest of the image's cases that do not clip) | 2924 bytes | 2764 bytes |
-//! | the same, the 240 x 240 frames with depth / the micro:bit's bands | 2956 / 3004 bytes | 2756 bytes / - |
-//! | one exact / Gouraud / faceted draw's stack | 3056 / 2996 / 2996 bytes | 2884 / 2796 / 2808 bytes |
-//! | a draw that clips, any model: to the guard band (orthographic) / to the near plane (perspective) | 4044 / 4920 bytes | 3864 / 4548 bytes |
+//! | stack peak of the benchmark image (harness and draw; its deepest case a perspective draw that clips) | 6232 bytes | 5788 bytes |
+//! | one Phong fast draw's stack, with its frame and canvas (the deepest of the image's cases that do not clip) | 2988 bytes | 2820 bytes |
+//! | the same, the 240 x 240 frames with depth / the micro:bit's bands | 3020 / 3052 bytes | 2812 bytes / - |
+//! | one exact / Gouraud / faceted draw's stack | 3080 / 3020 / 3020 bytes | 2900 / 2812 / 2824 bytes |
+//! | a draw that clips, any model: to the guard band (orthographic) / to the near plane (perspective) | 4068 / 4944 bytes | 3880 / 4564 bytes |
 //!
 //! RAM is the caller's: the target's pixels, 2 bytes a pixel of [`DepthBuffer`], 48 bytes a
-//! vertex of [`ViewVertex`] cache, 2052 bytes per [`Compensation`] table built at run time
+//! vertex of [`ViewVertex`] cache, 1 KB for an Rgb565 [`DiffuseTable`], 2052 bytes per
+//! [`Compensation`] table built at run time
 //! (in flash as a `static`).
 //!
 //! ## Choices and their reasons
