@@ -85,8 +85,8 @@
 //! |---|---|---|
 //! | span loop, Phong fast, per pixel | 218.66 | 185.70 |
 //! | span loop, Phong exact, per pixel | 862.13 | 423.71 |
-//! | span loop, Gouraud, per pixel | 81.68 | 51.34 |
-//! | span loop, faceted, per pixel | 5.03 | 2.99 |
+//! | span loop, Gouraud, per pixel | 81.71 | 51.33 |
+//! | span loop, faceted, per pixel | 5.06 | 2.99 |
 //! | per span, Phong / Gouraud | 865 / 401 | 398 / 254 |
 //! | per drawn triangle beyond transform and cull, Phong / Gouraud (without a cache) | 6415 / 7581 | 2726 / 3308 |
 //! | per triangle culled off screen, without / with a vertex cache | 1626 / 90 | 774 / 76 |
