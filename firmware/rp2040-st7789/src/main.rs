@@ -106,8 +106,9 @@ const MODEL_VERTS: usize = model::POSITIONS.len();
 /// `core_text`).
 /// What this application draws, for the draw call to build only that (`phong::Variants`):
 /// Phong, one light, an orthographic camera, a material with a constant specular term, no
-/// plain loop without the diffuse table (every draw has one), and no clipper (the knot stays within the frame, far inside the guard band; a triangle past it
-/// would stop the draw with `NotBuilt(Clipping)`).
+/// plain loop without the diffuse table (every draw has one), and no clipper (the knot stays
+/// within the frame, far inside the guard band; a triangle past it would stop the draw with
+/// `NotBuilt(Clipping)`).
 /// The draw code is 24 248 bytes of flash this way, 74 908 with every loop built (the
 /// `all-variants` feature, as a draw with a run-time `phong::Shading` builds them;
 /// `firmware/bench.sh`, `core_text` and `core_text_all` on Cortex-M0).
