@@ -48,7 +48,7 @@
 //!    (orthographic, either tier) whose specular term is proven to be exactly 0 at every pixel
 //!    runs step 6's plain loop, without the term; [`Stats::plain`] counts them. The pictures
 //!    are the same with the choice on and off. Given a [`DiffuseTable`]
-//!    ([`Canvas::with_diffuse_table`], 1 KB for Rgb565), the fast tier's plain loop reads each
+//!    ([`Canvas::with_diffuse_table`], 812 bytes for Rgb565), the fast tier's plain loop reads each
 //!    pixel's colour from it by the pixel's diffuse cosine (the colour is a step function of
 //!    that one number there), instead of shading and encoding three channels: the same
 //!    pixels again.
@@ -106,7 +106,7 @@
 //! | a draw that clips, any model: to the guard band (orthographic) / to the near plane (perspective) | 4068 / 4944 bytes | 3880 / 4564 bytes |
 //!
 //! RAM is the caller's: the target's pixels, 2 bytes a pixel of [`DepthBuffer`], 48 bytes a
-//! vertex of [`ViewVertex`] cache, 1 KB for an Rgb565 [`DiffuseTable`], 2052 bytes per
+//! vertex of [`ViewVertex`] cache, 812 bytes for an Rgb565 [`DiffuseTable`], 2052 bytes per
 //! [`Compensation`] table built at run time
 //! (in flash as a `static`).
 //!

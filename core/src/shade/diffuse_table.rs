@@ -45,7 +45,7 @@ pub(crate) struct DiffuseKey {
 }
 
 /// The colours of the fast Phong tier's plain loop by diffuse cosine (see the module docs):
-/// 1 024 bytes for Rgb565, in the caller's RAM, given to a draw with
+/// 812 bytes for Rgb565 on a 32-bit board, in the caller's RAM, given to a draw with
 /// [`Canvas::with_diffuse_table`](crate::Canvas::with_diffuse_table) or
 /// [`Bands::with_diffuse_table`](crate::Bands::with_diffuse_table).
 ///
@@ -54,15 +54,18 @@ pub(crate) struct DiffuseKey {
 ///
 /// ```
 /// use phong::{DiffuseTable, Rgb565Be};
-/// // In a `static` (it is `const`-constructible) or on the stack: 1 KB for Rgb565.
+/// // In a `static` (it is `const`-constructible) or on the stack: for Rgb565, 812 bytes on
+/// // a 32-bit board (832 on a 64-bit host).
 /// static TABLE: DiffuseTable<Rgb565Be> = DiffuseTable::new();
-/// assert!(core::mem::size_of::<DiffuseTable<Rgb565Be>>() <= 1100);
+/// assert!(core::mem::size_of::<DiffuseTable<Rgb565Be>>() <= 832);
 /// ```
 #[derive(Clone, Debug)]
 pub struct DiffuseTable<F: PixelFormat> {
-    /// Per bucket of `ci`: the breaks below the bucket's start (low byte) and the breaks
-    /// inside it (high byte).
-    index: [u16; BUCKETS],
+    /// Per bucket of `ci`, the breaks below the bucket's start (the bucket's own are those
+    /// up to the next bucket's entry; the last entry is every break). A byte each: the table
+    /// is 812 bytes for Rgb565 on a 32-bit board (with `u16` entries of start and count,
+    /// 1 068).
+    index: [u8; BUCKETS + 1],
     /// The cosines at which the colour changes, increasing (the first `count`), all in
     /// `1..2^16`.
     breaks: [u16; DIFFUSE_BREAKS + 1],
@@ -86,7 +89,7 @@ impl<F: PixelFormat> DiffuseTable<F> {
     /// An empty table (the first draw that can use it fills it).
     pub const fn new() -> Self {
         DiffuseTable {
-            index: [0; BUCKETS],
+            index: [0; BUCKETS + 1],
             breaks: [0; DIFFUSE_BREAKS + 1],
             colours: [F::ZERO; DIFFUSE_BREAKS + 1],
             top: F::ZERO,
@@ -160,18 +163,14 @@ impl<F: PixelFormat> DiffuseTable<F> {
             self.colours[count] = pack(&code);
         }
         self.top = pack(&code);
-        // The buckets: breaks below each one's start, and inside it.
+        // The buckets: the breaks below each one's start (at most 127: a byte).
         let mut below = 0;
         for (i, e) in self.index.iter_mut().enumerate() {
-            let (start, end) = ((i << BUCKET_BITS) as u32, ((i + 1) << BUCKET_BITS) as u32);
+            let start = (i << BUCKET_BITS) as u32;
             while below < count && (self.breaks[below] as u32) < start {
                 below += 1;
             }
-            let mut inside = below;
-            while inside < count && (self.breaks[inside] as u32) < end {
-                inside += 1;
-            }
-            *e = (below | (inside - below) << 8) as u16;
+            *e = below as u8;
         }
         true
     }
@@ -182,9 +181,8 @@ impl<F: PixelFormat> DiffuseTable<F> {
         if ci >> 16 != 0 {
             return self.top;
         }
-        let e = self.index[(ci >> BUCKET_BITS) as usize & (BUCKETS - 1)];
-        let mut i = (e & 0xFF) as usize;
-        let end = i + (e >> 8) as usize;
+        let b = (ci >> BUCKET_BITS) as usize & (BUCKETS - 1);
+        let (mut i, end) = (self.index[b] as usize, self.index[b + 1] as usize);
         while i < end && self.breaks[i & MASK] as u32 <= ci {
             i += 1;
         }

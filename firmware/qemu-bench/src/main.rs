@@ -313,8 +313,8 @@ static mut VERTICES: [phong::ViewVertex; VERTEX_LEN] = [phong::ViewVertex::EMPTY
 /// The row index of the banded frames (in .bss; empty but in the `bands` image).
 static mut INDEX: [u16; INDEX_LEN] = [0; INDEX_LEN];
 /// The plain loop's colour table of the 240 x 240 frames (in .bss; in the `frame240` and
-/// `bands` images only: 1 KB, which the micro:bit's 16 KB hold beside its bands, row index
-/// and stack).
+/// `bands` images only: 812 bytes, which the micro:bit's 16 KB hold beside its bands, row
+/// index and stack).
 #[cfg(any(feature = "frame240", feature = "bands"))]
 static mut DIFFUSE: phong::DiffuseTable<phong::Rgb565Be> = phong::DiffuseTable::new();
 

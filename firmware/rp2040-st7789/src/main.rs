@@ -84,7 +84,7 @@ static mut CACHE: [ViewVertex; MODEL_VERTS] = [ViewVertex::EMPTY; MODEL_VERTS];
 /// The depth band (the torus knot hides parts of itself).
 #[cfg(not(feature = "direct"))]
 static mut DEPTH_BAND: [u16; W as usize * ROWS as usize] = [0; W as usize * ROWS as usize];
-/// The plain loop's colours by diffuse cosine (1 KB): made in the first frame's first band,
+/// The plain loop's colours by diffuse cosine (812 bytes): made in the first frame's first band,
 /// kept while the material and the light stay the same.
 #[cfg(not(feature = "direct"))]
 static mut DIFFUSE: phong::DiffuseTable<Rgb565Be> = phong::DiffuseTable::new();
