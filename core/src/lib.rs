@@ -93,11 +93,11 @@
 //! | per vertex into the vertex cache | 1718 | 577 |
 //! | [`Frame::new`] | 7836 | 2495 |
 //! | [`Material::new`] at run time (nothing as a `static`) | 210797 | 89755 |
-//! | 240 x 240 sphere (33659 px, 112 triangles drawn: 28 one colour, 53 in the plain loop), depth on, a [`DiffuseTable`], a frame | 9423720 | 6387160 |
-//! | the same frame in [`Bands`] of 24 lines, with a vertex cache | 10932480 | 7159320 |
-//! | the same frame in [`Bands`] of 10 lines with a row index, micro:bit (16 KB of RAM) | 13809875 | - |
-//! | core draw code, flash (RP2040 example less the same without its draw; its [`Variants`]: Phong, one light, orthographic, no clipper, no plain loop without a table) | 24248 bytes | 20448 bytes |
-//! | the same with every loop built (a draw with a run-time [`Shading`]) | 74908 bytes | 68604 bytes |
+//! | 240 x 240 sphere (33659 px, 112 triangles drawn: 28 one colour, 53 in the plain loop), depth on, a [`DiffuseTable`], a frame | 9429640 | 6393680 |
+//! | the same frame in [`Bands`] of 24 lines, with a vertex cache | 10931840 | 7165800 |
+//! | the same frame in [`Bands`] of 10 lines with a row index, micro:bit (16 KB of RAM) | 13809250 | - |
+//! | core draw code, flash (RP2040 example less the same without its draw; its [`Variants`]: Phong, one light, orthographic, no clipper, no plain loop without a table) | 24184 bytes | 20388 bytes |
+//! | the same with every loop built (a draw with a run-time [`Shading`]) | 74844 bytes | 68544 bytes |
 //! | core ROM tables in the benchmark image (`rsqrt`, `pow`, `recip`, `sine`) | 3597 bytes | 3597 bytes |
 //! | stack peak of the benchmark image (harness and draw; its deepest case a perspective draw that clips) | 6232 bytes | 5788 bytes |
 //! | one Phong fast draw's stack, with its frame and canvas (the deepest of the image's cases that do not clip) | 2988 bytes | 2820 bytes |
