@@ -356,7 +356,10 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
     /// and encoding three channels. A draw makes the table for its material and light, or
     /// keeps it where the last draw made it for the same ones; one that steps through more
     /// colours than it holds ([`DiffuseTable::refused`]) draws with the ordinary plain loop.
-    /// The pictures are the same with and without it.
+    /// The pictures are the same with and without it. (One table serves one material and
+    /// light at a time: draws that alternate between materials make it again each time, about
+    /// 20 000 instructions on Cortex-M0, so draw the objects of one material one after
+    /// another.)
     pub fn with_diffuse_table(mut self, table: &'a mut DiffuseTable<F>) -> Self {
         self.diffuse = Some(table);
         self
