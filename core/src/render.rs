@@ -669,7 +669,7 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
         let mut back = Fill {
             shader: &mut shader,
             target: &mut self.target,
-            first_row: rows.first as i32,
+            first_row: rows.first,
             depth: self.depth.as_mut(),
             depth_plane: Walk::default(),
             depth_step: 0,
@@ -1528,8 +1528,10 @@ struct Fill<'x, 'a, F: PixelFormat, T: SpanTarget<F>, Sh, Tr> {
     /// built there and then copied in (two copies of a 900-byte `PhongExact` on the stack).
     shader: &'x mut Sh,
     target: &'x mut T,
-    /// The frame line of the target's (and the depth buffer's) first row.
-    first_row: i32,
+    /// The frame line of the target's (and the depth buffer's) first row. (A `u16`, as
+    /// frame lines are: as an `i32` it took the back end past an 8-byte boundary, 8 bytes
+    /// more of `Canvas::run`'s frame under the whole draw since stage 83's table pointer.)
+    first_row: u16,
     depth: Option<&'x mut DepthBuffer<'a>>,
     /// The piece's depth plane (Q16.16 with `G` more fraction bits) at the cursor, and its
     /// step per pixel.
@@ -1626,7 +1628,7 @@ impl<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, Tr: Trace> Fill<'_, '_, F,
         self.stats.spans += 1;
         self.stats.pixels += n;
         let run = self.shader.begin(x0 - span_start, n);
-        let row = (y - self.first_row) as u16;
+        let row = (y - self.first_row as i32) as u16;
         // (For the shaders without a plain loop `plain` is a constant `false`.)
         let (target, shader) = (&mut *self.target, &mut *self.shader);
         let written = if shader.plain() {
@@ -1654,7 +1656,7 @@ impl<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, Tr: Trace> Fill<'_, '_, F,
         let n = (x1 - x0) as u32;
         self.stats.spans += 1;
         self.stats.pixels += n;
-        let row = (y - self.first_row) as u16;
+        let row = (y - self.first_row as i32) as u16;
         let written = self.target.fill_solid(x0 as u16, row, n as u16, raw);
         self.written(written, y, x0, x1);
     }
@@ -1702,7 +1704,7 @@ impl<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, Tr: Trace> SpanSink
                 fine.clamp(0, TOP)
             };
             // The span's cells of its depth row, sliced once (no bounds check per pixel).
-            let row = depth.row(y - self.first_row);
+            let row = depth.row(y - self.first_row as i32);
             (start, &mut row[x0 as usize..x1 as usize])
         });
         // The depth test in the stepped value's high word `h = max(v >> 32, 0)`, in which
