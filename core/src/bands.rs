@@ -35,9 +35,9 @@ use crate::vertex::ViewVertex;
 /// on, 240 x 240, every draw with a [`crate::DiffuseTable`]): 24-line bands with a cache
 /// 1.160 (sphere) and 1.219 (torus); 10-line bands with a cache 1.331 and 1.515, with the
 /// row index 1.465 and 1.842, with neither 2.192 and 4.615. The micro:bit image (10-line
-/// bands, row index, the table) runs in 12 124 bytes of `.bss` with a measured stack peak of
-/// 3 388 bytes, harness included (3 052 of it the draw's). A draw that clips is deeper:
-/// measured, 4 068 bytes for an orthographic one (the guard band) and 4 944 for a perspective one (the near plane) on Cortex-M0, its
+/// bands, row index, the table) runs in 11 868 bytes of `.bss` with a measured stack peak of
+/// 3 380 bytes, harness included (3 044 of it the draw's). A draw that clips is deeper:
+/// measured, 4 060 bytes for an orthographic one (the guard band) and 4 936 for a perspective one (the near plane) on Cortex-M0, its
 /// `Frame` and `Canvas` included (`firmware/bench.sh`, `clip_ortho` and `clip_near`), so
 /// budget for that where a scene clips or uses a perspective camera.
 ///
