@@ -358,8 +358,8 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
     /// colours than it holds ([`DiffuseTable::refused`]) draws with the ordinary plain loop.
     /// The pictures are the same with and without it. (One table serves one material and
     /// light at a time: draws that alternate between materials make it again each time, about
-    /// 20 000 instructions on Cortex-M0, so draw the objects of one material one after
-    /// another.)
+    /// 49 000 instructions on Cortex-M0 for the benchmark's material, so draw the objects of
+    /// one material one after another.)
     pub fn with_diffuse_table(mut self, table: &'a mut DiffuseTable<F>) -> Self {
         self.diffuse = Some(table);
         self

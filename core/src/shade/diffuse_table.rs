@@ -17,7 +17,9 @@
 //!
 //! The table depends on the material's colour and ambient term, the light's intensity and
 //! the compensation tables (its [`DiffuseKey`]); a draw rebuilds it only when they differ
-//! from the last draw's (about 20 000 instructions on Cortex-M0: a division a break). A
+//! from the last draw's (for the benchmark's Rgb565 material, about 49 000 instructions on
+//! Cortex-M0: 27 636 in `prepare` and about 21 000 in its divisions, one a break, from
+//! `firmware/profile-frame.sh m0 "sphere240 model=phong tier=fast"`). A
 //! material whose plain shade steps through more colours than the table holds (Rgb888 and
 //! Gray8 usually do: up to 255 codes a channel) draws with the ordinary plain loop.
 
@@ -49,8 +51,10 @@ pub(crate) struct DiffuseKey {
 /// [`Canvas::with_diffuse_table`](crate::Canvas::with_diffuse_table) or
 /// [`Bands::with_diffuse_table`](crate::Bands::with_diffuse_table).
 ///
-/// The pictures are the same with and without it; with it, a pixel of a piece that runs the
-/// plain loop costs about 60 instructions less on Cortex-M0 (`firmware/bench.sh`).
+/// The pictures are the same with and without it. With it, the plain loop of the 240 x 240
+/// frames costs 1.32 M instructions instead of 2.08 M for `sphere240` on Cortex-M0, and
+/// 2.71 M instead of 4.23 M for `torus240` (`firmware/profile-frame.sh`, the loop's
+/// function with and without the table).
 ///
 /// ```
 /// use phong::{DiffuseTable, Rgb565Be};
