@@ -116,6 +116,33 @@ fn reciprocal32(a: u32, bits: u32) -> u64 {
     q
 }
 
+/// `m >> s` for `m < 2^123` (a numerator's magnitude times a reciprocal) and `s` in 31..=81
+/// ([`Basis::per_pixel`]'s shifts): for `s` in 32..64 (every triangle of 2^-7 to 2^17 px^2)
+/// from the top three words, each by one 32-bit shift; others by the 128-bit shift.
+#[inline(always)]
+fn shr_words(m: u128, s: u32) -> u128 {
+    let t = s.wrapping_sub(32);
+    if t >= 32 {
+        return shr_wide(m, s);
+    }
+    let [w1, w2, w3] = [(m >> 32) as u32, (m >> 64) as u32, (m >> 96) as u32];
+    // `x << (32 - t)` as `(x << 1) << (31 - t)`, which is 0, not an overflow, for t = 0.
+    let up = |x: u32| (x << 1) << (31 - t);
+    let lo = (w1 >> t) | up(w2);
+    let mid = (w2 >> t) | up(w3);
+    let hi = w3 >> t;
+    ((hi as u128) << 64) | ((mid as u128) << 32) | lo as u128
+}
+
+/// [`shr_words`] for the other shifts (a triangle below 2^-7 px^2 or past 2^17), out of
+/// line: LLVM makes a variable 128-bit shift through a 32-byte copy on the stack, which
+/// inlined deepened every draw's stack by 104 bytes on Cortex-M0.
+#[cold]
+#[inline(never)]
+fn shr_wide(m: u128, s: u32) -> u128 {
+    m >> s
+}
+
 impl Basis {
     /// (Inline: with the clipped polygons' pieces as a second caller it was called out of
     /// line, its 72-byte result then copied into the piece by `memcpy`.)
@@ -141,20 +168,26 @@ impl Basis {
         (self.x[0] as i64 >> 8, self.y[0] as i64 >> 8)
     }
 
-    /// `num * 2^(8 + G) / area2`, rounded toward minus infinity; `|num| < 2^60`, so the
-    /// product with the reciprocal (at most 2^63) stays inside an i128. Relative error
-    /// below 2^-61.
+    /// `num * 2^(8 + G) / |area2|` as `floor(num recip / 2^s)`, with the area's sign;
+    /// `|num| < 2^60`, so the product with the reciprocal (at most 2^63) stays inside an
+    /// i128. Relative error below 2^-61.
     #[inline(always)]
     fn per_pixel(&self, num: i64) -> i128 {
-        // As magnitudes (|num| < 2^60, recip <= 2^63: one 64 x 64 -> 128 product), the sign
-        // put back before the shift, so that the arithmetic shift is the floor of either
-        // sign (for a negative quotient, floor(-m / d) = -ceil(m / d): the ceiling's rounding
-        // add of 2^s - 1, a variable 128-bit shift and add, was a fifth of this function on
-        // Cortex-M0).
-        let m = crate::math::mul_u64(num.unsigned_abs(), self.recip) as i128;
+        // On magnitudes (|num| < 2^60, recip <= 2^63: one 64 x 64 -> 128 product): for a
+        // negative numerator floor(-m / 2^s) is -ceil(m / 2^s), so the result is the
+        // magnitude's quotient rounded down (num >= 0) or up (num < 0), negative where `num`
+        // and the area differ in sign. The quotient is by whole words and one 32-bit shift a
+        // word ([`shr_words`]): the signed 128-bit shift and its two 128-bit negations were
+        // a fifth of `Plane::new` on Cortex-M0.
+        let m = crate::math::mul_u64(num.unsigned_abs(), self.recip);
         let s = self.recip_shift - 8 - G;
-        let q = if num < 0 { -m } else { m } >> s;
-        if self.area2 < 0 {
+        // ceil(m / 2^s) = floor((m - 1) / 2^s) + 1 for m >= 1 (m = 0 rounds to 0 either way).
+        let q = if num < 0 && m != 0 {
+            shr_words(m - 1, s) + 1
+        } else {
+            shr_words(m, s)
+        } as i128;
+        if (num < 0) != (self.area2 < 0) {
             -q
         } else {
             q
