@@ -1722,29 +1722,41 @@ impl<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, Tr: Trace> SpanSink
                 // A wrapping stepper (`raster::span::Accum`), a local: at a covered pixel
                 // depth is within the frame's clip range, at most 2^(32 + G), far inside an
                 // `i64`.
+                // Over the cells by an iterator (a pointer and its end), a cell's position
+                // worked out only where a run ends: with an index, its count and the row's
+                // base the visible loop kept two of its values on the stack (17 instructions
+                // a pixel on Cortex-M0).
                 let (mut v, d) = (start, self.depth_step);
                 let n = cells.len();
-                let mut i = 0;
-                while i < n {
-                    let hidden_from = i;
-                    while i < n && high(v) >= (cells[i] as u32) << ZS {
-                        v = v.wrapping_add(d);
-                        i += 1;
-                    }
-                    self.stats.hidden += (i - hidden_from) as u32;
-                    let run = i;
-                    while i < n {
+                let mut it = cells.iter_mut();
+                'span: loop {
+                    // Hidden cells, up to the first visible one (stored).
+                    let run = loop {
+                        let Some(c) = it.next() else {
+                            break 'span;
+                        };
                         let h = high(v);
-                        if h >= (cells[i] as u32) << ZS {
-                            break;
-                        }
-                        cells[i] = (h >> ZS) as u16;
                         v = v.wrapping_add(d);
-                        i += 1;
-                    }
-                    if i > run {
-                        self.emit_run(y, x0 + run as i32, x0 + i as i32, x0);
-                    }
+                        if h < (*c as u32) << ZS {
+                            *c = (h >> ZS) as u16;
+                            break n - it.len() - 1;
+                        }
+                        self.stats.hidden += 1;
+                    };
+                    // Visible cells, up to the next hidden one (counted) or the span's end.
+                    let end = loop {
+                        let Some(c) = it.next() else {
+                            break n;
+                        };
+                        let h = high(v);
+                        v = v.wrapping_add(d);
+                        if h >= (*c as u32) << ZS {
+                            self.stats.hidden += 1;
+                            break n - it.len() - 1;
+                        }
+                        *c = (h >> ZS) as u16;
+                    };
+                    self.emit_run(y, x0 + run as i32, x0 + end as i32, x0);
                 }
             }
         }
