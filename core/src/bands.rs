@@ -33,8 +33,8 @@ use crate::vertex::ViewVertex;
 /// index (a byte a vertex up to 254 lines, two beyond, and 1 bit a triangle). Instructions,
 /// as a ratio to the whole frame (`firmware/bench.sh`, Cortex-M0, Phong fast, Rgb565, depth
 /// on, 240 x 240, every draw with a [`crate::DiffuseTable`]): 24-line bands with a cache
-/// 1.160 (sphere) and 1.219 (torus); 10-line bands with a cache 1.331 and 1.515, with the
-/// row index 1.465 and 1.842, with neither 2.192 and 4.615. The micro:bit image (10-line
+/// 1.161 (sphere) and 1.221 (torus); 10-line bands with a cache 1.333 and 1.519, with the
+/// row index 1.469 and 1.852, with neither 2.207 and 4.668. The micro:bit image (10-line
 /// bands, row index, the table) runs in 11 868 bytes of `.bss` with a measured stack peak of
 /// 3 380 bytes, harness included (3 044 of it the draw's). A draw that clips is deeper:
 /// measured, 4 060 bytes for an orthographic one (the guard band) and 4 936 for a perspective one (the near plane) on Cortex-M0, its
