@@ -245,14 +245,17 @@ fn bands_refuse_bad_memory_before_sending_anything() {
     let tris = objects[0].mesh.triangles.len();
     // A 20-line frame: a byte a vertex, two to an entry.
     let needed = Bands::<Rgb565Be>::row_index_len_for(20, n, tris);
-    assert_eq!(needed, n.div_ceil(2) + tris.div_ceil(16));
+    assert_eq!(
+        needed,
+        n.div_ceil(2) + 2 * tris.div_ceil(16) + tris.div_ceil(8)
+    );
     assert_eq!(
         Bands::<Rgb565Be>::row_index_len_for(255, n, tris),
         Bands::<Rgb565Be>::row_index_len(n, tris)
     );
     assert_eq!(
         Bands::<Rgb565Be>::row_index_len(n, tris),
-        n + tris.div_ceil(16)
+        n + 2 * tris.div_ceil(16) + tris.div_ceil(8)
     );
     let mut ix = vec![0u16; needed - 1];
     let r = Bands::<Rgb565Be>::new(codes, 8, &mut px)

@@ -287,6 +287,57 @@ fn every_not_built_error() {
     );
 }
 
+/// A row index without `Built::row_index` (as the RP2040 example builds: its bands read a
+/// vertex cache) is refused before anything is sent; with a vertex cache as well, the cache
+/// is used and the draw goes on; with the index built, the same bands draw.
+#[test]
+fn a_row_index_not_built_is_refused() {
+    #[derive(Clone, Copy)]
+    struct NoIndex;
+    impl Variants for NoIndex {
+        const BUILT: Built = Built {
+            row_index: false,
+            ..Built::phong()
+        };
+        fn shading(self) -> Shading {
+            Shading::Phong
+        }
+    }
+    let (c5, c6) = (
+        Compensation::new(Gamma::lit("2.2"), 31),
+        Compensation::new(Gamma::lit("2.2"), 63),
+    );
+    let codes = Compensations::rgb565(&c5, &c6);
+    let one = [Light::default()];
+    let frame = Frame::new(&settings(&one)).unwrap();
+    let objects = [object(&[[0, 1, 2]], &NORMALS)];
+    let mut index = [0u16; 16];
+    let mut cache = [ViewVertex::EMPTY; 3];
+    let mut band = [0u8; 8 * 2 * 2];
+    let mut sent = 0;
+    let mut bands = Bands::<Rgb565Be>::new(codes, 2, &mut band).with_row_index(&mut index);
+    let r = bands.draw::<Fast, ()>(&frame, &objects, NoIndex, |_| {
+        sent += 1;
+        Ok(())
+    });
+    assert_eq!(
+        r,
+        Err(BandsError::Draw(DrawError::NotBuilt(Unbuilt::RowIndex)))
+    );
+    assert_eq!(sent, 0);
+    assert!(bands
+        .draw::<Fast, ()>(&frame, &objects, Shading::Phong, |_| Ok(()))
+        .is_ok());
+    let mut bands = bands.with_vertex_cache(&mut cache);
+    assert!(bands
+        .draw::<Fast, ()>(&frame, &objects, NoIndex, |_| Ok(()))
+        .is_ok());
+    assert_eq!(
+        Unbuilt::RowIndex.to_string(),
+        "the row index of banded draws"
+    );
+}
+
 /// Without the clipper (`Built::clipping` off, as `Lean`), a triangle past the guard band
 /// stops the draw at it, with the triangles before it drawn; the same mesh draws with the
 /// clipper, and without the far triangle the picture is the clipper-built draw's.

@@ -121,6 +121,7 @@ impl fmt::Display for Unbuilt {
             Unbuilt::Fresnel => f.write_str("Fresnel materials"),
             Unbuilt::NoSpecular => f.write_str("materials without a specular term"),
             Unbuilt::Clipping => f.write_str("triangles past the guard band or the near plane"),
+            Unbuilt::RowIndex => f.write_str("the row index of banded draws"),
         }
     }
 }

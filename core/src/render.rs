@@ -177,96 +177,29 @@ pub(crate) enum Vertices<'c> {
     Fill(&'c mut [ViewVertex]),
     /// The cache already holds this mesh under this frame (a later band of the same frame).
     Ready(&'c [ViewVertex]),
-    /// Corners transformed per triangle, with the mesh's band index ([`RowIndex`]), filled
-    /// when `fill` (the frame's first band).
-    Rows { index: RowIndex<'c>, fill: bool },
+    /// Corners transformed per triangle, with what the mesh's band index says of this band
+    /// ([`BandSkip`]).
+    Rows(BandSkip<'c>),
 }
 
-/// The compact band index of one mesh ([`crate::Bands::with_row_index`]): per vertex its
-/// screen line (or [`RowIndex::UNKNOWN`] where it needs clipping), per triangle one bit set
-/// once the triangle was culled in an earlier band (back face, off screen, degenerate: none
-/// of which depends on the band). `packed` (frames of at most [`RowIndex::PACKED_LINES`]
-/// lines): two vertices' lines to an entry, one byte each, the low byte first.
-pub(crate) struct RowIndex<'c> {
-    pub rows: &'c mut [u16],
+/// What a band's front end reads of a mesh's row index ([`crate::Bands::with_row_index`]),
+/// made ready by [`crate::bands::RowIndex::mark_band`] before the band draws: per triangle
+/// one bit, set where the band passes over it (culled in an earlier band, or outside this
+/// band's lines), and the persistent culled bits, set here as triangles are culled.
+pub(crate) struct BandSkip<'c> {
     pub culled: &'c mut [u16],
-    pub packed: bool,
+    pub skip: &'c [u16],
 }
 
-impl RowIndex<'_> {
-    /// A vertex outside a clip plane: its screen line is not known before clipping.
-    pub const UNKNOWN: u16 = u16::MAX;
-    /// The tallest frame whose lines a packed index holds: a byte's values but the one
-    /// for [`RowIndex::UNKNOWN`], less one, so that the clamp below the frame stays past
-    /// every band.
-    pub const PACKED_LINES: u16 = 254;
-
-    /// Whether a frame `height` lines tall keeps two vertices' lines to an entry.
-    pub const fn packs(height: u16) -> bool {
-        height <= Self::PACKED_LINES
-    }
-
-    /// The entries that hold `vertices` vertices' lines, packed or not.
-    pub const fn line_entries(vertices: usize, packed: bool) -> usize {
-        if packed {
-            vertices.div_ceil(2)
-        } else {
-            vertices
-        }
-    }
-
-    /// The first line whose pixel centre is at or below a screen `y` in 1/256 px
-    /// ([`centre_line`]), clamped to `0..=top` (`top` is the largest value the index holds
-    /// besides [`RowIndex::UNKNOWN`]). A triangle covers pixels on lines from its top
-    /// corner's up to (not including) its bottom corner's, so a band's lines `first..end`
-    /// see none of it when the largest is at most `first` or the smallest at least `end`.
-    /// The clamps only make that test fail more often (to line 0 above the frame, to `top`,
-    /// at or past the frame's last line, below it), so it stays conservative.
-    fn line(y: i32, top: u16) -> u16 {
-        centre_line(y).clamp(0, top as i32) as u16
-    }
-
-    /// What [`RowIndex::get`] gives for a vertex with no line: [`RowIndex::UNKNOWN`], or
-    /// packed its low byte.
-    fn unknown(&self) -> u16 {
-        if self.packed {
-            Self::UNKNOWN & 0xFF
-        } else {
-            Self::UNKNOWN
-        }
-    }
-
-    /// Vertex `i`'s line, [`RowIndex::unknown`] if it has none (or is past the index).
-    #[inline]
-    fn get(&self, i: usize) -> u16 {
-        if self.packed {
-            // (Past the index, both bytes read as unknown.)
-            let w = self.rows.get(i >> 1).copied().unwrap_or(Self::UNKNOWN);
-            (w >> ((i as u32 & 1) << 3)) & 0xFF
-        } else {
-            self.rows.get(i).copied().unwrap_or(Self::UNKNOWN)
-        }
-    }
-
-    /// Sets vertex `i`'s line from its screen `y`, or to [`RowIndex::UNKNOWN`] (`None`).
-    fn set(&mut self, i: usize, y: Option<i32>) {
-        if self.packed {
-            let b = y.map_or(Self::UNKNOWN & 0xFF, |y| Self::line(y, Self::PACKED_LINES));
-            if let Some(w) = self.rows.get_mut(i / 2) {
-                let shift = (i % 2) * 8;
-                *w = (*w & !(0xFF << shift)) | (b << shift);
-            }
-        } else if let Some(w) = self.rows.get_mut(i) {
-            *w = y.map_or(Self::UNKNOWN, |y| Self::line(y, Self::UNKNOWN - 1));
-        }
-    }
-
-    fn is_culled(&self, t: usize) -> bool {
-        self.culled
+impl BandSkip<'_> {
+    fn skips(&self, t: usize) -> bool {
+        self.skip
             .get(t / 16)
             .is_some_and(|w| w & (1 << (t % 16)) != 0)
     }
 
+    /// Marks triangle `t` culled (back face, off screen, degenerate: none of which depends
+    /// on the band) for the later bands.
     fn cull(&mut self, t: usize) {
         if let Some(w) = self.culled.get_mut(t / 16) {
             *w |= 1 << (t % 16);
@@ -793,26 +726,11 @@ fn front_end(
     // With a cache, every vertex once (normals too); without, each corner when its
     // triangle needs it, and its normal only once the triangle survives culling.
     let mut index = None;
-    let mut unknown = RowIndex::UNKNOWN;
     let cache: Option<&[ViewVertex]> = match vertices {
         Vertices::Corners => None,
         Vertices::Ready(c) => Some(c),
-        Vertices::Rows {
-            index: mut ix,
-            fill,
-        } => {
-            if fill {
-                // Positions only (no normals): the screen line of every vertex, once a frame.
-                let mut v = ViewVertex::EMPTY;
-                for (i, p) in mesh.positions.iter().enumerate() {
-                    v.set(persp, frame, consts, p);
-                    ix.set(i, (v.out() & OUT_CLIP == 0).then_some(v.y()));
-                }
-                ix.culled.fill(0);
-                stats.vertices += mesh.positions.len() as u32;
-            }
-            unknown = ix.unknown();
-            index = Some(ix);
+        Vertices::Rows(skip) => {
+            index = Some(skip);
             None
         }
         Vertices::Fill(c) => {
@@ -854,20 +772,11 @@ fn front_end(
     let mut recent = RecentVertices::EMPTY;
     for (t, tri) in mesh.triangles.iter().enumerate() {
         stats.triangles += 1;
-        if let Some(ix) = &index {
-            // Culled in an earlier band (a bit); else the band test on a byte or two a
-            // vertex, before any transform.
-            if ix.is_culled(t) {
-                stats.outside_band += 1;
-                continue;
-            }
-            let r = map3(*tri, |i| ix.get(i as usize));
-            let known = r[0] != unknown && r[1] != unknown && r[2] != unknown;
-            let (lo, hi) = min_max3(r);
-            if banded && known && (hi <= rows.first || lo >= rows.end) {
-                stats.outside_band += 1;
-                continue;
-            }
+        // With a row index: passed over in this band (culled in an earlier one, or outside
+        // this one's lines: `RowIndex::mark_band`), a bit, before any transform.
+        if index.as_ref().is_some_and(|ix| ix.skips(t)) {
+            stats.outside_band += 1;
+            continue;
         }
         if let (Some(c), true) = (cache, banded) {
             // With a cache the test reads it in place: a triangle outside the band costs no

@@ -61,6 +61,11 @@ pub struct Built {
     /// frames), and a draw with a table reads its plain pixels from it; for applications that
     /// give every Rgb565 draw a table, 1.7 KB less flash on Cortex-M0.
     pub plain_without_table: bool,
+    /// [`crate::Bands::with_row_index`]: the band index for draws without a vertex cache
+    /// (on Cortex-M0 about 0.5 KB: the index's fill, its per-band marking and the front
+    /// end's reading of it). Off: a [`crate::Bands`] with a row index and no vertex cache is
+    /// refused with [`Unbuilt::RowIndex`] before anything is drawn.
+    pub row_index: bool,
 }
 
 impl Built {
@@ -76,6 +81,7 @@ impl Built {
         no_specular: true,
         clipping: true,
         plain_without_table: true,
+        row_index: true,
     };
 
     /// One model's loops, for every camera, light count and material.
@@ -143,6 +149,8 @@ pub enum Unbuilt {
     NoSpecular,
     /// A triangle that needs the clipper ([`Built::clipping`]): the draw stopped at it.
     Clipping,
+    /// A row index for [`crate::Bands`] ([`Built::row_index`]).
+    RowIndex,
 }
 
 /// The draw's third argument: the shading model, and at compile time the loops the call

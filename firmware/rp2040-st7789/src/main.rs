@@ -124,6 +124,8 @@ impl phong::Variants for Scene {
         clipping: false,
         // Every draw has a diffuse table (Rgb565): no plain loop without one.
         plain_without_table: false,
+        // The bands read their vertices from a cache: no row index.
+        row_index: false,
         ..phong::Built::phong()
     };
     #[cfg(feature = "all-variants")]
