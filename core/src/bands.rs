@@ -31,15 +31,16 @@ use crate::vertex::{project_perspective, ObjectConsts, Perspective, ViewVertex, 
 ///
 /// RAM (caller's): a band buffer of `width * rows * F::BYTES` (two to overlap sending), a
 /// depth band of `2 * width * rows` bytes, and a vertex cache (48 bytes a vertex) or a row
-/// index (a byte a vertex up to 254 lines, two beyond, and 1 bit a triangle). Instructions,
-/// as a ratio to the whole frame (`firmware/bench.sh`, Cortex-M0, Phong fast, Rgb565, depth
-/// on, 240 x 240, every draw with a [`crate::DiffuseTable`]): 24-line bands with a cache
-/// 1.161 (sphere) and 1.221 (torus); 10-line bands with a cache 1.333 and 1.519, with the
-/// row index 1.469 and 1.852, with neither 2.207 and 4.668. The micro:bit image (10-line
-/// bands, row index, the table) runs in 11 868 bytes of `.bss` with a measured stack peak of
-/// 3 380 bytes, harness included (3 044 of it the draw's). A draw that clips is deeper:
-/// measured, 4 060 bytes for an orthographic one (the guard band) and 4 936 for a perspective one (the near plane) on Cortex-M0, its
-/// `Frame` and `Canvas` included (`firmware/bench.sh`, `clip_ortho` and `clip_near`), so
+/// index (a byte a vertex up to 254 lines, two beyond, two bits a triangle and two bytes per
+/// 8 triangles). Instructions, as a ratio to the whole frame (`firmware/bench.sh`, Cortex-M0,
+/// Phong fast, Rgb565, depth on, 240 x 240, every draw with a [`crate::DiffuseTable`]):
+/// 24-line bands with a cache 1.161 (sphere) and 1.220 (torus); 10-line bands with a cache
+/// 1.333 and 1.517, with the row index 1.473 and 1.762, with neither 2.209 and 4.671. The
+/// micro:bit image (10-line bands, row index, the table) runs in 12 732 bytes of `.bss` with
+/// a measured stack peak of 3 404 bytes, harness included (3 068 of it the draw's). A draw
+/// that clips is deeper: measured, 4 052 bytes for an orthographic one (the guard band) and
+/// 4 928 for a perspective one (the near plane) on Cortex-M0, its `Frame` and `Canvas`
+/// included (`firmware/bench.sh`, `clip_ortho` and `clip_near`), so
 /// budget for that where a scene clips or uses a perspective camera.
 ///
 /// ```

@@ -53,7 +53,7 @@ pub const FULL_VERTEX_LEN: usize = 1152;
 /// |---|---|
 /// | colour band, Rgb565, 240 x K | 480 K = 4 800 |
 /// | depth band, `u16`, 240 x K | 480 K = 4 800 |
-/// | row index of the torus (1 152 vertices a byte each, 2 304 triangles a bit each) | 1 440 |
+/// | row index of the torus (1 152 vertices a byte each, 2 304 triangles two bits each, 288 blocks of 8 triangles two bytes each) | 2 304 |
 /// | other statics (`.bss`, and the harness's stack mark in `.data`) | 24 |
 /// | stack, deepest (`stack_peak`, the banded draw) | 4 656 |
 /// | free | 660 |
@@ -71,7 +71,7 @@ pub const BAND_FRAME_BYTES: usize = 240 * BAND_ROWS as usize * 2;
 /// Values of one band's depth buffer.
 pub const BAND_DEPTH_LEN: usize = 240 * BAND_ROWS as usize;
 /// Entries of the row index of the banded frames' largest mesh, the torus, in a 240-line
-/// frame (1 440 bytes).
+/// frame (2 304 bytes).
 #[cfg(feature = "frame240")]
 pub const BAND_INDEX_LEN: usize =
     phong::Bands::<phong::Rgb565Be>::row_index_len_for(240, mesh::TORUS_VERTS, mesh::TORUS_TRIS);
