@@ -684,12 +684,7 @@ mod tests {
     #[test]
     fn a_band_marks_what_the_triangle_tests_would() {
         let mut seed = 0x9e37_79b9_7f4a_7c15u64;
-        let mut next = move || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            seed
-        };
+        let mut next = || crate::math::xorshift64(&mut seed);
         const VERTS: usize = 90;
         const TRIS: usize = 150;
         for height in [20u16, 254, 255, 300, 700, 1200] {
