@@ -18,7 +18,8 @@
 //! - A depth band (240 x 24 `u16`, 11 520 bytes): the knot passes in front of itself.
 //! - A vertex cache for the knot's 1 536 vertices (48 bytes each, 74 KB of the RP2040's
 //!   264 KB): the vertices are transformed once a frame, in the first band, instead of once
-//!   per band. (A board without that RAM gives `Bands::with_row_index` 3.3 KB instead.)
+//!   per band. (A board without that RAM gives `Bands::with_row_index` 3 072 bytes instead,
+//!   with `row_index` in its `Built`.)
 //!
 //! The other way, [`phong::DisplayTarget`] over the display (`--features direct`), sends one
 //! `fill_contiguous` per span and needs no band buffer at all, but each span costs an
