@@ -447,12 +447,22 @@ fn mul_lo_pieces(a: i64, k: u32) -> i64 {
 }
 
 /// [`mul_31_63`] from two [`mul_u32`] on the magnitudes (ARMv6-M; tested everywhere): the
-/// high piece's low word is all the product below 2^63 keeps of it.
+/// high piece's low word is all the product below 2^63 keeps of it. A short `a` (below
+/// 2^16: a plane's coordinate difference in 1/256 px, for a triangle under 256 px across,
+/// so nearly every one) takes two 16 x 16-bit products for the low word's, not four (in
+/// `Plane::new`, sixteen such products a drawn triangle).
 #[inline(always)]
 fn mul_31_63_pieces(a: i64, b: i64) -> i64 {
     let (ua, ub) = (a.unsigned_abs() as u32, b.unsigned_abs());
     let hi = ua.wrapping_mul((ub >> 32) as u32);
-    signed64(mul_u32(ua, ub as u32).wrapping_add((hi as u64) << 32), a, b)
+    let lo = if ua >> 16 == 0 {
+        // ua * (2^16 b1 + b0) for the low word's halves: each product below 2^32.
+        let (b0, b1) = (ub as u32 & 0xFFFF, (ub as u32) >> 16);
+        (ua * b0) as u64 + (((ua * b1) as u64) << 16)
+    } else {
+        mul_u32(ua, ub as u32)
+    };
+    signed64(lo.wrapping_add((hi as u64) << 32), a, b)
 }
 
 /// [`mul_31_64`] from two [`mul_u32`] on the magnitudes (ARMv6-M; tested everywhere).
@@ -841,10 +851,14 @@ mod tests {
     /// ones of every size.
     #[test]
     fn wide_products_are_exact() {
-        let edges: [i64; 14] = [
+        let edges: [i64; 18] = [
             0,
             1,
             -1,
+            (1 << 16) - 1,
+            1 << 16,
+            -(1 << 16) + 1,
+            -(1 << 16),
             (1 << 31) - 1,
             1 << 31,
             -(1 << 31),
