@@ -34,8 +34,8 @@ use crate::vertex::{project_perspective, ObjectConsts, Perspective, ViewVertex, 
 /// index (a byte a vertex up to 254 lines, two beyond, two bits a triangle and two bytes per
 /// 8 triangles). Instructions, as a ratio to the whole frame (`firmware/bench.sh`, Cortex-M0,
 /// Phong fast, Rgb565, depth on, 240 x 240, every draw with a [`crate::DiffuseTable`]):
-/// 24-line bands with a cache 1.161 (sphere) and 1.220 (torus); 10-line bands with a cache
-/// 1.333 and 1.517, with the row index 1.473 and 1.762, with neither 2.209 and 4.671. The
+/// 24-line bands with a cache 1.159 (sphere) and 1.220 (torus); 10-line bands with a cache
+/// 1.330 and 1.515, with the row index 1.471 and 1.761, with neither 2.207 and 4.685. The
 /// micro:bit image (10-line bands, row index, the table) runs in 12 732 bytes of `.bss` with
 /// a measured stack peak of 3 404 bytes, harness included (3 068 of it the draw's). A draw
 /// that clips is deeper: measured, 4 052 bytes for an orthographic one (the guard band) and
