@@ -11,6 +11,13 @@ fn settings(lights: &[Light]) -> FrameSettings<'_> {
     common::settings(lights, 8, [Coord::from_num(2), Coord::from_num(4)])
 }
 
+/// The Rgb565 compensation tables of the tests below (gamma 2.2).
+fn rgb565() -> Compensations<'static> {
+    static C5: Compensation = Compensation::new(Gamma::lit("2.2"), 31);
+    static C6: Compensation = Compensation::new(Gamma::lit("2.2"), 63);
+    Compensations::rgb565(&C5, &C6)
+}
+
 #[test]
 fn every_setup_error() {
     let one = [Light::default()];
@@ -97,12 +104,8 @@ fn object(triangles: &'static [[u16; 3]], normals: &'static [UnitVec]) -> Object
 fn every_draw_error() {
     let lights = [Light::default()];
     let frame = Frame::new(&settings(&lights)).unwrap();
-    let (c5, c6, c8) = (
-        Compensation::new(Gamma::lit("2.2"), 31),
-        Compensation::new(Gamma::lit("2.2"), 63),
-        Compensation::new(Gamma::lit("2.2"), 255),
-    );
-    let codes = Compensations::rgb565(&c5, &c6);
+    let c8 = Compensation::new(Gamma::lit("2.2"), 255);
+    let codes = rgb565();
     let mut bytes = [0u8; 8 * 8 * 2];
     let good = object(&[[0, 1, 2]], &NORMALS);
 
@@ -204,11 +207,7 @@ fn every_not_built_error() {
         near: Coord::ONE,
     };
     let persp = Frame::new(&s).unwrap();
-    let (c5, c6) = (
-        Compensation::new(Gamma::lit("2.2"), 31),
-        Compensation::new(Gamma::lit("2.2"), 63),
-    );
-    let codes = Compensations::rgb565(&c5, &c6);
+    let codes = rgb565();
     let cases: [(&Frame, Object<'_>, Unbuilt); 5] = [
         (&persp, with(&MATERIAL), Unbuilt::Perspective),
         (&dark, with(&MATERIAL), Unbuilt::LightCount),
@@ -303,11 +302,7 @@ fn a_row_index_not_built_is_refused() {
             Shading::Phong
         }
     }
-    let (c5, c6) = (
-        Compensation::new(Gamma::lit("2.2"), 31),
-        Compensation::new(Gamma::lit("2.2"), 63),
-    );
-    let codes = Compensations::rgb565(&c5, &c6);
+    let codes = rgb565();
     let one = [Light::default()];
     let frame = Frame::new(&settings(&one)).unwrap();
     let objects = [object(&[[0, 1, 2]], &NORMALS)];
@@ -380,11 +375,7 @@ fn clipping_not_built_stops_at_the_triangle() {
     let near = mesh(&[[0, 1, 2]]);
     let lights = [Light::default()];
     let frame = Frame::new(&settings(&lights)).unwrap();
-    let (c5, c6) = (
-        Compensation::new(Gamma::lit("2.2"), 31),
-        Compensation::new(Gamma::lit("2.2"), 63),
-    );
-    let codes = Compensations::rgb565(&c5, &c6);
+    let codes = rgb565();
     // The bytes, the draw's result and its counters.
     fn draw<V: Variants>(
         frame: &Frame,

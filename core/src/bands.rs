@@ -24,7 +24,7 @@ use crate::scene::Object;
 use crate::shade::{Compensations, DiffuseTable};
 use crate::stats::Stats;
 use crate::trace::NoTrace;
-use crate::variants::{Built, Unbuilt, Variants};
+use crate::variants::{built, Unbuilt, Variants};
 use crate::vertex::{project_perspective, ObjectConsts, Perspective, ViewVertex, OUT_CLIP};
 
 /// The memory of a frame drawn in bands, and the loop that draws it ([`Bands::draw`]).
@@ -456,24 +456,37 @@ impl<'c> RowIndex<'c> {
 
     /// What [`RowIndex::get`] gives for a vertex with no line: [`RowIndex::UNKNOWN`], or
     /// packed its low byte. It is the largest value a vertex's line can have.
-    fn unknown(&self) -> u16 {
-        if self.packed {
+    const fn unknown_for(packed: bool) -> u16 {
+        if packed {
             Self::UNKNOWN & 0xFF
         } else {
             Self::UNKNOWN
         }
     }
 
+    /// [`RowIndex::unknown_for`] this index.
+    fn unknown(&self) -> u16 {
+        Self::unknown_for(self.packed)
+    }
+
+    /// Vertex `i`'s line in `rows`, packed or not, [`RowIndex::unknown_for`] if it has none
+    /// (or is past the index). (The one read of a line: [`RowIndex::mark`] calls it with
+    /// its packing a constant.)
+    #[inline(always)]
+    fn line_in(rows: &[u16], i: usize, packed: bool) -> u16 {
+        if packed {
+            // (Past the index, both bytes read as unknown.)
+            let w = rows.get(i >> 1).copied().unwrap_or(Self::UNKNOWN);
+            (w >> ((i as u32 & 1) << 3)) & 0xFF
+        } else {
+            rows.get(i).copied().unwrap_or(Self::UNKNOWN)
+        }
+    }
+
     /// Vertex `i`'s line, [`RowIndex::unknown`] if it has none (or is past the index).
     #[inline]
     fn get(&self, i: usize) -> u16 {
-        if self.packed {
-            // (Past the index, both bytes read as unknown.)
-            let w = self.rows.get(i >> 1).copied().unwrap_or(Self::UNKNOWN);
-            (w >> ((i as u32 & 1) << 3)) & 0xFF
-        } else {
-            self.rows.get(i).copied().unwrap_or(Self::UNKNOWN)
-        }
+        Self::line_in(self.rows, i, self.packed)
     }
 
     /// Sets vertex `i`'s line from its screen `y`, or to [`RowIndex::UNKNOWN`] (`None`).
@@ -574,23 +587,10 @@ impl<'c> RowIndex<'c> {
         banded: bool,
     ) {
         let rows: &[u16] = self.rows;
-        let line = |i: u16| -> u16 {
-            let i = i as usize;
-            if PACKED {
-                rows.get(i >> 1)
-                    .map_or(0xFF, |&w| (w >> ((i & 1) << 3)) & 0xFF)
-            } else {
-                rows.get(i).copied().unwrap_or(Self::UNKNOWN)
-            }
-        };
+        let line = |i: u16| Self::line_in(rows, i as usize, PACKED);
         // A line is below the band when it is in `end..unknown`: one unsigned compare. (The
         // unknown line, the largest, is never above it: `first` is a frame line.)
-        let unknown = if PACKED {
-            Self::UNKNOWN & 0xFF
-        } else {
-            Self::UNKNOWN
-        };
-        let below_span = unknown.wrapping_sub(end);
+        let below_span = Self::unknown_for(PACKED).wrapping_sub(end);
         let below = |l: u16| l.wrapping_sub(end) < below_span;
         for (b, block) in triangles.chunks(16).enumerate() {
             let culled = self.culled.get(b).copied().unwrap_or(0);
@@ -665,11 +665,6 @@ impl<'c> RowIndex<'c> {
         ix.mark_band(object.mesh.triangles, band.first, band.end, banded);
         made
     }
-}
-
-/// The loops `V` builds, of a value (as [`check_draw`] finds them).
-fn built<V: Variants>(_: &V) -> Built {
-    V::BUILT
 }
 
 #[cfg(test)]

@@ -15,7 +15,7 @@ use crate::shade::{
 };
 use crate::stats::{GeometryCounts, SpanCounts, Stats};
 use crate::trace::{NoTrace, Trace, TriangleTrace};
-use crate::variants::{Built, Unbuilt, Variants};
+use crate::variants::{built, Unbuilt, Variants};
 use crate::vertex::{
     clip_plane, clip_planes, project, project_perspective, ObjectConsts, Perspective,
     RecentVertices, ViewPos, ViewVertex, OUT_CLIP, OUT_FRAME,
@@ -1404,10 +1404,7 @@ pub(crate) fn check_draw(
 ) -> Result<(), DrawError> {
     let shading = variants.shading();
     check_mesh(object, shading)?;
-    fn built<V: Variants>(_: V) -> Built {
-        V::BUILT
-    }
-    match built(variants).missing(frame, object, shading) {
+    match built(&variants).missing(frame, object, shading) {
         Some(u) => Err(DrawError::NotBuilt(u)),
         None => Ok(()),
     }

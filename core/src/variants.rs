@@ -134,6 +134,12 @@ impl Built {
     }
 }
 
+/// The loops a value's type builds ([`Variants::BUILT`]), for code that has the value (a
+/// draw's argument) and not its type's name.
+pub(crate) fn built<V: Variants>(_: &V) -> Built {
+    V::BUILT
+}
+
 /// What a draw needed that its [`Variants`] did not build ([`crate::DrawError::NotBuilt`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Unbuilt {
