@@ -35,7 +35,7 @@ use crate::vertex::{project_perspective, ObjectConsts, Perspective, ViewVertex, 
 /// 8 triangles). Instructions, as a ratio to the whole frame (`firmware/bench.sh`, Cortex-M0,
 /// Phong fast, Rgb565, depth on, 240 x 240, every draw with a [`crate::DiffuseTable`]):
 /// 24-line bands with a cache 1.159 (sphere) and 1.220 (torus); 10-line bands with a cache
-/// 1.330 and 1.515, with the row index 1.471 and 1.761, with neither 2.207 and 4.685. The
+/// 1.330 and 1.515, with the row index 1.470 and 1.760, with neither 2.207 and 4.685. The
 /// micro:bit image (10-line bands, row index, the table) runs in 12 732 bytes of `.bss` with
 /// a measured stack peak of 3 404 bytes, harness included (3 068 of it the draw's). A draw
 /// that clips is deeper: measured, 4 052 bytes for an orthographic one (the guard band) and

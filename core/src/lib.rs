@@ -95,7 +95,7 @@
 //! | [`Material::new`] at run time (nothing as a `static`) | 210797 | 89755 |
 //! | 240 x 240 sphere (33659 px, 112 triangles drawn: 28 one colour, 53 in the plain loop), depth on, a [`DiffuseTable`], a frame | 9269880 | 6387480 |
 //! | the same frame in [`Bands`] of 24 lines, with a vertex cache | 10748360 | 7163080 |
-//! | the same frame in [`Bands`] of 10 lines with a row index, micro:bit (16 KB of RAM) | 13632125 | - |
+//! | the same frame in [`Bands`] of 10 lines with a row index, micro:bit (16 KB of RAM) | 13624250 | - |
 //! | core draw code, flash (RP2040 example less the same without its draw; its [`Variants`]: Phong, one light, orthographic, no clipper, no plain loop without a table, no row index) | 24064 bytes | 20128 bytes |
 //! | the same with every loop built (a draw with a run-time [`Shading`]) | 74832 bytes | 68752 bytes |
 //! | core ROM tables in the benchmark image (`rsqrt`, `pow`, `recip`, `sine`) | 3597 bytes | 3597 bytes |
