@@ -10,7 +10,9 @@
 //! shared (each segment ends where the next starts), so the interpolation is continuous and
 //! monotone, and each node sits half the local chord deviation below the curve (the minimax
 //! line instead of the chord: half the error). 512 bytes of flash, built at compile time from
-//! an integer square root.
+//! an integer square root. The fast path reads the same segments cut again into 256 pairs
+//! of one width (`RSQRT_FAST`, 2 048 bytes), which give the same results with no octave
+//! logic in the pixel loop.
 //!
 //! Interpolation alone reaches 2^-16.4 relative (0.24 Q2.14 LSB). numerics.md's 32-entry
 //! design reaches 2^-12.3 and 2^-24.0 after Newton; with 4 times the entries the full path is
@@ -98,8 +100,45 @@ const fn build() -> [u32; 2 * HALF] {
 /// The packed table (see the module docs): 128 words, 512 bytes of flash.
 pub static RSQRT: [u32; 2 * HALF] = build();
 
+/// [`RSQRT`]'s segments cut again for [`rsqrt_fast_in`], so that its lookup takes no octave
+/// and no variable shift: one entry per 2^7 of the Q2.14 input, at index `m >> 7` (64 to 255
+/// over the domain; the first 64 are unused, so the index is masked, not bounds-checked),
+/// each the pair `[b, d]` with the result `(b - d f) >> 12` for `f = m & 127`. It is the
+/// segment formula's result, not an approximation of it (`fast_entries_are_the_segments`,
+/// every input):
+///
+/// - lower octave (`m < 2^14`, segments `2^7` wide): `((base << 7) - delta f + 2^10) >> 11`
+///   is the same quotient with both sides doubled, so `b = (base << 8) + 2^11`, `d = 2 delta`;
+/// - upper octave (segments `2^8` wide, two entries each): the offset in the segment is
+///   `128 (j & 1) + f`, so `b = (base << 8) + 2^11 - 128 delta (j & 1)`, `d = delta`.
+///
+/// 2 048 bytes of flash: on Cortex-M0 the octave's shifts and masks were about 10
+/// instructions of every shaded pixel of the fast tier.
+static RSQRT_FAST: [[u32; 2]; 4 * HALF] = build_fast();
+
+const fn build_fast() -> [[u32; 2]; 4 * HALF] {
+    let t = build();
+    let mut f = [[0u32; 2]; 4 * HALF];
+    let mut j = HALF;
+    while j < 4 * HALF {
+        let w = if j < 2 * HALF { t[j - HALF] } else { t[j >> 1] };
+        let (base, delta) = (w >> DELTA_BITS, w & ((1 << DELTA_BITS) - 1));
+        let (b, d) = if j < 2 * HALF {
+            ((base << 8) + (1 << 11), 2 * delta)
+        } else {
+            ((base << 8) + (1 << 11) - 128 * delta * (j as u32 & 1), delta)
+        };
+        // The difference b - d f stays a `u32` for every f in 0..128.
+        assert!(b < 1 << 28 && d * 127 <= b);
+        f[j] = [b, d];
+        j += 1;
+    }
+    f
+}
+
 /// Bytes of this module's static tables.
-pub const ROM_BYTES: usize = core::mem::size_of::<[u32; 2 * HALF]>();
+pub const ROM_BYTES: usize =
+    core::mem::size_of::<[u32; 2 * HALF]>() + core::mem::size_of::<[[u32; 2]; 4 * HALF]>();
 
 /// Worst error of [`rsqrt`] in Q2.30 LSB over its whole domain: 1.338 LSB at m = 0x2000384d
 /// in an exhaustive run over all 1.6e9 inputs (once, 6 s); relative error 2^-29.4. The
@@ -165,7 +204,7 @@ pub const fn rsqrt(m: u32) -> u32 {
 /// Cortex-M0).
 ///
 /// Domain [2^13, 2^15) (1/2 to 2); inputs below are taken as 2^13, at or above as 2^15 - 1.
-/// Error at most [`RSQRT_FAST_MAX_ERR`] LSB. Cost: 1 mul (13 x 8 bits), no Newton step.
+/// Error at most [`RSQRT_FAST_MAX_ERR`] LSB. Cost: 1 mul (14 x 7 bits), no Newton step.
 // Per pixel: inline it (at opt-level "s" the M0 build called it out of line).
 #[inline(always)]
 pub const fn rsqrt_fast(m: u32) -> u32 {
@@ -184,6 +223,16 @@ pub const fn rsqrt_fast(m: u32) -> u32 {
 #[inline(always)]
 pub(crate) const fn rsqrt_fast_in(m: u32) -> u32 {
     debug_assert!(m >= 1 << 13 && m < 1 << 15);
+    // The segment's entry in the re-cut table (`m >> 7` is in 64..256 here).
+    let [b, d] = RSQRT_FAST[(m >> 7) as usize & (4 * HALF - 1)];
+    // b < 2^28 and d * f <= b (checked as the table is built).
+    (b - d * (m & 127)) >> 12
+}
+
+/// [`rsqrt_fast_in`] from [`RSQRT`]'s own segments (what [`RSQRT_FAST`] is cut from): the
+/// reference its entries are tested against.
+#[cfg(test)]
+const fn rsqrt_fast_segments(m: u32) -> u32 {
     let (base, delta, sh) = segment(m, 7, 14);
     // Q1.18 scaled by 2^sh (sh <= 8): base << sh < 2^27, delta * frac < 2^13 * 2^8.
     let frac = m & ((1 << sh) - 1);
@@ -267,6 +316,14 @@ mod tests {
             prev = got;
         }
         assert!(worst > RSQRT_FAST_MAX_ERR - 0.01, "bound is tight: {worst}");
+    }
+
+    /// The re-cut table gives the segment formula's result at every input of the domain.
+    #[test]
+    fn fast_entries_are_the_segments() {
+        for m in 1u32 << 13..1 << 15 {
+            assert_eq!(rsqrt_fast_in(m), rsqrt_fast_segments(m), "m = {m}");
+        }
     }
 
     #[test]
