@@ -548,18 +548,21 @@ impl<'c> RowIndex<'c> {
         }
     }
 
+    /// Block `b`'s lines: the lowest as stored and the last line of the highest's unit (at
+    /// most 255 << 9, within a `u32`); `None` for a block past the index.
+    #[inline(always)]
+    fn block_lines(&self, b: usize) -> Option<(u32, u32)> {
+        let &e = self.blocks.get(b)?;
+        let k = self.block_shift;
+        Some((((e & 0xFF) as u32) << k, (((e >> 8) as u32 + 1) << k) - 1))
+    }
+
     /// Block `b`'s triangles are all outside the lines `first..end` (false for a block past
     /// the index).
+    #[cfg(test)]
     fn block_outside(&self, b: usize, first: u16, end: u16) -> bool {
-        let Some(&e) = self.blocks.get(b) else {
-            return false;
-        };
-        let k = self.block_shift;
-        // The lowest line as stored, and the last line of the highest's unit: at most
-        // 255 << 9, within a `u32`.
-        let lo = ((e & 0xFF) as u32) << k;
-        let hi = (((e >> 8) as u32 + 1) << k) - 1;
-        hi <= first as u32 || lo >= end as u32
+        self.block_lines(b)
+            .is_some_and(|(lo, hi)| hi <= first as u32 || lo >= end as u32)
     }
 
     /// Before a band's draw: which triangles it passes over (`skip`), those culled in an
@@ -567,6 +570,11 @@ impl<'c> RowIndex<'c> {
     /// corners' lines are all outside its lines `first..end` (a triangle with a corner
     /// without a line is not: it is clipped, then tested). The same triangles as the front
     /// end's own tests passed over before stage 89.
+    ///
+    /// The bands go down the frame, so a triangle (or a block) whose lines are all above
+    /// this band's is above every later band's too: it joins the culled ones, which the later
+    /// bands pass over on their bit (and a word of 16 culled triangles on one compare),
+    /// without reading its lines again. (The marks are the same; only the work is less.)
     #[inline(never)]
     fn mark_band(&mut self, triangles: &[[u16; 3]], first: u16, end: u16, banded: bool) {
         if self.packed {
@@ -597,12 +605,20 @@ impl<'c> RowIndex<'c> {
             let skip = if !banded || culled == u16::MAX {
                 culled
             } else {
-                let mut m = culled;
+                // `passed`: the triangles above this band, so above every later one.
+                let (mut m, mut passed) = (culled, 0u16);
                 for (h, half) in block.chunks(BLOCK).enumerate() {
                     let at = h * BLOCK;
-                    if self.block_outside(2 * b + h, first, end) {
-                        m |= 0xFF << at;
-                        continue;
+                    if let Some((lo, hi)) = self.block_lines(2 * b + h) {
+                        if hi <= first as u32 {
+                            m |= 0xFF << at;
+                            passed |= 0xFF << at;
+                            continue;
+                        }
+                        if lo >= end as u32 {
+                            m |= 0xFF << at;
+                            continue;
+                        }
                     }
                     for (j, &[c0, c1, c2]) in half.iter().enumerate() {
                         let bit = 1 << (at + j);
@@ -618,15 +634,18 @@ impl<'c> RowIndex<'c> {
                             continue;
                         }
                         let (l1, l2) = (line(c1), line(c2));
-                        let outside = if above0 {
-                            l1 <= first && l2 <= first
-                        } else {
-                            below(l1) && below(l2)
-                        };
-                        if outside {
+                        if above0 {
+                            if l1 <= first && l2 <= first {
+                                m |= bit;
+                                passed |= bit;
+                            }
+                        } else if below(l1) && below(l2) {
                             m |= bit;
                         }
                     }
+                }
+                if let Some(w) = self.culled.get_mut(b) {
+                    *w |= passed;
                 }
                 m
             };
@@ -710,14 +729,22 @@ mod tests {
                 }
             }
             let unknown = ix.unknown();
+            // The triangles culled before the first band (the marks add those they have passed
+            // below, but the expected marks are worked out from these).
+            let was_culled: [u16; TRIS.div_ceil(16)] = core::array::from_fn(|w| ix.culled[w]);
             let (mut by_block, mut marked) = (0, 0);
             for first in 0..height {
                 for n in [1u16, 7, 24] {
                     let end = first.saturating_add(n).min(height);
                     let banded = first != 0 || end != height;
+                    // A band at the top is a frame's first (whose index is filled again,
+                    // with no triangle culled yet); the others follow it down the frame.
+                    if first == 0 {
+                        ix.culled.copy_from_slice(&was_culled);
+                    }
                     ix.mark_band(&triangles, first, end, banded);
                     for (t, tri) in triangles.iter().enumerate() {
-                        let culled = ix.culled[t / 16] & (1 << (t % 16)) != 0;
+                        let culled = was_culled[t / 16] & (1 << (t % 16)) != 0;
                         let r = map3(*tri, |i| ix.get(i as usize));
                         let known = r.iter().all(|&l| l != unknown);
                         let (lo, hi) = min_max3(r);
@@ -731,6 +758,16 @@ mod tests {
                         .map(|b| (TRIS - BLOCK * b).min(BLOCK))
                         .sum::<usize>();
                 }
+            }
+            // The triangles above the last band joined the culled ones: every one whose lines
+            // are known and above its first line.
+            let last = height - 1;
+            for (t, tri) in triangles.iter().enumerate() {
+                let r = map3(*tri, |i| ix.get(i as usize));
+                let passed = r.iter().all(|&l| l != unknown) && min_max3(r).1 <= last;
+                let culled = ix.culled[t / 16] & (1 << (t % 16)) != 0;
+                let was = was_culled[t / 16] & (1 << (t % 16)) != 0;
+                assert_eq!(culled, was || passed, "{height} lines, {t}: {r:?}");
             }
             // (Measured: 37 % to 74 % of the marks, by height.)
             assert!(
