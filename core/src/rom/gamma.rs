@@ -154,6 +154,19 @@ impl Compensation {
         if SHORT_WITHOUT_BRANCH && n <= 1 {
             return self.next_or_not(c, lo);
         }
+        // Most buckets hold no threshold: their code is `lo`. The others search out of line,
+        // so that the search's registers are not the pixel loops' (inlined into the Cortex-M0
+        // loops, the search made them keep their steppers on the stack around each lookup).
+        if n == 0 {
+            return lo as u8;
+        }
+        self.search_out(c, lo, n)
+    }
+
+    /// [`Self::search`], out of line (see [`Self::code`]). (Not `#[cold]`: that moved the
+    /// Cortex-M0 Phong fast loop's blocks about, 196 -> 209 instructions a pixel.)
+    #[inline(never)]
+    const fn search_out(&self, c: u32, lo: usize, n: usize) -> u8 {
         self.search(c, lo, n)
     }
 
