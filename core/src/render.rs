@@ -770,14 +770,22 @@ fn front_end(
     }
     // Without a cache: the vertices the last triangles transformed.
     let mut recent = RecentVertices::EMPTY;
+    // The triangles visited: all, unless a failure stops the loop. (`stats.triangles` counts
+    // those the row index does not pass over, and the rest are counted where the loop ends:
+    // in a band most triangles are passed over, and two counts each cost the micro:bit's
+    // `torus240` bands 114 000 instructions a frame.)
+    let mut visited = mesh.triangles.len();
+    let passed_over = |s: &mut GeometryCounts, visited: usize| {
+        s.outside_band += visited as u32 - s.triangles;
+        s.triangles = visited as u32;
+    };
     for (t, tri) in mesh.triangles.iter().enumerate() {
-        stats.triangles += 1;
         // With a row index: passed over in this band (culled in an earlier one, or outside
         // this one's lines: `RowIndex::mark_band`), a bit, before any transform.
         if index.as_ref().is_some_and(|ix| ix.skips(t)) {
-            stats.outside_band += 1;
             continue;
         }
+        stats.triangles += 1;
         if let (Some(c), true) = (cache, banded) {
             // With a cache the test reads it in place: a triangle outside the band costs no
             // copy, no polygon and no set-up.
@@ -821,6 +829,7 @@ fn front_end(
         // Cortex-M0) are in the clipper's frame, not under this one's deepest calls.
         if !unclipped {
             let Some(clip) = parts.clip else {
+                passed_over(&mut stats, t + 1);
                 *total += stats;
                 return Some(Unbuilt::Clipping);
             };
@@ -851,6 +860,7 @@ fn front_end(
                 culled!(t);
             }
             if back.failed() {
+                visited = t + 1;
                 break;
             }
             continue;
@@ -910,9 +920,11 @@ fn front_end(
         };
         draw_piece(back, &d, map3(corner, |v| v.depth), of);
         if back.failed() {
+            visited = t + 1;
             break;
         }
     }
+    passed_over(&mut stats, visited);
     *total += stats;
     None
 }
