@@ -7,7 +7,8 @@
 #      framebuffer and depth buffer; the Cortex-M0 one links for MPS2-AN385, which runs the
 #      same thumbv6m code with 4 MB of RAM; it also draws those frames in bands with the
 #      vertex cache), one Cortex-M0 image for the micro:bit (feature bands: the same frames
-#      drawn by phong::Bands in bands of bench_scene::BAND_ROWS lines, in 16 KB of RAM), the
+#      drawn by phong::Bands in bands of bench_scene::BAND_ROWS lines, in 16 KB of RAM; and
+#      feature bands-sphere: the sphere alone in bench_scene::SPHERE_BAND_ROWS lines), the
 #      RP2040 + ST7789 example (with and without its draw call, for the size of the core's
 #      draw code) and the host checker,
 #   3. runs every image in QEMU with -icount shift=0 (instruction counting),
@@ -83,6 +84,11 @@ cargo build --locked --release -p qemu-bench --target thumbv6m-none-eabi \
     --no-default-features --features bands \
     || die "build of qemu-bench m0 bands failed"
 cp target/thumbv6m-none-eabi/release/qemu-bench "$OUT/qemu-bench-m0-bands.elf"
+# The sphere alone on the micro:bit, in the taller bands its smaller row index leaves room for.
+cargo build --locked --release -p qemu-bench --target thumbv6m-none-eabi \
+    --no-default-features --features bands-sphere \
+    || die "build of qemu-bench m0 bands-sphere failed"
+cp target/thumbv6m-none-eabi/release/qemu-bench "$OUT/qemu-bench-m0-bands-sphere.elf"
 
 step "build: RP2040 + ST7789 example (both drawing paths; and without its draw call)"
 cargo build --locked --release -p rp2040-st7789 --target thumbv6m-none-eabi || die "rp2040 example build failed"
@@ -135,18 +141,20 @@ for t in m0 m4f; do
     [ "$rc" -eq 0 ] || { tail -5 "$log" >&2; die "QEMU run $t frame240 exited with $rc (124 = timeout)"; }
     if [ "$t" = m0 ]; then LOGS_m0="$LOGS_m0,$log"; else LOGS_m4f="$LOGS_m4f,$log"; fi
 done
-# The micro:bit's banded frames: its MEM line shows the RAM (bands, row index, stack); the
-# image fails the run itself when the stack reached the statics.
-log="$OUT/m0-bands.log"
-set +e
-timeout 300 qemu-system-arm -machine microbit -nographic -monitor none -serial none \
-    -semihosting-config enable=on,target=native -icount shift=0 \
-    -kernel "$OUT/qemu-bench-m0-bands.elf" > "$log" 2>&1
-rc=$?
-set -e
-grep -E '^(INFO|CAL|MEM|ERROR)' "$log" | sed "s/^/  m0 bands: /" || true
-[ "$rc" -eq 0 ] || { tail -5 "$log" >&2; die "QEMU run m0 bands exited with $rc (124 = timeout)"; }
-LOGS_m0="$LOGS_m0,$log"
+# The micro:bit's banded frames: each image's MEM line shows the RAM (bands, row index,
+# stack); the image fails the run itself when the stack reached the statics.
+for b in bands bands-sphere; do
+    log="$OUT/m0-$b.log"
+    set +e
+    timeout 300 qemu-system-arm -machine microbit -nographic -monitor none -serial none \
+        -semihosting-config enable=on,target=native -icount shift=0 \
+        -kernel "$OUT/qemu-bench-m0-$b.elf" > "$log" 2>&1
+    rc=$?
+    set -e
+    grep -E '^(INFO|CAL|MEM|ERROR)' "$log" | sed "s/^/  m0 $b: /" || true
+    [ "$rc" -eq 0 ] || { tail -5 "$log" >&2; die "QEMU run m0 $b exited with $rc (124 = timeout)"; }
+    LOGS_m0="$LOGS_m0,$log"
+done
 
 step "check against the host render, and the figures"
 target/host/host-check report "m0=$LOGS_m0" "m4f=$LOGS_m4f" | tee "$OUT/report.txt" \
@@ -154,9 +162,10 @@ target/host/host-check report "m0=$LOGS_m0" "m4f=$LOGS_m4f" | tee "$OUT/report.t
 # The set-up figures per unit (vertex, culled triangle, drawn triangle, span), six per target.
 n=$(grep -c '^BENCH target=[a-z0-9]* scope=setup what=[a-z_]* instr=[0-9]*$' "$OUT/report.txt" || true)
 [ "$n" -eq 12 ] || die "expected 12 scope=setup BENCH lines (6 per target) in the report, got $n"
-# The micro:bit's banded frames (issue 9), one line per scene.
+# The micro:bit's banded frames (issue 9), one line per scene in the bands image's height,
+# and the sphere's in its own.
 n=$(grep -c '^BENCH target=m0 model=phong tier=fast format=rgb565 scope=scene scene=[a-z0-9]* depth=on bands=[0-9]* instr_per_frame=[0-9]* ' "$OUT/report.txt" || true)
-[ "$n" -eq 2 ] || die "expected 2 banded micro:bit BENCH lines (sphere240, torus240) in the report, got $n"
+[ "$n" -eq 3 ] || die "expected 3 banded micro:bit BENCH lines (sphere240, torus240; sphere240 in its own height) in the report, got $n"
 
 step "code size (rgb565 images: the core, both tiers, every model, the f32 competitor, harness)"
 size_line() { # target elf
@@ -229,6 +238,9 @@ for t in m0 m4f; do
     if [ "$t" = m0 ]; then
         b=$(stack_of "$OUT/m0-bands.log" " bands=")
         [ "$b" -gt 0 ] || die "no banded STACK line in $OUT/m0-bands.log"
+        s=$(stack_of "$OUT/m0-bands-sphere.log" " bands=")
+        [ "$s" -gt 0 ] || die "no banded STACK line in $OUT/m0-bands-sphere.log"
+        [ "$s" -gt "$b" ] && b=$s
         line="$line phong_fast_bands_microbit=$b"
     fi
     BENCH_SIZE="${BENCH_SIZE}${line}"$'\n'

@@ -126,7 +126,10 @@ const fn build_fast() -> [[u32; 2]; 4 * HALF] {
         let (b, d) = if j < 2 * HALF {
             ((base << 8) + (1 << 11), 2 * delta)
         } else {
-            ((base << 8) + (1 << 11) - 128 * delta * (j as u32 & 1), delta)
+            (
+                (base << 8) + (1 << 11) - 128 * delta * (j as u32 & 1),
+                delta,
+            )
         };
         // The difference b - d f stays a `u32` for every f in 0..128.
         assert!(b < 1 << 28 && d * 127 <= b);

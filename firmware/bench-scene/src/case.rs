@@ -345,6 +345,14 @@ pub fn band_cases(rows: u16, vertices: BandVertices) -> impl Iterator<Item = Cas
         })
 }
 
+/// [`band_cases`] of `sphere240` alone, with the row index, in bands of
+/// [`crate::SPHERE_BAND_ROWS`] lines: the micro:bit's `bands-sphere` image.
+#[cfg(feature = "frame240")]
+pub fn sphere_band_cases() -> impl Iterator<Item = Case> {
+    band_cases(crate::SPHERE_BAND_ROWS, BandVertices::RowIndex)
+        .filter(|c| c.scene == Scene::Sphere240)
+}
+
 /// What a case measured.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Outcome {

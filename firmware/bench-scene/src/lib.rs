@@ -27,7 +27,7 @@ pub mod mesh;
 pub mod scene;
 
 #[cfg(feature = "frame240")]
-pub use case::{band_cases, frame240_cases, frame240_setup_cases};
+pub use case::{band_cases, frame240_cases, frame240_setup_cases, sphere_band_cases};
 pub use case::{
     cases, run, BandVertices, Case, Clock, Drawing, Format, Model, NoClock, Outcome, TierSel,
 };
@@ -46,22 +46,24 @@ pub const FULL_DEPTH_LEN: usize = 240 * 240;
 pub const FULL_VERTEX_LEN: usize = 1152;
 
 /// Lines of a band of the banded 240 x 240 frames ([`case::band_cases`]): as many as fit
-/// the micro:bit's 16 KB of RAM with the row index and the core's draw call. Budget (bytes;
-/// the `MEM` line of the `bands` image's log has the measured figures):
+/// the micro:bit's 16 KB of RAM with the torus's row index and the core's draw call. Budget
+/// (bytes; the `MEM` line of the `bands` image's log has the measured figures):
 ///
 /// | what | bytes |
 /// |---|---|
 /// | colour band, Rgb565, 240 x K | 480 K = 4 800 |
 /// | depth band, `u16`, 240 x K | 480 K = 4 800 |
 /// | row index of the torus (1 152 vertices a byte each, 2 304 triangles two bits each, 288 blocks of 8 triangles two bytes each) | 2 304 |
-/// | other statics (`.bss`, and the harness's stack mark in `.data`) | 24 |
-/// | stack, deepest (`stack_peak`, the banded draw) | 4 656 |
-/// | free | 660 |
+/// | the plain loop's colour table (`phong::DiffuseTable`) | 812 |
+/// | other statics (`.bss`, and the harness's stack mark in `.data`) | 20 |
+/// | stack, deepest (`stack_peak`, the banded draw under the harness) | 3 396 |
+/// | free | 252 |
 /// | RAM | 16 384 |
 ///
 /// K = 11 would need 960 bytes more than are free. (K was 6 until the draw's stack shrank
 /// from 7 496 bytes; 7 until stage 49 took 1.4 KB off the deepest stack, most of it this
 /// harness's own `main` frame; 9 until stage 53 packed the row index's lines into a byte.)
+/// The sphere alone needs a row index of 226 bytes: [`SPHERE_BAND_ROWS`].
 pub const BAND_ROWS: u16 = 10;
 /// The band height of the RP2040 example (`rp2040-st7789`), also measured with the vertex
 /// cache on the 4 MB machines.
@@ -75,6 +77,21 @@ pub const BAND_DEPTH_LEN: usize = 240 * BAND_ROWS as usize;
 #[cfg(feature = "frame240")]
 pub const BAND_INDEX_LEN: usize =
     phong::Bands::<phong::Rgb565Be>::row_index_len_for(240, mesh::TORUS_VERTS, mesh::TORUS_TRIS);
+
+/// Lines of a band of `sphere240` drawn on its own on the micro:bit (`qemu-bench`'s
+/// `bands-sphere` image): its row index is 226 bytes, not the torus's 2 304, and two more
+/// lines of colour and depth (1 920 bytes) fit in the RAM that frees, as they would for an
+/// application that draws this mesh. (The `bands` image draws both scenes in
+/// [`BAND_ROWS`].)
+pub const SPHERE_BAND_ROWS: u16 = 12;
+/// Bytes of one such band's Rgb565 colour buffer.
+pub const SPHERE_BAND_FRAME_BYTES: usize = 240 * SPHERE_BAND_ROWS as usize * 2;
+/// Values of one such band's depth buffer.
+pub const SPHERE_BAND_DEPTH_LEN: usize = 240 * SPHERE_BAND_ROWS as usize;
+/// Entries of the sphere's row index in a 240-line frame (226 bytes).
+#[cfg(feature = "frame240")]
+pub const SPHERE_BAND_INDEX_LEN: usize =
+    phong::Bands::<phong::Rgb565Be>::row_index_len_for(240, mesh::SPHERE_VERTS, mesh::SPHERE_TRIS);
 
 const FRAME_PIXEL_BYTES: usize = if cfg!(feature = "rgb888") {
     3

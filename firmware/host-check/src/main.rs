@@ -15,8 +15,9 @@
 use bench_scene::case::{Format, Model, TierSel, FORMATS, MODELS, PATCHES, TIERS};
 use bench_scene::scene::{material_for, Scene};
 use bench_scene::{
-    band_cases, cases, frame240_cases, frame240_setup_cases, run, BandVertices, Case, Drawing,
-    NoClock, Outcome, BAND_INDEX_LEN, BAND_ROWS, FRAME_BYTES, FULL_VERTEX_LEN, RP2040_BAND_ROWS,
+    band_cases, cases, frame240_cases, frame240_setup_cases, run, sphere_band_cases, BandVertices,
+    Case, Drawing, NoClock, Outcome, BAND_INDEX_LEN, BAND_ROWS, FRAME_BYTES, FULL_VERTEX_LEN,
+    RP2040_BAND_ROWS, SPHERE_BAND_ROWS,
 };
 use phong::{Gray8, PixelFormat, Rgb565Be, Rgb888, ViewVertex};
 use std::collections::{BTreeMap, HashMap};
@@ -282,6 +283,7 @@ fn expected_cases(target: &str) -> impl Iterator<Item = Case> {
     let microbit = (target == "m0").then(|| {
         band_cases(BAND_ROWS, BandVertices::RowIndex)
             .chain(band_cases(BAND_ROWS, BandVertices::Corners))
+            .chain(sphere_band_cases())
     });
     cases()
         .chain(frame240_cases())
@@ -831,6 +833,7 @@ fn banded_frames(
         let banded = [
             (BAND_ROWS, BandVertices::Cache),
             (BAND_ROWS, BandVertices::RowIndex),
+            (SPHERE_BAND_ROWS, BandVertices::RowIndex),
             (BAND_ROWS, BandVertices::Corners),
             (RP2040_BAND_ROWS, BandVertices::Cache),
         ]

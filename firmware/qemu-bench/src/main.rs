@@ -19,7 +19,9 @@
 //! With feature `bands` the image draws those banded frames without a vertex cache, on the
 //! micro:bit, in bands of `BAND_ROWS` lines: with the core's row index, then with neither
 //! (every band transforms every triangle's corners). One band of colour and depth and the
-//! row index in `.bss`, and the draw's stack, in 16 KB of RAM.
+//! row index in `.bss`, and the draw's stack, in 16 KB of RAM. With `bands-sphere` as well,
+//! the sphere alone with the row index, in bands of `bench_scene::SPHERE_BAND_ROWS` lines:
+//! the height its smaller index leaves room for.
 
 #![no_std]
 #![no_main]
@@ -288,7 +290,7 @@ mod image {
     pub const INDEX_LEN: usize = 0;
 }
 /// One band of colour and depth and the row index, no vertex cache: what fits the micro:bit.
-#[cfg(feature = "bands")]
+#[cfg(all(feature = "bands", not(feature = "bands-sphere")))]
 mod image {
     use bench_scene::{band_cases, BandVertices, BAND_ROWS};
     /// The banded 240 x 240 frames with the row index, then without it (every band
@@ -301,6 +303,16 @@ mod image {
     pub const DEPTH_LEN: usize = bench_scene::BAND_DEPTH_LEN;
     pub const VERTEX_LEN: usize = 0;
     pub const INDEX_LEN: usize = bench_scene::BAND_INDEX_LEN;
+}
+/// The sphere alone on the micro:bit: its band as tall as the RAM its smaller row index
+/// leaves allows.
+#[cfg(feature = "bands-sphere")]
+mod image {
+    pub use bench_scene::sphere_band_cases as image_cases;
+    pub const FRAME_BYTES: usize = bench_scene::SPHERE_BAND_FRAME_BYTES;
+    pub const DEPTH_LEN: usize = bench_scene::SPHERE_BAND_DEPTH_LEN;
+    pub const VERTEX_LEN: usize = 0;
+    pub const INDEX_LEN: usize = bench_scene::SPHERE_BAND_INDEX_LEN;
 }
 use image::{image_cases, DEPTH_LEN, FRAME_BYTES, INDEX_LEN, VERTEX_LEN};
 
