@@ -52,9 +52,9 @@ pub(crate) struct DiffuseKey {
 /// [`Bands::with_diffuse_table`](crate::Bands::with_diffuse_table).
 ///
 /// The pictures are the same with and without it. With it, the plain loop of the 240 x 240
-/// frames costs 1.32 M instructions instead of 2.08 M for `sphere240` on Cortex-M0, and
-/// 2.71 M instead of 4.23 M for `torus240` (`firmware/profile-frame.sh`, the loop's
-/// function with and without the table).
+/// frames cost 1.32 M instructions instead of 2.08 M for `sphere240` on Cortex-M0, and
+/// 2.71 M instead of 4.23 M for `torus240`, when it came (stage 83;
+/// `firmware/profile-frame.sh`, the loop's function with and without the table).
 ///
 /// ```
 /// use phong::{DiffuseTable, Rgb565Be};

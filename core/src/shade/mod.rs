@@ -39,11 +39,11 @@ use crate::vertex::ViewPos;
 ///
 /// | model | M0 rgb565 | M0 rgb888 | M0 gray8 | M4F rgb565 | M4F rgb888 | M4F gray8 |
 /// |---|---|---|---|---|---|---|
-/// | `Faceted` | 5.03 | 9.06 | 0.09 | 2.99 | 6.00 | 0.00 |
-/// | `Warnock` | 5.03 | 9.03 | 0.06 | 3.03 | 5.98 | 0.00 |
-/// | `Gouraud` | 81.68 | 98.40 | 33.06 | 51.34 | 62.27 | 18.28 |
-/// | `Phong` (fast) | 218.66 | 251.01 | 169.71 | 185.70 | 198.47 | 129.72 |
-/// | `Phong` (exact, one light) | 862.13 | 877.07 | 671.90 | 423.71 | 433.64 | 294.13 |
+/// | `Faceted` | 5.03 | 9.03 | 0.09 | 2.99 | 6.00 | 0.00 |
+/// | `Warnock` | 5.03 | 9.00 | 0.09 | 2.99 | 5.98 | 0.00 |
+/// | `Gouraud` | 73.45 | 97.24 | 31.40 | 53.79 | 76.19 | 22.61 |
+/// | `Phong` (fast) | 195.76 | 224.88 | 156.72 | 156.78 | 183.03 | 114.41 |
+/// | `Phong` (exact, one light) | 861.48 | 879.73 | 684.75 | 421.55 | 441.88 | 297.48 |
 ///
 /// The faceted and Warnock loops only store one colour (gray8 is a byte fill); the exact
 /// tier's faceted, Warnock and Gouraud loops measure within 0.06 instructions a pixel of the
@@ -52,10 +52,10 @@ use crate::vertex::ViewPos;
 ///
 /// | model | M0 per span | M0 per triangle | M4F per span | M4F per triangle |
 /// |---|---|---|---|---|
-/// | `Faceted` | 158 | 6700 | 144 | 2308 |
-/// | `Warnock` | 158 | 7485 | 144 | 2641 |
-/// | `Gouraud` | 405 | 7579 | 253 | 3308 |
-/// | `Phong` | 863 | 6413 | 398 | 2727 |
+/// | `Faceted` | 160 | 6687 | 148 | 2309 |
+/// | `Warnock` | 159 | 7472 | 148 | 2642 |
+/// | `Gouraud` | 383 | 7407 | 240 | 3270 |
+/// | `Phong` | 870 | 6266 | 411 | 2697 |
 ///
 /// ```
 /// use phong::Shading;
