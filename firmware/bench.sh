@@ -116,43 +116,36 @@ step "build: host checker"
 cargo build --locked --profile host -p host-check || die "host-check build failed"
 
 step "run: QEMU, -icount shift=0"
+# One image in QEMU with instruction counting: its log written, the lines named by LINES
+# echoed, a failed run fatal (the images fail their own run on a checksum they cannot make
+# or a stack that reached the statics).
+run_image() { # MACHINE ELF LOG LABEL SECONDS LINES
+    local rc
+    set +e
+    timeout "$5" qemu-system-arm -machine "$1" -nographic -monitor none -serial none \
+        -semihosting-config enable=on,target=native -icount shift=0 \
+        -kernel "$2" > "$3" 2>&1
+    rc=$?
+    set -e
+    grep -E "^($6)" "$3" | sed "s/^/  $4: /" || true
+    [ "$rc" -eq 0 ] || { tail -5 "$3" >&2; die "QEMU run $4 exited with $rc (124 = timeout)"; }
+}
 LOGS_m0=""; LOGS_m4f=""
 for t in m0 m4f; do
     for f in $FORMATS; do
         log="$OUT/$t-$f.log"
-        set +e
-        timeout 180 qemu-system-arm -machine "${MACHINE[$t]}" -nographic -monitor none -serial none \
-            -semihosting-config enable=on,target=native -icount shift=0 \
-            -kernel "$OUT/qemu-bench-$t-$f.elf" > "$log" 2>&1
-        rc=$?
-        set -e
-        grep -E '^(CAL|MEM|ERROR)' "$log" | sed "s/^/  $t $f: /" || true
-        [ "$rc" -eq 0 ] || { tail -5 "$log" >&2; die "QEMU run $t $f exited with $rc (124 = timeout)"; }
+        run_image "${MACHINE[$t]}" "$OUT/qemu-bench-$t-$f.elf" "$log" "$t $f" 180 "CAL|MEM|ERROR"
         if [ "$t" = m0 ]; then LOGS_m0="$LOGS_m0${LOGS_m0:+,}$log"; else LOGS_m4f="$LOGS_m4f${LOGS_m4f:+,}$log"; fi
     done
     log="$OUT/$t-frame240.log"
-    set +e
-    timeout 300 qemu-system-arm -machine "${MACHINE240[$t]}" -nographic -monitor none -serial none \
-        -semihosting-config enable=on,target=native -icount shift=0 \
-        -kernel "$OUT/qemu-bench-$t-frame240.elf" > "$log" 2>&1
-    rc=$?
-    set -e
-    grep -E '^(INFO|CAL|MEM|ERROR)' "$log" | sed "s/^/  $t frame240: /" || true
-    [ "$rc" -eq 0 ] || { tail -5 "$log" >&2; die "QEMU run $t frame240 exited with $rc (124 = timeout)"; }
+    run_image "${MACHINE240[$t]}" "$OUT/qemu-bench-$t-frame240.elf" "$log" "$t frame240" 300 "INFO|CAL|MEM|ERROR"
     if [ "$t" = m0 ]; then LOGS_m0="$LOGS_m0,$log"; else LOGS_m4f="$LOGS_m4f,$log"; fi
 done
 # The micro:bit's banded frames: each image's MEM line shows the RAM (bands, row index,
-# stack); the image fails the run itself when the stack reached the statics.
+# stack).
 for b in bands bands-sphere; do
     log="$OUT/m0-$b.log"
-    set +e
-    timeout 300 qemu-system-arm -machine microbit -nographic -monitor none -serial none \
-        -semihosting-config enable=on,target=native -icount shift=0 \
-        -kernel "$OUT/qemu-bench-m0-$b.elf" > "$log" 2>&1
-    rc=$?
-    set -e
-    grep -E '^(INFO|CAL|MEM|ERROR)' "$log" | sed "s/^/  m0 $b: /" || true
-    [ "$rc" -eq 0 ] || { tail -5 "$log" >&2; die "QEMU run m0 $b exited with $rc (124 = timeout)"; }
+    run_image microbit "$OUT/qemu-bench-m0-$b.elf" "$log" "m0 $b" 300 "INFO|CAL|MEM|ERROR"
     LOGS_m0="$LOGS_m0,$log"
 done
 
