@@ -259,63 +259,91 @@ impl<F: PixelFormat, const P: usize, const S: u8, const N: usize> Shader<F>
 }
 
 impl<F: PixelFormat, const P: usize, const S: u8, const N: usize> PhongExact<'_, F, P, S, N> {
+    /// The shade (Q8.24 sums, one a channel) for `N.N = m 2^(2 half)` (`normalise_shift`'s
+    /// split), with the specular term or (`SPEC` false: the plain loop) without it: `half` is
+    /// a constant where inlined in [`Self::shade`]'s common path, so its shifts are constant
+    /// shifts.
+    #[inline(always)]
+    fn lit<const SPEC: bool>(&self, m: u32, half: i32) -> [u64; 3] {
+        let lights = self.lights();
+        let l = &self.lighting;
+        let mut s = l.ambient;
+        let r = rsqrt(m) as i64;
+        // x / |N| in Q2.30 = ((x >> (15 + half)) * r) >> 30 for x in Q.60 (see math.rs).
+        let sh = (half + 15) as u32;
+        // (|x >> sh| is about |x| / |N| * 2^15.5, within 2^31 but where a stepped value
+        // ran past a needle's end: `mul_small` is exact either way.)
+        let unit = |x: i64| crate::math::mul_small(crate::math::shr64(x, sh), r) >> 30;
+        let persp = self.persp.first();
+        let (nv, pinv) = if let Some(ps) = persp {
+            let pp = ps.pp.v.max(1) as u64;
+            let (mp, hp) = normalise_shift(pp);
+            let rp = rsqrt(mp) as i128;
+            let cv = -((ps.np.v as i128 * r as i128 * rp) >> (60 + half + hp));
+            // |N.V| <= 1 (Cauchy-Schwarz); beyond it only by rounding, or where `N.N` or
+            // `P.P` was stepped past a needle's end. Clamped here, so `2 ci nv` in
+            // `add_light` is below 2^61.
+            let one = crate::fixed_point::UNIT_ONE as i128;
+            (cv.clamp(-one, one) as i64, (rp, hp))
+        } else {
+            // |N.V| <= 1 but where `N.N` and `Nz` were stepped past a needle's end.
+            // (Saturated to an `i32` first, the same value as [-1, 1] lies inside it, so
+            // that the clamp is on one word.)
+            let one = crate::fixed_point::UNIT_ONE;
+            let nv = crate::math::sat_i32(unit(self.nv.v)).clamp(-one, one);
+            (nv as i64, (0, 0))
+        };
+        for k in 0..lights {
+            let lv = if let Some(ps) = persp {
+                // |L.V| <= 1 likewise.
+                let one = crate::fixed_point::UNIT_ONE as i128;
+                (-((ps.lp[k].v as i128 * pinv.0) >> (45 + pinv.1))).clamp(-one, one) as i64
+            } else {
+                l.lv[k] as i64
+            };
+            // Decide N.L > 0 on the stepped value (Q.60), before rounding: the specular
+            // term does not vanish at the terminator when the light is behind the eye.
+            let ci = if self.nl[k].v > 0 {
+                unit(self.nl[k].v).max(1)
+            } else {
+                0
+            };
+            if SPEC {
+                l.add_light::<S>(F::CHANNELS, &mut s, k, ci, nv, lv);
+            } else {
+                l.add_light::<{ Spec::None as u8 }>(F::CHANNELS, &mut s, k, ci, nv, lv);
+            }
+        }
+        s
+    }
+
+    /// [`Self::lit`] for a positive `N.N` outside [2^59, 2^61), its split worked out here:
+    /// out of line, for the rare pixels. (One copy for the full and the plain loop, with
+    /// `SPEC` at run time, was both larger and slower: 828 instructions a pixel against 820
+    /// on Cortex-M0.)
+    #[inline(never)]
+    fn lit_slow<const SPEC: bool>(&self, nn: u64) -> [u64; 3] {
+        let (m, half) = normalise_shift(nn);
+        self.lit::<SPEC>(m, half)
+    }
+
     /// The current pixel (with the specular term, or, `SPEC` false, without it: the plain
     /// loop), then one pixel right.
     #[inline(always)]
     fn shade<const SPEC: bool>(&mut self) -> F::Raw {
         let lights = self.lights();
-        let l = &self.lighting;
-        let mut s = l.ambient;
         let nn = self.nn.v;
-        if nn > 0 {
-            let (m, half) = normalise_shift(nn as u64);
-            let r = rsqrt(m) as i64;
-            // x / |N| in Q2.30 = ((x >> (15 + half)) * r) >> 30 for x in Q.60 (see math.rs).
-            let sh = (half + 15) as u32;
-            // (|x >> sh| is about |x| / |N| * 2^15.5, within 2^31 but where a stepped value
-            // ran past a needle's end: `mul_small` is exact either way.)
-            let unit = |x: i64| crate::math::mul_small(crate::math::shr64(x, sh), r) >> 30;
-            let persp = self.persp.first();
-            let (nv, pinv) = if let Some(ps) = persp {
-                let pp = ps.pp.v.max(1) as u64;
-                let (mp, hp) = normalise_shift(pp);
-                let rp = rsqrt(mp) as i128;
-                let cv = -((ps.np.v as i128 * r as i128 * rp) >> (60 + half + hp));
-                // |N.V| <= 1 (Cauchy-Schwarz); beyond it only by rounding, or where `N.N` or
-                // `P.P` was stepped past a needle's end. Clamped here, so `2 ci nv` in
-                // `add_light` is below 2^61.
-                let one = crate::fixed_point::UNIT_ONE as i128;
-                (cv.clamp(-one, one) as i64, (rp, hp))
-            } else {
-                // |N.V| <= 1 but where `N.N` and `Nz` were stepped past a needle's end.
-                // (Saturated to an `i32` first, the same value as [-1, 1] lies inside it, so
-                // that the clamp is on one word.)
-                let one = crate::fixed_point::UNIT_ONE;
-                let nv = crate::math::sat_i32(unit(self.nv.v)).clamp(-one, one);
-                (nv as i64, (0, 0))
-            };
-            for k in 0..lights {
-                let lv = if let Some(ps) = persp {
-                    // |L.V| <= 1 likewise.
-                    let one = crate::fixed_point::UNIT_ONE as i128;
-                    (-((ps.lp[k].v as i128 * pinv.0) >> (45 + pinv.1))).clamp(-one, one) as i64
-                } else {
-                    l.lv[k] as i64
-                };
-                // Decide N.L > 0 on the stepped value (Q.60), before rounding: the specular
-                // term does not vanish at the terminator when the light is behind the eye.
-                let ci = if self.nl[k].v > 0 {
-                    unit(self.nl[k].v).max(1)
-                } else {
-                    0
-                };
-                if SPEC {
-                    l.add_light::<S>(F::CHANNELS, &mut s, k, ci, nv, lv);
-                } else {
-                    l.add_light::<{ Spec::None as u8 }>(F::CHANNELS, &mut s, k, ci, nv, lv);
-                }
-            }
-        }
+        // |N| in [0.707, 1.41): `N.N` in Q.60 is in [2^59, 2^61), where `normalise_shift`'s
+        // shift is a constant (its first case), and so is every shift below. The rest (normals
+        // interpolated across more than 90 degrees) are lit out of line: inlined, their
+        // bit count and variable 64-bit shifts were the pixel loop's registers.
+        let s = if ((1 << 59)..(1 << 61)).contains(&nn) {
+            self.lit::<SPEC>((nn >> 30) as u32, 15)
+        } else if nn > 0 {
+            self.lit_slow::<SPEC>(nn as u64)
+        } else {
+            self.lighting.ambient
+        };
         self.nn.step();
         for k in 0..lights {
             self.nl[k].step();
