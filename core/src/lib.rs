@@ -84,7 +84,7 @@
 //! | what | M0 | M4F |
 //! |---|---|---|
 //! | span loop, Phong fast, per pixel | 195.76 | 156.78 |
-//! | span loop, Phong exact, per pixel | 861.48 | 421.55 |
+//! | span loop, Phong exact, per pixel | 819.42 | 396.02 |
 //! | span loop, Gouraud, per pixel | 73.45 | 53.79 |
 //! | span loop, faceted, per pixel | 5.03 | 2.99 |
 //! | per span, Phong / Gouraud | 870 / 383 | 411 / 240 |
@@ -98,7 +98,7 @@
 //! | the same frame in [`Bands`] of 10 lines with a row index, micro:bit (16 KB of RAM) | 12917875 | - |
 //! | the same in 12 lines, the most the micro:bit holds beside this mesh's own row index | 12311500 | - |
 //! | core draw code, flash (RP2040 example less the same without its draw; its [`Variants`]: Phong, one light, orthographic, no clipper, no plain loop without a table, no row index) | 23776 bytes | 19996 bytes |
-//! | the same with every loop built (a draw with a run-time [`Shading`]) | 72848 bytes | 67708 bytes |
+//! | the same with every loop built (a draw with a run-time [`Shading`]) | 78040 bytes | 71080 bytes |
 //! | core ROM tables in the benchmark image (`rsqrt`, `pow`, `recip`, `sine`) | 3597 bytes | 3597 bytes |
 //! | stack peak of the benchmark image (harness and draw; its deepest case a perspective draw that clips) | 6216 bytes | 5764 bytes |
 //! | one Phong fast draw's stack, with its frame and canvas (the deepest of the image's cases that do not clip) | 2972 bytes | 2796 bytes |

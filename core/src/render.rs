@@ -27,7 +27,7 @@ mod sealed {
 
 /// An accuracy tier, chosen at compile time: [`Exact`] or [`Fast`]
 /// (`canvas.draw::<Fast>(..)`). It changes only the Phong span loop: on Cortex-M0, Rgb565,
-/// 861.48 instructions a pixel exact, 195.76 fast (`firmware/bench.sh`; every format in
+/// 819.42 instructions a pixel exact, 195.76 fast (`firmware/bench.sh`; every format in
 /// [`Shading`]'s docs).
 pub trait Tier: sealed::Sealed {
     /// True for the exact tier.
@@ -35,7 +35,7 @@ pub trait Tier: sealed::Sealed {
 }
 
 /// Within 1 LSB of f64 at 8 bits for every exponent up to 256; 64-bit products.
-/// Phong, Rgb565, one light: 861.48 instructions a pixel on Cortex-M0, 421.55 on Cortex-M4F
+/// Phong, Rgb565, one light: 819.42 instructions a pixel on Cortex-M0, 396.02 on Cortex-M4F
 /// (`firmware/bench.sh`, span loop).
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Exact;

@@ -43,7 +43,7 @@ use crate::vertex::ViewPos;
 /// | `Warnock` | 5.03 | 9.00 | 0.09 | 2.99 | 5.98 | 0.00 |
 /// | `Gouraud` | 73.45 | 97.24 | 31.40 | 53.79 | 76.19 | 22.61 |
 /// | `Phong` (fast) | 195.76 | 224.88 | 156.72 | 156.78 | 183.03 | 114.41 |
-/// | `Phong` (exact, one light) | 861.48 | 879.73 | 684.75 | 421.55 | 441.88 | 297.48 |
+/// | `Phong` (exact, one light) | 819.42 | 843.51 | 637.72 | 396.02 | 412.05 | 274.11 |
 ///
 /// The faceted and Warnock loops only store one colour (gray8 is a byte fill); the exact
 /// tier's faceted, Warnock and Gouraud loops measure within 0.06 instructions a pixel of the
