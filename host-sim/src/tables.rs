@@ -47,7 +47,7 @@ fn rsqrt_lines(out: &mut String) {
     line(
         out,
         "rsqrt_fast",
-        "(same table)",
+        "(re-cut, in it)",
         "m in [1/2, 2), Q2.14 -> Q2.14, 32-bit",
         &format!("{worst:.3} LSB"),
     );
