@@ -160,13 +160,6 @@ impl Compensation {
         if n == 0 {
             return lo as u8;
         }
-        self.search_out(c, lo, n)
-    }
-
-    /// [`Self::search`], out of line (see [`Self::code`]). (Not `#[cold]`: that moved the
-    /// Cortex-M0 Phong fast loop's blocks about, 196 -> 209 instructions a pixel.)
-    #[inline(never)]
-    const fn search_out(&self, c: u32, lo: usize, n: usize) -> u8 {
         self.search(c, lo, n)
     }
 
@@ -185,8 +178,10 @@ impl Compensation {
     }
 
     /// The code of `c` in a bucket starting at code `lo` that holds `n` thresholds: a binary
-    /// search of `ceil(log2(n + 1))` steps.
-    #[inline(always)]
+    /// search of `ceil(log2(n + 1))` steps. Out of line (see [`Self::code`]; not `#[cold]`:
+    /// that moved the Cortex-M0 Phong fast loop's blocks about, 196 -> 209 instructions a
+    /// pixel).
+    #[inline(never)]
     const fn search(&self, c: u32, mut lo: usize, n: usize) -> u8 {
         // Invariant: thresh[lo] <= c < thresh[hi].
         let mut hi = lo + n + 1;
