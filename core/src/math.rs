@@ -601,18 +601,29 @@ pub fn normalize(v: [i128; 3]) -> UnitVec {
 pub(crate) fn normalize64(v: [i64; 3]) -> UnitVec {
     let [a, b, c] = map3(v, |c| c.unsigned_abs());
     let big = a.max(b).max(c);
-    if big == 0 {
+    // The common case, every vertex normal of a mesh whose normals are unit (or nearly):
+    // through a Q2.30 rotation's rows the sums are Q.60, so the largest component (at least
+    // 1 / sqrt(3) of the length) has bit length 60 or 61, and the shift below is 29 or 30.
+    // Taken here as constants, the same shifts without counting bits or shifting words by a
+    // variable amount (about 50 instructions a vertex on Cortex-M0).
+    let c = if (1 << 59..1 << 60).contains(&big) {
+        map3(v, |c| c >> 29)
+    } else if (1 << 60..1 << 61).contains(&big) {
+        map3(v, |c| c >> 30)
+    } else if big == 0 {
         return [Unit::ZERO; 3];
-    }
-    let bits = 64 - leading_zeros64(big) as i32; // bit length of the largest component
-    let shift = bits - 31; // bring it into [2^30, 2^31)
-    normalize_top(map3(v, |c| {
-        if shift >= 0 {
-            shr64(c, shift as u32)
-        } else {
-            shl64(c as u64, (-shift) as u32) as i64
-        }
-    }))
+    } else {
+        let bits = 64 - leading_zeros64(big) as i32; // bit length of the largest component
+        let shift = bits - 31; // bring it into [2^30, 2^31)
+        map3(v, |c| {
+            if shift >= 0 {
+                shr64(c, shift as u32)
+            } else {
+                shl64(c as u64, (-shift) as u32) as i64
+            }
+        })
+    };
+    normalize_top(c)
 }
 
 /// The unit vector of `c`, whose largest component is in [2^30, 2^31). (Inline in its two
@@ -626,11 +637,19 @@ fn normalize_top(c: [i64; 3]) -> UnitVec {
     let (m, half) = normalise_shift(nn);
     let r = rsqrt(m) as i64;
     // c_i / sqrt(nn) = c_i * r * 2^-(15 + half) in Q2.30 (see `normalise_shift`).
-    let s = (15 + half) as u32;
-    unit(map3(c, |c| {
-        // Clamped to [-2, 2) in Q2.30: the range of an `i32`.
-        sat_i32(round_shift(mul_i32(c as i32, r as i32), s))
-    }))
+    // The largest |c_i| is in [2^30, 2^31), so N.N is in [2^60, 3 * 2^62) and `half` is 15
+    // (N.N below 2^61), 16 (below 2^63) or 17: the rounding's shift, 15 + half, taken as
+    // one of three constants, so that on ARMv6-M it is a few instructions, not a 64-bit
+    // shift by a variable amount (about 45 instructions a vertex).
+    debug_assert!((15..=17).contains(&half));
+    let p = map3(c, |c| mul_i32(c as i32, r as i32));
+    // Clamped to [-2, 2) in Q2.30: the range of an `i32`.
+    let scaled = |s: u32| unit(map3(p, |p| sat_i32(round_shift(p, s))));
+    match half {
+        15 => scaled(30),
+        16 => scaled(31),
+        _ => scaled(32),
+    }
 }
 
 /// Splits `nn > 0` as `nn = m * 2^(2 * half)` with `m` raw Q2.30 bits in [1/2, 2), so, for
@@ -1097,5 +1116,58 @@ mod tests {
             assert_eq!(normalize(v.map(|c| c as i128)), normalize64(v), "{v:?}");
         }
         assert_eq!(normalize64([0; 3]), [Unit::ZERO; 3]);
+    }
+
+    /// `normalize64` with its shifts as the general case works them out (the bit length of
+    /// the largest component, then `15 + half`), none taken as constants: what the common
+    /// cases' constant shifts must equal.
+    fn normalize64_general(v: [i64; 3]) -> UnitVec {
+        let big = v.iter().map(|c| c.unsigned_abs()).max().unwrap_or(0);
+        if big == 0 {
+            return [Unit::ZERO; 3];
+        }
+        let shift = 64 - big.leading_zeros() as i32 - 31;
+        let c = v.map(|c| if shift >= 0 { c >> shift } else { c << -shift });
+        let nn: u64 = c.iter().map(|&c| (c * c) as u64).sum();
+        let (m, half) = normalise_shift(nn);
+        let r = crate::rom::rsqrt::rsqrt(m) as i64;
+        let s = (15 + half) as u32;
+        unit(c.map(|c| {
+            let q = (c * r) >> (s - 1);
+            sat_i32((q >> 1) + (q & 1))
+        }))
+    }
+
+    /// The common cases of `normalize64` (the largest component of bit length 60 or 61, a
+    /// unit normal through a rotation; `N.N` of the shifted vector split with `half` 15 or
+    /// 16) are the general case's shifts: vectors around each boundary of those ranges, and
+    /// random ones of every size.
+    #[test]
+    fn normalize64_common_cases_are_the_general_shifts() {
+        let check = |v: [i64; 3]| assert_eq!(normalize64(v), normalize64_general(v), "{v:?}");
+        let mut x = 0x51af_d7ed_558c_cd1b_u64;
+        for _ in 0..40_000 {
+            let r = crate::math::xorshift64(&mut x);
+            let big_bits = 57 + (r % 6) as u32; // bit lengths 57..=62 around 60 and 61
+            let top = (r >> 8) & ((1 << (big_bits - 1)) - 1);
+            let big = ((1u64 << (big_bits - 1)) | top) as i64;
+            let o = crate::math::xorshift64(&mut x);
+            let (y, z) = (
+                (o as i64) >> (64 - big_bits),
+                ((o << 17) as i64) >> (64 - big_bits),
+            );
+            let sign = if r & 4 != 0 { -1 } else { 1 };
+            check([sign * big, y, z]);
+            let v = crate::math::xorshift64(&mut x);
+            check([0, 21, 42].map(|s| ((v << s) as i64) >> (v % 63)));
+        }
+        for b in [59, 60, 61] {
+            let e = 1i64 << b;
+            for d in [-1, 0, 1] {
+                check([e + d, 0, 0]);
+                check([-(e + d), e / 2, -(e / 3)]);
+                check([e + d, e + d, e + d]);
+            }
+        }
     }
 }
