@@ -538,9 +538,13 @@ fn depth_fraction(dist: i64, range: i64, recip: Option<(u64, u32)>) -> i64 {
     }
     match recip {
         // dist < range < 2^30: the numerator is below 2^62.
+        // `(dist DEPTH_MAX) m >> s` with `s` at least 62 (`depth_multiplier`): the
+        // numerator's top words by `depth_top` from one 32 x 64-bit product, then shifted by
+        // `s - 62`. (The numerator and its 64 x 64-bit product were five 32 x 32-bit
+        // products; on ARMv6-M each is four `muls`.)
         Some((m, s)) => {
-            let n = crate::math::mul_u32(dist as u32, DEPTH_MAX as u32);
-            (crate::math::mul_u64(n, m) >> s) as i64
+            let top = depth_top(crate::math::mul_u32_u64(dist as u32, m));
+            crate::math::shr64u(top, s - 62) as i64
         }
         // A range of 2^30 or more (the frame's `Coord` bits: below 2^32). Then dist < range <
         // 2^32 and DEPTH_MAX < 2^32, so the numerator fits a `u64`, and for positive operands
@@ -551,6 +555,21 @@ fn depth_fraction(dist: i64, range: i64, recip: Option<(u64, u32)>) -> i64 {
             ((dist as u64 * DEPTH_MAX as u64) / range as u64) as i64
         }
     }
+}
+
+/// `floor(P DEPTH_MAX / 2^62)` for `P = dist m` (below 2^94: a depth below 2^30 times a
+/// multiplier below 2^64), exactly. With DEPTH_MAX = 2^32 - 2^16 it is `floor(P / 2^30 - P /
+/// 2^46)`, and with `P = 2^30 A + r` (`r` below 2^30) and `A = 2^16 B + a`, that is `A - B`,
+/// less one where `r / 2^30` is below the fraction `(2^30 a + r) / 2^46` of `P / 2^46`: word
+/// shifts and one compare. (`P 2^32 - P 2^16` as written, LLVM makes a 128-bit product by a
+/// constant, for which ARMv6-M calls the library.)
+#[inline(always)]
+fn depth_top(p: u128) -> u64 {
+    const { assert!(DEPTH_MAX == (1 << 32) - (1 << 16)) };
+    debug_assert!(p < 1 << 94);
+    let (a_all, r) = ((p >> 30) as u64, p as u64 & ((1 << 30) - 1));
+    let (b, a) = (a_all >> 16, a_all & 0xFFFF);
+    a_all - b - ((r << 16) < (a << 30) + r) as u64
 }
 
 /// A view coordinate `p` times the orthographic scale `k` (at most 2^60), in the words
@@ -812,6 +831,32 @@ mod tests {
             let range = (1i64 << 30) + (next() % (3 << 30)) as i64;
             check(range, (next() % range as u64) as i128);
         }
+    }
+
+    /// `depth_top` is the numerator's top words, `(P 2^32 - P 2^16) >> 62`, on products
+    /// whose low words put the compare at each of its sides and at its edge, and on seeded
+    /// ones over the whole domain.
+    #[test]
+    fn depth_top_is_the_numerator_shifted() {
+        let check = |p: u128| {
+            let want = ((p << 32) - (p << 16)) >> 62;
+            assert_eq!(depth_top(p) as u128, want, "{p:#x}");
+        };
+        let mut x = 0x3c6e_f372_fe94_f82b_u64;
+        let mut next = || crate::math::xorshift64(&mut x);
+        for _ in 0..100_000 {
+            let p = ((next() as u128) << 64 | next() as u128) >> (34 + next() % 90);
+            check(p);
+            // The compare's edge: r 2^16 against 2^30 a + r, for r = 2^14 a + e.
+            let a_all = next();
+            let a = (a_all & 0xFFFF) as u128;
+            for e in [-1i128, 0, 1] {
+                let r = ((a << 14) as i128 + e).clamp(0, (1 << 30) - 1) as u128;
+                check(((a_all as u128) << 30 | r) & ((1 << 94) - 1));
+            }
+        }
+        check(0);
+        check((1 << 94) - 1);
     }
 
     /// The per-frame multiplier gives exactly the division's depth, for ranges at every bit
