@@ -200,6 +200,16 @@ pub(crate) fn spec_of(material: &Material) -> Spec {
     }
 }
 
+/// What a light's specular term needs of the eye at a pixel ([`Lighting::add_light`]), Q2.30:
+/// `N.V`, `L.V` (each within +-1), and the `R.V` at and below which the term is exactly 0
+/// (non-negative: [`Lighting::exact_cut`]'s, or 0 where none was worked out).
+#[derive(Clone, Copy)]
+pub(crate) struct EyeTerms {
+    pub nv: i64,
+    pub lv: i64,
+    pub cut: i64,
+}
+
 impl<const N: usize> Lighting<N> {
     /// For the exact tier's plain loop: the largest `c` (Q1.15) such that light `k`'s
     /// specular term rounds to exactly 0 wherever `R.V <= c` (what [`HighlightLimit::new`]
@@ -308,13 +318,13 @@ impl<const N: usize> Lighting<N> {
             } else {
                 (unit_dot(n, &self.dir[k]), unit_dot(&self.dir[k], v))
             };
-            self.add_light::<S>(ch, &mut s, k, ci, nv, lv);
+            self.add_light::<S>(ch, &mut s, k, ci, EyeTerms { nv, lv, cut: 0 });
         }
         s
     }
 
     /// Adds light `k`'s diffuse and specular terms to the first `ch` channels of `s`, for
-    /// `cos i = ci`, `N.V = nv`, `L.V = lv` (all Q2.30, `N` unit).
+    /// `cos i = ci` and the eye's terms `eye` (all Q2.30, `N` unit).
     ///
     /// Bounds: `ci` is clamped to (0, 1], and callers pass `|nv|, |lv| <= 1` (each caller
     /// clamps where it forms them), so `2 ci nv` is below 2^61 and `R.V` below 3 * 2^30.
@@ -327,9 +337,9 @@ impl<const N: usize> Lighting<N> {
         s: &mut [u64; 3],
         k: usize,
         ci: i64,
-        nv: i64,
-        lv: i64,
+        eye: EyeTerms,
     ) {
+        let EyeTerms { nv, lv, cut } = eye;
         if ci <= 0 {
             return;
         }
@@ -343,7 +353,9 @@ impl<const N: usize> Lighting<N> {
         debug_assert!(nv.abs() <= UNIT_ONE as i64 && lv.abs() <= UNIT_ONE as i64);
         // 2 ci <= 2^31 and |nv| <= 2^30: the 32-bit-piece product is exact.
         let rv = (crate::math::mul_31_32(2 * ci, nv) >> 30) - lv;
-        if rv <= 0 {
+        // At and below `cut` (Q2.30, non-negative: [`Self::exact_cut`]'s, or 0) the term is
+        // exactly 0, and adding 0 changes no sum: `pow_unit` is skipped there.
+        if rv <= cut {
             return;
         }
         let p = pow_unit(rv.min(UNIT_ONE as i64) as u32, self.exponent) as u64;
@@ -485,6 +497,61 @@ mod tests {
                         cut == 1 << 15 || term(cut + 1) > 0,
                         "{spec:?} w {w} n {exponent}: cut {cut}"
                     );
+                }
+            }
+        }
+    }
+
+    /// `add_light` with the exact cut-off gives the sums it gives without one (which works
+    /// out the power at every `R.V > 0`): for every specular kind, weights from tiny to
+    /// full, exponents 1 to 1024, and seeded cosines whose `R.V` falls below, at and just
+    /// past the cut-off.
+    #[test]
+    fn the_cut_off_changes_no_sum() {
+        let one = 1u64 << 24;
+        let mut x = 0x243f_6a88_85a3_08d3_u64;
+        for spec in [Spec::Constant, Spec::Fresnel] {
+            for w in [1, 1 << 8, one / 3, one / 2, one] {
+                for exponent in [1, 2, 3, 8, 24, 100, 1024] {
+                    let l = Lighting::<1> {
+                        n: 1,
+                        dir: [[0, 0, UNIT_ONE]],
+                        di: [[one / 2; 3]],
+                        wi: [w],
+                        wi1: [one - w],
+                        lv: [0],
+                        ambient: [0; 3],
+                        exponent,
+                        spec,
+                        at_eye: false,
+                    };
+                    let cut = (l.exact_cut(0) as i64) << 15;
+                    let add = |ci: i64, nv: i64, lv: i64, cut: i64| {
+                        let mut s = [7u64; 3];
+                        let eye = EyeTerms { nv, lv, cut };
+                        match spec {
+                            Spec::Fresnel => {
+                                l.add_light::<{ Spec::Fresnel as u8 }>(3, &mut s, 0, ci, eye)
+                            }
+                            _ => l.add_light::<{ Spec::Constant as u8 }>(3, &mut s, 0, ci, eye),
+                        }
+                        s
+                    };
+                    for _ in 0..2000 {
+                        let r = crate::math::xorshift64(&mut x);
+                        let ci = ((r >> 34) as i64).max(1); // (0, 1] in Q2.30
+                        let nv = (r as i64 & ((1 << 31) - 1)) - (1 << 30); // [-1, 1)
+                                                                           // L.V chosen so that R.V = 2 ci nv - L.V lands near the cut-off.
+                        let two_ci_nv = crate::math::mul_31_32(2 * ci, nv) >> 30;
+                        // Within two Q1.15 steps of it (the cut-off is one), either side.
+                        let off = ((r >> 8) % (1 << 17)) as i64 - (1 << 16);
+                        let lv = (two_ci_nv - cut - off).clamp(-(UNIT_ONE as i64), UNIT_ONE as i64);
+                        assert_eq!(
+                            add(ci, nv, lv, cut),
+                            add(ci, nv, lv, 0),
+                            "{spec:?} w {w} n {exponent}: ci {ci} nv {nv} lv {lv} cut {cut}"
+                        );
+                    }
                 }
             }
         }

@@ -8,7 +8,7 @@
 //! and the reciprocal-square-root table give `1/|N|`, which scales `N.L` and `N.V` (deferred
 //! normalisation: the unit normal is never formed), then `R.V = 2 (N.L)(N.V) - L.V`.
 
-use super::lighting::{no_highlight, HighlightLimit, Lighting, Spec};
+use super::lighting::{no_highlight, EyeTerms, HighlightLimit, Lighting, Spec};
 use super::{encode, Compensations, Drawn, Shader, Source};
 use crate::math::{map3, mul_31_64, normalise_shift};
 use crate::pixels::PixelFormat;
@@ -99,6 +99,9 @@ pub(crate) struct PhongExact<'a, F: PixelFormat, const P: usize, const S: u8, co
     /// exact loop's own cut-off; `None` for perspective (the view vector changes per pixel),
     /// several lights, or no specular term.
     highlight: Option<HighlightLimit>,
+    /// Per light, the `R.V` (Q1.15) at and below which its specular term is exactly 0
+    /// ([`Lighting::exact_cut`]): the pixel's power is not worked out there.
+    cut: [u32; N],
     /// The current piece runs the plain loop ([`Shader::plain`]).
     plain: bool,
     _f: core::marker::PhantomData<F>,
@@ -119,13 +122,19 @@ impl<'a, F: PixelFormat, const P: usize, const S: u8, const N: usize> PhongExact
     }
 
     pub fn new(lighting: Lighting<N>, codes: Compensations<'a>) -> Self {
+        // Each light's cut-off (16 `pow_unit` calls a light, once a draw).
+        let cuts: [u32; N] = core::array::from_fn(|k| {
+            if S != Spec::None as u8 && k < lighting.n {
+                lighting.exact_cut(k)
+            } else {
+                0
+            }
+        });
         let highlight = (!Self::PERSP && S != Spec::None as u8 && lighting.n == 1)
-            .then(|| {
-                let cut = lighting.exact_cut(0);
-                HighlightLimit::new(&lighting.dir[0], lighting.lv[0], cut)
-            })
+            .then(|| HighlightLimit::new(&lighting.dir[0], lighting.lv[0], cuts[0]))
             .flatten();
         PhongExact {
+            cut: cuts,
             highlight,
             plain: false,
             lighting,
@@ -309,9 +318,11 @@ impl<F: PixelFormat, const P: usize, const S: u8, const N: usize> PhongExact<'_,
                 0
             };
             if SPEC {
-                l.add_light::<S>(F::CHANNELS, &mut s, k, ci, nv, lv);
+                let cut = (self.cut[k] as i64) << 15;
+                l.add_light::<S>(F::CHANNELS, &mut s, k, ci, EyeTerms { nv, lv, cut });
             } else {
-                l.add_light::<{ Spec::None as u8 }>(F::CHANNELS, &mut s, k, ci, nv, lv);
+                let eye = EyeTerms { nv, lv, cut: 0 };
+                l.add_light::<{ Spec::None as u8 }>(F::CHANNELS, &mut s, k, ci, eye);
             }
         }
         s

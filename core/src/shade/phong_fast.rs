@@ -233,7 +233,9 @@ impl<F: PixelFormat, const S: u8, const N: usize, const U: bool> PhongFast<'_, F
             }
             // R.V = 2 ci cv - L.V in Q1.15; (ci / 2) * cv is below 2^31.
             let rv = ((((ci >> 1) as i32) * cv) >> 15) - self.lv[k];
-            if rv <= 0 {
+            // Below the power table's cut-off the term is exactly 0 (`PowTable::eval`), and
+            // adding 0 changes no sum: skip it there, not only at `R.V <= 0`.
+            if rv <= 0 || (rv as u32) < self.pow.cut() {
                 continue;
             }
             // (The table takes anything at or above 1.0 as 1.0.)
