@@ -83,22 +83,22 @@
 //!
 //! | what | M0 | M4F |
 //! |---|---|---|
-//! | span loop, Phong fast, per pixel | 195.76 | 156.78 |
-//! | span loop, Phong exact, per pixel | 819.42 | 396.02 |
-//! | span loop, Gouraud, per pixel | 73.45 | 53.79 |
-//! | span loop, faceted, per pixel | 5.03 | 2.99 |
-//! | per span, Phong / Gouraud | 870 / 383 | 411 / 240 |
-//! | per drawn triangle beyond transform and cull, Phong / Gouraud (without a cache) | 6266 / 7407 | 2697 / 3270 |
-//! | per triangle culled off screen, without / with a vertex cache | 1629 / 93 | 774 / 75 |
-//! | per vertex into the vertex cache | 1719 | 578 |
+//! | span loop, Phong fast, per pixel | 193.89 | 153.64 |
+//! | span loop, Phong exact, per pixel | 818.54 | 398.71 |
+//! | span loop, Gouraud, per pixel | 73.42 | 53.79 |
+//! | span loop, faceted, per pixel | 5.03 | 3.01 |
+//! | per span, Phong / Gouraud | 865 / 385 | 413 / 239 |
+//! | per drawn triangle beyond transform and cull, Phong / Gouraud (without a cache) | 6144 / 7291 | 2655 / 3228 |
+//! | per triangle culled off screen, without / with a vertex cache | 1607 / 93 | 767 / 75 |
+//! | per vertex into the vertex cache | 1602 | 539 |
 //! | [`Frame::new`] | 7836 | 2495 |
 //! | [`Material::new`] at run time (nothing as a `static`) | 210797 | 90140 |
-//! | 240 x 240 sphere (33659 px, 112 triangles drawn: 28 one colour, 53 in the plain loop), depth on, a [`DiffuseTable`], a frame | 8572200 | 5727440 |
-//! | the same frame in [`Bands`] of 24 lines, with a vertex cache | 10092840 | 6472120 |
-//! | the same frame in [`Bands`] of 10 lines with a row index, micro:bit (16 KB of RAM) | 12917875 | - |
-//! | the same in 12 lines, the most the micro:bit holds beside this mesh's own row index | 12311500 | - |
-//! | core draw code, flash (RP2040 example less the same without its draw; its [`Variants`]: Phong, one light, orthographic, no clipper, no plain loop without a table, no row index) | 23776 bytes | 19996 bytes |
-//! | the same with every loop built (a draw with a run-time [`Shading`]) | 78040 bytes | 71080 bytes |
+//! | 240 x 240 sphere (33659 px, 112 triangles drawn: 28 one colour, 53 in the plain loop), depth on, a [`DiffuseTable`], a frame | 8482080 | 5615320 |
+//! | the same frame in [`Bands`] of 24 lines, with a vertex cache | 10002840 | 6359920 |
+//! | the same frame in [`Bands`] of 10 lines with a row index, micro:bit (16 KB of RAM) | 12771438 | - |
+//! | the same in 12 lines, the most the micro:bit holds beside this mesh's own row index | 12173813 | - |
+//! | core draw code, flash (RP2040 example less the same without its draw; its [`Variants`]: Phong, one light, orthographic, no clipper, no plain loop without a table, no row index) | 23948 bytes | 19960 bytes |
+//! | the same with every loop built (a draw with a run-time [`Shading`]) | 78552 bytes | 71384 bytes |
 //! | core ROM tables in the benchmark image (`rsqrt`, `pow`, `recip`, `sine`) | 3597 bytes | 3597 bytes |
 //! | stack peak of the benchmark image (harness and draw; its deepest case a perspective draw that clips) | 6216 bytes | 5764 bytes |
 //! | one Phong fast draw's stack, with its frame and canvas (the deepest of the image's cases that do not clip) | 2972 bytes | 2796 bytes |

@@ -27,7 +27,7 @@ mod sealed {
 
 /// An accuracy tier, chosen at compile time: [`Exact`] or [`Fast`]
 /// (`canvas.draw::<Fast>(..)`). It changes only the Phong span loop: on Cortex-M0, Rgb565,
-/// 819.42 instructions a pixel exact, 195.76 fast (`firmware/bench.sh`; every format in
+/// 818.54 instructions a pixel exact, 193.89 fast (`firmware/bench.sh`; every format in
 /// [`Shading`]'s docs).
 pub trait Tier: sealed::Sealed {
     /// True for the exact tier.
@@ -35,13 +35,13 @@ pub trait Tier: sealed::Sealed {
 }
 
 /// Within 1 LSB of f64 at 8 bits for every exponent up to 256; 64-bit products.
-/// Phong, Rgb565, one light: 819.42 instructions a pixel on Cortex-M0, 396.02 on Cortex-M4F
+/// Phong, Rgb565, one light: 818.54 instructions a pixel on Cortex-M0, 398.71 on Cortex-M4F
 /// (`firmware/bench.sh`, span loop).
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Exact;
 /// Every per-pixel product fits 32 bits (orthographic Phong); within 1 LSB up to exponent 16.
 /// A perspective Phong draw in this tier runs the exact tier's loop (counted in
-/// [`Stats::fast_as_exact`]). Phong, Rgb565: 195.76 instructions a pixel on Cortex-M0, 156.78
+/// [`Stats::fast_as_exact`]). Phong, Rgb565: 193.89 instructions a pixel on Cortex-M0, 153.64
 /// on Cortex-M4F (`firmware/bench.sh`, span loop).
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Fast;
