@@ -461,6 +461,24 @@ mod tests {
         assert!(!no_highlight(&lim, &[[i32::MIN; 3], down, down]));
     }
 
+    /// One light along the view axis with the specular `spec`, weight `w` (Q8.24, its
+    /// Fresnel complement `1 - w`), `exponent`, diffuse weights `di` and `L.V = lv`: the cut-off
+    /// tests' lighting.
+    fn one_light(spec: Spec, w: u64, exponent: u32, di: u64, lv: i32) -> Lighting<1> {
+        Lighting::<1> {
+            n: 1,
+            dir: [[0, 0, UNIT_ONE]],
+            di: [[di; 3]],
+            wi: [w],
+            wi1: [(1 << 24) - w],
+            lv: [lv],
+            ambient: [0; 3],
+            exponent,
+            spec,
+            at_eye: false,
+        }
+    }
+
     /// `exact_cut` is the last Q1.15 `R.V` whose specular term rounds to 0 in `add_light`:
     /// at it the term is 0 and one LSB above it is not (unless it is the top), for every
     /// specular kind, weights from tiny to full and exponents 1 to 1024.
@@ -470,18 +488,7 @@ mod tests {
         for spec in [Spec::Constant, Spec::Fresnel] {
             for w in [1, 1 << 8, one / 3, one / 2, one] {
                 for exponent in [1, 2, 3, 8, 24, 100, 1024] {
-                    let l = Lighting::<1> {
-                        n: 1,
-                        dir: [[0, 0, UNIT_ONE]],
-                        di: [[one; 3]],
-                        wi: [w],
-                        wi1: [one - w],
-                        lv: [UNIT_ONE],
-                        ambient: [0; 3],
-                        exponent,
-                        spec,
-                        at_eye: false,
-                    };
+                    let l = one_light(spec, w, exponent, one, UNIT_ONE);
                     let cut = l.exact_cut(0);
                     // The term add_light adds at R.V = c (Q1.15), with the largest weight.
                     // The largest weight `w_of` gives (Fresnel at grazing light: W + (1 - W)).
@@ -513,18 +520,7 @@ mod tests {
         for spec in [Spec::Constant, Spec::Fresnel] {
             for w in [1, 1 << 8, one / 3, one / 2, one] {
                 for exponent in [1, 2, 3, 8, 24, 100, 1024] {
-                    let l = Lighting::<1> {
-                        n: 1,
-                        dir: [[0, 0, UNIT_ONE]],
-                        di: [[one / 2; 3]],
-                        wi: [w],
-                        wi1: [one - w],
-                        lv: [0],
-                        ambient: [0; 3],
-                        exponent,
-                        spec,
-                        at_eye: false,
-                    };
+                    let l = one_light(spec, w, exponent, one / 2, 0);
                     let cut = (l.exact_cut(0) as i64) << 15;
                     let add = |ci: i64, nv: i64, lv: i64, cut: i64| {
                         let mut s = [7u64; 3];
