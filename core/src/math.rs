@@ -640,7 +640,7 @@ fn normalize_top(c: [i64; 3]) -> UnitVec {
     // The largest |c_i| is in [2^30, 2^31), so N.N is in [2^60, 3 * 2^62) and `half` is 15
     // (N.N below 2^61), 16 (below 2^63) or 17: the rounding's shift, 15 + half, taken as
     // one of three constants, so that on ARMv6-M it is a few instructions, not a 64-bit
-    // shift by a variable amount (about 45 instructions a vertex).
+    // shift by a variable amount (about 50 instructions a vertex).
     debug_assert!((15..=17).contains(&half));
     let p = map3(c, |c| mul_i32(c as i32, r as i32));
     // Clamped to [-2, 2) in Q2.30: the range of an `i32`.
@@ -1139,8 +1139,8 @@ mod tests {
     }
 
     /// The common cases of `normalize64` (the largest component of bit length 60 or 61, a
-    /// unit normal through a rotation; `N.N` of the shifted vector split with `half` 15 or
-    /// 16) are the general case's shifts: vectors around each boundary of those ranges, and
+    /// unit normal through a rotation; `N.N` of the shifted vector split with `half` 15, 16
+    /// or 17) are the general case's shifts: vectors around each boundary of those ranges, and
     /// random ones of every size.
     #[test]
     fn normalize64_common_cases_are_the_general_shifts() {
