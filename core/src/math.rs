@@ -173,6 +173,30 @@ const fn mul_i32_halves(a: i32, b: i32) -> i64 {
     (((ah * bh) as i64) << 32) + (mid << 16) + lo
 }
 
+/// `a * b` for `a < 2^24` and `b < 2^21` (a product below 2^45), exact: on ARMv6-M three
+/// 32-bit `muls` ([`mul_24_21_halves`]), not [`mul_u32`]'s four. (The power function's
+/// interpolations: a table step below 2^24 times an offset below 2^21, twice an exact-tier
+/// pixel with a highlight.)
+#[inline(always)]
+pub(crate) const fn mul_24_21(a: u32, b: u32) -> u64 {
+    debug_assert!(a < 1 << 24 && b < 1 << 21);
+    if THUMB1 {
+        mul_24_21_halves(a, b)
+    } else {
+        a as u64 * b as u64
+    }
+}
+
+/// [`mul_24_21`] from 16-bit halves (ARMv6-M; tested everywhere): `a = 2^16 ah + al`, `b =
+/// 2^16 bh + bl`, so `a b = al bl + 2^16 (ah b + al bh)`, where `al bl < 2^32`, `ah b < 2^8
+/// 2^21` and `al bh < 2^16 2^5`: the middle sum fits a `u32`.
+#[inline(always)]
+const fn mul_24_21_halves(a: u32, b: u32) -> u64 {
+    let (al, ah) = (a & 0xFFFF, a >> 16);
+    let (bl, bh) = (b & 0xFFFF, b >> 16);
+    (al * bl) as u64 + (((ah * b + al * bh) as u64) << 16)
+}
+
 /// `a * b` for `|a| <= 2^15` (a short offset) and any `i32` `b`, exact: on ARMv6-M two
 /// 32-bit `muls` ([`mul_short_halves`]), not the four of [`mul_i32`].
 #[inline(always)]
@@ -799,6 +823,28 @@ mod tests {
                 let (m, _) = normalise_shift(nn);
                 assert!((1 << 29..1 << 31).contains(&m), "{nn:#x}: {m:#x}");
             }
+        }
+    }
+
+    /// The narrow product is the exact one at the edges of its domain and on seeded
+    /// operands of every size within it.
+    #[test]
+    fn narrow_product_is_exact() {
+        let (am, bm) = ((1u32 << 24) - 1, (1u32 << 21) - 1);
+        for a in [0, 1, 0xFFFF, 0x1_0000, 0x1_FFFF, am - 1, am] {
+            for b in [0, 1, 0xFFFF, 0x1_0000, 0x1_FFFF, bm - 1, bm] {
+                assert_eq!(mul_24_21_halves(a, b), a as u64 * b as u64, "{a} * {b}");
+                assert_eq!(mul_24_21(a, b), a as u64 * b as u64, "{a} * {b}");
+            }
+        }
+        let mut x = 0x1f83_d9ab_fb41_bd6b_u64;
+        for k in 0..200_000u32 {
+            let r = xorshift64(&mut x);
+            let (a, b) = (
+                (r as u32 & am) >> (k % 24),
+                ((r >> 32) as u32 & bm) >> (k / 24 % 21),
+            );
+            assert_eq!(mul_24_21_halves(a, b), a as u64 * b as u64, "{a} * {b}");
         }
     }
 

@@ -125,7 +125,14 @@ const fn build_exp2() -> [u32; EXP_SEGS + 1] {
 const fn neg_log2(x: u32) -> u32 {
     // (Not the library's `__clzsi2` on ARMv6-M, whose frame was the deepest of an exact
     // draw by 8 bytes; the halving count is 3.6 instructions a highlight pixel more.)
-    let lz = crate::math::leading_zeros32(x); // 2..=31
+    // (On ARMv6-M, whose count is the halving loop, the top octave, R.V of 1/2 and more,
+    // where a highlight's powers are largest, without it: x is below 2^30 here. Elsewhere
+    // `clz` is one instruction, and the test only added to it.)
+    let lz = if crate::math::THUMB1 && x >= 1 << 29 {
+        2
+    } else {
+        crate::math::leading_zeros32(x)
+    }; // 2..=31
     let m = x << (lz - 1); // [2^30, 2^31): the mantissa in Q1.30
                            // j < 512 since m < 2^31; the mask drops the bounds check.
     let j = ((m >> 21) - 512) as usize & (LOG_SEGS - 1);
@@ -134,7 +141,7 @@ const fn neg_log2(x: u32) -> u32 {
     let b = LOG2[j + 1];
     // (b - a) < 2^23 and f < 2^21: the product is below 2^44 (a mull).
     // v is log2(m) in Q1.31, below 2^31 + 2^11.
-    let v = a + ((crate::math::mul_u32(b - a, f) + (1 << 20)) >> 21) as u32;
+    let v = a + ((crate::math::mul_24_21(b - a, f) + (1 << 20)) >> 21) as u32;
     // log2 x = log2(m) - (lz - 1); the top node's offset may make the difference dip below
     // zero by 2^-22 just under x = 1: saturate.
     ((lz - 1) << 27).saturating_sub((v + 8) >> 4)
@@ -154,7 +161,7 @@ const fn exp2_neg(z: u64) -> u32 {
     let b = EXP2[i + 1];
     // (a - b) < 2^24 and r < 2^20: below 2^44 (a mull).
     let y =
-        a - ((crate::math::mul_u32(a - b, r) + (1 << (26 - EXP_BITS))) >> (27 - EXP_BITS)) as u32;
+        a - ((crate::math::mul_24_21(a - b, r) + (1 << (26 - EXP_BITS))) >> (27 - EXP_BITS)) as u32;
     round_half(y, k as u32)
 }
 
