@@ -84,11 +84,11 @@
 //! | what | M0 | M4F |
 //! |---|---|---|
 //! | span loop, Phong fast, per pixel | 193.89 | 153.64 |
-//! | span loop, Phong exact, per pixel | 818.54 | 398.71 |
-//! | span loop, Gouraud, per pixel | 73.42 | 53.79 |
+//! | span loop, Phong exact, per pixel | 762.19 | 398.71 |
+//! | span loop, Gouraud, per pixel | 73.45 | 53.79 |
 //! | span loop, faceted, per pixel | 5.03 | 3.01 |
-//! | per span, Phong / Gouraud | 865 / 385 | 413 / 239 |
-//! | per drawn triangle beyond transform and cull, Phong / Gouraud (without a cache) | 6144 / 7291 | 2655 / 3228 |
+//! | per span, Phong / Gouraud | 868 / 385 | 413 / 239 |
+//! | per drawn triangle beyond transform and cull, Phong / Gouraud (without a cache) | 6142 / 7254 | 2655 / 3228 |
 //! | per triangle culled off screen, without / with a vertex cache | 1607 / 93 | 767 / 75 |
 //! | per vertex into the vertex cache | 1602 | 539 |
 //! | [`Frame::new`] | 7836 | 2495 |

@@ -27,7 +27,7 @@ mod sealed {
 
 /// An accuracy tier, chosen at compile time: [`Exact`] or [`Fast`]
 /// (`canvas.draw::<Fast>(..)`). It changes only the Phong span loop: on Cortex-M0, Rgb565,
-/// 818.54 instructions a pixel exact, 193.89 fast (`firmware/bench.sh`; every format in
+/// 762.19 instructions a pixel exact, 193.89 fast (`firmware/bench.sh`; every format in
 /// [`Shading`]'s docs).
 pub trait Tier: sealed::Sealed {
     /// True for the exact tier.
@@ -35,7 +35,7 @@ pub trait Tier: sealed::Sealed {
 }
 
 /// Within 1 LSB of f64 at 8 bits for every exponent up to 256; 64-bit products.
-/// Phong, Rgb565, one light: 818.54 instructions a pixel on Cortex-M0, 398.71 on Cortex-M4F
+/// Phong, Rgb565, one light: 762.19 instructions a pixel on Cortex-M0, 398.71 on Cortex-M4F
 /// (`firmware/bench.sh`, span loop).
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Exact;

@@ -41,9 +41,9 @@ use crate::vertex::ViewPos;
 /// |---|---|---|---|---|---|---|
 /// | `Faceted` | 5.03 | 9.06 | 0.06 | 3.01 | 5.98 | 0.00 |
 /// | `Warnock` | 5.03 | 9.06 | 0.09 | 3.01 | 6.00 | 0.00 |
-/// | `Gouraud` | 73.42 | 97.24 | 31.40 | 53.79 | 76.19 | 22.61 |
+/// | `Gouraud` | 73.45 | 97.27 | 31.40 | 53.79 | 76.19 | 22.61 |
 /// | `Phong` (fast) | 193.89 | 221.95 | 154.15 | 153.64 | 182.90 | 121.61 |
-/// | `Phong` (exact, one light) | 818.54 | 839.61 | 635.24 | 398.71 | 417.77 | 269.85 |
+/// | `Phong` (exact, one light) | 762.19 | 783.26 | 578.95 | 398.71 | 417.77 | 269.85 |
 ///
 /// The faceted and Warnock loops only store one colour (gray8 is a byte fill); the exact
 /// tier's faceted, Warnock and Gouraud loops measure within 0.06 instructions a pixel of the
@@ -54,8 +54,8 @@ use crate::vertex::ViewPos;
 /// |---|---|---|---|---|
 /// | `Faceted` | 160 | 6687 | 148 | 2309 |
 /// | `Warnock` | 159 | 7472 | 148 | 2642 |
-/// | `Gouraud` | 385 | 7291 | 239 | 3228 |
-/// | `Phong` | 865 | 6144 | 413 | 2655 |
+/// | `Gouraud` | 385 | 7254 | 239 | 3228 |
+/// | `Phong` | 868 | 6142 | 413 | 2655 |
 ///
 /// ```
 /// use phong::Shading;
