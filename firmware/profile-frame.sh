@@ -79,9 +79,13 @@ for pc, n in runs.items():
     for a in blocks.get(pc, []):
         per[name(a)] += n
 total = sum(per.values())
+def short(fn):
+    # A long name by its head and its tail: the monomorphised shaders' names differ only
+    # in their method (begin, setup, go) at the end.
+    return fn if len(fn) <= 100 else fn[:60] + '...' + fn[-50:]
 print(f'{total} instructions in the whole run (start-up, stack painting and checksums included)')
 for fn, n in per.most_common(int(__import__("os").environ.get("TOP", "25"))):
-    print(f'{n:>12} {100 * n / total:5.1f} %  {fn[:100] if len(fn) <= 100 else fn[:60] + "..." + fn[-50:]}')
+    print(f'{n:>12} {100 * n / total:5.1f} %  {short(fn)}')
 hot = __import__('os').environ.get('HOT', '')
 if hot:
     # Per source line of the functions whose name starts with HOT: the disassembly with
@@ -117,6 +121,6 @@ if calls_of:
         prev = f
     print(f'calls of {calls_of}*, by caller:')
     for fn, n in entries.most_common(15):
-        print(f'{n:>12}  {fn[:100] if len(fn) <= 100 else fn[:60] + "..." + fn[-50:]}')
+        print(f'{n:>12}  {short(fn)}')
 PY
 rm -f "$out/trace.log"

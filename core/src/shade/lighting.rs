@@ -535,9 +535,10 @@ mod tests {
                     };
                     for _ in 0..2000 {
                         let r = crate::math::xorshift64(&mut x);
-                        let ci = ((r >> 34) as i64).max(1); // (0, 1] in Q2.30
-                        let nv = (r as i64 & ((1 << 31) - 1)) - (1 << 30); // [-1, 1)
-                                                                           // L.V chosen so that R.V = 2 ci nv - L.V lands near the cut-off.
+                        // cos i in (0, 1] and N.V in [-1, 1) (Q2.30), and L.V chosen so that
+                        // R.V = 2 ci nv - L.V lands near the cut-off.
+                        let ci = ((r >> 34) as i64).max(1);
+                        let nv = (r as i64 & ((1 << 31) - 1)) - (1 << 30);
                         let two_ci_nv = crate::math::mul_31_32(2 * ci, nv) >> 30;
                         // Within two Q1.15 steps of it (the cut-off is one), either side.
                         let off = ((r >> 8) % (1 << 17)) as i64 - (1 << 16);
