@@ -461,6 +461,64 @@ pub(crate) fn mul_lo(a: i64, k: u32) -> i64 {
     }
 }
 
+/// `a * b` modulo 2^64 (the span-start lattice's products, [`crate::raster::starts`]):
+/// `wrapping_mul`, which ARMv6-M runs as a call to `__aeabi_lmul`, inline there as one
+/// [`mul_u32`] of the low words and two 32-bit products for the cross terms' low words.
+#[inline(always)]
+pub(crate) fn mul_mod(a: i64, b: i64) -> i64 {
+    if THUMB1 {
+        mul_mod_out(a, b)
+    } else {
+        a.wrapping_mul(b)
+    }
+}
+
+/// [`mul_mod`] from its pieces (ARMv6-M; tested everywhere): `a = 2^32 ah + al`, `b = 2^32
+/// bh + bl`, and modulo 2^64 only `al bl` and the low words of `al bh + ah bl` count.
+#[inline(always)]
+fn mul_mod_pieces(a: i64, b: i64) -> i64 {
+    let (al, ah) = (a as u32, (a >> 32) as u32);
+    let (bl, bh) = (b as u32, (b >> 32) as u32);
+    let cross = al.wrapping_mul(bh).wrapping_add(ah.wrapping_mul(bl));
+    mul_u32(al, bl).wrapping_add((cross as u64) << 32) as i64
+}
+
+/// [`mul_mod`] by an `i32` (a slope, a cursor move, a lattice value): `b`'s high word is
+/// its sign, so the cross term is `ah bl` less `al` where `b < 0`.
+#[inline(always)]
+pub(crate) fn mul_mod_i32(a: i64, b: i32) -> i64 {
+    if THUMB1 {
+        mul_mod_i32_out(a, b)
+    } else {
+        a.wrapping_mul(b as i64)
+    }
+}
+
+/// [`mul_mod`]'s pieces out of line: its callers are per piece, not per pixel or span, and
+/// inline at each of their twenty-odd sites the pieces were a kilobyte of flash.
+#[inline(never)]
+fn mul_mod_out(a: i64, b: i64) -> i64 {
+    mul_mod_pieces(a, b)
+}
+
+/// [`mul_mod_i32`]'s pieces out of line (as [`mul_mod_out`]).
+#[inline(never)]
+fn mul_mod_i32_out(a: i64, b: i32) -> i64 {
+    mul_mod_i32_pieces(a, b)
+}
+
+/// [`mul_mod_i32`] from its pieces (ARMv6-M; tested everywhere).
+#[inline(always)]
+fn mul_mod_i32_pieces(a: i64, b: i32) -> i64 {
+    let (al, ah) = (a as u32, (a >> 32) as u32);
+    let bl = b as u32;
+    let mut cross = ah.wrapping_mul(bl);
+    if b < 0 {
+        cross = cross.wrapping_sub(al);
+    }
+    mul_u32(al, bl).wrapping_add((cross as u64) << 32) as i64
+}
+
 /// [`mul_lo`] from its pieces (ARMv6-M; tested everywhere): `a = 2^32 hi + lo`, and modulo
 /// 2^64 only the low word of `hi * k` counts.
 #[inline(always)]
@@ -972,6 +1030,13 @@ mod tests {
                 assert_eq!(mul_u64_small(a as u64, b as u32) as u128, want, "{a} * {b}");
             }
             assert_eq!(mul_lo_pieces(a, b as u32), a.wrapping_mul(b as u32 as i64));
+            assert_eq!(mul_mod(a, b), a.wrapping_mul(b), "{a} * {b}");
+            assert_eq!(mul_mod_pieces(a, b), a.wrapping_mul(b), "{a} * {b}");
+            assert_eq!(mul_mod_i32(a, b as i32), a.wrapping_mul(b as i32 as i64));
+            assert_eq!(
+                mul_mod_i32_pieces(a, b as i32),
+                a.wrapping_mul(b as i32 as i64)
+            );
             let (a32, b32) = (a as i32, b as i32);
             assert_eq!(mul_i32(a32, b32), a32 as i64 * b32 as i64, "{a32} * {b32}");
             assert_eq!(

@@ -523,30 +523,45 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
                         (built.no_specular, built.fresnel, built.many_lights);
                     match (s, lights == 1) {
                         (0, true) if none => self.run(ctx, &with, |l, w| {
-                            PhongFast::<F, 0, 1>::new(&l, w.pow, w.codes)
+                            PhongFast::<F, 0, 1>::new(&l, w.pow, w.codes, w.frame.size())
                         }),
                         (1, true) if !built.plain_without_table => self.run(ctx, &with, |l, w| {
-                            PhongFast::<F, 1, 1, false>::new(&l, w.pow, w.codes)
+                            PhongFast::<F, 1, 1, false>::new(&l, w.pow, w.codes, w.frame.size())
                         }),
                         (1, true) => self.run(ctx, &with, |l, w| {
-                            PhongFast::<F, 1, 1>::new(&l, w.pow, w.codes)
+                            PhongFast::<F, 1, 1>::new(&l, w.pow, w.codes, w.frame.size())
                         }),
                         (_, true) if fresnel && !built.plain_without_table => {
                             self.run(ctx, &with, |l, w| {
-                                PhongFast::<F, 2, 1, false>::new(&l, w.pow, w.codes)
+                                PhongFast::<F, 2, 1, false>::new(&l, w.pow, w.codes, w.frame.size())
                             })
                         }
                         (_, true) if fresnel => self.run(ctx, &with, |l, w| {
-                            PhongFast::<F, 2, 1>::new(&l, w.pow, w.codes)
+                            PhongFast::<F, 2, 1>::new(&l, w.pow, w.codes, w.frame.size())
                         }),
                         (0, false) if none && many => self.run(ctx, &with, |l, w| {
-                            PhongFast::<F, 0, { MAX_LIGHTS }>::new(&l, w.pow, w.codes)
+                            PhongFast::<F, 0, { MAX_LIGHTS }>::new(
+                                &l,
+                                w.pow,
+                                w.codes,
+                                w.frame.size(),
+                            )
                         }),
                         (1, false) if many => self.run(ctx, &with, |l, w| {
-                            PhongFast::<F, 1, { MAX_LIGHTS }>::new(&l, w.pow, w.codes)
+                            PhongFast::<F, 1, { MAX_LIGHTS }>::new(
+                                &l,
+                                w.pow,
+                                w.codes,
+                                w.frame.size(),
+                            )
                         }),
                         (_, false) if fresnel && many => self.run(ctx, &with, |l, w| {
-                            PhongFast::<F, 2, { MAX_LIGHTS }>::new(&l, w.pow, w.codes)
+                            PhongFast::<F, 2, { MAX_LIGHTS }>::new(
+                                &l,
+                                w.pow,
+                                w.codes,
+                                w.frame.size(),
+                            )
                         }),
                         (_, false) if !many => return not_built(Unbuilt::LightCount),
                         (0, _) => return not_built(Unbuilt::NoSpecular),

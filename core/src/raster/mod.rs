@@ -4,6 +4,7 @@ pub(crate) mod clip;
 pub(crate) mod edge;
 pub(crate) mod plane;
 pub(crate) mod span;
+pub(crate) mod starts;
 
 use crate::math::{map3, mul_31_32};
 use edge::{first_centre_at_or_after, Edge};

@@ -235,8 +235,28 @@ impl Plane {
         }
     }
 
+    /// The gradients rounded to the attribute's own bits (to nearest, halves up), modulo
+    /// 2^64: the span-start lattice's steps ([`super::starts`]). Exact for any gradient, a
+    /// needle's too: the reduction modulo 2^64 is of the rounded value.
+    pub fn rounded(&self) -> (i64, i64) {
+        let round = |g: i128| -> i64 {
+            // In 64 bits where the gradient fits them (nearly always: a 128-bit shift is four
+            // words' on Cortex-M).
+            match i64::try_from(g) {
+                Ok(g) if g.unsigned_abs() < 1 << 62 => (g + (1 << (G - 1))) >> G,
+                _ => ((g + (1 << (G - 1))) >> G) as i64,
+            }
+        };
+        (round(self.gx), round(self.gy))
+    }
+
     /// The value at `(X, Y)` with `G` extra fraction bits: below 2^91 * 2^25 + 2^(33 + G).
-    #[inline]
+    /// (Out of line on ARMv6-M, as [`crate::math::THUMB1`] tells it apart: per piece, from
+    /// the span-start lattice and a walk's needle path; inline in both, its 128-bit products
+    /// were twice 600 bytes of flash there. Elsewhere inline: a call a component cost the
+    /// Cortex-M4F `torus240` frame 0.7 %.)
+    #[cfg_attr(all(target_arch = "arm", not(target_has_atomic = "32")), inline(never))]
+    #[cfg_attr(not(all(target_arch = "arm", not(target_has_atomic = "32"))), inline)]
     pub fn at_fine(&self, x: i64, y: i64) -> i128 {
         let (dx, dy) = (x - self.x0, y - self.y0);
         // Gradients of ordinary triangles fit 64 bits, and the offsets are below 2^25 (the

@@ -8,12 +8,12 @@
 //! 8 bits for exponents up to 16; see the error budgets for beyond.
 
 use super::lighting::{no_highlight, HighlightLimit, Lighting, Spec};
-use super::phong_exact::NORMAL_STEP_LIMIT;
 use super::{encode32, Compensations, DiffuseKey, DiffuseTable, Drawn, Shader, Source};
-use crate::math::{dot_unit, map3, mul_31_64, normalise_shift, sat_i32};
+use crate::math::{map3, normalise_shift};
 use crate::pixels::PixelFormat;
-use crate::raster::plane::{Move, Plane, Walk, G};
-use crate::raster::span::{Linear, Quadratic, SquareSteps};
+use crate::raster::plane::{Move, Plane};
+use crate::raster::span::{Linear, Quadratic};
+use crate::raster::starts::Starts;
 use crate::rom::pow::PowTable;
 use crate::rom::reflect::fresnel5_fast;
 use crate::rom::rsqrt::rsqrt_fast_in;
@@ -46,10 +46,9 @@ const Q16_MAX: i32 = (1 << 16) - 1;
 /// the M0 frames 1 % (`sphere240` 10.41 -> 10.50 M), so the order stays.
 #[repr(C)]
 pub(crate) struct PhongFast<'a, F: PixelFormat, const S: u8, const N: usize, const U: bool = true> {
-    planes: [Walk; 3],
-    /// The triangle's per-pixel steps, the same for each of its spans: of `N` (for `N.N`)
-    /// here, of `N.L` per light and of `N.V` below.
-    nn_steps: SquareSteps,
+    /// The piece's normal at the cursor, on its Q.30 lattice: the span starts' `N.N`, `N.L`
+    /// and `N.V` by adds ([`Starts`]).
+    starts: Starts<N>,
     codes: Compensations<'a>,
     pow: &'a PowTable,
     n: usize,
@@ -60,12 +59,12 @@ pub(crate) struct PhongFast<'a, F: PixelFormat, const S: u8, const N: usize, con
     lv: [i32; N],
     /// `Cp_c d` in Q.30 plus 32, the final rounding's half, saturated to `u32` (see `next`).
     ambient: [u32; 3],
-    nl_step: [i32; N],
-    nv_step: i32,
     /// What proves a piece free of the one light's highlight ([`no_highlight`]); `None`
     /// where the draw has no specular term to skip, more than one light, or a light that is
     /// not a unit vector.
     highlight: Option<HighlightLimit>,
+    /// The frame's width and height.
+    size: (u16, u16),
     /// The current piece provably has no specular term at any pixel: it runs the loop
     /// without it ([`Shader::plain`]).
     plain: bool,
@@ -141,8 +140,16 @@ fn slow_shift(up: i32) -> impl Fn(i32) -> i32 {
 }
 
 impl<'a, F: PixelFormat, const S: u8, const N: usize, const U: bool> PhongFast<'a, F, S, N, U> {
-    pub fn new(l: &Lighting<N>, pow: &'a PowTable, codes: Compensations<'a>) -> Self {
+    /// For a frame of `size` pixels (the span starts' reference pixel is in it:
+    /// [`Starts::reset`]).
+    pub fn new(
+        l: &Lighting<N>,
+        pow: &'a PowTable,
+        codes: Compensations<'a>,
+        size: (u16, u16),
+    ) -> Self {
         PhongFast {
+            size,
             codes,
             pow,
             n: l.n.min(N),
@@ -159,10 +166,7 @@ impl<'a, F: PixelFormat, const S: u8, const N: usize, const U: bool> PhongFast<'
             ambient: l
                 .ambient
                 .map(|a| ((a << 6) + 32).min(u32::MAX as u64) as u32),
-            planes: [Walk::default(); 3],
-            nn_steps: SquareSteps::default(),
-            nl_step: [0; N],
-            nv_step: 0,
+            starts: Starts::default(),
             _f: core::marker::PhantomData,
         }
     }
@@ -293,46 +297,27 @@ impl<F: PixelFormat, const S: u8, const N: usize, const U: bool> Shader<F>
     fn setup(&mut self, d: &Drawn<'_>) {
         self.plain = false;
         let anchor = d.basis.anchor();
-        let dn: [i64; 3] = map3([0, 1, 2], |c| {
+        let lights = if N == 1 { 1 } else { self.n };
+        let r = self.starts.reset(anchor, self.size);
+        // One plane at a time: each is on the stack only while its lattice is taken.
+        for c in 0..3 {
             let n = d.corners(map3(*d.normals, |n| n[c] as i64));
-            let p = Plane::new(&d.basis, n);
-            self.planes[c].start(&p, anchor);
-            p.step_x(NORMAL_STEP_LIMIT)
-        });
-        self.nn_steps = SquareSteps::new(dn);
-        for k in 0..self.n.min(N) {
-            let l = &self.dir[k];
-            // |l_i| <= 2^30: the 31 x 64-bit product, inline.
-            let d = mul_31_64(l[0] as i64, dn[0])
-                + mul_31_64(l[1] as i64, dn[1])
-                + mul_31_64(l[2] as i64, dn[2]);
-            // Below 2^33 after the shift (|l| <= 2^30, |dn| <= 2^(32 + G)): an `i64`.
-            self.nl_step[k] = sat_i32((d >> (30 + G)) as i64);
+            self.starts.component(c, &Plane::new(&d.basis, n), r);
         }
-        self.nv_step = sat_i32(dn[2] >> G);
+        self.starts.finish(&self.dir, lights);
     }
 
     #[inline]
     fn go(&mut self, m: Move) {
-        Walk::go3(&mut self.planes, m);
+        let lights = if N == 1 { 1 } else { self.n };
+        self.starts.go(m, &self.dir, lights);
     }
 
     #[inline]
-    fn begin(&mut self, k: i32, n: u32) -> FastRun<N> {
-        // (The clamp never binds at a covered pixel, where a component is an interpolation of
-        // unit vertex normals' and so within about 2^30: it only keeps the value an `i32`.)
-        let n32 = map3([0, 1, 2], |i| self.planes[i].at_i32(k));
+    fn begin(&mut self, k: i32, _n: u32) -> FastRun<N> {
         let lights = if N == 1 { 1 } else { self.n };
-        let mut nl = [Linear::default(); N];
-        let per_light = nl.iter_mut().zip(&self.dir).zip(&self.nl_step);
-        for ((nl, dir), &step) in per_light.take(lights) {
-            *nl = Linear::new(sat_i32(dot_unit(&n32, dir) >> 30), step);
-        }
-        FastRun {
-            nn: self.nn_steps.at(&n32, n),
-            nl,
-            nv: Linear::new(n32[2], self.nv_step),
-        }
+        let (nn, nl, nv) = self.starts.at(k, &self.dir, lights);
+        FastRun { nn, nl, nv }
     }
 
     // Always inline: each is called from one place per back end (`fill_run`'s pixel loops),
