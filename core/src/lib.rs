@@ -83,28 +83,28 @@
 //!
 //! | what | M0 | M4F |
 //! |---|---|---|
-//! | span loop, Phong fast, per pixel | 193.89 | 153.64 |
+//! | span loop, Phong fast, per pixel | 193.00 | 153.52 |
 //! | span loop, Phong exact, per pixel | 762.19 | 398.71 |
-//! | span loop, Gouraud, per pixel | 73.45 | 53.79 |
-//! | span loop, faceted, per pixel | 5.03 | 3.01 |
-//! | per span, Phong / Gouraud | 868 / 385 | 413 / 239 |
-//! | per drawn triangle beyond transform and cull, Phong / Gouraud (without a cache) | 6142 / 7254 | 2655 / 3228 |
+//! | span loop, Gouraud, per pixel | 73.42 | 53.83 |
+//! | span loop, faceted, per pixel | 5.03 | 2.99 |
+//! | per span, Phong / Gouraud | 668 / 384 | 406 / 237 |
+//! | per drawn triangle beyond transform and cull, Phong / Gouraud (without a cache) | 6479 / 7239 | 2667 / 3228 |
 //! | per triangle culled off screen, without / with a vertex cache | 1607 / 93 | 767 / 75 |
 //! | per vertex into the vertex cache | 1602 | 539 |
 //! | [`Frame::new`] | 7836 | 2495 |
 //! | [`Material::new`] at run time (nothing as a `static`) | 210797 | 90140 |
-//! | 240 x 240 sphere (33659 px, 112 triangles drawn: 28 one colour, 53 in the plain loop), depth on, a [`DiffuseTable`], a frame | 8482080 | 5615320 |
-//! | the same frame in [`Bands`] of 24 lines, with a vertex cache | 10002840 | 6359920 |
-//! | the same frame in [`Bands`] of 10 lines with a row index, micro:bit (16 KB of RAM) | 12771438 | - |
-//! | the same in 12 lines, the most the micro:bit holds beside this mesh's own row index | 12173813 | - |
-//! | core draw code, flash (RP2040 example less the same without its draw; its [`Variants`]: Phong, one light, orthographic, no clipper, no plain loop without a table, no row index) | 23948 bytes | 19960 bytes |
-//! | the same with every loop built (a draw with a run-time [`Shading`]) | 78552 bytes | 71384 bytes |
+//! | 240 x 240 sphere (33659 px, 112 triangles drawn: 28 one colour, 53 in the plain loop), depth on, a [`DiffuseTable`], a frame | 7796760 | 5608160 |
+//! | the same frame in [`Bands`] of 24 lines, with a vertex cache | 9422880 | 6355520 |
+//! | the same frame in [`Bands`] of 10 lines with a row index, micro:bit (16 KB of RAM) | 12342875 | - |
+//! | the same in 12 lines, the most the micro:bit holds beside this mesh's own row index | 11701188 | - |
+//! | core draw code, flash (RP2040 example less the same without its draw; its [`Variants`]: Phong, one light, orthographic, no clipper, no plain loop without a table, no row index) | 23988 bytes | 19784 bytes |
+//! | the same with every loop built (a draw with a run-time [`Shading`]) | 78448 bytes | 69068 bytes |
 //! | core ROM tables in the benchmark image (`rsqrt`, `pow`, `recip`, `sine`) | 3597 bytes | 3597 bytes |
-//! | stack peak of the benchmark image (harness and draw; its deepest case a perspective draw that clips) | 6216 bytes | 5764 bytes |
-//! | one Phong fast draw's stack, with its frame and canvas (the deepest of the image's cases that do not clip) | 2972 bytes | 2796 bytes |
-//! | the same, the 240 x 240 frames with depth / the micro:bit's bands | 3000 / 3068 bytes | 2788 bytes / - |
-//! | one exact / Gouraud / faceted draw's stack | 3064 / 3004 / 3004 bytes | 2876 / 2788 / 2800 bytes |
-//! | a draw that clips, any model: to the guard band (orthographic) / to the near plane (perspective) | 4060 / 4936 bytes | 3872 / 4556 bytes |
+//! | stack peak of the benchmark image (harness and draw; its deepest case a perspective draw that clips) | 6224 bytes | 5788 bytes |
+//! | one Phong fast draw's stack, with its frame and canvas (the deepest of the image's cases that do not clip) | 2948 bytes | 2832 bytes |
+//! | the same, the 240 x 240 frames with depth / the micro:bit's bands | 2988 / 3044 bytes | 2824 bytes / - |
+//! | one exact / Gouraud / faceted draw's stack | 3040 / 2968 / 2992 bytes | 2884 / 2808 / 2808 bytes |
+//! | a draw that clips, any model: to the guard band (orthographic) / to the near plane (perspective) | 4044 / 4936 bytes | 3864 / 4564 bytes |
 //!
 //! RAM is the caller's: the target's pixels, 2 bytes a pixel of [`DepthBuffer`], 48 bytes a
 //! vertex of [`ViewVertex`] cache, 812 bytes for an Rgb565 [`DiffuseTable`], 2052 bytes per
@@ -124,7 +124,11 @@
 //!   its flash, and an input that would need one is refused ([`DrawError::NotBuilt`]).
 //! - A span's start values are walked, not evaluated: every plane of a triangle follows the
 //!   span starts down its left edge by one or two 64-bit adds (`raster::plane::Walk`), exact
-//!   because the arithmetic is modulo 2^64 and the true value at a covered pixel fits.
+//!   because the arithmetic is modulo 2^64 and the true value at a covered pixel fits. The
+//!   fast tier goes further: its normal lies on a Q.30 lattice (`raster::starts`), so that
+//!   `N.N` and its first difference, `N.L` and `N.V` are integer polynomials of the pixel,
+//!   carried down the edge by adds too (no product a span on ARMv6-M), within `(W + H) / 2`
+//!   Q.30 LSB of the planes.
 //! - Set-up products from 32 x 32 -> 64-bit pieces on the magnitudes (`math::mul_wide`): a
 //!   128-bit product or division is a long library call on Cortex-M, and ARMv6-M has no
 //!   32 x 32 -> 64 multiply at all (there each piece is four 16-bit `muls`, inline), nor a
