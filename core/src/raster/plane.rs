@@ -250,6 +250,41 @@ impl Plane {
         (round(self.gx), round(self.gy))
     }
 
+    /// [`Self::at_fine`] at the centre of pixel `(x, y)`, modulo 2^64 (what a [`Walk`] starts
+    /// from), where it needs no 128-bit word, else `None`. At the anchor, the
+    /// centre of the pixel that holds the first corner, the offsets are within [-127, 128];
+    /// then, for gradients that fit an `i64`, the value modulo 2^64 needs none: with `g =
+    /// 2^32 h + l` (`l` unsigned) per axis, `dx gx + dy gy = 2^32 A + B` for `A = dx hx + dy
+    /// hy` and `B = dx lx + dy ly` (each below 2^58), and as 2^32 is a multiple of 256, the
+    /// `>> 8` of the sum is `2^24 A + (B >> 8)` exactly. (Needles and any other pixel take
+    /// `at_fine`.)
+    #[inline(always)]
+    pub fn fine_short(&self, (x, y): (i64, i64)) -> Option<i64> {
+        let (px, py) = (x * 256 + 128, y * 256 + 128);
+        let (gx, gy) = (self.gx as i64, self.gy as i64);
+        let (dx, dy) = (px - self.x0, py - self.y0);
+        let near = |d: i64| (-127..=128).contains(&d);
+        let fits = i64::try_from(self.gx).is_ok() && i64::try_from(self.gy).is_ok();
+        if near(dx) && near(dy) && fits {
+            let (dx, dy) = (dx as i32, dy as i32);
+            let a = mul_short(dx, (gx >> 32) as i32) + mul_short(dy, (gy >> 32) as i32);
+            let b = mul_short_u(dx, gx as u32) + mul_short_u(dy, gy as u32);
+            Some((self.a0 << G).wrapping_add(a << 24).wrapping_add(b >> 8))
+        } else {
+            None
+        }
+    }
+
+    /// [`Self::fine_short`] out of line, a leaf: the span-start lattice's on ARMv6-M, whose
+    /// caller then calls `at_fine` itself where it gives `None`, so that the two frames are
+    /// not stacked (inline there it was 240 bytes more flash; as one out-of-line function
+    /// with the long path, shared with the walks, 96 bytes more of a draw's deepest stack,
+    /// and a call a plane for every model).
+    #[inline(never)]
+    pub fn fine_short_out(&self, xy: (i64, i64)) -> Option<i64> {
+        self.fine_short(xy)
+    }
+
     /// The value at `(X, Y)` with `G` extra fraction bits: below 2^91 * 2^25 + 2^(33 + G).
     /// (Out of line on ARMv6-M, as [`crate::math::THUMB1`] tells it apart: per piece, from
     /// the span-start lattice and a walk's needle path; inline in both, its 128-bit products
@@ -370,26 +405,12 @@ impl Walk {
     /// [`Self::new`] in place: the shaders' set-up starts its walks where they are kept
     /// (returned, each walk took a 32-byte temporary in the set-up's frame, under the
     /// planes' divisions, the deepest calls of a draw).
-    pub fn start(&mut self, p: &Plane, (x, y): (i64, i64)) {
-        let (px, py) = (x * 256 + 128, y * 256 + 128);
+    pub fn start(&mut self, p: &Plane, anchor: (i64, i64)) {
         // The truncating casts are reductions modulo 2^64 (see above).
         let (gx, gy) = (p.gx as i64, p.gy as i64);
-        let (dx, dy) = (px - p.x0, py - p.y0);
-        // At the anchor, the centre of the pixel that holds the first corner, the offsets
-        // are within [-127, 128]. Then, for gradients that fit an `i64`, `at_fine` modulo
-        // 2^64 needs no 128-bit word: with `g = 2^32 h + l` (`l` unsigned) per axis,
-        // `dx gx + dy gy = 2^32 A + B` for `A = dx hx + dy hy` and `B = dx lx + dy ly`
-        // (each below 2^58), and as 2^32 is a multiple of 256, the `>> 8` of the sum is
-        // `2^24 A + (B >> 8)` exactly. (Needles and any other point take `at_fine`.)
-        let near = |d: i64| (-127..=128).contains(&d);
-        let fits = i64::try_from(p.gx).is_ok() && i64::try_from(p.gy).is_ok();
-        let v = if near(dx) && near(dy) && fits {
-            let (dx, dy) = (dx as i32, dy as i32);
-            let a = mul_short(dx, (gx >> 32) as i32) + mul_short(dy, (gy >> 32) as i32);
-            let b = mul_short_u(dx, gx as u32) + mul_short_u(dy, gy as u32);
-            (p.a0 << G).wrapping_add(a << 24).wrapping_add(b >> 8)
-        } else {
-            p.at_fine(px, py) as i64
+        let v = match p.fine_short(anchor) {
+            Some(v) => v,
+            None => p.at_fine(anchor.0 * 256 + 128, anchor.1 * 256 + 128) as i64,
         };
         *self = Walk { v, gx, gy, row: gy };
     }

@@ -61,7 +61,8 @@ pub(crate) struct Starts<const N: usize, const C: bool = { CARRY }> {
 #[derive(Clone, Copy, Debug)]
 enum State<const N: usize> {
     /// Before the piece's first span: the lattice at its reference pixel `R` (see
-    /// [`Starts::reset`]) and its gradient per line down, modulo 2^64, and `R` less the
+    /// [`Starts::reset`]; its low word is what counts) and its gradient per line down,
+    /// modulo 2^64, and `R` less the
     /// anchor pixel, where the cursor starts. (Afterwards `row` holds what moves need of the
     /// gradient down: a jump's is `row dy + gx (dx - slope dy)`.)
     Anchor {
@@ -205,9 +206,19 @@ impl<const N: usize, const C: bool> Starts<N, C> {
         } = self.state
         {
             gya[c] = gy;
-            // The plane's exact value there, rounded to Q.30, modulo 2^64.
-            let fine = p.at_fine(r.0 as i64 * 256 + 128, r.1 as i64 * 256 + 128);
-            v[c] = ((fine + (1 << (G - 1))) >> G) as i64;
+            // The plane's value there rounded to Q.30, modulo 2^32 (all the first move reads
+            // of it: `U` is kept modulo 2^32), from its fine value modulo 2^64. On ARMv6-M as
+            // a walk starts, at the anchor itself (nearly every piece's `R`) without a
+            // 128-bit word (`Plane::at_fine` was 250 instructions a component there);
+            // elsewhere `at_fine`, inline (the walk's way cost Cortex-M4F 110 a piece).
+            let r = (r.0 as i64, r.1 as i64);
+            let exact = || p.at_fine(r.0 * 256 + 128, r.1 * 256 + 128) as i64;
+            let fine = if crate::math::THUMB1 {
+                p.fine_short_out(r).unwrap_or_else(exact)
+            } else {
+                exact()
+            };
+            v[c] = fine.wrapping_add(1 << (G - 1)) >> G;
         }
     }
 
@@ -601,7 +612,7 @@ mod tests {
     fn lattice_cases<const C: bool>() {
         let mut seed = 0x9e37_79b9_7f4a_7c15_u64;
         let mut r = |lo: i64, hi: i64| lo + (xorshift64(&mut seed) % (hi - lo) as u64) as i64;
-        let (mut spans, mut needles, mut worst) = (0, 0, 0);
+        let (mut spans, mut needles, mut worst, mut shorts) = (0, 0, 0, 0);
         for case in 0..3000 {
             let reach = match case % 3 {
                 0 => 240 << 8,
@@ -640,6 +651,12 @@ mod tests {
             assert!((0..240).contains(&rp.0) && (0..240).contains(&rp.1));
             for (c, plane) in planes.iter().enumerate() {
                 starts.component(c, plane, rp);
+                // ARMv6-M's way to the value at `R` (its short path where it has one) is
+                // the exact one's, modulo 2^64.
+                let (x, y) = (rp.0 as i64, rp.1 as i64);
+                let exact = plane.at_fine(x * 256 + 128, y * 256 + 128) as i64;
+                assert!(plane.fine_short_out((x, y)).is_none_or(|v| v == exact));
+                shorts += plane.fine_short_out((x, y)).is_some() as u32;
             }
             starts.finish(&dir, 1);
             let ur = map3([0, 1, 2], |c| {
@@ -671,6 +688,7 @@ mod tests {
             worst = worst.max(check.worst);
         }
         assert!(spans > 100_000, "{spans} spans");
+        assert!(shorts > 500, "{shorts} components by the short path");
         // (Gradients past 8 a pixel: no two neighbouring pixels of such a piece are covered.)
         assert!(needles > 50, "{needles} needles");
         // The bound is not loose by orders of magnitude (the distances reach hundreds of px).
