@@ -479,6 +479,32 @@ impl Walk {
     }
 }
 
+/// A test triangle's corners in 1/256 px (`None` for one of zero area), by `case`: on
+/// screen, reaching 4 000 px off it, or anywhere in the guard band, and every fourth a needle
+/// (its third corner a sub-pixel off the line through the others), from `r(lo, hi)`, a
+/// seeded draw in `lo..hi`. (The walks' tests and the span-start lattice's.)
+#[cfg(test)]
+pub(crate) fn test_corners(
+    case: u32,
+    r: &mut dyn FnMut(i64, i64) -> i64,
+) -> Option<([i64; 3], [i64; 3])> {
+    let reach = match case % 3 {
+        0 => 240 << 8,
+        1 => 4000 << 8,
+        _ => 1 << 23,
+    };
+    let (mut x, mut y) = ([0; 3], [0; 3]);
+    for i in 0..3 {
+        x[i] = r(-reach, reach);
+        y[i] = r(-reach, reach);
+    }
+    if case % 4 == 3 {
+        x[2] = x[0] + (x[1] - x[0]) / 2 + r(-2, 3);
+        y[2] = y[0] + (y[1] - y[0]) / 2 + r(-2, 3);
+    }
+    (area2(x, y) != 0).then_some((x, y))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -660,25 +686,9 @@ mod tests {
         let mut wrapped = 0;
         for case in 0..3000 {
             let (w, h) = (240, 240);
-            let reach = match case % 3 {
-                0 => 240 << 8,
-                1 => 4000 << 8,
-                _ => 1 << 23,
-            };
-            let mut x = [0; 3];
-            let mut y = [0; 3];
-            for i in 0..3 {
-                x[i] = r.range(-reach, reach);
-                y[i] = r.range(-reach, reach);
-            }
-            if case % 4 == 3 {
-                // A needle: the third corner a sub-pixel off the line through the others.
-                x[2] = x[0] + (x[1] - x[0]) / 2 + r.range(-2, 3);
-                y[2] = y[0] + (y[1] - y[0]) / 2 + r.range(-2, 3);
-            }
-            if area2(x, y) == 0 {
+            let Some((x, y)) = test_corners(case, &mut |lo, hi| r.range(lo, hi)) else {
                 continue;
-            }
+            };
             let a = core::array::from_fn(|_| r.range(-(1 << 33) + 1, 1 << 33));
             let basis = Basis::new(map3(x, |c| c as i32), map3(y, |c| c as i32));
             let plane = Plane::new(&basis, a);

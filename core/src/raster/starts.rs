@@ -108,59 +108,57 @@ impl<const N: usize, const C: bool> Default for Starts<N, C> {
     }
 }
 
+/// `a . b` with the product `mul`, modulo 2^64 (written out: at opt-level "s" a loop over
+/// three went through an index).
+#[inline(always)]
+fn dot3<A: Copy, B: Copy>(a: &[A; 3], b: &[B; 3], mul: impl Fn(A, B) -> i64) -> i64 {
+    mul(a[0], b[0])
+        .wrapping_add(mul(a[1], b[1]))
+        .wrapping_add(mul(a[2], b[2]))
+}
+
+// The lattice's dot products, each out of line: per piece, and the products' pieces are long
+// on ARMv6-M.
+
 /// One light's `L . a` for a vector `a` modulo 2^64 (`L` Q2.30).
 #[inline(never)]
 fn dot_mod(l: &Raw3, a: &[i64; 3]) -> i64 {
-    mul_mod_i32(a[0], l[0])
-        .wrapping_add(mul_mod_i32(a[1], l[1]))
-        .wrapping_add(mul_mod_i32(a[2], l[2]))
+    dot3(a, l, mul_mod_i32)
 }
 
 /// `a . b` modulo 2^64.
 #[inline(never)]
 fn dot_mod64(a: &[i64; 3], b: &[i64; 3]) -> i64 {
-    mul_mod(a[0], b[0])
-        .wrapping_add(mul_mod(a[1], b[1]))
-        .wrapping_add(mul_mod(a[2], b[2]))
+    dot3(a, b, mul_mod)
 }
 
 /// `a . u` modulo 2^64 for the lattice's `u`.
 #[inline(never)]
 fn dot_mod_u(a: &[i64; 3], u: &[i32; 3]) -> i64 {
-    mul_mod_i32(a[0], u[0])
-        .wrapping_add(mul_mod_i32(a[1], u[1]))
-        .wrapping_add(mul_mod_i32(a[2], u[2]))
+    dot3(a, u, mul_mod_i32)
 }
 
 /// `a . b` of two `i32` vectors, modulo 2^64 (exact for a span start's `U`, whose squares
-/// sum below 2^62). Out of line: per piece, and [`mul_i32`]'s pieces are long on ARMv6-M.
+/// sum below 2^62).
 #[inline(never)]
 fn dot_i32(a: &[i32; 3], b: &[i32; 3]) -> i64 {
-    mul_i32(a[0], b[0])
-        .wrapping_add(mul_i32(a[1], b[1]))
-        .wrapping_add(mul_i32(a[2], b[2]))
+    dot3(a, b, mul_i32)
 }
 
-/// `nl += d` per light (one add for one light, whatever the loop's shape).
+/// `nl = op(nl, d)` per light (`wrapping_add` or `wrapping_sub`): one operation for one
+/// light, whatever the loop's shape.
 #[inline(always)]
-fn add_lights<const N: usize>(nl: &mut [i64; N], d: &[i64; N], lights: usize) {
+fn each_light<const N: usize>(
+    nl: &mut [i64; N],
+    d: &[i64; N],
+    lights: usize,
+    op: impl Fn(i64, i64) -> i64,
+) {
     if N == 1 {
-        nl[0] = nl[0].wrapping_add(d[0]);
+        nl[0] = op(nl[0], d[0]);
     } else {
         for (v, &d) in nl.iter_mut().zip(d).take(lights) {
-            *v = v.wrapping_add(d);
-        }
-    }
-}
-
-/// `nl -= d` per light.
-#[inline(always)]
-fn sub_lights<const N: usize>(nl: &mut [i64; N], d: &[i64; N], lights: usize) {
-    if N == 1 {
-        nl[0] = nl[0].wrapping_sub(d[0]);
-    } else {
-        for (v, &d) in nl.iter_mut().zip(d).take(lights) {
-            *v = v.wrapping_sub(d);
+            *v = op(*v, d);
         }
     }
 }
@@ -433,7 +431,7 @@ impl<const N: usize> At<N> {
             .wrapping_add(self.rr);
         self.sr = self.sr.wrapping_add(self.rr);
         self.sx = self.sx.wrapping_add(self.rx);
-        add_lights(&mut self.nl, &self.lr, lights);
+        each_light(&mut self.nl, &self.lr, lights, i64::wrapping_add);
         // (Written out, as the walks' moves are: at opt-level "s" a loop over three went
         // through an index.)
         let [u0, u1, u2] = self.u;
@@ -457,7 +455,7 @@ impl<const N: usize> At<N> {
                 .wrapping_add(xx);
             self.sr = self.sr.wrapping_add(self.rx);
             self.sx = self.sx.wrapping_add(xx);
-            add_lights(&mut self.nl, lx, lights);
+            each_light(&mut self.nl, lx, lights, i64::wrapping_add);
             self.move_u(gx, 1);
         } else {
             self.q = self
@@ -466,7 +464,7 @@ impl<const N: usize> At<N> {
                 .wrapping_add(xx);
             self.sr = self.sr.wrapping_sub(self.rx);
             self.sx = self.sx.wrapping_sub(xx);
-            sub_lights(&mut self.nl, lx, lights);
+            each_light(&mut self.nl, lx, lights, i64::wrapping_sub);
             self.move_u(gx, -1);
         }
     }
@@ -614,24 +612,9 @@ mod tests {
         let mut r = |lo: i64, hi: i64| lo + (xorshift64(&mut seed) % (hi - lo) as u64) as i64;
         let (mut spans, mut needles, mut worst, mut shorts) = (0, 0, 0, 0);
         for case in 0..3000 {
-            let reach = match case % 3 {
-                0 => 240 << 8,
-                1 => 4000 << 8,
-                _ => 1 << 23,
-            };
-            let mut x = [0; 3];
-            let mut y = [0; 3];
-            for i in 0..3 {
-                x[i] = r(-reach, reach);
-                y[i] = r(-reach, reach);
-            }
-            if case % 4 == 3 {
-                x[2] = x[0] + (x[1] - x[0]) / 2 + r(-2, 3);
-                y[2] = y[0] + (y[1] - y[0]) / 2 + r(-2, 3);
-            }
-            if super::super::plane::area2(x, y) == 0 {
+            let Some((x, y)) = super::super::plane::test_corners(case, &mut r) else {
                 continue;
-            }
+            };
             let basis = Basis::new(map3(x, |c| c as i32), map3(y, |c| c as i32));
             // Corner normals with components within 2^29 (so |n| < 1); a unit light.
             let n: [[i64; 3]; 3] =
