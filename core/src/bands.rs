@@ -35,7 +35,7 @@ use crate::vertex::{project_perspective, ObjectConsts, Perspective, ViewVertex, 
 /// 8 triangles). Instructions, as a ratio to the whole frame (`firmware/bench.sh`, Cortex-M0,
 /// Phong fast, Rgb565, depth on, 240 x 240, every draw with a [`crate::DiffuseTable`]):
 /// 24-line bands with a cache 1.204 (sphere) and 1.257 (torus); 10-line bands with a cache
-/// 1.419 and 1.599, with the row index 1.572 and 1.849, with neither 2.442 and 5.085; the
+/// 1.418 and 1.598, with the row index 1.571 and 1.849, with neither 2.441 and 5.088; the
 /// sphere alone with its own row index (226 bytes) in 12-line bands, the most the micro:bit
 /// then holds, 1.491. The micro:bit image (10-line bands, row index, the table) runs in
 /// 12 732 bytes of `.bss` with a measured stack peak of 3 368 bytes, harness included (3 032

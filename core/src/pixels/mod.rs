@@ -18,7 +18,7 @@ use embedded_graphics_core::pixelcolor::{
 ///
 /// A type parameter of the draw: each format has its own span loops, so it costs no branch
 /// per pixel. What a format costs, Phong fast, instructions a pixel (`firmware/bench.sh`,
-/// span loop): Cortex-M0 Rgb565 192.97, Rgb888 220.85, Gray8 153.26; Cortex-M4F 153.50,
+/// span loop): Cortex-M0 Rgb565 192.97, Rgb888 220.82, Gray8 153.26; Cortex-M4F 153.50,
 /// 182.54, 121.52 (every model in [`crate::Shading`]'s docs). Gray8 shades one channel
 /// instead of three.
 ///
