@@ -53,6 +53,12 @@ pub(crate) struct Starts<const N: usize, const C: bool = { CARRY }> {
     /// `gx.gx` and `L.gx` per light (the per-pixel step of `U.L`, Q.60), modulo 2^64.
     xx: i64,
     lx: [i64; N],
+    /// The steppers' per-pixel steps, the same for every run of the piece: `N.N`'s second
+    /// difference `2 gx.gx`, and `N.L` (rounded to Q.30) and `N.V`'s steps. (Worked out per
+    /// run, they were a tenth of a run's start on Cortex-M0.)
+    d2: i64,
+    nl_step: [i32; N],
+    nz_step: i32,
     /// The cursor's slope: what a [`Move::Row`] goes across with one line down.
     slope: i32,
     state: State<N>,
@@ -98,6 +104,9 @@ impl<const N: usize, const C: bool> Default for Starts<N, C> {
             gx: [0; 3],
             xx: 0,
             lx: [0; N],
+            d2: 0,
+            nl_step: [0; N],
+            nz_step: 0,
             slope: 0,
             state: State::Anchor {
                 v: [0; 3],
@@ -106,6 +115,12 @@ impl<const N: usize, const C: bool> Default for Starts<N, C> {
             },
         }
     }
+}
+
+/// Q.60 to Q.30, rounded, saturated.
+#[inline(always)]
+fn q30(v: i64) -> i32 {
+    sat_i32(v.wrapping_add(1 << 29) >> 30)
 }
 
 /// `a . b` with the product `mul`, modulo 2^64 (written out: at opt-level "s" a loop over
@@ -225,9 +240,18 @@ impl<const N: usize, const C: bool> Starts<N, C> {
     #[inline(always)]
     pub fn finish(&mut self, dir: &[Raw3; N], lights: usize) {
         self.xx = dot_mod64(&self.gx, &self.gx);
-        for (lx, l) in self.lx.iter_mut().zip(dir).take(lights) {
+        for ((lx, step), l) in self
+            .lx
+            .iter_mut()
+            .zip(&mut self.nl_step)
+            .zip(dir)
+            .take(lights)
+        {
             *lx = dot_mod(l, &self.gx);
+            *step = q30(*lx);
         }
+        self.d2 = self.xx.wrapping_mul(2);
+        self.nz_step = sat_i32(self.gx[2]);
     }
 
     /// Follows the cursor's move to the next span start. (Both cases out of line, so that
@@ -270,6 +294,7 @@ impl<const N: usize, const C: bool> Starts<N, C> {
             lx,
             slope,
             state,
+            ..
         } = self;
         match state {
             State::Anchor { v, gy, off } => {
@@ -367,20 +392,11 @@ impl<const N: usize, const C: bool> Starts<N, C> {
             );
         };
         let (q, sx, nl, nz) = if C {
-            let (mut q, mut sx, mut nl, mut nz) = (a.q, a.sx, a.nl, a.u[2]);
-            if k != 0 {
-                // k < 2^16 (a line of a frame), so k^2 fits a `u32`.
-                let k32 = k as u32;
-                q = q
-                    .wrapping_add(mul_lo(sx, k32).wrapping_mul(2))
-                    .wrapping_add(mul_lo(self.xx, k32.wrapping_mul(k32)));
-                sx = sx.wrapping_add(mul_lo(self.xx, k32));
-                for (nl, &lx) in nl.iter_mut().zip(&self.lx).take(lights) {
-                    *nl = nl.wrapping_add(mul_lo(lx, k32));
-                }
-                nz = nz.wrapping_add((self.gx[2] as i32).wrapping_mul(k));
+            if k == 0 {
+                (a.q, a.sx, a.nl, a.u[2])
+            } else {
+                self.shifted(a, k, lights)
             }
-            (q, sx, nl, nz)
         } else {
             // The same values from `U` at the run's first pixel (products, not adds).
             let [g0, g1, g2] = self.gx;
@@ -406,18 +422,35 @@ impl<const N: usize, const C: bool> Starts<N, C> {
             }
             (q, sx, nl, u[2])
         };
-        let nn = Quadratic::new(
-            q,
-            sx.wrapping_mul(2).wrapping_add(self.xx),
-            self.xx.wrapping_mul(2),
-        );
-        // Q.60 to Q.30, rounded.
-        let q30 = |v: i64| sat_i32(v.wrapping_add(1 << 29) >> 30);
+        let nn = Quadratic::new(q, sx.wrapping_mul(2).wrapping_add(self.xx), self.d2);
         let mut nls = [Linear::default(); N];
-        for ((s, &v), &d) in nls.iter_mut().zip(&nl).zip(&self.lx).take(lights) {
-            *s = Linear::new(q30(v), q30(d));
+        for ((s, &v), &d) in nls.iter_mut().zip(&nl).zip(&self.nl_step).take(lights) {
+            *s = Linear::new(q30(v), d);
         }
-        (nn, nls, Linear::new(nz, sat_i32(self.gx[2])))
+        (nn, nls, Linear::new(nz, self.nz_step))
+    }
+
+    /// [`Self::at`]'s carried values `k > 0` pixels right of the cursor (a run after hidden
+    /// pixels): `U.U + 2 k U.gx + k^2 gx.gx`, `U.gx + k gx.gx`, `U.L + k L.gx`, `n_z + k gx_z`.
+    /// Out of line: inline, its products were most of a run start's frame on Cortex-M0.
+    #[inline(never)]
+    fn shifted(&self, a: &At<N>, k: i32, lights: usize) -> (i64, i64, [i64; N], i32) {
+        // k < 2^16 (a line of a frame), so k^2 fits a `u32`.
+        let k32 = k as u32;
+        let q =
+            a.q.wrapping_add(mul_lo(a.sx, k32).wrapping_mul(2))
+                .wrapping_add(mul_lo(self.xx, k32.wrapping_mul(k32)));
+        let sx = a.sx.wrapping_add(mul_lo(self.xx, k32));
+        let mut nl = a.nl;
+        for (nl, &lx) in nl.iter_mut().zip(&self.lx).take(lights) {
+            *nl = nl.wrapping_add(mul_lo(lx, k32));
+        }
+        (
+            q,
+            sx,
+            nl,
+            a.u[2].wrapping_add((self.gx[2] as i32).wrapping_mul(k)),
+        )
     }
 }
 
