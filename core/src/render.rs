@@ -27,7 +27,7 @@ mod sealed {
 
 /// An accuracy tier, chosen at compile time: [`Exact`] or [`Fast`]
 /// (`canvas.draw::<Fast>(..)`). It changes only the Phong span loop: on Cortex-M0, Rgb565,
-/// 762.22 instructions a pixel exact, 192.97 fast (`firmware/bench.sh`; every format in
+/// 762.22 instructions a pixel exact, 193.00 fast (`firmware/bench.sh`; every format in
 /// [`Shading`]'s docs).
 pub trait Tier: sealed::Sealed {
     /// True for the exact tier.
@@ -41,7 +41,7 @@ pub trait Tier: sealed::Sealed {
 pub struct Exact;
 /// Every per-pixel product fits 32 bits (orthographic Phong); within 1 LSB up to exponent 16.
 /// A perspective Phong draw in this tier runs the exact tier's loop (counted in
-/// [`Stats::fast_as_exact`]). Phong, Rgb565: 192.97 instructions a pixel on Cortex-M0, 153.50
+/// [`Stats::fast_as_exact`]). Phong, Rgb565: 193.00 instructions a pixel on Cortex-M0, 153.52
 /// on Cortex-M4F (`firmware/bench.sh`, span loop).
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Fast;
