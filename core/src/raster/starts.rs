@@ -117,6 +117,20 @@ impl<const N: usize, const C: bool> Default for Starts<N, C> {
     }
 }
 
+/// `u + k d`, modulo 2^32 (the lattice's normal is kept in its low words: at a span start it
+/// is in range, so they are it). Written out, as the walks' moves are: at opt-level "s" a
+/// loop over three went through an index.
+#[inline(always)]
+fn moved(u: [i32; 3], d: &[i64; 3], k: i32) -> [i32; 3] {
+    let [u0, u1, u2] = u;
+    let [d0, d1, d2] = d.map(|d| d as i32);
+    [
+        u0.wrapping_add(d0.wrapping_mul(k)),
+        u1.wrapping_add(d1.wrapping_mul(k)),
+        u2.wrapping_add(d2.wrapping_mul(k)),
+    ]
+}
+
 /// Q.60 to Q.30, rounded, saturated.
 #[inline(always)]
 fn q30(v: i64) -> i32 {
@@ -277,7 +291,7 @@ impl<const N: usize, const C: bool> Starts<N, C> {
                 at.across(e, &self.gx, self.xx, &self.lx, lights);
             }
         } else {
-            at.move_u(&at.row.clone(), 1);
+            at.move_row(1);
             if e != 0 {
                 at.move_u(&self.gx, e as i32);
             }
@@ -309,6 +323,7 @@ impl<const N: usize, const C: bool> Starts<N, C> {
                 };
                 let (dx, dy) = (dx.wrapping_sub(off.0), dy.wrapping_sub(off.1));
                 // Modulo 2^32: `U` at a span start is in range, so its low word is it.
+                // (Written out: as `moved` twice, 88 bytes more flash on ARMv6-M.)
                 let u: [i32; 3] = crate::math::map3([0, 1, 2], |c| {
                     (v[c] as i32)
                         .wrapping_add((gx[c] as i32).wrapping_mul(dx))
@@ -357,14 +372,14 @@ impl<const N: usize, const C: bool> Starts<N, C> {
                         at.down(lights);
                     } else {
                         at.turn_row(ds, gx);
-                        at.move_u(&at.row.clone(), 1);
+                        at.move_row(1);
                     }
                 }
                 Move::Jump(dx, dy) => {
                     // `gx dx + gy dy = row dy + gx (dx - slope dy)`, modulo 2^32: `U` at the
                     // new start is in range, so its low words are it.
                     let across = dx.wrapping_sub(slope.wrapping_mul(dy));
-                    at.move_u(&at.row.clone(), dy);
+                    at.move_row(dy);
                     at.move_u(gx, across);
                     if C {
                         at.values(gx, dir, lights);
@@ -399,23 +414,9 @@ impl<const N: usize, const C: bool> Starts<N, C> {
             }
         } else {
             // The same values from `U` at the run's first pixel (products, not adds).
-            let [g0, g1, g2] = self.gx;
-            let [u0, u1, u2] = a.u;
-            let u = if k == 0 {
-                a.u
-            } else {
-                [
-                    u0.wrapping_add((g0 as i32).wrapping_mul(k)),
-                    u1.wrapping_add((g1 as i32).wrapping_mul(k)),
-                    u2.wrapping_add((g2 as i32).wrapping_mul(k)),
-                ]
-            };
-            let q = mul_i32(u[0], u[0])
-                .wrapping_add(mul_i32(u[1], u[1]))
-                .wrapping_add(mul_i32(u[2], u[2]));
-            let sx = mul_mod_i32(g0, u[0])
-                .wrapping_add(mul_mod_i32(g1, u[1]))
-                .wrapping_add(mul_mod_i32(g2, u[2]));
+            let u = if k == 0 { a.u } else { moved(a.u, &self.gx, k) };
+            let q = dot3(&u, &u, mul_i32);
+            let sx = dot3(&self.gx, &u, mul_mod_i32);
             let mut nl = [0; N];
             for (nl, l) in nl.iter_mut().zip(dir).take(lights) {
                 *nl = dot_unit(&u, l);
@@ -465,8 +466,7 @@ impl<const N: usize> At<N> {
         self.sr = self.sr.wrapping_add(self.rr);
         self.sx = self.sx.wrapping_add(self.rx);
         each_light(&mut self.nl, &self.lr, lights, i64::wrapping_add);
-        // (Written out, as the walks' moves are: at opt-level "s" a loop over three went
-        // through an index.)
+        // (Written out, not `move_row(1)`: through `moved`, 104 bytes more flash on ARMv6-M.)
         let [u0, u1, u2] = self.u;
         let [r0, r1, r2] = self.row;
         self.u = [
@@ -502,16 +502,16 @@ impl<const N: usize> At<N> {
         }
     }
 
-    /// `U += k d` (modulo 2^32: only `U`'s low words are kept).
+    /// `U += k d` ([`moved`]).
     #[inline(always)]
     fn move_u(&mut self, d: &[i64; 3], k: i32) {
-        let [u0, u1, u2] = self.u;
-        let [d0, d1, d2] = d.map(|d| d as i32);
-        self.u = [
-            u0.wrapping_add(d0.wrapping_mul(k)),
-            u1.wrapping_add(d1.wrapping_mul(k)),
-            u2.wrapping_add(d2.wrapping_mul(k)),
-        ];
+        self.u = moved(self.u, d, k);
+    }
+
+    /// `U += k row`: `k` lines down the cursor's slope.
+    #[inline(always)]
+    fn move_row(&mut self, k: i32) {
+        self.u = moved(self.u, &self.row, k);
     }
 
     /// `row` for a slope `ds` more (what [`Self::turn`] does to it alone).

@@ -173,6 +173,17 @@ impl<'a, F: PixelFormat, const S: u8, const N: usize, const U: bool> PhongFast<'
 }
 
 impl<F: PixelFormat, const S: u8, const N: usize, const U: bool> PhongFast<'_, F, S, N, U> {
+    /// How many lights the loops go over: a constant 1 for the one-light shader (so that its
+    /// loops unroll and their state stays in locals), else the draw's count.
+    #[inline(always)]
+    fn lights(&self) -> usize {
+        if N == 1 {
+            1
+        } else {
+            self.n
+        }
+    }
+
     /// A normal whose `N.N` is outside [2^59, 2^61) (but positive): its table input by an even
     /// shift, and the extra factor 2^up folded into the cosines' first shift. `spec` as
     /// [`Self::lit`]'s, at run time: one copy for the full and the plain loop (as two, 360
@@ -204,7 +215,7 @@ impl<F: PixelFormat, const S: u8, const N: usize, const U: bool> PhongFast<'_, F
         // the saturation changes no display code, and the accumulators stay in registers
         // (a `[u64; 3]` on the stack cost about 80 instructions a pixel on Cortex-M0).
         let [mut s0, mut s1, mut s2] = self.ambient;
-        let lights = if N == 1 { 1 } else { self.n };
+        let lights = self.lights();
         // The cosine to the eye, clamped to +-Q16_MAX: |xs| is about |N.V| / |N| * 2^16 *
         // sqrt(m) < 1.42 * 2^16; on magnitudes clamped to 2^17 the product with r
         // (< 23171) is below 2^32 in a u32. (The clamp on the magnitude, before the sign.)
@@ -297,7 +308,7 @@ impl<F: PixelFormat, const S: u8, const N: usize, const U: bool> Shader<F>
     fn setup(&mut self, d: &Drawn<'_>) {
         self.plain = false;
         let anchor = d.basis.anchor();
-        let lights = if N == 1 { 1 } else { self.n };
+        let lights = self.lights();
         let r = self.starts.reset(anchor, self.size);
         // One plane at a time: each is on the stack only while its lattice is taken.
         for c in 0..3 {
@@ -309,13 +320,13 @@ impl<F: PixelFormat, const S: u8, const N: usize, const U: bool> Shader<F>
 
     #[inline]
     fn go(&mut self, m: Move) {
-        let lights = if N == 1 { 1 } else { self.n };
+        let lights = self.lights();
         self.starts.go(m, &self.dir, lights);
     }
 
     #[inline]
     fn begin(&mut self, k: i32, _n: u32) -> FastRun<N> {
-        let lights = if N == 1 { 1 } else { self.n };
+        let lights = self.lights();
         let (nn, nl, nv) = self.starts.at(k, &self.dir, lights);
         FastRun { nn, nl, nv }
     }
@@ -397,7 +408,7 @@ impl<F: PixelFormat, const S: u8, const N: usize, const U: bool> PhongFast<'_, F
             self.ambient
         };
         // One light: a constant trip count, so the loop unrolls and its state stays in locals.
-        let lights = if N == 1 { 1 } else { self.n };
+        let lights = self.lights();
         run.nn.step();
         for k in 0..lights {
             run.nl[k].step();
