@@ -1087,6 +1087,24 @@ fn fill_run_tabled<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>>(
     target.fill_span(x, row, n, || shader.next_tabled(&mut run, table))
 }
 
+/// [`fill_run`]'s full loop with the colours of the pixels without a specular term from
+/// `table` ([`Shader::next_full`]): linked only for the shaders that can read a table
+/// ([`Shader::TABLED`]), and then, where the draw builds no loop without a table
+/// ([`Shader::PLAIN_UNTABLED`] false), in place of `fill_run`'s full loop (with `None`).
+#[inline(never)]
+fn fill_run_full<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>>(
+    target: &mut T,
+    shader: &mut Sh,
+    run: &Sh::Run,
+    table: Option<&DiffuseTable<F>>,
+    x: u16,
+    row: u16,
+    n: u16,
+) -> Result<(), T::Error> {
+    let mut run = *run;
+    target.fill_span(x, row, n, || shader.next_full(&mut run, table))
+}
+
 /// The screen corners of a clipped polygon (the clipper's): x and y in 1/256 px, the depth
 /// code in Q16.16 (only the first `n` are read).
 struct Corners {
@@ -1564,18 +1582,21 @@ impl<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, Tr: Trace> Fill<'_, '_, F,
         let row = (y - self.first_row as i32) as u16;
         // (For the shaders without a plain loop `plain` is a constant `false`.)
         let (target, shader) = (&mut *self.target, &mut *self.shader);
-        let written = if shader.plain() {
-            match self.diffuse {
-                Some(table) if Sh::TABLED => {
-                    fill_run_tabled(target, shader, &run, table, x0 as u16, row, n as u16)
-                }
-                _ if Sh::PLAIN_UNTABLED => {
-                    fill_run::<F, T, Sh, true>(target, shader, &run, x0 as u16, row, n as u16)
-                }
-                _ => fill_run::<F, T, Sh, false>(target, shader, &run, x0 as u16, row, n as u16),
+        let (x, n) = (x0 as u16, n as u16);
+        let table = self.diffuse.filter(|_| Sh::TABLED);
+        let written = match table {
+            Some(table) if shader.plain() => {
+                fill_run_tabled(target, shader, &run, table, x, row, n)
             }
-        } else {
-            fill_run::<F, T, Sh, false>(target, shader, &run, x0 as u16, row, n as u16)
+            _ if shader.plain() && Sh::PLAIN_UNTABLED => {
+                fill_run::<F, T, Sh, true>(target, shader, &run, x, row, n)
+            }
+            // The full loop: with the table where there is one; without one, the table's
+            // loop only where there is no other (one loop in flash, not two).
+            _ if table.is_some() || (Sh::TABLED && !Sh::PLAIN_UNTABLED) => {
+                fill_run_full(target, shader, &run, table, x, row, n)
+            }
+            _ => fill_run::<F, T, Sh, false>(target, shader, &run, x, row, n),
         };
         self.written(written, y, x0, x1);
     }

@@ -266,6 +266,17 @@ pub(crate) trait Shader<F: PixelFormat> {
     fn next_tabled(&mut self, run: &mut Self::Run, _table: &DiffuseTable<F>) -> F::Raw {
         self.next_plain(run)
     }
+    /// [`Shader::next`] with the colour of each pixel without a specular term from `table`
+    /// (made for [`Shader::diffuse_key`]); `None`: every pixel as `next`. Called only where
+    /// `TABLED` (the back end's choice is on that constant), by shaders that implement it.
+    /// (The default does not call `next`: the back end's loop that calls this is built for
+    /// every shader, then left out where the constant is false, and a copy of the exact
+    /// tier's shading in it, dead, changed how the compiler built the exact tier's live
+    /// loop: 11 instructions a pixel more on Cortex-M0.)
+    fn next_full(&mut self, _run: &mut Self::Run, _table: Option<&DiffuseTable<F>>) -> F::Raw {
+        debug_assert!(Self::TABLED, "next_full of a shader without a table loop");
+        F::ZERO
+    }
 }
 
 /// Interpolates per-corner values with Q2.30 weights.

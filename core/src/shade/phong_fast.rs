@@ -271,6 +271,76 @@ impl<F: PixelFormat, const S: u8, const N: usize, const U: bool> PhongFast<'_, F
         }
         [s0, s1, s2]
     }
+
+    /// The cosine to the eye, Q.16, clamped to +-Q16_MAX: |xs| is about |N.V| / |N| * 2^16 *
+    /// sqrt(m) < 1.42 * 2^16; on magnitudes clamped to 2^17 the product with r (< 23171) is
+    /// below 2^32 in a u32. (The clamp on the magnitude, before the sign.)
+    #[inline(always)]
+    fn eye_cosine(r: u32, nv: i32, shift_in: impl Fn(i32) -> i32) -> i32 {
+        let xs = shift_in(nv);
+        let mag = (((xs.unsigned_abs().min(X_MAX) * r) >> 14) as i32).min(Q16_MAX);
+        if xs < 0 {
+            -mag
+        } else {
+            mag
+        }
+    }
+
+    /// Light `k`'s specular term (Q.30) at a pixel of diffuse cosine `ci` (Q.16, `N.L > 0`)
+    /// and eye cosine `cv`: `None` where it is exactly 0, or `spec` is false.
+    #[inline(always)]
+    fn specular(&self, k: usize, ci: u32, cv: i32, spec: bool) -> Option<u32> {
+        if S == Spec::None as u8 || !spec {
+            return None;
+        }
+        // R.V = 2 ci cv - L.V in Q1.15; (ci / 2) * cv is below 2^31.
+        let rv = ((((ci >> 1) as i32) * cv) >> 15) - self.lv[k];
+        // Below the power table's cut-off the term is exactly 0 (`PowTable::eval`), and
+        // adding 0 changes no sum: skip it there, not only at `R.V <= 0`.
+        if rv <= 0 || (rv as u32) < self.pow.cut() {
+            return None;
+        }
+        // (The table takes anything at or above 1.0 as 1.0.)
+        let p = self.pow.eval(rv as u32);
+        // Q.14, at most Q14_MAX (`wi` is, by `q14`; the Fresnel sum is clamped).
+        let w = if S == Spec::Fresnel as u8 {
+            (self.wi[k] + ((self.wi1[k] * fresnel5_fast(ci >> 1)) >> 15)).min(Q14_MAX)
+        } else {
+            self.wi[k]
+        };
+        // Q.14 (< 2^16) times Q.15 (<= 2^15) is below 2^31; doubled into Q.30.
+        Some((w * p) << 1)
+    }
+
+    /// The sums `s` with light `k`'s diffuse term for the cosine `ci`: Q.14 (< 2^16) times
+    /// Q.16 (<= 2^16) is below 2^32.
+    #[inline(always)]
+    fn add_diffuse(&self, [s0, s1, s2]: [u32; 3], k: usize, ci: u32) -> [u32; 3] {
+        let di = self.di[k];
+        if F::CHANNELS == 3 {
+            [
+                s0.saturating_add(di[0] * ci),
+                s1.saturating_add(di[1] * ci),
+                s2.saturating_add(di[2] * ci),
+            ]
+        } else {
+            [s0.saturating_add(di[0] * ci), s1, s2]
+        }
+    }
+
+    /// The sums `s` with a specular term `t` (the same in every channel).
+    #[inline(always)]
+    fn add_specular([s0, s1, s2]: [u32; 3], t: u32) -> [u32; 3] {
+        if F::CHANNELS == 3 {
+            [
+                s0.saturating_add(t),
+                s1.saturating_add(t),
+                s2.saturating_add(t),
+            ]
+        } else {
+            [s0.saturating_add(t), s1, s2]
+        }
+    }
 }
 
 impl<F: PixelFormat, const S: u8, const N: usize, const U: bool> Shader<F>
@@ -364,6 +434,11 @@ impl<F: PixelFormat, const S: u8, const N: usize, const U: bool> Shader<F>
     fn next_tabled(&mut self, run: &mut FastRun<N>, table: &DiffuseTable<F>) -> F::Raw {
         self.shade_tabled(run, table)
     }
+
+    #[inline(always)]
+    fn next_full(&mut self, run: &mut FastRun<N>, table: Option<&DiffuseTable<F>>) -> F::Raw {
+        self.shade_full(run, table)
+    }
 }
 
 impl<F: PixelFormat, const S: u8, const N: usize, const U: bool> PhongFast<'_, F, S, N, U> {
@@ -387,6 +462,53 @@ impl<F: PixelFormat, const S: u8, const N: usize, const U: bool> PhongFast<'_, F
         run.nn.step();
         run.nl[0].step();
         table.colour(ci)
+    }
+
+    /// The full loop's pixel ([`Self::shade`] with the specular term), its colour from
+    /// `table` wherever the specular term is 0: there the shade is the plain loop's, whose
+    /// colour the table holds for every cosine ([`DiffuseTable`]), so the three channels'
+    /// products, sums and encode are left out and the pixel is the same. (One light, as
+    /// [`Shader::TABLED`]; `None`: a draw without a table, every pixel through the sums.)
+    #[inline(always)]
+    fn shade_full(&self, run: &mut FastRun<N>, table: Option<&DiffuseTable<F>>) -> F::Raw {
+        if N != 1 {
+            return self.shade::<true>(run);
+        }
+        let nn = run.nn.v;
+        let c = run.cosines();
+        // As in `shade`: the common range's shift a constant, the rest out of line.
+        let sums = if ((1 << 59)..(1 << 61)).contains(&nn) {
+            let r = rsqrt_fast_in((nn >> 46) as u32);
+            let shift_in = |x: i32| x >> 14;
+            let cv = Self::eye_cosine(r, c.nv, shift_in);
+            // Where N.L <= 0 the light adds nothing (as in `lit`): the ambient sums, which
+            // are the sums at a cosine of 0, and so the table's colour there.
+            let (ci, t) = if c.nl[0] > 0 {
+                let ci = diffuse(r, c.nl[0], shift_in);
+                (ci, self.specular(0, ci, cv, true))
+            } else {
+                (0, None)
+            };
+            match (table, t) {
+                (Some(table), None) => Err(table.colour(ci)),
+                (_, t) => {
+                    let s = self.add_diffuse(self.ambient, 0, ci);
+                    Ok(t.map_or(s, |t| Self::add_specular(s, t)))
+                }
+            }
+        } else if nn > 0 {
+            Ok(self.lit_slow(nn, c, true))
+        } else {
+            Ok(self.ambient)
+        };
+        run.nn.step();
+        run.nl[0].step();
+        run.nv.step();
+        match sums {
+            // As `shade`'s final shift and encode.
+            Ok([s0, s1, s2]) => encode32::<F>(&self.codes, s0 >> 6, s1 >> 6, s2 >> 6),
+            Err(raw) => raw,
+        }
     }
 
     /// The current pixel (with the specular term, or, `SPEC` false, without it: the plain
