@@ -109,8 +109,9 @@ impl DrawError {
 /// Holds no pixels of its own (with a [`Framebuffer`](crate::Framebuffer): 96 bytes on a
 /// 32-bit target, 144 on a 64-bit host): the RAM is the target's, plus 2 bytes a pixel of
 /// depth buffer and 48 bytes a vertex of cache if given. A 240 x 240 Phong fast frame of a
-/// sphere (33659 pixels, 112 triangles drawn, 28 of them in one colour, depth on) takes
-/// 12629800 instructions on Cortex-M0, 8497520 on Cortex-M4F (`firmware/bench.sh`,
+/// sphere (33659 pixels, 112 triangles drawn, 28 of them in one colour, depth on, a vertex
+/// cache and a [`DiffuseTable`](crate::DiffuseTable)) takes
+/// 7320560 instructions on Cortex-M0, 5351280 on Cortex-M4F (`firmware/bench.sh`,
 /// `sphere240`); the loops' own
 /// figures are in [`Shading`]'s docs.
 ///
@@ -286,7 +287,8 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
     /// Gives the draws a table of the plain loop's colours by diffuse cosine (see
     /// [`DiffuseTable`]): a piece of the fast Phong tier that runs the plain loop
     /// ([`Canvas::loop_choice`]) then reads each pixel's colour from it instead of working out
-    /// and encoding three channels. A draw makes the table for its material and light, or
+    /// and encoding three channels, and so does the full loop at each pixel whose specular
+    /// term is 0. A draw makes the table for its material and light, or
     /// keeps it where the last draw made it for the same ones; one that steps through more
     /// colours than it holds ([`DiffuseTable::refused`]) draws with the ordinary plain loop.
     /// The pictures are the same with and without it. (One table serves one material and

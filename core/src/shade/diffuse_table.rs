@@ -15,6 +15,12 @@
 //! first cosine, and no channel's code changes inside an interval (tested over every cosine
 //! for every format, `colours_are_the_formula_at_every_cosine`).
 //!
+//! The full loop (a piece that may have a highlight) reads the same table at each pixel
+//! whose specular term is exactly 0 (`R.V` at or below the power table's cut-off, or
+//! `N.L <= 0`): its shade there is the plain loop's, so its colour is the table's, and the
+//! pixel skips the sums and the encode (since stage 104; `sphere240` 4 % faster on
+//! Cortex-M0).
+//!
 //! The table depends on the material's colour and ambient term, the light's intensity and
 //! the compensation tables (its [`DiffuseKey`]); a draw rebuilds it only when they differ
 //! from the last draw's (for the benchmark's Rgb565 material, about 49 000 instructions on
@@ -51,7 +57,8 @@ pub(crate) struct DiffuseKey {
 /// [`Canvas::with_diffuse_table`](crate::Canvas::with_diffuse_table) or
 /// [`Bands::with_diffuse_table`](crate::Bands::with_diffuse_table).
 ///
-/// The pictures are the same with and without it. With it, the plain loop of the 240 x 240
+/// The pictures are the same with and without it. The full loop reads it too, at the pixels
+/// without a specular term. With it, the plain loop of the 240 x 240
 /// frames cost 1.32 M instructions instead of 2.08 M for `sphere240` on Cortex-M0, and
 /// 2.71 M instead of 4.23 M for `torus240`, when it came (stage 83;
 /// `firmware/profile-frame.sh`, the loop's function with and without the table).

@@ -56,8 +56,8 @@ pub const FULL_VERTEX_LEN: usize = 1152;
 /// | row index of the torus (1 152 vertices a byte each, 2 304 triangles two bits each, 288 blocks of 8 triangles two bytes each) | 2 304 |
 /// | the plain loop's colour table (`phong::DiffuseTable`) | 812 |
 /// | other statics (`.bss`, and the harness's stack mark in `.data`) | 20 |
-/// | stack, deepest (`stack_peak`, the banded draw under the harness) | 3 388 |
-/// | free | 260 |
+/// | stack, deepest (`stack_peak`, the banded draw under the harness) | 3 404 |
+/// | free | 240 |
 /// | RAM | 16 384 |
 ///
 /// K = 11 would need 960 bytes more than are free. (K was 6 until the draw's stack shrank
