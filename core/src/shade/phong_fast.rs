@@ -275,6 +275,14 @@ impl<F: PixelFormat, const S: u8, const N: usize, const U: bool> PhongFast<'_, F
     /// The cosine to the eye, Q.16, clamped to +-Q16_MAX: |xs| is about |N.V| / |N| * 2^16 *
     /// sqrt(m) < 1.42 * 2^16; on magnitudes clamped to 2^17 the product with r (< 23171) is
     /// below 2^32 in a u32. (The clamp on the magnitude, before the sign.)
+    ///
+    /// This, [`Self::specular`] and the `add_*` sums are [`Self::lit`]'s arithmetic for the
+    /// full loop's table path ([`Self::shade_full`]); `lit` keeps its own copy written out,
+    /// on purpose: through these helpers its loops compiled worse (measured on stage 104's
+    /// code: `sphere240` +0.8 % on Cortex-M4F, the M0 span loop +0.9 a pixel, and through
+    /// the array helpers `lit_slow` 52 bytes longer, past the RP2040 example's flash must).
+    /// The two must give the same bits: `tests/loop_choice.rs` draws every built-in scene in
+    /// every model, format and tier with the table and without it, and compares.
     #[inline(always)]
     fn eye_cosine(r: u32, nv: i32, shift_in: impl Fn(i32) -> i32) -> i32 {
         let xs = shift_in(nv);
