@@ -51,7 +51,7 @@
 //!    ([`Canvas::with_diffuse_table`], 812 bytes for Rgb565), the fast tier's plain loop reads each
 //!    pixel's colour from it by the pixel's diffuse cosine (the colour is a step function of
 //!    that one number there), instead of shading and encoding three channels: the same
-//!    pixels again.
+//!    pixels again; so does the full loop at each pixel whose specular term is 0.
 //!
 //! ## From a mesh to pixels on a panel
 //!
