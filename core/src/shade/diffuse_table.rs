@@ -186,7 +186,8 @@ impl<F: PixelFormat> DiffuseTable<F> {
         true
     }
 
-    /// The colour at cosine `ci` (Q.16, at most 2^16): the plain loop's pixel.
+    /// The colour at cosine `ci` (Q.16; any `ci` at or above 2^16 is taken as 2^16): the
+    /// plain loop's pixel.
     #[inline(always)]
     pub(crate) fn colour(&self, ci: u32) -> F::Raw {
         if ci >> 16 != 0 {
@@ -275,6 +276,10 @@ mod tests {
                 colour_at::<F>(key, codes, ci),
                 "{key:?} ci {ci}"
             );
+        }
+        // The table loop's cosine before its clamp (below 2^17.5) is taken as 2^16.
+        for ci in [(1 << 16) + 1, 1 << 17, 185_363, u32::MAX] {
+            assert_eq!(t.colour(ci), colour_at::<F>(key, codes, 1 << 16), "ci {ci}");
         }
         true
     }

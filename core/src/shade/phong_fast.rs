@@ -112,7 +112,14 @@ fn q14(x: u64) -> u32 {
 /// diffuse table's ([`super::DiffuseTable`]), so that both take the same cosine.
 #[inline(always)]
 fn diffuse(r: u32, nl: i32, shift_in: impl Fn(i32) -> i32) -> u32 {
-    (((shift_in(nl) as u32).min(X_MAX) * r) >> 14).min(1 << 16)
+    diffuse_unclamped(r, nl, shift_in).min(1 << 16)
+}
+
+/// [`diffuse`] before its clamp to 2^16 (below 2^17.5): the table loop's, whose table takes
+/// any cosine at or above 2^16 as 2^16 ([`DiffuseTable::colour`]), one compare for both.
+#[inline(always)]
+fn diffuse_unclamped(r: u32, nl: i32, shift_in: impl Fn(i32) -> i32) -> u32 {
+    ((shift_in(nl) as u32).min(X_MAX) * r) >> 14
 }
 
 /// A normal whose `N.N` is outside [2^59, 2^61) (but positive): its reciprocal length and
@@ -461,7 +468,7 @@ impl<F: PixelFormat, const S: u8, const N: usize, const U: bool> PhongFast<'_, F
         let ci = if nl <= 0 {
             0
         } else if ((1 << 59)..(1 << 61)).contains(&nn) {
-            diffuse(rsqrt_fast_in((nn >> 46) as u32), nl, |x| x >> 14)
+            diffuse_unclamped(rsqrt_fast_in((nn >> 46) as u32), nl, |x| x >> 14)
         } else if nn > 0 {
             Self::diffuse_slow(nn, nl)
         } else {
