@@ -93,12 +93,12 @@
 //! | per vertex into the vertex cache | 1602 | 539 |
 //! | [`Frame::new`] | 7836 | 2495 |
 //! | [`Material::new`] at run time (nothing as a `static`) | 210797 | 90140 |
-//! | 240 x 240 sphere (33659 px, 112 triangles drawn: 28 one colour, 53 in the plain loop), depth on, a [`DiffuseTable`], a frame | 7320560 | 5351280 |
-//! | the same frame in [`Bands`] of 24 lines, with a vertex cache | 8899640 | 6101200 |
-//! | the same frame in [`Bands`] of 10 lines with a row index, micro:bit (16 KB of RAM) | 11761938 | - |
-//! | the same in 12 lines, the most the micro:bit holds beside this mesh's own row index | 11137000 | - |
-//! | core draw code, flash (RP2040 example less the same without its draw; its [`Variants`]: Phong, one light, orthographic, no clipper, no plain loop without a table, no row index) | 24556 bytes | 19944 bytes |
-//! | the same with every loop built (a draw with a run-time [`Shading`]) | 79300 bytes | 71012 bytes |
+//! | 240 x 240 sphere (33659 px, 112 triangles drawn: 28 one colour, 53 in the plain loop), depth on, a [`DiffuseTable`], a frame | 7275960 | 5306680 |
+//! | the same frame in [`Bands`] of 24 lines, with a vertex cache | 8854960 | 6056600 |
+//! | the same frame in [`Bands`] of 10 lines with a row index, micro:bit (16 KB of RAM) | 11717250 | - |
+//! | the same in 12 lines, the most the micro:bit holds beside this mesh's own row index | 11092313 | - |
+//! | core draw code, flash (RP2040 example less the same without its draw; its [`Variants`]: Phong, one light, orthographic, no clipper, no plain loop without a table, no row index) | 24544 bytes | 19932 bytes |
+//! | the same with every loop built (a draw with a run-time [`Shading`]) | 79288 bytes | 71000 bytes |
 //! | core ROM tables in the benchmark image (`rsqrt`, `pow`, `recip`, `sine`) | 3597 bytes | 3597 bytes |
 //! | stack peak of the benchmark image (harness and draw; its deepest case a perspective draw that clips) | 6224 bytes | 5788 bytes |
 //! | one Phong fast draw's stack, with its frame and canvas (the deepest of the image's cases that do not clip) | 2964 bytes | 2844 bytes |
