@@ -1055,8 +1055,17 @@ enum Facing {
 /// stack and to the shader, around its out-of-line `lit_slow`: 7 instructions a pixel on
 /// Cortex-M0, 6 on M4F). (Taken by value, the M4F span set-up was 3 instructions more and the
 /// pixel 3 more; made by `begin` in here, the exact draw's stack grew 164 bytes.)
+///
+/// `NARROW`: the full loop's narrow copy ([`Shader::next_narrow`]), for a draw whose shade
+/// sums cannot overflow ([`Shader::narrow`]).
 #[inline(never)]
-fn fill_run<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, const PLAIN: bool>(
+fn fill_run<
+    F: PixelFormat,
+    T: SpanTarget<F>,
+    Sh: Shader<F>,
+    const PLAIN: bool,
+    const NARROW: bool,
+>(
     target: &mut T,
     shader: &mut Sh,
     run: &Sh::Run,
@@ -1067,6 +1076,8 @@ fn fill_run<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, const PLAIN: bool>(
     let mut run = *run;
     if PLAIN {
         target.fill_span(x, row, n, || shader.next_plain(&mut run))
+    } else if NARROW {
+        target.fill_span(x, row, n, || shader.next_narrow(&mut run))
     } else {
         target.fill_span(x, row, n, || shader.next(&mut run))
     }
@@ -1093,8 +1104,9 @@ fn fill_run_tabled<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>>(
 /// `table` ([`Shader::next_full`]): linked only for the shaders that can read a table
 /// ([`Shader::TABLED`]), and then, where the draw builds no loop without a table
 /// ([`Shader::PLAIN_UNTABLED`] false), in place of `fill_run`'s full loop (with `None`).
+/// `NARROW` as [`fill_run`]'s ([`Shader::next_full_narrow`]).
 #[inline(never)]
-fn fill_run_full<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>>(
+fn fill_run_full<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, const NARROW: bool>(
     target: &mut T,
     shader: &mut Sh,
     run: &Sh::Run,
@@ -1104,7 +1116,11 @@ fn fill_run_full<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>>(
     n: u16,
 ) -> Result<(), T::Error> {
     let mut run = *run;
-    target.fill_span(x, row, n, || shader.next_full(&mut run, table))
+    if NARROW {
+        target.fill_span(x, row, n, || shader.next_full_narrow(&mut run, table))
+    } else {
+        target.fill_span(x, row, n, || shader.next_full(&mut run, table))
+    }
 }
 
 /// The screen corners of a clipped polygon (the clipper's): x and y in 1/256 px, the depth
@@ -1586,19 +1602,26 @@ impl<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, Tr: Trace> Fill<'_, '_, F,
         let (target, shader) = (&mut *self.target, &mut *self.shader);
         let (x, n) = (x0 as u16, n as u16);
         let table = self.diffuse.filter(|_| Sh::TABLED);
+        // (A constant `false` where the shader has no narrow loops.)
+        let narrow = Sh::NARROW && shader.narrow();
         let written = match table {
             Some(table) if shader.plain() => {
                 fill_run_tabled(target, shader, &run, table, x, row, n)
             }
             _ if shader.plain() && Sh::PLAIN_UNTABLED => {
-                fill_run::<F, T, Sh, true>(target, shader, &run, x, row, n)
+                fill_run::<F, T, Sh, true, false>(target, shader, &run, x, row, n)
             }
             // The full loop: with the table where there is one; without one, the table's
             // loop only where there is no other (one loop in flash, not two).
             _ if table.is_some() || (Sh::TABLED && !Sh::PLAIN_UNTABLED) => {
-                fill_run_full(target, shader, &run, table, x, row, n)
+                if narrow {
+                    fill_run_full::<F, T, Sh, true>(target, shader, &run, table, x, row, n)
+                } else {
+                    fill_run_full::<F, T, Sh, false>(target, shader, &run, table, x, row, n)
+                }
             }
-            _ => fill_run::<F, T, Sh, false>(target, shader, &run, x, row, n),
+            _ if narrow => fill_run::<F, T, Sh, false, true>(target, shader, &run, x, row, n),
+            _ => fill_run::<F, T, Sh, false, false>(target, shader, &run, x, row, n),
         };
         self.written(written, y, x0, x1);
     }

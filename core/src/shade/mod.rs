@@ -277,6 +277,32 @@ pub(crate) trait Shader<F: PixelFormat> {
         debug_assert!(Self::TABLED, "next_full of a shader without a table loop");
         F::ZERO
     }
+    /// Whether the shader has narrow copies of its full loops ([`Shader::next_narrow`],
+    /// [`Shader::next_full_narrow`]): a constant, so that the other back ends build none.
+    const NARROW: bool = false;
+    /// Whether no shade sum of this draw can reach 2^32, so that the narrow loops' plain
+    /// adds give the saturating adds' pixels (where `NARROW`).
+    fn narrow(&self) -> bool {
+        false
+    }
+    /// [`Shader::next`] where [`Shader::narrow`]: the same pixel. (The defaults call nothing,
+    /// as `next_full`'s: the back end calls them only where `NARROW`.)
+    fn next_narrow(&mut self, _run: &mut Self::Run) -> F::Raw {
+        debug_assert!(Self::NARROW, "next_narrow of a shader without narrow loops");
+        F::ZERO
+    }
+    /// [`Shader::next_full`] where [`Shader::narrow`]: the same pixel.
+    fn next_full_narrow(
+        &mut self,
+        _run: &mut Self::Run,
+        _table: Option<&DiffuseTable<F>>,
+    ) -> F::Raw {
+        debug_assert!(
+            Self::NARROW,
+            "next_full_narrow of a shader without narrow loops"
+        );
+        F::ZERO
+    }
 }
 
 /// Interpolates per-corner values with Q2.30 weights.

@@ -68,6 +68,10 @@ pub(crate) struct PhongFast<'a, F: PixelFormat, const S: u8, const N: usize, con
     /// The current piece provably has no specular term at any pixel: it runs the loop
     /// without it ([`Shader::plain`]).
     plain: bool,
+    /// No shade sum of this draw can reach 2^32 ([`Self::sums_fit`]): the narrow loops
+    /// ([`Shader::narrow`]) add without saturating. (After `plain`, in its padding: the
+    /// other fields keep their places, see `repr(C)` above.)
+    narrow: bool,
     _f: core::marker::PhantomData<F>,
 }
 
@@ -155,24 +159,29 @@ impl<'a, F: PixelFormat, const S: u8, const N: usize, const U: bool> PhongFast<'
         codes: Compensations<'a>,
         size: (u16, u16),
     ) -> Self {
+        let di = from_fn(|k| l.di[k].map(q14));
+        let (wi, wi1) = (from_fn(|k| q14(l.wi[k])), from_fn(|k| q14(l.wi1[k])));
+        // With the final rounding's half (32) added once here (see `next`).
+        let ambient = l
+            .ambient
+            .map(|a| ((a << 6) + 32).min(u32::MAX as u64) as u32);
         PhongFast {
+            // (Worked out only where the narrow loops are built: `Shader::NARROW`.)
+            narrow: <Self as Shader<F>>::NARROW && Self::sums_fit(&ambient, &di, &wi, &wi1),
             size,
             codes,
             pow,
             n: l.n.min(N),
             dir: from_fn(|k| l.dir[k]),
-            di: from_fn(|k| l.di[k].map(q14)),
-            wi: from_fn(|k| q14(l.wi[k])),
-            wi1: from_fn(|k| q14(l.wi1[k])),
+            di,
+            wi,
+            wi1,
             lv: from_fn(|k| l.lv[k] >> 15),
             highlight: (S != Spec::None as u8 && N == 1 && l.n == 1)
                 .then(|| HighlightLimit::new(&l.dir[0], l.lv[0], pow.cut()))
                 .flatten(),
             plain: false,
-            // With the final rounding's half (32) added once here (see `next`).
-            ambient: l
-                .ambient
-                .map(|a| ((a << 6) + 32).min(u32::MAX as u64) as u32),
+            ambient,
             starts: Starts::default(),
             _f: core::marker::PhantomData,
         }
@@ -180,6 +189,41 @@ impl<'a, F: PixelFormat, const S: u8, const N: usize, const U: bool> PhongFast<'
 }
 
 impl<F: PixelFormat, const S: u8, const N: usize, const U: bool> PhongFast<'_, F, S, N, U> {
+    /// Whether every shade sum of a draw with these constants stays below 2^32 at every
+    /// pixel: the ambient term, then per light at most `di 2^16` (a Q.16 cosine is at most
+    /// 2^16) and the specular term `2 w p`, at most `w 2^16` (the power is at most 2^15 in
+    /// Q1.15; `w` is `wi`, or with Fresnel's term at most `wi + wi1`, clamped to Q14_MAX).
+    /// Then a sum never saturates, and plain adds give the saturating adds' bits: the narrow
+    /// loops' ([`Shader::narrow`]). With intensities up to 1.0 (`Cp I <= 1`, `W <= 1`,
+    /// ambient `Cp d <= 1`) the bound is at most 3 * 2^30 + 32: every such draw fits.
+    fn sums_fit(ambient: &[u32; 3], di: &[[u32; 3]; N], wi: &[u32; N], wi1: &[u32; N]) -> bool {
+        (0..3).all(|c| {
+            let lights: u64 = (0..N)
+                .map(|k| {
+                    let w = match S {
+                        s if s == Spec::None as u8 => 0,
+                        s if s == Spec::Fresnel as u8 => (wi[k] + wi1[k]).min(Q14_MAX),
+                        _ => wi[k],
+                    };
+                    (di[k][c] as u64 + w as u64) << 16
+                })
+                .sum();
+            ambient[c] as u64 + lights <= u32::MAX as u64
+        })
+    }
+
+    /// A shade sum's add: saturating, or, `NARROW` (a draw whose sums fit, [`Self::sums_fit`]),
+    /// plain, which is then the same sum (checked where debug assertions are on).
+    #[inline(always)]
+    fn add<const NARROW: bool>(a: u32, b: u32) -> u32 {
+        if NARROW {
+            debug_assert!(a.checked_add(b).is_some(), "a narrow draw's sum overflowed");
+            a.wrapping_add(b)
+        } else {
+            a.saturating_add(b)
+        }
+    }
+
     /// How many lights the loops go over: a constant 1 for the one-light shader (so that its
     /// loops unroll and their state stays in locals), else the draw's count.
     #[inline(always)]
@@ -198,7 +242,7 @@ impl<F: PixelFormat, const S: u8, const N: usize, const U: bool> PhongFast<'_, F
     #[inline(never)]
     fn lit_slow(&self, nn: i64, c: Cosines<N>, spec: bool) -> [u32; 3] {
         let (r, up) = slow_scale(nn);
-        self.lit(r, c, spec, slow_shift(up))
+        self.lit::<false>(r, c, spec, slow_shift(up))
     }
 
     /// [`diffuse`] for a normal outside the common range, as [`Self::lit_slow`] (the
@@ -214,7 +258,13 @@ impl<F: PixelFormat, const S: u8, const N: usize, const U: bool> PhongFast<'_, F
     /// `shift_in(x) * r >> 14` (below 2^16 * 2^14.5). `spec`: with the specular term (the
     /// plain loop, for pieces proven to have none, leaves it out; a constant where inlined).
     #[inline(always)]
-    fn lit(&self, r: u32, c: Cosines<N>, spec: bool, shift_in: impl Fn(i32) -> i32) -> [u32; 3] {
+    fn lit<const NARROW: bool>(
+        &self,
+        r: u32,
+        c: Cosines<N>,
+        spec: bool,
+        shift_in: impl Fn(i32) -> i32,
+    ) -> [u32; 3] {
         // The shade accumulates in Q.30 (no 64-bit products): a Q.14 constant times a Q.16
         // cosine is below 2^32, so no term is rounded before the final shift. (Accumulating
         // in Q.14 lost up to 4 codes near black at gamma 2.2.) The sums saturate at 2^32 - 1
@@ -245,10 +295,10 @@ impl<F: PixelFormat, const S: u8, const N: usize, const U: bool> PhongFast<'_, F
             let ci = diffuse(r, c.nl[k], &shift_in);
             // Q.14 (< 2^16) times Q.16 (<= 2^16): below 2^32.
             let di = self.di[k];
-            s0 = s0.saturating_add(di[0] * ci);
+            s0 = Self::add::<NARROW>(s0, di[0] * ci);
             if F::CHANNELS == 3 {
-                s1 = s1.saturating_add(di[1] * ci);
-                s2 = s2.saturating_add(di[2] * ci);
+                s1 = Self::add::<NARROW>(s1, di[1] * ci);
+                s2 = Self::add::<NARROW>(s2, di[2] * ci);
             }
             if S == Spec::None as u8 || !spec {
                 continue;
@@ -270,10 +320,10 @@ impl<F: PixelFormat, const S: u8, const N: usize, const U: bool> PhongFast<'_, F
             };
             // Q.14 (< 2^16) times Q.15 (<= 2^15) is below 2^31; doubled into Q.30.
             let t = (w * p) << 1;
-            s0 = s0.saturating_add(t);
+            s0 = Self::add::<NARROW>(s0, t);
             if F::CHANNELS == 3 {
-                s1 = s1.saturating_add(t);
-                s2 = s2.saturating_add(t);
+                s1 = Self::add::<NARROW>(s1, t);
+                s2 = Self::add::<NARROW>(s2, t);
             }
         }
         [s0, s1, s2]
@@ -330,30 +380,33 @@ impl<F: PixelFormat, const S: u8, const N: usize, const U: bool> PhongFast<'_, F
     /// The sums `s` with light `k`'s diffuse term for the cosine `ci`: Q.14 (< 2^16) times
     /// Q.16 (<= 2^16) is below 2^32.
     #[inline(always)]
-    fn add_diffuse(&self, [s0, s1, s2]: [u32; 3], k: usize, ci: u32) -> [u32; 3] {
+    fn add_diffuse<const NARROW: bool>(
+        &self,
+        [s0, s1, s2]: [u32; 3],
+        k: usize,
+        ci: u32,
+    ) -> [u32; 3] {
         let di = self.di[k];
+        let add = Self::add::<NARROW>;
         if F::CHANNELS == 3 {
             [
-                s0.saturating_add(di[0] * ci),
-                s1.saturating_add(di[1] * ci),
-                s2.saturating_add(di[2] * ci),
+                add(s0, di[0] * ci),
+                add(s1, di[1] * ci),
+                add(s2, di[2] * ci),
             ]
         } else {
-            [s0.saturating_add(di[0] * ci), s1, s2]
+            [add(s0, di[0] * ci), s1, s2]
         }
     }
 
     /// The sums `s` with a specular term `t` (the same in every channel).
     #[inline(always)]
-    fn add_specular([s0, s1, s2]: [u32; 3], t: u32) -> [u32; 3] {
+    fn add_specular<const NARROW: bool>([s0, s1, s2]: [u32; 3], t: u32) -> [u32; 3] {
+        let add = Self::add::<NARROW>;
         if F::CHANNELS == 3 {
-            [
-                s0.saturating_add(t),
-                s1.saturating_add(t),
-                s2.saturating_add(t),
-            ]
+            [add(s0, t), add(s1, t), add(s2, t)]
         } else {
-            [s0.saturating_add(t), s1, s2]
+            [add(s0, t), s1, s2]
         }
     }
 }
@@ -420,7 +473,7 @@ impl<F: PixelFormat, const S: u8, const N: usize, const U: bool> Shader<F>
     // and a call per pixel costs more than the pixel's shading spills.
     #[inline(always)]
     fn next(&mut self, run: &mut FastRun<N>) -> F::Raw {
-        self.shade::<true>(run)
+        self.shade::<true, false>(run)
     }
 
     fn plain(&self) -> bool {
@@ -431,7 +484,7 @@ impl<F: PixelFormat, const S: u8, const N: usize, const U: bool> Shader<F>
 
     #[inline(always)]
     fn next_plain(&mut self, run: &mut FastRun<N>) -> F::Raw {
-        self.shade::<false>(run)
+        self.shade::<false, false>(run)
     }
 
     const TABLED: bool = S != Spec::None as u8 && N == 1;
@@ -452,7 +505,30 @@ impl<F: PixelFormat, const S: u8, const N: usize, const U: bool> Shader<F>
 
     #[inline(always)]
     fn next_full(&mut self, run: &mut FastRun<N>, table: Option<&DiffuseTable<F>>) -> F::Raw {
-        self.shade_full(run, table)
+        self.shade_full::<false>(run, table)
+    }
+
+    // Not on ARMv6-M: there a plain add saves two instructions a sum, but each narrow loop
+    // is another copy of a full loop (about 1 KB), which the RP2040 example's flash must has
+    // no room for (see `Built`). Elsewhere the copies are linked where a draw builds them.
+    const NARROW: bool = !crate::math::THUMB1;
+
+    fn narrow(&self) -> bool {
+        self.narrow
+    }
+
+    #[inline(always)]
+    fn next_narrow(&mut self, run: &mut FastRun<N>) -> F::Raw {
+        self.shade::<true, true>(run)
+    }
+
+    #[inline(always)]
+    fn next_full_narrow(
+        &mut self,
+        run: &mut FastRun<N>,
+        table: Option<&DiffuseTable<F>>,
+    ) -> F::Raw {
+        self.shade_full::<true>(run, table)
     }
 }
 
@@ -485,9 +561,13 @@ impl<F: PixelFormat, const S: u8, const N: usize, const U: bool> PhongFast<'_, F
     /// products, sums and encode are left out and the pixel is the same. (One light, as
     /// [`Shader::TABLED`]; `None`: a draw without a table, every pixel through the sums.)
     #[inline(always)]
-    fn shade_full(&self, run: &mut FastRun<N>, table: Option<&DiffuseTable<F>>) -> F::Raw {
+    fn shade_full<const NARROW: bool>(
+        &self,
+        run: &mut FastRun<N>,
+        table: Option<&DiffuseTable<F>>,
+    ) -> F::Raw {
         if N != 1 {
-            return self.shade::<true>(run);
+            return self.shade::<true, NARROW>(run);
         }
         let nn = run.nn.v;
         let c = run.cosines();
@@ -507,8 +587,8 @@ impl<F: PixelFormat, const S: u8, const N: usize, const U: bool> PhongFast<'_, F
             match (table, t) {
                 (Some(table), None) => Err(table.colour(ci)),
                 (_, t) => {
-                    let s = self.add_diffuse(self.ambient, 0, ci);
-                    Ok(t.map_or(s, |t| Self::add_specular(s, t)))
+                    let s = self.add_diffuse::<NARROW>(self.ambient, 0, ci);
+                    Ok(t.map_or(s, |t| Self::add_specular::<NARROW>(s, t)))
                 }
             }
         } else if nn > 0 {
@@ -529,7 +609,7 @@ impl<F: PixelFormat, const S: u8, const N: usize, const U: bool> PhongFast<'_, F
     /// The current pixel (with the specular term, or, `SPEC` false, without it: the plain
     /// loop), then one pixel right.
     #[inline(always)]
-    fn shade<const SPEC: bool>(&self, run: &mut FastRun<N>) -> F::Raw {
+    fn shade<const SPEC: bool, const NARROW: bool>(&self, run: &mut FastRun<N>) -> F::Raw {
         let nn = run.nn.v;
         let c = run.cosines();
         // |N| in [0.707, 1.41): N.N in Q.60 is in [2^59, 2^61), the table's domain after one
@@ -538,7 +618,7 @@ impl<F: PixelFormat, const S: u8, const N: usize, const U: bool> PhongFast<'_, F
         // common path's shift is a constant.
         let [s0, s1, s2] = if ((1 << 59)..(1 << 61)).contains(&nn) {
             let r = rsqrt_fast_in((nn >> 46) as u32);
-            self.lit(r, c, SPEC, |x| x >> 14)
+            self.lit::<NARROW>(r, c, SPEC, |x| x >> 14)
         } else if nn > 0 {
             self.lit_slow(nn, c, SPEC)
         } else {
@@ -560,5 +640,170 @@ impl<F: PixelFormat, const S: u8, const N: usize, const U: bool> PhongFast<'_, F
         // s >= 2^32 - 33: both ways at least 2^26 - 1, past 1.0 (2^24), the top code.
         let q24 = |s: u32| s >> 6;
         encode32::<F>(&self.codes, q24(s0), q24(s1), q24(s2))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fixed_point::Gamma;
+    use crate::{Compensation, Rgb565Be};
+
+    const ONE: u64 = 1 << 24; // Q8.24
+    const UNIT: i32 = 1 << 30; // Q2.30
+
+    /// A seeded xorshift: the same cases every run.
+    struct Rng(u64);
+    impl Rng {
+        fn next(&mut self) -> u64 {
+            self.0 ^= self.0 << 13;
+            self.0 ^= self.0 >> 7;
+            self.0 ^= self.0 << 17;
+            self.0
+        }
+        fn below(&mut self, n: u64) -> u64 {
+            self.next() % n
+        }
+    }
+
+    fn lighting(spec: Spec, di: [u64; 3], w: u64, ambient: [u64; 3], lv: i32) -> Lighting<1> {
+        Lighting::<1> {
+            n: 1,
+            dir: [[0, 0, UNIT]],
+            di: [di],
+            wi: [w],
+            wi1: [ONE.saturating_sub(w)],
+            lv: [lv],
+            ambient,
+            exponent: 8,
+            spec,
+            at_eye: false,
+        }
+    }
+
+    /// For one specular kind `S`: random draws' constants, from dim to past saturation
+    /// (intensities up to 4.0, where a sum can pass 2^32), and at each a spread of pixels
+    /// with the extremes of every input (the cosines at 1.0, `R.V` at 1.0, the largest
+    /// reciprocal length). Where `sums_fit` says the draw is narrow, the narrow sums equal
+    /// the saturating ones at every pixel (and `add`'s check that no plain add overflowed
+    /// holds); returns how many draws were narrow and how many not.
+    fn narrow_matches<const S: u8>(spec: Spec, seed: u64) -> (u32, u32) {
+        let (c5, c6) = (
+            Compensation::new(Gamma::from_bits(0x23333), 31),
+            Compensation::new(Gamma::from_bits(0x23333), 63),
+        );
+        let codes = Compensations::rgb565(&c5, &c6);
+        let pow = PowTable::new(8);
+        let mut rng = Rng(seed);
+        let (mut narrow, mut wide) = (0, 0);
+        for _ in 0..400 {
+            // Up to 1.0, 2.0 or 4.0.
+            let mut level = || rng.below(ONE + 1) << rng.below(3);
+            let (di, w, ambient) = (
+                [level(), level(), level()],
+                level(),
+                [level(), level(), level()],
+            );
+            let lv = rng.below(2 * UNIT as u64 + 1) as i32 - UNIT;
+            let l = lighting(spec, di, w, ambient, lv);
+            let sh = PhongFast::<Rgb565Be, S, 1, true>::new(&l, &pow, codes, (240, 240));
+            if !sh.narrow {
+                wide += 1;
+                continue;
+            }
+            narrow += 1;
+            let extremes = [
+                UNIT,
+                UNIT - 1,
+                UNIT / 2,
+                1,
+                0,
+                -1,
+                -UNIT,
+                i32::MAX,
+                i32::MIN,
+            ];
+            for i in 0..200 {
+                let pick = |rng: &mut Rng| match i % 3 {
+                    0 => extremes[rng.below(extremes.len() as u64) as usize],
+                    _ => rng.next() as i32 >> rng.below(3),
+                };
+                let (nl, nv) = (pick(&mut rng), pick(&mut rng));
+                // The reciprocal lengths the table gives (below 23171), and its extremes.
+                let r = match i % 5 {
+                    0 => 23170,
+                    1 => 1 << 14,
+                    _ => rng.below(23171) as u32,
+                };
+                let c = Cosines { nl: [nl], nv };
+                let shift = |x: i32| x >> 14;
+                assert_eq!(
+                    sh.lit::<true>(r, c, true, shift),
+                    sh.lit::<false>(r, c, true, shift),
+                    "{l:?} r {r} nl {nl} nv {nv}"
+                );
+            }
+        }
+        (narrow, wide)
+    }
+
+    /// The narrow loops' sums are the saturating loops' wherever `sums_fit` allows them, for
+    /// every specular kind; both kinds of draw occur among the cases.
+    #[test]
+    fn narrow_sums_are_the_saturating_sums() {
+        for (i, (narrow, wide)) in [
+            narrow_matches::<{ Spec::None as u8 }>(Spec::None, 0x9e37_79b9_7f4a_7c15),
+            narrow_matches::<{ Spec::Constant as u8 }>(Spec::Constant, 0x2545_f491_4f6c_dd1d),
+            narrow_matches::<{ Spec::Fresnel as u8 }>(Spec::Fresnel, 0x1405_7b7e_f767_814f),
+        ]
+        .into_iter()
+        .enumerate()
+        {
+            assert!(
+                narrow > 20 && wide > 20,
+                "kind {i}: {narrow} narrow, {wide} not"
+            );
+        }
+    }
+
+    /// `sums_fit` at its edge: the largest bound that fits 2^32 is narrow, one unit more of
+    /// any term is not; and a draw of intensities up to 1.0 (the benchmark's material and a
+    /// white one with `W` 1) always is.
+    #[test]
+    fn sums_fit_at_its_edge() {
+        type Sh<'a> = PhongFast<'a, Rgb565Be, { Spec::Constant as u8 }, 1, true>;
+        let (di, w) = (40_000u32, 20_000u32);
+        let a = (u32::MAX as u64 - ((di as u64 + w as u64) << 16)) as u32;
+        assert!(Sh::sums_fit(&[a; 3], &[[di; 3]], &[w], &[0]));
+        assert!(!Sh::sums_fit(&[a + 1, a, a], &[[di; 3]], &[w], &[0]));
+        assert!(!Sh::sums_fit(&[a; 3], &[[di, di, di + 1]], &[w], &[0]));
+        assert!(!Sh::sums_fit(&[a; 3], &[[di; 3]], &[w + 1], &[0]));
+        // Fresnel's weight reaches `wi + wi1` (clamped to Q14_MAX).
+        type Fr<'a> = PhongFast<'a, Rgb565Be, { Spec::Fresnel as u8 }, 1, true>;
+        assert!(Fr::sums_fit(&[a; 3], &[[di; 3]], &[w / 2], &[w - w / 2]));
+        assert!(!Fr::sums_fit(
+            &[a; 3],
+            &[[di; 3]],
+            &[w / 2],
+            &[w - w / 2 + 1]
+        ));
+        let (c5, c6) = (
+            Compensation::new(Gamma::from_bits(0x23333), 31),
+            Compensation::new(Gamma::from_bits(0x23333), 63),
+        );
+        let codes = Compensations::rgb565(&c5, &c6);
+        let pow = PowTable::new(8);
+        for (di, w, ambient) in [
+            (
+                [ONE * 8 / 10, ONE * 55 / 100, ONE * 3 / 10],
+                ONE / 2,
+                [ONE / 10; 3],
+            ),
+            ([ONE; 3], ONE, [ONE; 3]),
+        ] {
+            let l = lighting(Spec::Constant, di, w, ambient, UNIT);
+            let sh = Sh::new(&l, &pow, codes, (240, 240));
+            assert_eq!(sh.narrow, !crate::math::THUMB1, "{l:?}");
+        }
     }
 }
