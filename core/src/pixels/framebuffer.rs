@@ -67,8 +67,20 @@ impl<'a, F: PixelFormat> Framebuffer<'a, F> {
         })
     }
 
-    /// Fills every pixel with `raw`.
+    /// Fills every pixel with `raw`. (A colour whose bytes are all the same, black and
+    /// white among them, as one `memset`, by words: stored a byte at a time it took about 8
+    /// instructions a pixel on Cortex-M0, 0.46 M a 240 x 240 frame, which [`crate::Bands`]
+    /// pays once a frame, band by band.)
     pub fn clear(&mut self, raw: F::Raw) {
+        // Pixels of one to four bytes (the indices below wrap onto the pixel's own).
+        const { assert!(F::BYTES >= 1 && F::BYTES <= 4) };
+        let mut px = [0u8; 4];
+        F::store(raw, &mut px[..F::BYTES]);
+        let b = F::BYTES;
+        if px[0] == px[1 % b] && px[0] == px[2 % b] && px[0] == px[3 % b] {
+            self.buf.fill(px[0]);
+            return;
+        }
         for px in self.buf.chunks_exact_mut(F::BYTES) {
             F::store(raw, px);
         }
@@ -113,5 +125,59 @@ impl<F: PixelFormat> SpanTarget<F> for Framebuffer<'_, F> {
             }
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{Gray8, Rgb565Be, Rgb565Le, Rgb888};
+
+    /// `clear` leaves every pixel at the colour, whether its bytes are all alike (the
+    /// `memset` path) or not, in every format, for buffers of every small size and with
+    /// bytes past the last whole pixel left alone.
+    fn clears<F: PixelFormat>(colours: &[[u8; 3]]) {
+        for &codes in colours {
+            let raw = F::pack(codes);
+            for pixels in 0..9usize {
+                let mut buf = [0xA5u8; 64];
+                let len = pixels * F::BYTES;
+                let mut fb = Framebuffer::<F>::new(&mut buf[..len], pixels as u16, 1).unwrap();
+                fb.clear(raw);
+                for x in 0..pixels as u16 {
+                    assert_eq!(
+                        F::unpack(fb.pixel(x, 0).unwrap()),
+                        F::unpack(raw),
+                        "{codes:?}"
+                    );
+                }
+                assert!(buf[len..].iter().all(|&b| b == 0xA5));
+            }
+        }
+    }
+
+    #[test]
+    fn clear_fills_every_pixel() {
+        // Black, white, one channel, and codes whose packed bytes differ or agree.
+        let colours = [
+            [0, 0, 0],
+            [31, 63, 31],
+            [255, 255, 255],
+            [31, 0, 0],
+            [0, 1, 0],
+            [5, 10, 20],
+            [8, 16, 8],
+        ];
+        clears::<Rgb565Be>(&colours);
+        clears::<Rgb565Le>(&colours);
+        let wide = [
+            [0, 0, 0],
+            [255, 255, 255],
+            [7, 7, 7],
+            [1, 2, 3],
+            [255, 0, 255],
+        ];
+        clears::<Rgb888>(&wide);
+        clears::<Gray8>(&wide);
     }
 }
