@@ -34,10 +34,10 @@ use crate::vertex::{project_perspective, ObjectConsts, Perspective, ViewVertex, 
 /// index (a byte a vertex up to 254 lines, two beyond, two bits a triangle and two bytes per
 /// 8 triangles). Instructions, as a ratio to the whole frame (`firmware/bench.sh`, Cortex-M0,
 /// Phong fast, Rgb565, depth on, 240 x 240, every draw with a [`crate::DiffuseTable`]):
-/// 24-line bands with a cache 1.217 (sphere) and 1.265 (torus); 10-line bands with a cache
-/// 1.447 and 1.618, with the row index 1.610 and 1.875, with neither 2.539 and 5.209; the
+/// 24-line bands with a cache 1.177 (sphere) and 1.251 (torus); 10-line bands with a cache
+/// 1.407 and 1.603, with the row index 1.571 and 1.861, with neither 2.500 and 5.194; the
 /// sphere alone with its own row index (226 bytes) in 12-line bands, the most the micro:bit
-/// then holds, 1.525. The micro:bit image (10-line bands, row index, the table) runs in
+/// then holds, 1.485. The micro:bit image (10-line bands, row index, the table) runs in
 /// 12 732 bytes of `.bss` with a measured stack peak of 3 404 bytes, harness included (3 068
 /// of it the draw's). A draw that clips is deeper: measured, 4 044 bytes for an orthographic
 /// one (the guard band) and 4 936 for a perspective one (the near plane) on Cortex-M0, its `Frame` and `Canvas`

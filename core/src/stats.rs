@@ -3,7 +3,7 @@
 /// Counters, summed over the draws that share them.
 ///
 /// 56 bytes. With the figures of `firmware/bench.sh` they estimate a draw's cost: on
-/// Cortex-M0, Phong fast, Rgb565, about `pixels` x 193.00 + `spans` x 624 + `drawn` x 6154
+/// Cortex-M0, Phong fast, Rgb565, about `pixels` x 193.00 + `spans` x 625 + `drawn` x 6152
 /// instructions, plus the vertex and culling work ([`crate::Shading`] has every model).
 ///
 /// ```

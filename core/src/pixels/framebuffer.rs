@@ -68,8 +68,8 @@ impl<'a, F: PixelFormat> Framebuffer<'a, F> {
     }
 
     /// Fills every pixel with `raw`. (A colour whose bytes are all the same, black and
-    /// white among them, as one `memset`, by words: stored a byte at a time it took about 8
-    /// instructions a pixel on Cortex-M0, 0.46 M a 240 x 240 frame, which [`crate::Bands`]
+    /// white among them, as one `memset`, by words: stored a byte at a time it took about 5
+    /// instructions a pixel on Cortex-M0, 0.29 M a 240 x 240 frame, which [`crate::Bands`]
     /// pays once a frame, band by band.)
     pub fn clear(&mut self, raw: F::Raw) {
         // Pixels of one to four bytes (the indices below wrap onto the pixel's own).
