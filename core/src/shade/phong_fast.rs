@@ -270,7 +270,9 @@ impl<F: PixelFormat, const S: u8, const N: usize, const U: bool> PhongFast<'_, F
         // in Q.14 lost up to 4 codes near black at gamma 2.2.) The sums saturate at 2^32 - 1
         // in a `u32`: anything at or above 2^30 (1.0) encodes as the top code either way, so
         // the saturation changes no display code, and the accumulators stay in registers
-        // (a `[u64; 3]` on the stack cost about 80 instructions a pixel on Cortex-M0).
+        // (a `[u64; 3]` on the stack cost about 80 instructions a pixel on Cortex-M0). In a
+        // narrow draw (`NARROW`, see `sums_fit`) no sum can reach 2^32, and plain adds give
+        // the same sums.
         let [mut s0, mut s1, mut s2] = self.ambient;
         let lights = self.lights();
         // The cosine to the eye, clamped to +-Q16_MAX: |xs| is about |N.V| / |N| * 2^16 *
