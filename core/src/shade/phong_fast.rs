@@ -669,13 +669,27 @@ mod tests {
     }
 
     fn lighting(spec: Spec, di: [u64; 3], w: u64, ambient: [u64; 3], lv: i32) -> Lighting<1> {
-        Lighting::<1> {
-            n: 1,
-            dir: [[0, 0, UNIT]],
-            di: [di],
-            wi: [w],
-            wi1: [ONE.saturating_sub(w)],
-            lv: [lv],
+        lights::<1>(spec, 1, [di], [w], ambient, [lv])
+    }
+
+    /// `n` of `N` lights, each with its diffuse weights, specular weight and `L.V`, and an
+    /// intensity of `1 / n`.
+    fn lights<const N: usize>(
+        spec: Spec,
+        n: usize,
+        di: [[u64; 3]; N],
+        w: [u64; N],
+        ambient: [u64; 3],
+        lv: [i32; N],
+    ) -> Lighting<N> {
+        Lighting::<N> {
+            n,
+            dir: [[0, 0, UNIT]; N],
+            di,
+            wi: w,
+            // Each light's full intensity `1 / n`: `I (1 - W)` is what `W` leaves of it.
+            wi1: w.map(|w| (ONE / n as u64).saturating_sub(w)),
+            lv,
             ambient,
             exponent: 8,
             spec,
@@ -683,13 +697,14 @@ mod tests {
         }
     }
 
-    /// For one specular kind `S`: random draws' constants, from dim to past saturation
-    /// (intensities up to 4.0, where a sum can pass 2^32), and at each a spread of pixels
-    /// with the extremes of every input (the cosines at 1.0, `R.V` at 1.0, the largest
-    /// reciprocal length). Where `sums_fit` says the draw is narrow, the narrow sums equal
-    /// the saturating ones at every pixel (and `add`'s check that no plain add overflowed
-    /// holds); returns how many draws were narrow and how many not.
-    fn narrow_matches<const S: u8>(spec: Spec, seed: u64) -> (u32, u32) {
+    /// For one specular kind `S` and room for `N` lights (1 to `N` of them lit): random
+    /// draws' constants, from dim to past saturation (intensities up to 4.0, where a sum
+    /// can pass 2^32), and at each a spread of pixels with the extremes of every input (the
+    /// cosines at 1.0, `R.V` at 1.0, the largest reciprocal length). Where `sums_fit` says
+    /// the draw is narrow, the narrow sums equal the saturating ones at every pixel (and
+    /// `add`'s check that no plain add overflowed holds); returns how many draws were narrow
+    /// and how many not.
+    fn narrow_matches<const S: u8, const N: usize>(spec: Spec, seed: u64) -> (u32, u32) {
         let (c5, c6) = (
             Compensation::new(Gamma::from_bits(0x23333), 31),
             Compensation::new(Gamma::from_bits(0x23333), 63),
@@ -699,16 +714,14 @@ mod tests {
         let mut rng = Rng(seed);
         let (mut narrow, mut wide) = (0, 0);
         for _ in 0..400 {
-            // Up to 1.0, 2.0 or 4.0.
-            let mut level = || rng.below(ONE + 1) << rng.below(3);
-            let (di, w, ambient) = (
-                [level(), level(), level()],
-                level(),
-                [level(), level(), level()],
-            );
-            let lv = rng.below(2 * UNIT as u64 + 1) as i32 - UNIT;
-            let l = lighting(spec, di, w, ambient, lv);
-            let sh = PhongFast::<Rgb565Be, S, 1, true>::new(&l, &pow, codes, (240, 240));
+            let n = 1 + rng.below(N as u64) as usize;
+            // Up to 1.0, 2.0 or 4.0, divided among the lights.
+            let mut level = || (rng.below(ONE + 1) << rng.below(3)) / n as u64;
+            let di: [[u64; 3]; N] = from_fn(|_| [level(), level(), level()]);
+            let (w, ambient) = (from_fn(|_| level()), [level(), level(), level()]);
+            let lv = from_fn(|_| rng.below(2 * UNIT as u64 + 1) as i32 - UNIT);
+            let l = lights::<N>(spec, n, di, w, ambient, lv);
+            let sh = PhongFast::<Rgb565Be, S, N, true>::new(&l, &pow, codes, (240, 240));
             if !sh.narrow {
                 wide += 1;
                 continue;
@@ -726,23 +739,24 @@ mod tests {
                 i32::MIN,
             ];
             for i in 0..200 {
-                let pick = |rng: &mut Rng| match i % 3 {
+                let mut pick = || match i % 3 {
                     0 => extremes[rng.below(extremes.len() as u64) as usize],
                     _ => rng.next() as i32 >> rng.below(3),
                 };
-                let (nl, nv) = (pick(&mut rng), pick(&mut rng));
+                let nl = from_fn(|_| pick());
+                let nv = pick();
                 // The reciprocal lengths the table gives (below 23171), and its extremes.
                 let r = match i % 5 {
                     0 => 23170,
                     1 => 1 << 14,
                     _ => rng.below(23171) as u32,
                 };
-                let c = Cosines { nl: [nl], nv };
+                let c = Cosines { nl, nv };
                 let shift = |x: i32| x >> 14;
                 assert_eq!(
                     sh.lit::<true>(r, c, true, shift),
                     sh.lit::<false>(r, c, true, shift),
-                    "{l:?} r {r} nl {nl} nv {nv}"
+                    "{l:?} r {r} nl {nl:?} nv {nv}"
                 );
             }
         }
@@ -754,9 +768,12 @@ mod tests {
     #[test]
     fn narrow_sums_are_the_saturating_sums() {
         for (i, (narrow, wide)) in [
-            narrow_matches::<{ Spec::None as u8 }>(Spec::None, 0x9e37_79b9_7f4a_7c15),
-            narrow_matches::<{ Spec::Constant as u8 }>(Spec::Constant, 0x2545_f491_4f6c_dd1d),
-            narrow_matches::<{ Spec::Fresnel as u8 }>(Spec::Fresnel, 0x1405_7b7e_f767_814f),
+            narrow_matches::<{ Spec::None as u8 }, 1>(Spec::None, 0x9e37_79b9_7f4a_7c15),
+            narrow_matches::<{ Spec::Constant as u8 }, 1>(Spec::Constant, 0x2545_f491_4f6c_dd1d),
+            narrow_matches::<{ Spec::Fresnel as u8 }, 1>(Spec::Fresnel, 0x1405_7b7e_f767_814f),
+            narrow_matches::<{ Spec::None as u8 }, 4>(Spec::None, 0x5851_f42d_4c95_7f2d),
+            narrow_matches::<{ Spec::Constant as u8 }, 4>(Spec::Constant, 0x1405_7b7e_f767_814e),
+            narrow_matches::<{ Spec::Fresnel as u8 }, 4>(Spec::Fresnel, 0x9e37_79b9_7f4a_7c16),
         ]
         .into_iter()
         .enumerate()
