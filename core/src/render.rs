@@ -1041,6 +1041,27 @@ enum Facing {
     },
 }
 
+/// Where a run's steppers come from ([`Shader::begin`]): made by [`Fill::emit`] and handed
+/// over (ARMv6-M), or made by the pixel loop's function itself from the run's offset into
+/// the span (elsewhere: no copy of the 40-byte fast run a run, `sphere240` 1.3 % and
+/// `torus240` 1.6 % of the Cortex-M4F frame; on ARMv6-M `begin` inlined into each loop
+/// function took the RP2040 example's draw code past its flash must, measured in session 13).
+enum RunStart<'r, R> {
+    Made(&'r R),
+    At(i32),
+}
+
+impl<R: Copy> RunStart<'_, R> {
+    /// The run's steppers for a run of `n` pixels.
+    #[inline(always)]
+    fn take<F: PixelFormat, Sh: Shader<F, Run = R>>(self, shader: &mut Sh, n: u16) -> R {
+        match self {
+            RunStart::Made(r) => *r,
+            RunStart::At(k) => shader.begin(k, n as u32),
+        }
+    }
+}
+
 /// One run of shaded pixels into the target: the pixel loop, with the shader's `next` (or,
 /// `PLAIN`, its `next_plain`, for a piece that proved it gives the same pixels) forced
 /// inline. The shader and the target come as arguments of a function of their own, not as
@@ -1068,12 +1089,12 @@ fn fill_run<
 >(
     target: &mut T,
     shader: &mut Sh,
-    run: &Sh::Run,
+    run: RunStart<'_, Sh::Run>,
     x: u16,
     row: u16,
     n: u16,
 ) -> Result<(), T::Error> {
-    let mut run = *run;
+    let mut run = run.take(shader, n);
     if PLAIN {
         target.fill_span(x, row, n, || shader.next_plain(&mut run))
     } else if NARROW {
@@ -1090,13 +1111,13 @@ fn fill_run<
 fn fill_run_tabled<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>>(
     target: &mut T,
     shader: &mut Sh,
-    run: &Sh::Run,
+    run: RunStart<'_, Sh::Run>,
     table: &DiffuseTable<F>,
     x: u16,
     row: u16,
     n: u16,
 ) -> Result<(), T::Error> {
-    let mut run = *run;
+    let mut run = run.take(shader, n);
     target.fill_span(x, row, n, || shader.next_tabled(&mut run, table))
 }
 
@@ -1109,13 +1130,13 @@ fn fill_run_tabled<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>>(
 fn fill_run_full<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, const NARROW: bool>(
     target: &mut T,
     shader: &mut Sh,
-    run: &Sh::Run,
+    run: RunStart<'_, Sh::Run>,
     table: Option<&DiffuseTable<F>>,
     x: u16,
     row: u16,
     n: u16,
 ) -> Result<(), T::Error> {
-    let mut run = *run;
+    let mut run = run.take(shader, n);
     if NARROW {
         target.fill_span(x, row, n, || shader.next_full_narrow(&mut run, table))
     } else {
@@ -1596,7 +1617,16 @@ impl<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, Tr: Trace> Fill<'_, '_, F,
         let n = (x1 - x0) as u32;
         self.stats.spans += 1;
         self.stats.pixels += n;
-        let run = self.shader.begin(x0 - span_start, n);
+        let made;
+        // (Only for a shader whose run has steppers to copy, the fast tier's: the others'
+        // `begin` works on their own fields, and in the loop function the exact tier's
+        // perspective draw took 292 bytes more stack on Cortex-M4F.)
+        let run = if crate::math::THUMB1 || core::mem::size_of::<Sh::Run>() == 0 {
+            made = self.shader.begin(x0 - span_start, n);
+            RunStart::Made(&made)
+        } else {
+            RunStart::At(x0 - span_start)
+        };
         let row = (y - self.first_row as i32) as u16;
         // (For the shaders without a plain loop `plain` is a constant `false`.)
         let (target, shader) = (&mut *self.target, &mut *self.shader);
@@ -1605,23 +1635,21 @@ impl<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, Tr: Trace> Fill<'_, '_, F,
         // (A constant `false` where the shader has no narrow loops.)
         let narrow = Sh::NARROW && shader.narrow();
         let written = match table {
-            Some(table) if shader.plain() => {
-                fill_run_tabled(target, shader, &run, table, x, row, n)
-            }
+            Some(table) if shader.plain() => fill_run_tabled(target, shader, run, table, x, row, n),
             _ if shader.plain() && Sh::PLAIN_UNTABLED => {
-                fill_run::<F, T, Sh, true, false>(target, shader, &run, x, row, n)
+                fill_run::<F, T, Sh, true, false>(target, shader, run, x, row, n)
             }
             // The full loop: with the table where there is one; without one, the table's
             // loop only where there is no other (one loop in flash, not two).
             _ if table.is_some() || (Sh::TABLED && !Sh::PLAIN_UNTABLED) => {
                 if narrow {
-                    fill_run_full::<F, T, Sh, true>(target, shader, &run, table, x, row, n)
+                    fill_run_full::<F, T, Sh, true>(target, shader, run, table, x, row, n)
                 } else {
-                    fill_run_full::<F, T, Sh, false>(target, shader, &run, table, x, row, n)
+                    fill_run_full::<F, T, Sh, false>(target, shader, run, table, x, row, n)
                 }
             }
-            _ if narrow => fill_run::<F, T, Sh, false, true>(target, shader, &run, x, row, n),
-            _ => fill_run::<F, T, Sh, false, false>(target, shader, &run, x, row, n),
+            _ if narrow => fill_run::<F, T, Sh, false, true>(target, shader, run, x, row, n),
+            _ => fill_run::<F, T, Sh, false, false>(target, shader, run, x, row, n),
         };
         self.written(written, y, x0, x1);
     }
