@@ -41,7 +41,7 @@ pub trait Tier: sealed::Sealed {
 pub struct Exact;
 /// Every per-pixel product fits 32 bits (orthographic Phong); within 1 LSB up to exponent 16.
 /// A perspective Phong draw in this tier runs the exact tier's loop (counted in
-/// [`Stats::fast_as_exact`]). Phong, Rgb565: 193.00 instructions a pixel on Cortex-M0, 135.55
+/// [`Stats::fast_as_exact`]). Phong, Rgb565: 193.00 instructions a pixel on Cortex-M0, 138.56
 /// on Cortex-M4F (`firmware/bench.sh`, span loop).
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Fast;
@@ -111,7 +111,7 @@ impl DrawError {
 /// depth buffer and 48 bytes a vertex of cache if given. A 240 x 240 Phong fast frame of a
 /// sphere (33659 pixels, 112 triangles drawn, 28 of them in one colour, depth on, a vertex
 /// cache and a [`DiffuseTable`](crate::DiffuseTable)) takes
-/// 7275960 instructions on Cortex-M0, 5117760 on Cortex-M4F (`firmware/bench.sh`,
+/// 7275960 instructions on Cortex-M0, 5060320 on Cortex-M4F (`firmware/bench.sh`,
 /// `sphere240`); the loops' own
 /// figures are in [`Shading`]'s docs.
 ///

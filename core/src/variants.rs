@@ -2,7 +2,7 @@
 //!
 //! The span loops are monomorphised per model, specular curve, light count and camera (see
 //! [`crate::shade`]), so a draw that may meet any of them links every one: the RP2040
-//! example's draw is 79 272 bytes of flash that way on Cortex-M0, and 24 528 with only the
+//! example's draw is 79 296 bytes of flash that way on Cortex-M0, and 24 528 with only the
 //! loops of its one material, one light and orthographic camera, and no clipper
 //! (`firmware/bench.sh`, `core_text_all` and `core_text`). A [`Variants`] type says at
 //! compile time which of them a call can meet; the others are not linked, and an input that
@@ -167,7 +167,7 @@ pub enum Unbuilt {
 ///   and material: `canvas.draw::<Fast>(&frame, &object, only::Phong)`.
 /// - An application that knows more about its scenes says so in its own type, and links only
 ///   what it says (the RP2040 example's one light, orthographic camera and no clipper:
-///   24 528 bytes of draw code on Cortex-M0 instead of 79 272, 20 948 instead of 79 828 on
+///   24 528 bytes of draw code on Cortex-M0 instead of 79 296, 21 536 instead of 81 416 on
 ///   Cortex-M4F; `firmware/bench.sh`):
 ///
 /// ```

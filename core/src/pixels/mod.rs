@@ -18,8 +18,8 @@ use embedded_graphics_core::pixelcolor::{
 ///
 /// A type parameter of the draw: each format has its own span loops, so it costs no branch
 /// per pixel. What a format costs, Phong fast, instructions a pixel (`firmware/bench.sh`,
-/// span loop): Cortex-M0 Rgb565 193.00, Rgb888 220.88, Gray8 153.26; Cortex-M4F 135.55,
-/// 162.23, 115.97 (every model in [`crate::Shading`]'s docs). Gray8 shades one channel
+/// span loop): Cortex-M0 Rgb565 193.00, Rgb888 220.88, Gray8 153.26; Cortex-M4F 138.56,
+/// 160.98, 112.99 (every model in [`crate::Shading`]'s docs). Gray8 shades one channel
 /// instead of three.
 ///
 /// ```
@@ -62,7 +62,7 @@ pub trait PixelFormat {
 /// 16-bit 5/6/5, stored big-endian: what SPI panels such as the ST7789 expect on the wire.
 ///
 /// 2 bytes a pixel; compensation tables of 5 and 6 bits ([`crate::Compensations::rgb565`],
-/// 4104 bytes). Phong fast: 193.00 instructions a pixel on Cortex-M0, 135.55 on Cortex-M4F
+/// 4104 bytes). Phong fast: 193.00 instructions a pixel on Cortex-M0, 138.56 on Cortex-M4F
 /// (`firmware/bench.sh`, span loop; the benchmark's Rgb565 figures are for this order).
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Rgb565Be;

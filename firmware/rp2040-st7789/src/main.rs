@@ -110,7 +110,7 @@ const MODEL_VERTS: usize = model::POSITIONS.len();
 /// plain loop without the diffuse table (every draw has one), and no clipper (the knot stays
 /// within the frame, far inside the guard band; a triangle past it would stop the draw with
 /// `NotBuilt(Clipping)`).
-/// The draw code is 24 528 bytes of flash this way, 79 272 with every loop built (the
+/// The draw code is 24 528 bytes of flash this way, 79 296 with every loop built (the
 /// `all-variants` feature, as a draw with a run-time `phong::Shading` builds them;
 /// `firmware/bench.sh`, `core_text` and `core_text_all` on Cortex-M0).
 #[derive(Clone, Copy)]
