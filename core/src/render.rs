@@ -1603,11 +1603,18 @@ impl<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, Tr: Trace> Fill<'_, '_, F,
         self.depth_step = depth.step_x(1 << (32 + G));
     }
 
-    /// One span's pixels (the loop itself is [`fill_run`]). Out of line, so each back end has
-    /// exactly one copy of the pixel loop whatever the inliner's budget says: with `emit`
-    /// inlined into both paths of `span`, `next` was left a per-pixel call (about 40
-    /// instructions a pixel on Cortex-M0).
-    #[inline(never)]
+    /// One span's pixels (the loop itself is [`fill_run`]). Out of line on ARMv6-M: inlined
+    /// into both paths of `span` it took the RP2040 example's draw code 24 528 -> 24 788
+    /// bytes, past its must, and `sphere240` no faster (+0.1 %). (It was out of line
+    /// everywhere while the pixel loop was inlined here: with `emit` in both paths of `span`,
+    /// `next` was left a per-pixel call, about 40 instructions a pixel on Cortex-M0.) Elsewhere inline: the loops are functions of their own now, and a call a
+    /// run less took the Cortex-M4F span set-up 362 -> 348 and its 240 x 240 frames 0.2-0.7 %.
+    /// (`cfg_attr` on the target as [`crate::math::THUMB1`] tells it apart.)
+    #[cfg_attr(all(target_arch = "arm", not(target_has_atomic = "32")), inline(never))]
+    #[cfg_attr(
+        not(all(target_arch = "arm", not(target_has_atomic = "32"))),
+        inline(always)
+    )]
     fn emit(&mut self, y: i32, x0: i32, x1: i32, span_start: i32) {
         if self.failed.is_some() {
             return;
