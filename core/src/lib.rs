@@ -87,18 +87,18 @@
 //! | span loop, Phong exact, per pixel | 762.22 | 398.71 |
 //! | span loop, Gouraud, per pixel | 73.45 | 53.81 |
 //! | span loop, faceted, per pixel | 5.03 | 2.99 |
-//! | per span, Phong / Gouraud | 625 / 384 | 362 / 238 |
-//! | per drawn triangle beyond transform and cull, Phong / Gouraud (without a cache) | 6152 / 7246 | 2690 / 3231 |
+//! | per span, Phong / Gouraud | 625 / 384 | 348 / 218 |
+//! | per drawn triangle beyond transform and cull, Phong / Gouraud (without a cache) | 6152 / 7246 | 2689 / 3229 |
 //! | per triangle culled off screen, without / with a vertex cache | 1607 / 93 | 767 / 75 |
 //! | per vertex into the vertex cache | 1602 | 539 |
 //! | [`Frame::new`] | 7836 | 2495 |
 //! | [`Material::new`] at run time (nothing as a `static`) | 210797 | 90140 |
-//! | 240 x 240 sphere (33659 px, 112 triangles drawn: 28 one colour, 53 in the plain loop), depth on, a [`DiffuseTable`], a frame | 7275960 | 5060320 |
-//! | the same frame in [`Bands`] of 24 lines, with a vertex cache | 8567080 | 5777480 |
+//! | 240 x 240 sphere (33659 px, 112 triangles drawn: 28 one colour, 53 in the plain loop), depth on, a [`DiffuseTable`], a frame | 7275960 | 5046960 |
+//! | the same frame in [`Bands`] of 24 lines, with a vertex cache | 8567080 | 5763880 |
 //! | the same frame in [`Bands`] of 10 lines with a row index, micro:bit (16 KB of RAM) | 11429438 | - |
 //! | the same in 12 lines, the most the micro:bit holds beside this mesh's own row index | 10804563 | - |
-//! | core draw code, flash (RP2040 example less the same without its draw; its [`Variants`]: Phong, one light, orthographic, no clipper, no plain loop without a table, no row index) | 24528 bytes | 21536 bytes |
-//! | the same with every loop built (a draw with a run-time [`Shading`]) | 79296 bytes | 81416 bytes |
+//! | core draw code, flash (RP2040 example less the same without its draw; its [`Variants`]: Phong, one light, orthographic, no clipper, no plain loop without a table, no row index) | 24528 bytes | 21652 bytes |
+//! | the same with every loop built (a draw with a run-time [`Shading`]) | 79296 bytes | 81672 bytes |
 //! | core ROM tables in the benchmark image (`rsqrt`, `pow`, `recip`, `sine`) | 3597 bytes | 3597 bytes |
 //! | stack peak of the benchmark image (harness and draw; its deepest case a perspective draw that clips) | 6224 bytes | 5788 bytes |
 //! | one Phong fast draw's stack, with its frame and canvas (the deepest of the image's cases that do not clip) | 2964 bytes | 2844 bytes |

@@ -111,7 +111,7 @@ impl DrawError {
 /// depth buffer and 48 bytes a vertex of cache if given. A 240 x 240 Phong fast frame of a
 /// sphere (33659 pixels, 112 triangles drawn, 28 of them in one colour, depth on, a vertex
 /// cache and a [`DiffuseTable`](crate::DiffuseTable)) takes
-/// 7275960 instructions on Cortex-M0, 5060320 on Cortex-M4F (`firmware/bench.sh`,
+/// 7275960 instructions on Cortex-M0, 5046960 on Cortex-M4F (`firmware/bench.sh`,
 /// `sphere240`); the loops' own
 /// figures are in [`Shading`]'s docs.
 ///

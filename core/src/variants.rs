@@ -167,7 +167,7 @@ pub enum Unbuilt {
 ///   and material: `canvas.draw::<Fast>(&frame, &object, only::Phong)`.
 /// - An application that knows more about its scenes says so in its own type, and links only
 ///   what it says (the RP2040 example's one light, orthographic camera and no clipper:
-///   24 528 bytes of draw code on Cortex-M0 instead of 79 296, 21 536 instead of 81 416 on
+///   24 528 bytes of draw code on Cortex-M0 instead of 79 296, 21 652 instead of 81 672 on
 ///   Cortex-M4F; `firmware/bench.sh`):
 ///
 /// ```

@@ -19,7 +19,7 @@ use embedded_graphics_core::pixelcolor::{
 /// A type parameter of the draw: each format has its own span loops, so it costs no branch
 /// per pixel. What a format costs, Phong fast, instructions a pixel (`firmware/bench.sh`,
 /// span loop): Cortex-M0 Rgb565 193.00, Rgb888 220.88, Gray8 153.26; Cortex-M4F 138.56,
-/// 160.98, 112.99 (every model in [`crate::Shading`]'s docs). Gray8 shades one channel
+/// 160.98, 112.97 (every model in [`crate::Shading`]'s docs). Gray8 shades one channel
 /// instead of three.
 ///
 /// ```

@@ -42,7 +42,7 @@ use crate::vertex::ViewPos;
 /// | `Faceted` | 5.03 | 9.06 | 0.06 | 3.01 | 5.98 | 0.00 |
 /// | `Warnock` | 5.03 | 9.06 | 0.09 | 3.01 | 6.00 | 0.00 |
 /// | `Gouraud` | 73.45 | 97.27 | 31.40 | 53.79 | 76.19 | 22.61 |
-/// | `Phong` (fast) | 193.00 | 220.88 | 153.26 | 138.56 | 160.98 | 112.99 |
+/// | `Phong` (fast) | 193.00 | 220.88 | 153.26 | 138.56 | 160.98 | 112.97 |
 /// | `Phong` (exact, one light) | 762.19 | 783.26 | 578.95 | 398.71 | 417.77 | 269.85 |
 ///
 /// The faceted and Warnock loops only store one colour (gray8 is a byte fill); the exact
@@ -52,10 +52,10 @@ use crate::vertex::ViewPos;
 ///
 /// | model | M0 per span | M0 per triangle | M4F per span | M4F per triangle |
 /// |---|---|---|---|---|
-/// | `Faceted` | 160 | 6687 | 148 | 2309 |
-/// | `Warnock` | 159 | 7472 | 148 | 2642 |
-/// | `Gouraud` | 384 | 7246 | 238 | 3231 |
-/// | `Phong` | 625 | 6152 | 362 | 2690 |
+/// | `Faceted` | 156 | 6555 | 133 | 2265 |
+/// | `Warnock` | 156 | 7342 | 134 | 2601 |
+/// | `Gouraud` | 384 | 7246 | 218 | 3229 |
+/// | `Phong` | 625 | 6152 | 348 | 2689 |
 ///
 /// ```
 /// use phong::Shading;
