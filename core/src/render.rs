@@ -1043,9 +1043,10 @@ enum Facing {
 
 /// Where a run's steppers come from ([`Shader::begin`]): made by [`Fill::emit`] and handed
 /// over (ARMv6-M), or made by the pixel loop's function itself from the run's offset into
-/// the span (elsewhere: no copy of the 40-byte fast run a run, `sphere240` 1.3 % and
-/// `torus240` 1.6 % of the Cortex-M4F frame; on ARMv6-M `begin` inlined into each loop
-/// function took the RP2040 example's draw code past its flash must, measured in session 13).
+/// the span (elsewhere: no copy of the 40-byte fast run a run, which took 1.1 % from the
+/// Cortex-M4F `sphere240` frame and 1.8 % from `torus240`, stage 108; on ARMv6-M `begin`
+/// inlined into each loop function took the RP2040 example's draw code past its flash
+/// must, measured in session 13).
 enum RunStart<'r, R> {
     Made(&'r R),
     At(i32),
@@ -1607,8 +1608,9 @@ impl<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, Tr: Trace> Fill<'_, '_, F,
     /// into both paths of `span` it took the RP2040 example's draw code 24 528 -> 24 788
     /// bytes, past its must, and `sphere240` no faster (+0.1 %). (It was out of line
     /// everywhere while the pixel loop was inlined here: with `emit` in both paths of `span`,
-    /// `next` was left a per-pixel call, about 40 instructions a pixel on Cortex-M0.) Elsewhere inline: the loops are functions of their own now, and a call a
-    /// run less took the Cortex-M4F span set-up 362 -> 348 and its 240 x 240 frames 0.2-0.7 %.
+    /// `next` was left a per-pixel call, about 40 instructions a pixel on Cortex-M0.)
+    /// Elsewhere inline: the loops are functions of their own now, and a call a run less
+    /// took the Cortex-M4F span set-up 362 -> 348 and its 240 x 240 frames 0.2-0.7 %.
     /// (`cfg_attr` on the target as [`crate::math::THUMB1`] tells it apart.)
     #[cfg_attr(all(target_arch = "arm", not(target_has_atomic = "32")), inline(never))]
     #[cfg_attr(

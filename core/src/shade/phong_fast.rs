@@ -654,14 +654,11 @@ mod tests {
     const ONE: u64 = 1 << 24; // Q8.24
     const UNIT: i32 = 1 << 30; // Q2.30
 
-    /// A seeded xorshift: the same cases every run.
+    /// The tests' seeded source ([`crate::math::xorshift64`]): the same cases every run.
     struct Rng(u64);
     impl Rng {
         fn next(&mut self) -> u64 {
-            self.0 ^= self.0 << 13;
-            self.0 ^= self.0 >> 7;
-            self.0 ^= self.0 << 17;
-            self.0
+            crate::math::xorshift64(&mut self.0)
         }
         fn below(&mut self, n: u64) -> u64 {
             self.next() % n
