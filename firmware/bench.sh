@@ -214,16 +214,27 @@ for t in m0 m4f; do
     log="$OUT/$t-rgb565.log"
     line="BENCH target=$t stack"
     for m in "phong tier=fast" "phong tier=exact" "gouraud tier=fast" "faceted tier=fast"; do
-        b=$(stack_of "$log" "model=$m " "scene=(clip|near) ")
+        b=$(stack_of "$log" "model=$m " "scene=(clip|near) | scratch=on")
         [ "$b" -gt 0 ] || die "no STACK line for $m in $log"
         line="$line ${m%% *}_${m##*=}=$b"
     done
     # The draws that clip, over every model and tier: to the guard band (orthographic), and
     # to the near plane (perspective).
     for c in clip near; do
-        b=$(stack_of "$log" "scene=$c ")
+        b=$(stack_of "$log" "scene=$c " " scratch=on")
         [ "$b" -gt 0 ] || die "no STACK line for scene=$c in $log"
         [ $c = clip ] && line="$line clip_ortho=$b" || line="$line clip_near=$b"
+    done
+    # The same draws with a phong::Scratch (scratch=on: the recent vertices and the
+    # clipper's polygons in the caller's RAM, not on the stack): those that do not clip
+    # (sphere, cone; every model and tier), and those that do.
+    b=$(stack_of "$log" "scene=(sphere|cone) .* scratch=on")
+    [ "$b" -gt 0 ] || die "no STACK line for a scratch=on draw in $log"
+    line="$line scratch=$b"
+    for c in clip near; do
+        b=$(stack_of "$log" "scene=$c .* scratch=on")
+        [ "$b" -gt 0 ] || die "no STACK line for scene=$c scratch=on in $log"
+        [ $c = clip ] && line="$line clip_ortho_scratch=$b" || line="$line clip_near_scratch=$b"
     done
     b=$(stack_of "$OUT/$t-frame240.log" "scene=(sphere|torus)240 model=phong tier=fast " " bands=")
     [ "$b" -gt 0 ] || die "no STACK line for the 240 x 240 Phong fast frames in $OUT/$t-frame240.log"

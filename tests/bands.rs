@@ -66,6 +66,7 @@ fn bands_give_the_whole_frame_picture() {
                     two_buffers: false,
                     loop_choice: true,
                     diffuse: false,
+                    scratch: false,
                     variants: VariantChoice::Runtime,
                 };
                 let (want, ws) = render_plain(&scene, &core, tier, whole).unwrap();
@@ -85,6 +86,8 @@ fn bands_give_the_whole_frame_picture() {
                     loop_choice: case % 4 != 3,
                     // Every other one with the plain loop's colour table.
                     diffuse: case % 2 == 1,
+                    // One in three with the clipper's scratch.
+                    scratch: case.is_multiple_of(3),
                     // Two in five with the model's loops alone (`phong::only`).
                     variants: if case % 5 < 2 {
                         VariantChoice::Only
@@ -123,6 +126,7 @@ fn triangles_outside_a_band_are_skipped_and_counted() {
         two_buffers: false,
         loop_choice: true,
         diffuse: true,
+        scratch: false,
         variants: VariantChoice::Runtime,
     };
     let (_, whole) = render_plain(&scene, &core, TierChoice::Fast, how(None)).unwrap();
@@ -285,6 +289,7 @@ fn a_row_index_of_either_width_gives_the_whole_frame_picture() {
             two_buffers: false,
             loop_choice: true,
             diffuse: false,
+            scratch: false,
             variants: VariantChoice::Runtime,
         };
         let (want, ws) = render_plain(&scene, &core, TierChoice::Fast, whole).unwrap();
@@ -294,6 +299,7 @@ fn a_row_index_of_either_width_gives_the_whole_frame_picture() {
                 index: true,
                 bands: Some(rows),
                 diffuse: rows == 24,
+                scratch: false,
                 ..whole
             };
             let (got, bs) = render_plain(&scene, &core, TierChoice::Fast, banded).unwrap();

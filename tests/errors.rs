@@ -466,3 +466,57 @@ fn every_normals_and_buffer_error() {
         Some(BufferTooSmall { needed: 192 })
     );
 }
+
+/// A scratch given to a draw that does not build the front end for one
+/// (`Built::scratch` off) is refused before anything is drawn or sent, through
+/// `Canvas::draw` and `Bands::draw`; with it built (every loop), the same draws go on.
+#[test]
+fn a_scratch_not_built_is_refused() {
+    #[derive(Clone, Copy)]
+    struct NoScratch;
+    impl Variants for NoScratch {
+        const BUILT: Built = Built {
+            scratch: false,
+            ..Built::phong()
+        };
+        fn shading(self) -> Shading {
+            Shading::Phong
+        }
+    }
+    let one = [Light::default()];
+    let frame = Frame::new(&settings(&one)).unwrap();
+    let objects = [object(&[[0, 1, 2]], &NORMALS)];
+    let mut scratch = phong::Scratch::EMPTY;
+    let mut band = [0u8; 8 * 2 * 2];
+    let mut sent = 0;
+    let mut bands = Bands::<Rgb565Be>::new(rgb565(), 2, &mut band).with_scratch(&mut scratch);
+    let r = bands.draw::<Fast, ()>(&frame, &objects, NoScratch, |_| {
+        sent += 1;
+        Ok(())
+    });
+    assert_eq!(
+        r,
+        Err(BandsError::Draw(DrawError::NotBuilt(Unbuilt::Scratch)))
+    );
+    assert_eq!(sent, 0);
+    assert!(bands
+        .draw::<Fast, ()>(&frame, &objects, Shading::Phong, |_| Ok(()))
+        .is_ok());
+    let mut px = [0u8; 8 * 8 * 2];
+    let fb = Framebuffer::<Rgb565Be>::new(&mut px, 8, 8).unwrap();
+    let mut scratch = phong::Scratch::EMPTY;
+    let mut canvas = Canvas::new(fb, rgb565(), None)
+        .unwrap()
+        .with_scratch(&mut scratch);
+    assert_eq!(
+        canvas.draw::<Fast>(&frame, &objects[0], NoScratch),
+        Err(DrawError::NotBuilt(Unbuilt::Scratch))
+    );
+    assert_eq!(canvas.stats, Stats::default());
+    assert!(canvas.target.as_bytes().iter().all(|&b| b == 0));
+    assert!(canvas
+        .draw::<Fast>(&frame, &objects[0], Shading::Phong)
+        .is_ok());
+    assert!(canvas.stats.pixels > 0);
+    assert_eq!(Unbuilt::Scratch.to_string(), "draws with a scratch");
+}

@@ -29,6 +29,7 @@ fn the_choice_changes_no_pixel_of_any_builtin_scene() {
                     two_buffers: false,
                     loop_choice,
                     diffuse,
+                    scratch: false,
                     variants: VariantChoice::Runtime,
                 };
                 let (on, son) = render_plain(&scene, &core, tier, how(true, false)).unwrap();

@@ -46,6 +46,7 @@ fn narrower_builds_draw_the_same_pictures() {
                     two_buffers: false,
                     loop_choice: true,
                     diffuse: bands.is_none(),
+                    scratch: false,
                     variants,
                 };
                 let label = format!("{name} {model:?} {format:?} {tier:?} bands {bands:?}");

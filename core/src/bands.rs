@@ -21,6 +21,7 @@ use crate::pixels::{BufferTooSmall, Framebuffer, PixelFormat};
 use crate::raster::{centre_line, Rows};
 use crate::render::{check_draw, BandSkip, Canvas, DrawError, Tier, Vertices};
 use crate::scene::Object;
+use crate::scratch::Scratch;
 use crate::shade::{Compensations, DiffuseTable};
 use crate::stats::Stats;
 use crate::trace::NoTrace;
@@ -69,6 +70,8 @@ pub struct Bands<'a, F: PixelFormat> {
     cache: Option<&'a mut [ViewVertex]>,
     index: Option<&'a mut [u16]>,
     diffuse: Option<&'a mut DiffuseTable<F>>,
+    /// [`Bands::with_scratch`].
+    scratch: Option<&'a mut Scratch>,
     codes: Compensations<'a>,
     background: F::Raw,
     /// [`Bands::loop_choice`].
@@ -124,6 +127,7 @@ impl<'a, F: PixelFormat> Bands<'a, F> {
             cache: None,
             index: None,
             diffuse: None,
+            scratch: None,
             codes,
             background: F::Raw::default(),
             choose: true,
@@ -151,6 +155,13 @@ impl<'a, F: PixelFormat> Bands<'a, F> {
     /// triangle outside a band costs a bounds test on its cached screen coordinates.
     pub fn with_vertex_cache(mut self, cache: &'a mut [ViewVertex]) -> Self {
         self.cache = Some(cache);
+        self
+    }
+
+    /// The draws' working memory in the caller's RAM instead of on the stack (a
+    /// [`Scratch`], as [`Canvas::with_scratch`]).
+    pub fn with_scratch(mut self, scratch: &'a mut Scratch) -> Self {
+        self.scratch = Some(scratch);
         self
     }
 
@@ -245,6 +256,9 @@ impl<'a, F: PixelFormat> Bands<'a, F> {
         if self.cache.is_none() && self.index.is_some() && !built.row_index {
             return Err(BandsError::Draw(DrawError::NotBuilt(Unbuilt::RowIndex)));
         }
+        if self.scratch.is_some() && !built.scratch {
+            return Err(BandsError::Draw(DrawError::NotBuilt(Unbuilt::Scratch)));
+        }
         if self.cache.is_none() && self.index.as_ref().is_some_and(|i| i.len() < index_len) {
             return Err(BandsError::Index(BufferTooSmall { needed: index_len }));
         }
@@ -285,6 +299,9 @@ impl<'a, F: PixelFormat> Bands<'a, F> {
                 .loop_choice(self.choose);
             if let Some(t) = self.diffuse.as_deref_mut() {
                 canvas = canvas.with_diffuse_table(t);
+            }
+            if let Some(s) = self.scratch.as_deref_mut() {
+                canvas = canvas.with_scratch(s);
             }
             let mut offset = 0usize;
             // The index: every object's vertex lines, then every object's triangle parts

@@ -157,6 +157,7 @@ mod raster;
 mod render;
 pub mod rom;
 mod scene;
+mod scratch;
 mod shade;
 mod stats;
 pub mod trace;
@@ -182,6 +183,7 @@ pub use scene::{
     LUCKIESH_GREEN, LUCKIESH_ORANGE, LUCKIESH_RED, LUCKIESH_RED_PURPLE, LUCKIESH_VIOLET,
     LUCKIESH_WHITE, LUCKIESH_YELLOW, LUCKIESH_YELLOW_GREEN,
 };
+pub use scratch::Scratch;
 pub use shade::{Compensations, DiffuseTable, Shading};
 pub use stats::Stats;
 pub use variants::{only, Built, Unbuilt, Variants};

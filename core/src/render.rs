@@ -5,10 +5,11 @@ use crate::depth::DepthBuffer;
 use crate::frame::{Frame, MAX_LIGHTS};
 use crate::math::{map3, min_max3, sat_i32, Raw3};
 use crate::pixels::{PixelFormat, SpanTarget};
-use crate::raster::clip::{clip, inside, Polygon, MAX_POLY};
+use crate::raster::clip::{clip, inside, ClipScratch, Corners, Polygon};
 use crate::raster::plane::{area2, Basis, Cursor, Plane, Walk, G};
 use crate::raster::{centre_line, scan, Rows, SpanSink};
 use crate::scene::Object;
+use crate::scratch::Scratch;
 use crate::shade::{
     light_count, Compensations, ConstantShader, DiffuseTable, Drawn, GouraudShader, Lighting,
     PhongExact, PhongFast, Shader, Shading, Source, IDENTITY,
@@ -159,6 +160,8 @@ pub struct Canvas<'a, F: PixelFormat, T: SpanTarget<F>> {
     pub stats: Stats,
     codes: Compensations<'a>,
     vertices: Option<&'a mut [ViewVertex]>,
+    /// [`Canvas::with_scratch`].
+    scratch: Option<&'a mut Scratch>,
     /// [`Canvas::with_diffuse_table`].
     diffuse: Option<&'a mut DiffuseTable<F>>,
     /// The frame line the target's first row shows, when drawing a band ([`Canvas::band`]).
@@ -224,6 +227,7 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
             stats: Stats::default(),
             codes,
             vertices: None,
+            scratch: None,
             diffuse: None,
             band: None,
             failed: None,
@@ -281,6 +285,15 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
     /// are the same with and without it.
     pub fn with_vertex_cache(mut self, cache: &'a mut [ViewVertex]) -> Self {
         self.vertices = Some(cache);
+        self
+    }
+
+    /// Gives the draws working memory in the caller's RAM instead of on the stack (a
+    /// [`Scratch`]: the recent vertices and the clipper's polygons): every draw then needs
+    /// less stack, and a draw that clips about what one that does not needs. The pictures
+    /// and [`Stats`] are the same with and without it.
+    pub fn with_scratch(mut self, scratch: &'a mut Scratch) -> Self {
+        self.scratch = Some(scratch);
         self
     }
 
@@ -391,16 +404,38 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
         trace: &mut Tr,
         vertices: Vertices<'_>,
     ) -> Result<(), DrawError<T::Error>> {
-        // The front end's perspective projection, too, is linked only when built.
-        if V::BUILT.perspective {
-            self.draw_as::<Ti, Tr, V, true>(frame, object, consts, variants, trace, vertices)
-        } else {
-            self.draw_as::<Ti, Tr, V, false>(frame, object, consts, variants, trace, vertices)
+        // (Taken out of the canvas for the draw, as the vertex cache is by `draw_traced`.)
+        if self.scratch.is_some() && !V::BUILT.scratch {
+            return Err(DrawError::NotBuilt(Unbuilt::Scratch));
         }
+        let mut taken = self.scratch.take();
+        let scratch = taken.as_deref_mut();
+        // The front end's perspective projection, too, is linked only when built; and so is
+        // the copy of the front end that works in a scratch (see `front_end`).
+        let in_scratch = V::BUILT.scratch && scratch.is_some();
+        let drawn = match (V::BUILT.perspective, in_scratch) {
+            (true, true) => self.draw_as::<Ti, Tr, V, true, true>(
+                frame, object, consts, variants, trace, vertices, scratch,
+            ),
+            (true, false) => self.draw_as::<Ti, Tr, V, true, false>(
+                frame, object, consts, variants, trace, vertices, None,
+            ),
+            (false, true) => self.draw_as::<Ti, Tr, V, false, true>(
+                frame, object, consts, variants, trace, vertices, scratch,
+            ),
+            (false, false) => self.draw_as::<Ti, Tr, V, false, false>(
+                frame, object, consts, variants, trace, vertices, None,
+            ),
+        };
+        self.scratch = taken;
+        drawn
     }
 
-    /// [`Self::draw_from`], its front end built for perspective frames or not (`PERSP`).
-    fn draw_as<Ti: Tier, Tr: Trace, V: Variants, const PERSP: bool>(
+    /// [`Self::draw_from`], its front end built for perspective frames or not (`PERSP`), and
+    /// for working in a [`Scratch`] or not (`SCRATCH`: `scratch` is `Some` then, else
+    /// `None`).
+    #[allow(clippy::too_many_arguments)]
+    fn draw_as<Ti: Tier, Tr: Trace, V: Variants, const PERSP: bool, const SCRATCH: bool>(
         &mut self,
         frame: &Frame,
         object: &Object<'_>,
@@ -408,6 +443,7 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
         variants: V,
         trace: &mut Tr,
         vertices: Vertices<'_>,
+        scratch: Option<&mut Scratch>,
     ) -> Result<(), DrawError<T::Error>> {
         let built = V::BUILT;
         let shading = variants.shading();
@@ -420,6 +456,7 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
             faces: (!smooth && (built.faceted || built.warnock))
                 .then_some(ObjectConsts::face_normal as FaceNormal),
             clip: built.clipping.then_some(clip_and_project as Clipper),
+            clip_in: built.clipping.then_some(clip_in_scratch as ScratchClipper),
         };
         let codes = self.codes;
         // The lighting constants are made in `run`, where the shader is built from them: made
@@ -430,7 +467,7 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
         if !PERSP && frame.is_perspective() {
             return not_built(Unbuilt::Perspective);
         }
-        let ctx: Ctx<Tr, PERSP> = Ctx {
+        let ctx: Ctx<Tr, PERSP, SCRATCH> = Ctx {
             frame,
             object,
             consts,
@@ -438,6 +475,7 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
             at_eye,
             rows,
             vertices,
+            scratch,
             trace,
         };
         // What the shaders are built from, for constructors that capture nothing (capturing
@@ -592,9 +630,9 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
     /// stack slot in the one frame. Returns the part the front end stopped for, if any
     /// ([`Unbuilt::Clipping`]).
     #[inline(never)]
-    fn run<'w, Sh: Shader<F>, Tr: Trace, const PERSP: bool, const N: usize>(
+    fn run<'w, Sh: Shader<F>, Tr: Trace, const PERSP: bool, const SCRATCH: bool, const N: usize>(
         &mut self,
-        ctx: Ctx<'_, '_, Tr, PERSP>,
+        ctx: Ctx<'_, '_, Tr, PERSP, SCRATCH>,
         with: &ShaderInputs<'w>,
         shader: impl FnOnce(Lighting<N>, &ShaderInputs<'w>) -> Sh,
     ) -> Option<Unbuilt> {
@@ -606,6 +644,7 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
             at_eye,
             rows,
             vertices,
+            scratch,
             trace,
         } = ctx;
         let mut shader = build_shader::<F, Sh, N>(frame, object.material, at_eye, with, shader);
@@ -640,17 +679,16 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
         // The front end adds its counts of geometry to the canvas's counters, the back end
         // spans and pixels to its own, added after: disjoint fields. (Returned by the front
         // end, its counters took two copies in this frame, 116 bytes on Cortex-M0.)
-        let refused = front_end(
-            frame,
-            object,
-            consts,
-            parts,
-            persp,
-            rows,
-            vertices,
-            &mut back,
-            &mut self.stats,
-        );
+        let (b, total) = (&mut back, &mut self.stats);
+        let refused = if SCRATCH {
+            front_end_scratch(
+                frame, object, consts, parts, persp, rows, vertices, scratch, b, total,
+            )
+        } else {
+            front_end(
+                frame, object, consts, parts, persp, rows, vertices, b, total,
+            )
+        };
         self.stats += back.stats;
         self.failed = back.failed;
         refused
@@ -718,6 +756,14 @@ impl SpanSink for ToBack<'_> {
 /// `persp`: its perspective projection, `None` where no perspective frame reaches it (the
 /// draw's [`Variants`] did not build them, and the draw refused such a frame before it got
 /// here: see [`Perspective`]).
+///
+/// `SCRATCH`: the copy for a draw with a [`Scratch`] (`scratch`, which the other copy
+/// ignores): the recent vertices are there, not in this frame, and a triangle past a clip
+/// plane is clipped there ([`clip_in_scratch`]) and its pieces drawn here, from this frame,
+/// as an unclipped triangle is; without one, the clipper draws them under its own frames
+/// ([`clip_triangle`]). Two copies, so that a draw without a scratch does not carry the
+/// loop of pieces (56 bytes of this frame on Cortex-M0), and an application that gives
+/// no canvas a scratch links only the other one.
 #[allow(
     clippy::too_many_arguments,
     reason = "the draw's context, passed once a draw"
@@ -733,6 +779,67 @@ fn front_end(
     back: &mut dyn BackEnd,
     total: &mut Stats,
 ) -> Option<Unbuilt> {
+    front_end_as::<false>(
+        frame, object, consts, parts, persp, rows, vertices, None, back, total,
+    )
+}
+
+/// [`front_end`] for a draw with a [`Scratch`] (`scratch`, always `Some`).
+#[allow(
+    clippy::too_many_arguments,
+    reason = "the draw's context, passed once a draw"
+)]
+fn front_end_scratch(
+    frame: &Frame,
+    object: &Object<'_>,
+    consts: &ObjectConsts,
+    parts: Parts,
+    persp: Perspective,
+    rows: Rows,
+    vertices: Vertices<'_>,
+    scratch: Option<&mut Scratch>,
+    back: &mut dyn BackEnd,
+    total: &mut Stats,
+) -> Option<Unbuilt> {
+    front_end_as::<true>(
+        frame, object, consts, parts, persp, rows, vertices, scratch, back, total,
+    )
+}
+
+/// The body of [`front_end`] and [`front_end_scratch`], the copy for a draw with a scratch
+/// or not (`SCRATCH`). (Inline in the two: the two are not generic, and so compiled as the
+/// core's own functions; the generic function, instantiated in the application, was
+/// inlined into `Canvas::run` there and took 760 bytes more of the RP2040 example's flash.)
+#[allow(
+    clippy::too_many_arguments,
+    reason = "the draw's context, passed once a draw"
+)]
+#[inline(always)]
+fn front_end_as<const SCRATCH: bool>(
+    frame: &Frame,
+    object: &Object<'_>,
+    consts: &ObjectConsts,
+    parts: Parts,
+    persp: Perspective,
+    rows: Rows,
+    vertices: Vertices<'_>,
+    scratch: Option<&mut Scratch>,
+    back: &mut dyn BackEnd,
+    total: &mut Stats,
+) -> Option<Unbuilt> {
+    // Without a cache: the vertices the last triangles transformed, in the scratch where
+    // the draw has one (the copy built for one always has: `draw_from`), else here; and the
+    // clipper's memory.
+    let mut own = RecentVertices::EMPTY;
+    let (recent, mut scratch) = match scratch {
+        Some(s) if SCRATCH => {
+            let Scratch { clip, recent } = s;
+            *recent = RecentVertices::EMPTY;
+            (recent, Some(clip))
+        }
+        _ if SCRATCH => return None,
+        _ => (&mut own, None),
+    };
     // This draw's counters, from 0 (so that none can overflow), added to the canvas's
     // (which saturate) where the draw ends.
     let mut stats = GeometryCounts::default();
@@ -785,8 +892,6 @@ fn front_end(
             }
         };
     }
-    // Without a cache: the vertices the last triangles transformed.
-    let mut recent = RecentVertices::EMPTY;
     // The triangles visited: all, unless a failure stops the loop. (`stats.triangles` counts
     // those the row index does not pass over, and the rest are counted where the loop ends:
     // in a band most triangles are passed over, and two counts each cost the micro:bit's
@@ -841,10 +946,13 @@ fn front_end(
             stats.outside_band += 1;
             continue;
         }
-        // Only a triangle reaching past the guard band (or the near plane) becomes a polygon,
-        // and the clipper draws it: its polygon and their corners (about 430 bytes on
-        // Cortex-M0) are in the clipper's frame, not under this one's deepest calls.
-        if !unclipped {
+        // Only a triangle reaching past the guard band (or the near plane) becomes a polygon.
+        // Without a scratch the clipper draws it: its polygons and their corners (about
+        // 750 bytes) are in the clipper's frames, not under this one's deepest calls. With
+        // one, the polygon is made there and its pieces are drawn below (`fan`), from this
+        // frame, as an unclipped triangle is.
+        let mut fan = false;
+        let back_facing = if !unclipped {
             let Some(clip) = parts.clip else {
                 passed_over(&mut stats, t + 1);
                 *total += stats;
@@ -860,7 +968,15 @@ fn front_end(
                 smooth,
                 cache,
             };
-            let (what, cut) = clip_triangle(clip, &at, t, slots, &mut recent, back);
+            // (The copy with a scratch always has one: `draw_from` gives it.)
+            let (what, cut) = match scratch.as_deref_mut() {
+                Some(s) if SCRATCH => match parts.clip_in {
+                    Some(clip_in) => clip_in(&at, &corner, s),
+                    None => (Clipped::Off, false),
+                },
+                _ if SCRATCH => (Clipped::Off, false),
+                _ => clip_triangle(clip, &at, t, slots, recent, back),
+            };
             // (Counted as clipped once its polygon has corners, culled or not.)
             stats.clipped += cut as u32;
             match what {
@@ -876,34 +992,43 @@ fn front_end(
             ) {
                 culled!(t);
             }
-            if back.failed() {
-                visited = t + 1;
-                break;
+            match what {
+                Clipped::Faced(Facing::Drawn { back_facing }) if scratch.is_some() => {
+                    fan = true;
+                    back_facing
+                }
+                _ => {
+                    if back.failed() {
+                        visited = t + 1;
+                        break;
+                    }
+                    continue;
+                }
             }
-            continue;
-        }
-        // From the corners' outcodes, made once per vertex with a cache: all three left of the
-        // frame, or right, above or below it (the same test as on their bounds, with no
-        // minimum or maximum formed: about 25 instructions a triangle fewer on Cortex-M4F).
-        // (Inside the frame and outside the band, it was sorted out above.)
-        if off_frame {
-            stats.culled_offscreen += 1;
-            culled!(t);
-            continue;
-        }
-        let area = area2(map3(corner, |v| v.x as i64), map3(corner, |v| v.y() as i64));
-        let back_facing = match facing(area, object.two_sided) {
-            Facing::Degenerate => {
-                stats.degenerate += 1;
+        } else {
+            // From the corners' outcodes, made once per vertex with a cache: all three left of
+            // the frame, or right, above or below it (the same test as on their bounds, with
+            // no minimum or maximum formed: about 25 instructions a triangle fewer on
+            // Cortex-M4F). (Inside the frame and outside the band, it was sorted out above.)
+            if off_frame {
+                stats.culled_offscreen += 1;
                 culled!(t);
                 continue;
             }
-            Facing::Culled => {
-                stats.culled_back += 1;
-                culled!(t);
-                continue;
+            let area = area2(map3(corner, |v| v.x as i64), map3(corner, |v| v.y() as i64));
+            match facing(area, object.two_sided) {
+                Facing::Degenerate => {
+                    stats.degenerate += 1;
+                    culled!(t);
+                    continue;
+                }
+                Facing::Culled => {
+                    stats.culled_back += 1;
+                    culled!(t);
+                    continue;
+                }
+                Facing::Drawn { back_facing } => back_facing,
             }
-            Facing::Drawn { back_facing } => back_facing,
         };
         // What makes the triangle's source corners ([`corner_source`]), here after the
         // culling tests.
@@ -913,7 +1038,7 @@ fn front_end(
             slots,
             tri,
         };
-        let (mut src, corner) = corner_source(&held, &mut recent, consts, mesh, parts.faces);
+        let (mut src, corner) = corner_source(&held, recent, consts, mesh, parts.faces);
         if back_facing {
             src.turn();
         }
@@ -925,17 +1050,38 @@ fn front_end(
             width: w,
             rows,
         };
-        // The piece is the source triangle, its weights the identity (and its doubled area
-        // the triangle's, `area`, not 0), its screen corners the vertices' own (read in
-        // place: a copy took 36 bytes of this frame).
-        let d = Drawn {
-            basis: Basis::new(map3(corner, |v| v.x), map3(corner, |v| v.y())),
-            w: &IDENTITY,
-            weigh: None,
-            pos: src.pos,
-            normals: &src.normals,
-        };
-        draw_piece(back, &d, map3(corner, |v| v.depth), of);
+        // The pieces: the source triangle itself, or (with a scratch) the clipped polygon's
+        // fan from its first corner, each piece's corners copied into the scratch
+        // ([`ClipScratch::next_piece`]). Both by reference, through one `Drawn` and one call
+        // of `draw_piece`: locals of the fan's own made this frame 72-104 bytes deeper.
+        let mut fan = scratch.as_deref_mut().filter(|_| fan);
+        loop {
+            let (corner, w, weigh, pos) = match fan.as_deref_mut() {
+                Some(s) => {
+                    if !s.next_piece() {
+                        break;
+                    }
+                    let weigh: Option<crate::shade::Weigh> = Some(crate::shade::weigh_corners);
+                    let corner = map3([0, 1, 2], |j| &s.piece[j]);
+                    (corner, &s.w, weigh, map3(corner, |v| &v.pos))
+                }
+                // Its weights the identity (and its doubled area the triangle's, `area`, not
+                // 0), its screen corners the vertices' own (read in place: a copy took 36
+                // bytes of this frame).
+                None => (corner, &IDENTITY, None, src.pos),
+            };
+            let d = Drawn {
+                basis: Basis::new(map3(corner, |v| v.x), map3(corner, |v| v.y())),
+                w,
+                weigh,
+                pos,
+                normals: &src.normals,
+            };
+            draw_piece(back, &d, map3(corner, |v| v.depth), of);
+            if fan.is_none() {
+                break;
+            }
+        }
         if back.failed() {
             visited = t + 1;
             break;
@@ -1145,14 +1291,6 @@ fn fill_run_full<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, const NARROW: 
     }
 }
 
-/// The screen corners of a clipped polygon (the clipper's): x and y in 1/256 px, the depth
-/// code in Q16.16 (only the first `n` are read).
-struct Corners {
-    sx: [i32; MAX_POLY],
-    sy: [i32; MAX_POLY],
-    sd: [u32; MAX_POLY],
-}
-
 /// What the pieces of one source triangle share: its trace record's fields and the scan's
 /// bounds.
 #[derive(Clone, Copy)]
@@ -1269,11 +1407,7 @@ fn project_and_draw(
     back: &mut dyn BackEnd,
     p: &Polygon,
 ) -> Clipped {
-    let mut s = Corners {
-        sx: [0; MAX_POLY],
-        sy: [0; MAX_POLY],
-        sd: [0; MAX_POLY],
-    };
+    let mut s = Corners::EMPTY;
     let area = match project_polygon(frame, persp, of.rows, p, &mut s) {
         Ok(area) => area,
         Err(what) => return what,
@@ -1351,18 +1485,25 @@ fn project_polygon(
 /// calls made that path 200 bytes deeper than the set-up.)
 #[inline(never)]
 fn clip_all(frame: &Frame, pos: [&ViewPos; 3], p: &mut Polygon) -> bool {
-    p.set_triangle(map3(pos, |p| *p));
+    let mut spare = Polygon::EMPTY;
+    cut_all(frame, pos, p, &mut spare)
+}
+
+/// The polygon `p` of triangle `pos`'s part inside every clip plane, cut between `p` and
+/// `spare`; and whether any plane cut it ([`clip_all`], [`clip_in_scratch`]).
+#[inline(always)]
+fn cut_all(frame: &Frame, pos: [&ViewPos; 3], p: &mut Polygon, scratch: &mut Polygon) -> bool {
+    p.set_triangle(pos);
     // Each cut writes into the other polygon; the result is copied back only when it ended
     // in the scratch one.
-    let mut scratch = Polygon::EMPTY;
     let mut in_scratch = false;
     let mut was_clipped = false;
     for i in 0..clip_planes(frame) {
         let pl = clip_plane(frame, i);
         let (from, to) = if in_scratch {
-            (&scratch, &mut *p)
+            (&*scratch, &mut *p)
         } else {
-            (&*p, &mut scratch)
+            (&*p, &mut *scratch)
         };
         if !inside(from, &pl) {
             clip(from, &pl, to);
@@ -1375,10 +1516,38 @@ fn clip_all(frame: &Frame, pos: [&ViewPos; 3], p: &mut Polygon) -> bool {
         }
     }
     if in_scratch {
-        *p = scratch;
+        *p = *scratch;
     }
     was_clipped
 }
+
+/// The clipper of a draw with a [`Scratch`] ([`Parts::clip_in`]): the polygon of the
+/// triangle of screen corners `corner` inside every clip plane made in `s` (`s.poly`), its
+/// corners projected (`s.corners`), culled off the frame and outside the band's lines
+/// (`at.rows`) on their bounds, then on its orientation (two-sided as `at`'s object); with
+/// whether a plane cut a polygon that has corners. The front end draws the pieces of a
+/// polygon that faces the right way, in its own frame: nothing of this one is on the stack
+/// under the back end's calls.
+#[inline(never)]
+fn clip_in_scratch(
+    at: &ClipAt<'_>,
+    corner: &[&ViewVertex; 3],
+    s: &mut ClipScratch,
+) -> (Clipped, bool) {
+    let frame = at.frame;
+    s.next = 0;
+    let cut = cut_all(frame, map3(*corner, |v| &v.pos), &mut s.poly, &mut s.spare);
+    if s.poly.n < 3 {
+        return (Clipped::Off, false);
+    }
+    match project_polygon(frame, at.persp, at.rows, &s.poly, &mut s.corners) {
+        Ok(area) => (Clipped::Faced(facing(area, at.object.two_sided)), cut),
+        Err(what) => (what, cut),
+    }
+}
+
+/// The clipper of a draw with a [`Scratch`] ([`clip_in_scratch`]), as [`Parts::clip_in`].
+type ScratchClipper = fn(&ClipAt<'_>, &[&ViewVertex; 3], &mut ClipScratch) -> (Clipped, bool);
 
 /// The clipper of a draw's front end ([`clip_and_project`]), as [`Parts::clip`].
 type Clipper = fn(
@@ -1460,14 +1629,20 @@ struct Parts {
     /// The face normals of the flat models; `None` for the smooth ones (vertex normals), and
     /// where no flat model is built.
     faces: Option<FaceNormal>,
-    /// The clipper, which draws the triangles that need it ([`clip_and_project`], with
+    /// The clipper of the triangles that need one, without a [`Scratch`]: its polygons
+    /// on the stack, and the pieces drawn from under them ([`clip_and_project`], with
     /// [`draw_pieces`]); `None` where [`Built::clipping`] is off: a triangle that needs it
     /// then stops the draw ([`Unbuilt::Clipping`]).
     clip: Option<Clipper>,
+    /// With a [`Scratch`]: the clipper that makes the polygon there and leaves its pieces to
+    /// the front end ([`clip_in_scratch`]); `None` as `clip`. (A nullable pointer of its
+    /// own: one `Option` of a pair of pointers was stored, for `None`, with the second one
+    /// set, and that linked the clipper into draws that build none, 7 KB of flash.)
+    clip_in: Option<ScratchClipper>,
 }
 
 /// (`PERSP`: the front end is built for perspective frames.)
-struct Ctx<'f, 't, Tr, const PERSP: bool> {
+struct Ctx<'f, 't, Tr, const PERSP: bool, const SCRATCH: bool> {
     frame: &'f Frame,
     object: &'f Object<'f>,
     /// The object's transforms in view space (`ObjectConsts::new`: made by the caller, so
@@ -1478,6 +1653,8 @@ struct Ctx<'f, 't, Tr, const PERSP: bool> {
     at_eye: bool,
     rows: Rows,
     vertices: Vertices<'f>,
+    /// The caller's [`Scratch`], if it gave one.
+    scratch: Option<&'t mut Scratch>,
     trace: &'t mut Tr,
 }
 

@@ -66,6 +66,11 @@ pub struct Built {
     /// end's reading of it). Off: a [`crate::Bands`] with a row index and no vertex cache is
     /// refused with [`Unbuilt::RowIndex`] before anything is drawn.
     pub row_index: bool,
+    /// [`crate::Canvas::with_scratch`] and [`crate::Bands::with_scratch`]: the front end's
+    /// copy that works in a caller's [`crate::Scratch`] (with it, the shaders' draw set-up
+    /// twice over: on Cortex-M0 about 12 KB of flash with every loop built). Off: a draw
+    /// with a scratch is refused with [`Unbuilt::Scratch`] before anything is drawn.
+    pub scratch: bool,
 }
 
 impl Built {
@@ -82,6 +87,7 @@ impl Built {
         clipping: true,
         plain_without_table: true,
         row_index: true,
+        scratch: true,
     };
 
     /// One model's loops, for every camera, light count and material.
@@ -157,6 +163,8 @@ pub enum Unbuilt {
     Clipping,
     /// A row index for [`crate::Bands`] ([`Built::row_index`]).
     RowIndex,
+    /// A [`crate::Scratch`] ([`Built::scratch`]).
+    Scratch,
 }
 
 /// The draw's third argument: the shading model, and at compile time the loops the call

@@ -118,6 +118,16 @@ impl RecentVertices {
         next: 0,
     };
 
+    /// All zeros, for a [`crate::Scratch`]'s `const` (so that a `static` one is in `.bss`,
+    /// not an initialiser in flash): not a state to read, as `EMPTY` is; every draw sets
+    /// its recent vertices to `EMPTY` before it uses them.
+    pub const UNSET: RecentVertices = RecentVertices {
+        index: [0; RECENT],
+        has_normal: [false; RECENT],
+        v: [ViewVertex::ZERO; RECENT],
+        next: 0,
+    };
+
     /// The slots holding the corners `tri`, making (with `make`) the vertices not held, and
     /// how many were made. The three slots are distinct unless `tri` repeats an index; no
     /// corner's slot is taken for another corner of the same triangle (at most two are held
@@ -209,10 +219,33 @@ impl ViewVertex {
         depth: 0,
     };
 
+    /// All zeros (outcode 0): a slot to be written before it is read, in a
+    /// [`crate::Scratch`]'s `const` (so that a `static` one is in `.bss`).
+    pub(crate) const ZERO: ViewVertex = ViewVertex {
+        pos: [0; 3],
+        normal: [0; 3],
+        x: 0,
+        y_out: 0,
+        depth: 0,
+    };
+
     /// The screen `y` in 1/256 px (valid unless [`Self::out`] has [`OUT_CLIP`]).
     #[inline(always)]
     pub(crate) fn y(&self) -> i32 {
         self.y_out >> OUT_BITS
+    }
+
+    /// A clipped polygon's corner (`crate::raster::clip::ClipScratch::next_piece`): view
+    /// position `pos`, screen position `x`, `y` (1/256 px, inside the guard band) and depth
+    /// code `depth`; no outcode, no normal (a piece's are weighed from the source's).
+    pub(crate) fn on_screen(pos: ViewPos, x: i32, y: i32, depth: u32) -> ViewVertex {
+        ViewVertex {
+            pos,
+            normal: [0; 3],
+            x,
+            y_out: y << OUT_BITS,
+            depth,
+        }
     }
 
     /// Where the vertex lies: [`OUT_CLIP`], or any of [`OUT_FRAME`]'s bits.
@@ -479,7 +512,7 @@ fn inside_and_project(persp: Perspective, frame: &Frame, p: &ViewPos) -> Option<
 }
 
 /// `plane . (p, 1)`.
-#[inline]
+#[inline(never)]
 pub(crate) fn plane_side(pl: &Plane, p: &ViewPos) -> i128 {
     pl[0] * p[0] as i128 + pl[1] * p[1] as i128 + pl[2] * p[2] as i128 + pl[3]
 }

@@ -533,13 +533,15 @@ fn draw<F: PixelFormat>(
         _f: core::marker::PhantomData,
     };
     let mut vertices = vec![ViewVertex::EMPTY; cache.unwrap_or(0)];
-    // With a cache, the plain loop's colour table too (`check` compares the pictures with
-    // and without both).
+    // With a cache, the plain loop's colour table and a clip scratch too (`check` compares
+    // the pictures with and without all three).
     let mut table = phong::DiffuseTable::<F>::new();
+    let mut scratch = phong::Scratch::EMPTY;
     let mut canvas = match Canvas::new(target, codes, depth) {
         Ok(c) if cache.is_some() => c
             .with_vertex_cache(&mut vertices)
-            .with_diffuse_table(&mut table),
+            .with_diffuse_table(&mut table)
+            .with_scratch(&mut scratch),
         Ok(c) => c,
         Err(err) => return Outcome::Canvas(err),
     }
@@ -584,7 +586,7 @@ pub enum Layout {
     /// The whole frame into one framebuffer.
     Whole,
     /// Bands of `rows` lines ([`phong::Bands`]); `memory` 0: no vertex memory, 1: a vertex
-    /// cache, 2: a row index.
+    /// cache and a clip scratch, 2: a row index.
     Bands {
         /// Band height.
         rows: u16,
@@ -630,12 +632,13 @@ fn picture_as<F: PixelFormat>(
             let mut v = vec![ViewVertex::EMPTY; n];
             let tris = object.mesh.triangles.len();
             let mut ix = vec![0u16; Bands::<F>::row_index_len(n, tris)];
+            let mut scratch = phong::Scratch::EMPTY;
             let mut b = Bands::<F>::new(codes, rows, &mut px);
             if depth {
                 b = b.with_depth(&mut z);
             }
             b = match memory {
-                1 => b.with_vertex_cache(&mut v),
+                1 => b.with_vertex_cache(&mut v).with_scratch(&mut scratch),
                 2 => b.with_row_index(&mut ix),
                 _ => b,
             };
@@ -830,7 +833,8 @@ pub fn check(case: &Case) -> Result<Outcome, String> {
     };
     if !same {
         return Err(format!(
-            "the vertex cache changed the draw: {a:?} then {cached:?}\n{case:?}"
+            "the vertex cache (with the diffuse table and the clip scratch) changed the draw: \
+             {a:?} then {cached:?}\n{case:?}"
         ));
     }
     if n > 0 {

@@ -163,6 +163,8 @@ pub struct Drawing {
     pub loop_choice: bool,
     /// With a table of the plain loop's colours ([`phong::Canvas::with_diffuse_table`]).
     pub diffuse: bool,
+    /// With the clipper's working memory in RAM ([`phong::Canvas::with_scratch`]).
+    pub scratch: bool,
     /// What the draw call builds ([`phong::Variants`]; every loop in a plain draw).
     pub variants: VariantChoice,
 }
@@ -289,6 +291,7 @@ fn plain_with<F: phong::PixelFormat, Ti: Tier, V: phong::Variants>(
         .sum();
     let mut index = vec![0u16; if how.index { index_len } else { 0 }];
     let mut table = phong::DiffuseTable::<F>::new();
+    let mut scratch = phong::Scratch::EMPTY;
     let mut out = Vec::with_capacity(w as usize * h as usize);
     let unpack = |out: &mut Vec<[u8; 3]>, b: &[u8]| {
         out.extend(b.chunks_exact(F::BYTES).map(|p| F::unpack(F::load(p))));
@@ -309,6 +312,9 @@ fn plain_with<F: phong::PixelFormat, Ti: Tier, V: phong::Variants>(
         }
         if how.diffuse {
             canvas = canvas.with_diffuse_table(&mut table);
+        }
+        if how.scratch {
+            canvas = canvas.with_scratch(&mut scratch);
         }
         for o in &objects {
             canvas.draw::<Ti>(&frame, o, model).map_err(|e| err(&e))?;
@@ -333,6 +339,9 @@ fn plain_with<F: phong::PixelFormat, Ti: Tier, V: phong::Variants>(
     }
     if how.diffuse {
         bands = bands.with_diffuse_table(&mut table);
+    }
+    if how.scratch {
+        bands = bands.with_scratch(&mut scratch);
     }
     let stats = bands
         .draw::<Ti, CoreError>(&frame, &objects, model, |band| {
@@ -379,9 +388,12 @@ fn render_as<F: phong::PixelFormat, Ti: Tier>(
     let mut vertices = vec![phong::ViewVertex::EMPTY; largest.max().unwrap_or(0)];
     // And the plain loop's colour table, as such firmware would (the pictures are the same).
     let mut table = phong::DiffuseTable::<F>::new();
+    // And the clipper's scratch (the pictures are the same; `render_plain` draws without).
+    let mut scratch = phong::Scratch::EMPTY;
     let mut canvas = canvas
         .with_vertex_cache(&mut vertices)
         .with_diffuse_table(&mut table)
+        .with_scratch(&mut scratch)
         .loop_choice(loop_choice());
     let n = w as usize * h as usize;
     let mut rec = Recorder {

@@ -138,6 +138,12 @@ pub enum Drawing {
         /// Where each band's vertices come from.
         vertices: BandVertices,
     },
+    /// As [`Drawing::Whole`], with a [`phong::Scratch`] (`Canvas::with_scratch`): the
+    /// recent vertices and the clipper's polygons in the caller's RAM (a `static` on the
+    /// boards), not on the draw's stack. The 48 x 48 frames (`sphere`, `cone`, and `clip`
+    /// and `near`, which clip) are drawn both ways, and the host checks that the pictures
+    /// are the same.
+    Scratch,
 }
 
 /// Where a banded draw's vertices come from.
@@ -196,6 +202,7 @@ impl fmt::Display for Case {
         )?;
         match self.drawing {
             Drawing::Whole => Ok(()),
+            Drawing::Scratch => write!(f, " scratch=on"),
             Drawing::Bands { rows, vertices } => {
                 write!(f, " bands={rows} vertices={}", vertices.name())
             }
@@ -245,6 +252,15 @@ pub fn cases() -> impl Iterator<Item = Case> {
     let frames = [Scene::Sphere, Scene::Cone, Scene::Clip, Scene::Near]
         .into_iter()
         .flat_map(move |s| grid(s, 1));
+    // The same frames again, with a scratch.
+    let scratch = [Scene::Sphere, Scene::Cone, Scene::Clip, Scene::Near]
+        .into_iter()
+        .flat_map(move |s| {
+            grid(s, 1).map(|c| Case {
+                drawing: Drawing::Scratch,
+                ..c
+            })
+        });
     let patches = PATCHES
         .into_iter()
         .flat_map(move |s| grid(s, PATCH_REPEATS));
@@ -273,7 +289,11 @@ pub fn cases() -> impl Iterator<Item = Case> {
                 })
             })
         });
-    frames.chain(patches).chain(floats).chain(setup)
+    frames
+        .chain(scratch)
+        .chain(patches)
+        .chain(floats)
+        .chain(setup)
 }
 
 /// The 240 x 240 full frames with a depth buffer, in the order their image runs and logs
@@ -404,8 +424,11 @@ pub fn codes_for<F: PixelFormat>() -> Compensations<'static> {
 /// `Frame::new`, before `Canvas::new`). Other scenes leave `depth` alone (it may be empty).
 /// A banded case ([`Drawing::Bands`], drawn by `render_bands`) needs `buf` and `depth` for
 /// one band only, `vertices` for the mesh with [`BandVertices::Cache`] and `index` with
-/// [`BandVertices::RowIndex`]; the others leave `index` alone (it may be empty).
+/// [`BandVertices::RowIndex`]; the others leave `index` alone (it may be empty). A
+/// [`Drawing::Scratch`] case draws with `scratch` (the others leave it alone; it may be
+/// `None` in an image that has no such case).
 #[inline(never)]
+#[allow(clippy::too_many_arguments)]
 pub fn run(
     case: &Case,
     material: &Material,
@@ -414,6 +437,7 @@ pub fn run(
     vertices: &mut [ViewVertex],
     index: &mut [u16],
     diffuse: Option<&mut DiffuseTable<phong::Rgb565Be>>,
+    scratch: Option<&mut phong::Scratch>,
     clock: &mut impl Clock,
 ) -> Outcome {
     #[cfg(feature = "frame240")]
@@ -440,32 +464,32 @@ pub fn run(
     let _ = index;
     match (case.format, case.tier) {
         #[cfg(feature = "rgb565")]
-        (Format::Rgb565, TierSel::Fast) => {
-            render::<Rgb565Be, Fast>(case, material, buf, depth, vertices, diffuse, clock)
-        }
+        (Format::Rgb565, TierSel::Fast) => render::<Rgb565Be, Fast>(
+            case, material, buf, depth, vertices, diffuse, scratch, clock,
+        ),
         #[cfg(feature = "rgb565")]
-        (Format::Rgb565, TierSel::Exact) => {
-            render::<Rgb565Be, Exact>(case, material, buf, depth, vertices, diffuse, clock)
-        }
+        (Format::Rgb565, TierSel::Exact) => render::<Rgb565Be, Exact>(
+            case, material, buf, depth, vertices, diffuse, scratch, clock,
+        ),
         #[cfg(feature = "rgb565")]
         (Format::Rgb565, TierSel::F32) => float::render::<Rgb565Be>(case, material, buf, clock),
         #[cfg(feature = "rgb888")]
         (Format::Rgb888, TierSel::Fast) => {
-            render::<Rgb888, Fast>(case, material, buf, depth, vertices, None, clock)
+            render::<Rgb888, Fast>(case, material, buf, depth, vertices, None, scratch, clock)
         }
         #[cfg(feature = "rgb888")]
         (Format::Rgb888, TierSel::Exact) => {
-            render::<Rgb888, Exact>(case, material, buf, depth, vertices, None, clock)
+            render::<Rgb888, Exact>(case, material, buf, depth, vertices, None, scratch, clock)
         }
         #[cfg(feature = "rgb888")]
         (Format::Rgb888, TierSel::F32) => float::render::<Rgb888>(case, material, buf, clock),
         #[cfg(feature = "gray8")]
         (Format::Gray8, TierSel::Fast) => {
-            render::<Gray8, Fast>(case, material, buf, depth, vertices, None, clock)
+            render::<Gray8, Fast>(case, material, buf, depth, vertices, None, scratch, clock)
         }
         #[cfg(feature = "gray8")]
         (Format::Gray8, TierSel::Exact) => {
-            render::<Gray8, Exact>(case, material, buf, depth, vertices, None, clock)
+            render::<Gray8, Exact>(case, material, buf, depth, vertices, None, scratch, clock)
         }
         #[cfg(feature = "gray8")]
         (Format::Gray8, TierSel::F32) => float::render::<Gray8>(case, material, buf, clock),
@@ -478,6 +502,7 @@ pub fn run(
 /// `Canvas::new`, `Canvas::draw`) for every timed case; the `f32` bench's span recording
 /// (`float.rs`) and `time_frame_setup` are the others.
 #[inline(never)]
+#[allow(clippy::too_many_arguments)]
 fn render<F: PixelFormat, Ti: Tier>(
     case: &Case,
     material: &Material,
@@ -485,6 +510,7 @@ fn render<F: PixelFormat, Ti: Tier>(
     depth: &mut [u16],
     vertices: &mut [ViewVertex],
     mut diffuse: Option<&mut DiffuseTable<F>>,
+    mut scratch: Option<&mut phong::Scratch>,
     clock: &mut impl Clock,
 ) -> Outcome {
     let def = case.scene.def();
@@ -546,17 +572,31 @@ fn render<F: PixelFormat, Ti: Tier>(
         let cache =
             (with_depth && vertices.len() >= object.mesh.positions.len()).then_some(&mut *vertices);
         let table = diffuse.as_deref_mut().filter(|_| with_depth);
+        let with = scratch
+            .as_deref_mut()
+            .filter(|_| case.drawing == Drawing::Scratch);
+        assert!(
+            with.is_some() || case.drawing != Drawing::Scratch,
+            "no scratch in this image"
+        );
         let mut canvas = equip(
             Canvas::new(target, codes_for::<F>(), zbuf)
                 .expect("canvas")
                 .loop_choice(with_depth),
             cache,
             table,
+            with,
         );
+        // Every loop, and the front end for a scratch in the images with `scratch=on`
+        // cases only (the board images with the 240 x 240 frames have none, and do not link
+        // it: see `NoScratch`). (One call: a second, for the cases without a scratch, made
+        // this frame 40 bytes deeper.)
+        #[cfg(any(not(feature = "frame240"), not(target_os = "none")))]
+        let variants = case.model.shading();
+        #[cfg(all(feature = "frame240", target_os = "none"))]
+        let variants = NoScratch(case.model.shading());
         for _ in 0..case.repeats {
-            canvas
-                .draw::<Ti>(&frame, &object, case.model.shading())
-                .expect("draw");
+            canvas.draw::<Ti>(&frame, &object, variants).expect("draw");
         }
         let t1 = clock.now();
         if let Some(hash) = hash {
@@ -585,7 +625,8 @@ fn render<F: PixelFormat, Ti: Tier>(
     out
 }
 
-/// `canvas` with the vertex cache and the colour table, where given. The table is made in
+/// `canvas` with the vertex cache, the colour table and the scratch, where given. The
+/// table is made in
 /// the timed draw: forgotten first, so that no frame finds it made. (One builder chain: each
 /// `let canvas = ...` of its own was a copy of the canvas in the caller's frame, under the
 /// draw.)
@@ -594,9 +635,14 @@ fn equip<'a, F: PixelFormat, T: SpanTarget<F>>(
     canvas: Canvas<'a, F, T>,
     cache: Option<&'a mut [ViewVertex]>,
     table: Option<&'a mut DiffuseTable<F>>,
+    scratch: Option<&'a mut phong::Scratch>,
 ) -> Canvas<'a, F, T> {
     let canvas = match cache {
         Some(c) => canvas.with_vertex_cache(c),
+        None => canvas,
+    };
+    let canvas = match scratch {
+        Some(s) => canvas.with_scratch(s),
         None => canvas,
     };
     match table {
@@ -605,6 +651,25 @@ fn equip<'a, F: PixelFormat, T: SpanTarget<F>>(
             canvas.with_diffuse_table(t)
         }
         None => canvas,
+    }
+}
+
+/// Every loop (as a run-time [`Shading`] builds) but the front end that works in a
+/// [`phong::Scratch`] (`Built::scratch`): what the cases without one draw with, so that an
+/// image without `scratch=on` cases does not link it (about 12 KB on Cortex-M0: the
+/// micro:bit's bands image did not fit its flash with it).
+#[cfg(feature = "frame240")]
+#[derive(Clone, Copy)]
+struct NoScratch(Shading);
+
+#[cfg(feature = "frame240")]
+impl phong::Variants for NoScratch {
+    const BUILT: phong::Built = phong::Built {
+        scratch: false,
+        ..phong::Built::ALL
+    };
+    fn shading(self) -> Shading {
+        self.0
     }
 }
 
@@ -679,7 +744,7 @@ fn render_bands<F: PixelFormat, Ti: Tier>(
     let t0 = clock.now();
     let frame = Frame::new(&settings).expect("frame set-up");
     let stats = bands
-        .draw::<Ti, ()>(&frame, &objects, case.model.shading(), |band| {
+        .draw::<Ti, ()>(&frame, &objects, NoScratch(case.model.shading()), |band| {
             let t = clock.now();
             hash.add(band.pixels);
             untimed += clock.now() - t;

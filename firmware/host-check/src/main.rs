@@ -111,6 +111,7 @@ fn parse_case(line: &str) -> Result<Measured, String> {
         format: format_from(get("format")?).ok_or_else(|| format!("unknown format in: {line}"))?,
         repeats: num("r")? as u32,
         drawing: match f.get("bands") {
+            None if f.get("scratch") == Some(&"on") => Drawing::Scratch,
             None => Drawing::Whole,
             Some(_) => Drawing::Bands {
                 rows: num("bands")? as u16,
@@ -257,6 +258,7 @@ impl Host {
                 // (No table on the host: the boards' pictures, drawn with one, must still
                 // match.)
                 None,
+                Some(&mut phong::Scratch::default()),
                 &mut NoClock,
             )
         })
@@ -376,6 +378,7 @@ impl Figures<'_> {
                 && m.case.model == model
                 && m.case.tier == tier
                 && m.case.format == format
+                && m.case.drawing == Drawing::Whole
         })
     }
     fn instr(&self, m: &Measured) -> f64 {
@@ -464,6 +467,7 @@ fn compare_tiers(case: Case, other: TierSel) -> (u32, f64, f64) {
             &mut verts,
             &mut [],
             None,
+            Some(&mut phong::Scratch::default()),
             &mut NoClock,
         );
         match c.format {
@@ -896,7 +900,7 @@ fn banded_frames(
         .log
         .cases
         .iter()
-        .any(|m| m.case.drawing != Drawing::Whole)
+        .any(|m| matches!(m.case.drawing, Drawing::Bands { .. }))
     {
         errors.push(format!("{target}: no banded case in the logs"));
     }
@@ -1027,6 +1031,7 @@ fn picture(args: &[String]) -> Result<(), String> {
         &mut verts,
         &mut [],
         None,
+        Some(&mut phong::Scratch::default()),
         &mut NoClock,
     );
     let pixels = match case.format {

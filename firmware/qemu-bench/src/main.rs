@@ -212,7 +212,8 @@ fn stack_peak() -> (usize, usize) {
 /// `BENCH_ONLY="tok tok .."` at build time runs only the cases whose log key contains every
 /// token, once each (no repeats), for `profile.sh`'s QEMU execution traces. A banded case
 /// (key `.. bands=K vertices=..`) only when a token names `bands=` or `vertices=`, so that
-/// `"torus240 model=phong tier=fast"` still selects the whole frame alone.
+/// `"torus240 model=phong tier=fast"` still selects the whole frame alone; likewise a case
+/// drawn with a scratch (key `.. scratch=on`) only when a token names `scratch=`.
 const ONLY: Option<&str> = option_env!("BENCH_ONLY");
 
 /// Called right before each case's `run`: `host-check profile` counts an execution trace
@@ -260,7 +261,11 @@ fn selected(case: &Case, only: &str) -> bool {
     let asks_banded = only
         .split_whitespace()
         .any(|t| t.starts_with("bands=") || t.starts_with("vertices="));
-    banded == asks_banded && only.split_whitespace().all(|t| key.contains(t))
+    let scratch = key.contains(" scratch=");
+    let asks_scratch = only.split_whitespace().any(|t| t.starts_with("scratch="));
+    banded == asks_banded
+        && scratch == asks_scratch
+        && only.split_whitespace().all(|t| key.contains(t))
 }
 
 /// Bytes of the framebuffer, values of the depth buffer, and the cases of this image.
@@ -322,6 +327,12 @@ static mut FRAME: [u8; FRAME_BYTES] = [0; FRAME_BYTES];
 static mut DEPTH: [u16; DEPTH_LEN] = [0; DEPTH_LEN];
 /// The vertex cache of the full frames (in .bss; empty but in the `frame240` image).
 static mut VERTICES: [phong::ViewVertex; VERTEX_LEN] = [phong::ViewVertex::EMPTY; VERTEX_LEN];
+/// The scratch of the `scratch=on` cases (in .bss, in the images of the small cases, which
+/// draw them: the recent vertices and the clipper's polygons off the draw's stack, as a
+/// board short of stack would have them; not in the micro:bit's bands images, whose 16 KB
+/// are full).
+#[cfg(not(any(feature = "frame240", feature = "bands")))]
+static mut SCRATCH: phong::Scratch = phong::Scratch::EMPTY;
 /// The row index of the banded frames (in .bss; empty but in the `bands` image).
 static mut INDEX: [u16; INDEX_LEN] = [0; INDEX_LEN];
 /// The plain loop's colour table of the 240 x 240 frames (in .bss; in the `frame240` and
@@ -394,6 +405,14 @@ fn run_cases(clock: &mut SysTickClock) -> usize {
     let index_ptr = &raw mut INDEX;
     // SAFETY: the only reference to INDEX, taken once.
     let index: &mut [u16] = unsafe { &mut *index_ptr };
+    #[cfg(not(any(feature = "frame240", feature = "bands")))]
+    let mut scratch = {
+        let scratch_ptr = &raw mut SCRATCH;
+        // SAFETY: the only reference to SCRATCH, taken once.
+        Some(unsafe { &mut *scratch_ptr })
+    };
+    #[cfg(any(feature = "frame240", feature = "bands"))]
+    let mut scratch: Option<&mut phong::Scratch> = None;
     #[cfg(any(feature = "frame240", feature = "bands"))]
     let mut diffuse = {
         let diffuse_ptr = &raw mut DIFFUSE;
@@ -412,7 +431,16 @@ fn run_cases(clock: &mut SysTickClock) -> usize {
         let table = diffuse.as_deref_mut();
         #[cfg(not(any(feature = "frame240", feature = "bands")))]
         let table = None;
-        let sp = run_case(&case, buf, depth, vertices, index, table, clock);
+        let sp = run_case(
+            &case,
+            buf,
+            depth,
+            vertices,
+            index,
+            table,
+            scratch.as_deref_mut(),
+            clock,
+        );
         case_sp = case_sp.min(sp);
     }
     case_sp
@@ -421,6 +449,7 @@ fn run_cases(clock: &mut SysTickClock) -> usize {
 /// One case, timed, and its `CASE` line; returns the stack pointer at the call of [`run`].
 /// The material is a `static` in flash, built at compile time (as an application's would be).
 #[inline(never)]
+#[allow(clippy::too_many_arguments)]
 fn run_case(
     case: &Case,
     buf: &mut [u8],
@@ -428,13 +457,16 @@ fn run_case(
     vertices: &mut [phong::ViewVertex],
     index: &mut [u16],
     diffuse: Option<&mut phong::DiffuseTable<phong::Rgb565Be>>,
+    scratch: Option<&mut phong::Scratch>,
     clock: &mut SysTickClock,
 ) -> usize {
     let material = bench_scene::scene::material_static(case.scene);
     case_stack_start();
     let sp = cortex_m::register::msp::read() as usize;
     bench_mark();
-    let out = run(case, material, buf, depth, vertices, index, diffuse, clock);
+    let out = run(
+        case, material, buf, depth, vertices, index, diffuse, scratch, clock,
+    );
     bench_mark_end();
     let low = lowest_touched();
     hprintln!("CASE {} {}", case, out);
