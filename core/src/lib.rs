@@ -52,6 +52,11 @@
 //!    pixel's colour from it by the pixel's diffuse cosine (the colour is a step function of
 //!    that one number there), instead of shading and encoding three channels: the same
 //!    pixels again; so does the full loop at each pixel whose specular term is 0.
+//! 10. **Working memory off the stack** ([`Scratch`], [`Canvas::with_scratch`]): steps 3-4's
+//!    recent vertices and the clipper's polygons in the caller's RAM (1 208 bytes on 32-bit
+//!    Arm), the clipped pieces drawn by the front end itself: a draw's stack is then about
+//!    2.9 KB on Cortex-M0 whether it clips to the guard band or not (without: about 3 KB,
+//!    and 4 KB for a draw that clips). The same pictures.
 //!
 //! ## From a mesh to pixels on a panel
 //!
