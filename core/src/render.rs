@@ -404,10 +404,10 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
         trace: &mut Tr,
         vertices: Vertices<'_>,
     ) -> Result<(), DrawError<T::Error>> {
-        // (Taken out of the canvas for the draw, as the vertex cache is by `draw_traced`.)
         if self.scratch.is_some() && !V::BUILT.scratch {
             return Err(DrawError::NotBuilt(Unbuilt::Scratch));
         }
+        // (Taken out of the canvas for the draw, as the vertex cache is by `draw_traced`.)
         let mut taken = self.scratch.take();
         let scratch = taken.as_deref_mut();
         // The front end's perspective projection, too, is linked only when built; and so is
@@ -1338,11 +1338,9 @@ fn draw_pieces(
     back: &mut dyn BackEnd,
 ) {
     for i in 1..p.n - 1 {
-        let k = [0, i, i + 1];
-        let (bx, by) = (map3(k, |j| s.sx[j] as i64), map3(k, |j| s.sy[j] as i64));
-        if area2(bx, by) == 0 {
+        let Some(k) = s.fan_piece(i) else {
             continue;
-        }
+        };
         let d = Drawn {
             basis: Basis::new(map3(k, |j| s.sx[j]), map3(k, |j| s.sy[j])),
             w: &map3(k, |j| p.v[j].w),
@@ -1492,31 +1490,31 @@ fn clip_all(frame: &Frame, pos: [&ViewPos; 3], p: &mut Polygon) -> bool {
 /// The polygon `p` of triangle `pos`'s part inside every clip plane, cut between `p` and
 /// `spare`; and whether any plane cut it ([`clip_all`], [`clip_in_scratch`]).
 #[inline(always)]
-fn cut_all(frame: &Frame, pos: [&ViewPos; 3], p: &mut Polygon, scratch: &mut Polygon) -> bool {
+fn cut_all(frame: &Frame, pos: [&ViewPos; 3], p: &mut Polygon, spare: &mut Polygon) -> bool {
     p.set_triangle(pos);
     // Each cut writes into the other polygon; the result is copied back only when it ended
-    // in the scratch one.
-    let mut in_scratch = false;
+    // in the spare one.
+    let mut in_spare = false;
     let mut was_clipped = false;
     for i in 0..clip_planes(frame) {
         let pl = clip_plane(frame, i);
-        let (from, to) = if in_scratch {
-            (&*scratch, &mut *p)
+        let (from, to) = if in_spare {
+            (&*spare, &mut *p)
         } else {
-            (&*p, &mut *scratch)
+            (&*p, &mut *spare)
         };
         if !inside(from, &pl) {
             clip(from, &pl, to);
-            in_scratch = !in_scratch;
+            in_spare = !in_spare;
             was_clipped = true;
-            let n = if in_scratch { scratch.n } else { p.n };
+            let n = if in_spare { spare.n } else { p.n };
             if n < 3 {
                 break;
             }
         }
     }
-    if in_scratch {
-        *p = *scratch;
+    if in_spare {
+        *p = *spare;
     }
     was_clipped
 }

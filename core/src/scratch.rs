@@ -15,7 +15,7 @@ use crate::vertex::RecentVertices;
 /// itself, as it draws an unclipped triangle, from a frame that no longer holds the recent
 /// vertices: every draw's stack is then below that of a draw without one, whether it clips
 /// or not (the measured figures are in `firmware/README.md`: `BENCH ... stack`, the keys
-/// ending in `_scratch`).
+/// `scratch`, `clip_ortho_scratch` and `clip_near_scratch`).
 ///
 /// The pictures and [`crate::Stats`] are the same with and without it. One scratch serves
 /// every draw of a canvas, one draw at a time; its size on the target is

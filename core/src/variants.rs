@@ -68,8 +68,11 @@ pub struct Built {
     pub row_index: bool,
     /// [`crate::Canvas::with_scratch`] and [`crate::Bands::with_scratch`]: the front end's
     /// copy that works in a caller's [`crate::Scratch`] (with it, the shaders' draw set-up
-    /// twice over: on Cortex-M0 about 12 KB of flash with every loop built). Off: a draw
-    /// with a scratch is refused with [`Unbuilt::Scratch`] before anything is drawn.
+    /// twice over: 11.7 KB more `.text` in the Cortex-M0 benchmark image, which builds every
+    /// loop and draws with and without a scratch; about 200 bytes where no canvas is ever
+    /// given one, as in the RP2040 example with every loop built, 89 628 bytes against
+    /// 89 436 with this off). Off: a draw with a scratch is refused with
+    /// [`Unbuilt::Scratch`] before anything is drawn.
     pub scratch: bool,
 }
 

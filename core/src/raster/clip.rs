@@ -45,6 +45,19 @@ impl Corners {
         sy: [0; MAX_POLY],
         sd: [0; MAX_POLY],
     };
+
+    /// The corners of piece `i` (from 1) of the polygon's fan from its first corner,
+    /// `[0, i, i + 1]`, or `None` where its screen area is 0 (nothing to draw): both
+    /// clippers' pieces (`crate::render`'s `draw_pieces`, [`ClipScratch::next_piece`]).
+    #[inline(always)]
+    pub(crate) fn fan_piece(&self, i: usize) -> Option<[usize; 3]> {
+        let k = [0, i, i + 1];
+        let (x, y) = (
+            map3(k, |j| self.sx[j] as i64),
+            map3(k, |j| self.sy[j] as i64),
+        );
+        (area2(x, y) != 0).then_some(k)
+    }
 }
 
 /// The clipper's part of a [`crate::Scratch`]: the polygons of a triangle that reaches past
@@ -88,12 +101,10 @@ impl ClipScratch {
     pub(crate) fn next_piece(&mut self) -> bool {
         while self.next + 2 < self.poly.n {
             self.next += 1;
-            let k = [0, self.next, self.next + 1];
             let c = &self.corners;
-            let (x, y) = (map3(k, |j| c.sx[j]), map3(k, |j| c.sy[j]));
-            if area2(map3(x, i64::from), map3(y, i64::from)) == 0 {
+            let Some(k) = c.fan_piece(self.next) else {
                 continue;
-            }
+            };
             for (n, &j) in k.iter().enumerate() {
                 let v = &self.poly.v[j];
                 self.piece[n] = ViewVertex::on_screen(v.pos, c.sx[j], c.sy[j], c.sd[j]);

@@ -590,7 +590,7 @@ fn render<F: PixelFormat, Ti: Tier>(
         // Every loop, and the front end for a scratch in the images with `scratch=on`
         // cases only (the board images with the 240 x 240 frames have none, and do not link
         // it: see `NoScratch`). (One call: a second, for the cases without a scratch, made
-        // this frame 40 bytes deeper.)
+        // this frame 8 bytes deeper.)
         #[cfg(any(not(feature = "frame240"), not(target_os = "none")))]
         let variants = case.model.shading();
         #[cfg(all(feature = "frame240", target_os = "none"))]
