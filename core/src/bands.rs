@@ -21,7 +21,7 @@ use crate::pixels::{BufferTooSmall, Framebuffer, PixelFormat};
 use crate::raster::{centre_line, Rows};
 use crate::render::{check_draw, BandSkip, Canvas, DrawError, Tier, Vertices};
 use crate::scene::Object;
-use crate::scratch::Scratch;
+use crate::scratch::{InScratch, OnStack, Scratch, Workspace};
 use crate::shade::{Compensations, DiffuseTable};
 use crate::stats::Stats;
 use crate::trace::NoTrace;
@@ -40,11 +40,11 @@ use crate::vertex::{project_perspective, ObjectConsts, Perspective, ViewVertex, 
 /// sphere alone with its own row index (226 bytes) in 12-line bands, the most the micro:bit
 /// then holds, 1.485. The micro:bit image (10-line bands, row index, the table) runs in
 /// 12 732 bytes of `.bss` with a measured stack peak of 3 404 bytes, harness included (3 068
-/// of it the draw's). A draw that clips is deeper: measured, 4 008 bytes for an orthographic
-/// one (the guard band) and 4 976 for a perspective one (the near plane) on Cortex-M0, its
+/// of it the draw's). A draw that clips is deeper: measured, 3 984 bytes for an orthographic
+/// one (the guard band) and 4 952 for a perspective one (the near plane) on Cortex-M0, its
 /// `Frame` and `Canvas` included (`firmware/bench.sh`, `clip_ortho` and `clip_near`), so
 /// budget for that where a scene clips or uses a perspective camera, or give the bands a
-/// [`crate::Scratch`] ([`Bands::with_scratch`]: 2 920 and 3 672 bytes then, 2 856 for a
+/// [`crate::Scratch`] ([`Bands::with_scratch`]: 2 896 and 3 648 bytes then, 2 832 for a
 /// draw that does not clip).
 ///
 /// ```
@@ -63,7 +63,7 @@ use crate::vertex::{project_perspective, ObjectConsts, Perspective, ViewVertex, 
 /// # let _ = stats;
 /// # }
 /// ```
-pub struct Bands<'a, F: PixelFormat> {
+pub struct Bands<'a, F: PixelFormat, W: Workspace<'a> = OnStack> {
     rows: u16,
     pixels: &'a mut [u8],
     /// The second band buffer: the odd bands go there.
@@ -72,8 +72,8 @@ pub struct Bands<'a, F: PixelFormat> {
     cache: Option<&'a mut [ViewVertex]>,
     index: Option<&'a mut [u16]>,
     diffuse: Option<&'a mut DiffuseTable<F>>,
-    /// [`Bands::with_scratch`].
-    scratch: Option<&'a mut Scratch>,
+    /// Where the draws keep their working memory ([`Bands::with_scratch`]).
+    work: W,
     codes: Compensations<'a>,
     background: F::Raw,
     /// [`Bands::loop_choice`].
@@ -129,13 +129,15 @@ impl<'a, F: PixelFormat> Bands<'a, F> {
             cache: None,
             index: None,
             diffuse: None,
-            scratch: None,
+            work: OnStack,
             codes,
             background: F::Raw::default(),
             choose: true,
         }
     }
+}
 
+impl<'a, F: PixelFormat, W: Workspace<'a>> Bands<'a, F, W> {
     /// A second band buffer: bands then alternate between the two, so one can be sent while
     /// the other is drawn. The buffer handed to the handler is not written again until the
     /// handler's next call has returned: a handler that starts a transfer should, on its next
@@ -162,9 +164,20 @@ impl<'a, F: PixelFormat> Bands<'a, F> {
 
     /// The draws' working memory in the caller's RAM instead of on the stack (a
     /// [`Scratch`], as [`Canvas::with_scratch`]).
-    pub fn with_scratch(mut self, scratch: &'a mut Scratch) -> Self {
-        self.scratch = Some(scratch);
-        self
+    pub fn with_scratch(self, scratch: &'a mut Scratch) -> Bands<'a, F, InScratch<'a>> {
+        Bands {
+            rows: self.rows,
+            pixels: self.pixels,
+            second: self.second,
+            depth: self.depth,
+            cache: self.cache,
+            index: self.index,
+            diffuse: self.diffuse,
+            work: InScratch::new(scratch),
+            codes: self.codes,
+            background: self.background,
+            choose: self.choose,
+        }
     }
 
     /// Entries of a row index ([`Bands::with_row_index`]) for a mesh of `vertices` positions
@@ -258,7 +271,7 @@ impl<'a, F: PixelFormat> Bands<'a, F> {
         if self.cache.is_none() && self.index.is_some() && !built.row_index {
             return Err(BandsError::Draw(DrawError::NotBuilt(Unbuilt::RowIndex)));
         }
-        if self.scratch.is_some() && !built.scratch {
+        if W::SCRATCH && !built.scratch {
             return Err(BandsError::Draw(DrawError::NotBuilt(Unbuilt::Scratch)));
         }
         if self.cache.is_none() && self.index.as_ref().is_some_and(|i| i.len() < index_len) {
@@ -298,12 +311,10 @@ impl<'a, F: PixelFormat> Bands<'a, F> {
             let mut canvas = Canvas::new(target, self.codes, depth)
                 .map_err(BandsError::Draw)?
                 .band(first_row)
-                .loop_choice(self.choose);
+                .loop_choice(self.choose)
+                .with_work(self.work.reborrow());
             if let Some(t) = self.diffuse.as_deref_mut() {
                 canvas = canvas.with_diffuse_table(t);
-            }
-            if let Some(s) = self.scratch.as_deref_mut() {
-                canvas = canvas.with_scratch(s);
             }
             let mut offset = 0usize;
             // The index: every object's vertex lines, then every object's triangle parts

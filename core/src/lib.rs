@@ -56,7 +56,9 @@
 //!    recent vertices and the clipper's polygons in the caller's RAM (1 208 bytes on 32-bit
 //!    Arm), the clipped pieces drawn by the front end itself: a draw's stack is then about
 //!    2.9 KB on Cortex-M0 whether it clips to the guard band or not (without: about 3 KB,
-//!    and 4 KB for a draw that clips). The same pictures.
+//!    and 4 KB for a draw that clips). The same pictures. Where the draws work is the
+//!    canvas's type ([`Workspace`]: [`OnStack`] or [`InScratch`]), so a draw links one front
+//!    end, and its caller holds one.
 //!
 //! ## From a mesh to pixels on a panel
 //!
@@ -188,7 +190,7 @@ pub use scene::{
     LUCKIESH_GREEN, LUCKIESH_ORANGE, LUCKIESH_RED, LUCKIESH_RED_PURPLE, LUCKIESH_VIOLET,
     LUCKIESH_WHITE, LUCKIESH_YELLOW, LUCKIESH_YELLOW_GREEN,
 };
-pub use scratch::Scratch;
+pub use scratch::{InScratch, OnStack, Scratch, Workspace};
 pub use shade::{Compensations, DiffuseTable, Shading};
 pub use stats::Stats;
 pub use variants::{only, Built, Unbuilt, Variants};

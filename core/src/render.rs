@@ -9,7 +9,7 @@ use crate::raster::clip::{clip, inside, ClipScratch, Corners, Polygon};
 use crate::raster::plane::{area2, Basis, Cursor, Plane, Walk, G};
 use crate::raster::{centre_line, scan, Rows, SpanSink};
 use crate::scene::Object;
-use crate::scratch::Scratch;
+use crate::scratch::{InScratch, OnStack, Scratch, Workspace};
 use crate::shade::{
     light_count, Compensations, ConstantShader, DiffuseTable, Drawn, GouraudShader, Lighting,
     PhongExact, PhongFast, Shader, Shading, Source, IDENTITY,
@@ -151,7 +151,7 @@ impl DrawError {
 /// # Ok(())
 /// # }
 /// ```
-pub struct Canvas<'a, F: PixelFormat, T: SpanTarget<F>> {
+pub struct Canvas<'a, F: PixelFormat, T: SpanTarget<F>, W: Workspace<'a> = OnStack> {
     /// Where pixels go.
     pub target: T,
     /// The depth buffer; `None` skips all depth work (fine for one convex object).
@@ -160,8 +160,8 @@ pub struct Canvas<'a, F: PixelFormat, T: SpanTarget<F>> {
     pub stats: Stats,
     codes: Compensations<'a>,
     vertices: Option<&'a mut [ViewVertex]>,
-    /// [`Canvas::with_scratch`].
-    scratch: Option<&'a mut Scratch>,
+    /// Where the draws keep their working memory ([`Canvas::with_scratch`]).
+    work: W,
     /// [`Canvas::with_diffuse_table`].
     diffuse: Option<&'a mut DiffuseTable<F>>,
     /// The frame line the target's first row shows, when drawing a band ([`Canvas::band`]).
@@ -227,7 +227,7 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
             stats: Stats::default(),
             codes,
             vertices: None,
-            scratch: None,
+            work: OnStack,
             diffuse: None,
             band: None,
             failed: None,
@@ -235,7 +235,9 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
             _f: core::marker::PhantomData,
         })
     }
+}
 
+impl<'a, F: PixelFormat, T: SpanTarget<F>, W: Workspace<'a>> Canvas<'a, F, T, W> {
     /// Makes the target (and the depth buffer) one band of the frame: their first row is the
     /// frame's line `first_row`, and a draw writes only the frame lines they hold,
     /// `first_row..first_row + rows` (`rows` the target's height, cut at the frame's
@@ -292,9 +294,28 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
     /// [`Scratch`]: the recent vertices and the clipper's polygons): every draw then needs
     /// less stack, and a draw that clips about what one that does not needs. The pictures
     /// and [`Stats`] are the same with and without it.
-    pub fn with_scratch(mut self, scratch: &'a mut Scratch) -> Self {
-        self.scratch = Some(scratch);
-        self
+    ///
+    /// The canvas's type says where its draws work ([`Workspace`]: [`OnStack`] by default,
+    /// [`InScratch`] from here), so that a draw links and reserves stack for one front end.
+    pub fn with_scratch(self, scratch: &'a mut Scratch) -> Canvas<'a, F, T, InScratch<'a>> {
+        self.with_work(InScratch::new(scratch))
+    }
+
+    /// The canvas with its draws working in `work`.
+    pub(crate) fn with_work<W2: Workspace<'a>>(self, work: W2) -> Canvas<'a, F, T, W2> {
+        Canvas {
+            target: self.target,
+            depth: self.depth,
+            stats: self.stats,
+            codes: self.codes,
+            vertices: self.vertices,
+            work,
+            diffuse: self.diffuse,
+            band: self.band,
+            failed: self.failed,
+            choose: self.choose,
+            _f: core::marker::PhantomData,
+        }
     }
 
     /// Gives the draws a table of the plain loop's colours by diffuse cosine (see
@@ -404,15 +425,16 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
         trace: &mut Tr,
         vertices: Vertices<'_>,
     ) -> Result<(), DrawError<T::Error>> {
-        if self.scratch.is_some() && !V::BUILT.scratch {
+        if W::SCRATCH && !V::BUILT.scratch {
             return Err(DrawError::NotBuilt(Unbuilt::Scratch));
         }
         // (Taken out of the canvas for the draw, as the vertex cache is by `draw_traced`.)
-        let mut taken = self.scratch.take();
+        let mut taken = self.work.take();
         let scratch = taken.as_deref_mut();
         // The front end's perspective projection, too, is linked only when built; and so is
-        // the copy of the front end that works in a scratch (see `front_end`).
-        let in_scratch = V::BUILT.scratch && scratch.is_some();
+        // the copy of the front end that works in a scratch (see `front_end`), which the
+        // canvas's type chooses: both constants, so that one arm is linked.
+        let in_scratch = V::BUILT.scratch && W::SCRATCH;
         let drawn = match (V::BUILT.perspective, in_scratch) {
             (true, true) => self.draw_as::<Ti, Tr, V, true, true>(
                 frame, object, consts, variants, trace, vertices, scratch,
@@ -427,7 +449,7 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>> Canvas<'a, F, T> {
                 frame, object, consts, variants, trace, vertices, None,
             ),
         };
-        self.scratch = taken;
+        self.work.put(taken);
         drawn
     }
 

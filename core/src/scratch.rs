@@ -47,3 +47,83 @@ impl core::fmt::Debug for Scratch {
         f.debug_struct("Scratch").finish_non_exhaustive()
     }
 }
+
+/// Where a canvas's draws keep their working memory: on the stack ([`OnStack`], a canvas's
+/// and a [`crate::Bands`]'s default) or in a [`Scratch`] ([`InScratch`], made by
+/// [`crate::Canvas::with_scratch`] and [`crate::Bands::with_scratch`]).
+///
+/// A type, not a run-time option, so that a draw links, and reserves stack for, one front
+/// end: with the choice made at run time, every draw's caller held both (32 bytes more stack
+/// under each draw without a scratch on Cortex-M0, measured by `firmware/bench.sh`). Sealed:
+/// these two are the only ones.
+pub trait Workspace<'a>: slot::Slot<'a> {}
+
+/// A canvas's draws keep their working memory on the stack: about 1.2 KB more stack than
+/// [`InScratch`] for a draw that clips, 150 bytes more for one that does not.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct OnStack;
+
+/// A canvas's draws keep their working memory in the caller's [`Scratch`].
+#[derive(Debug)]
+pub struct InScratch<'a>(Option<&'a mut Scratch>);
+
+impl<'a> Workspace<'a> for OnStack {}
+impl<'a> Workspace<'a> for InScratch<'a> {}
+
+impl<'a> InScratch<'a> {
+    pub(crate) fn new(scratch: &'a mut Scratch) -> Self {
+        InScratch(Some(scratch))
+    }
+}
+
+/// The sealed part of [`Workspace`]: what a draw does with it.
+pub(crate) mod slot {
+    use super::{InScratch, OnStack, Scratch, Workspace};
+
+    pub trait Slot<'a> {
+        /// Whether a draw works in a scratch (a constant, so that the front end a draw does
+        /// not use is not linked).
+        const SCRATCH: bool;
+        /// The same workspace borrowed for a shorter time (a band's canvas).
+        type Reborrow<'b>: Workspace<'b>
+        where
+            Self: 'b;
+        /// The scratch, taken out for one draw (`None` on the stack); [`Slot::put`] puts it
+        /// back.
+        fn take(&mut self) -> Option<&'a mut Scratch>;
+        fn put(&mut self, scratch: Option<&'a mut Scratch>);
+        fn reborrow(&mut self) -> Self::Reborrow<'_>;
+    }
+
+    impl<'a> Slot<'a> for OnStack {
+        const SCRATCH: bool = false;
+        type Reborrow<'b>
+            = OnStack
+        where
+            Self: 'b;
+        fn take(&mut self) -> Option<&'a mut Scratch> {
+            None
+        }
+        fn put(&mut self, _: Option<&'a mut Scratch>) {}
+        fn reborrow(&mut self) -> OnStack {
+            OnStack
+        }
+    }
+
+    impl<'a> Slot<'a> for InScratch<'a> {
+        const SCRATCH: bool = true;
+        type Reborrow<'b>
+            = InScratch<'b>
+        where
+            Self: 'b;
+        fn take(&mut self) -> Option<&'a mut Scratch> {
+            self.0.take()
+        }
+        fn put(&mut self, scratch: Option<&'a mut Scratch>) {
+            self.0 = scratch;
+        }
+        fn reborrow(&mut self) -> InScratch<'_> {
+            InScratch(self.0.as_deref_mut())
+        }
+    }
+}

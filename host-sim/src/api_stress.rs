@@ -16,7 +16,7 @@ use phong::{
     Angle, Bands, Camera, Canvas, Compensation, Compensations, Coord, DepthBuffer, DrawError,
     Exact, Fast, Frame, FrameSettings, Framebuffer, Gamma, Gray8, Light, Material, Mesh, ObjCoord,
     Object, PixelFormat, Projection, Ratio, Reflectance, Rgb565Be, Rgb565Le, Rgb888, SetupError,
-    Shading, SpanTarget, Stats, Transform, Unit, ViewVertex,
+    Shading, SpanTarget, Stats, Transform, Unit, ViewVertex, Workspace,
 };
 
 /// A source of random words.
@@ -537,21 +537,39 @@ fn draw<F: PixelFormat>(
     // the pictures with and without all three).
     let mut table = phong::DiffuseTable::<F>::new();
     let mut scratch = phong::Scratch::EMPTY;
-    let mut canvas = match Canvas::new(target, codes, depth) {
-        Ok(c) if cache.is_some() => c
-            .with_vertex_cache(&mut vertices)
-            .with_diffuse_table(&mut table)
-            .with_scratch(&mut scratch),
-        Ok(c) => c,
+    let canvas = match Canvas::new(target, codes, depth) {
+        Ok(c) => c.loop_choice(choose),
         Err(err) => return Outcome::Canvas(err),
+    };
+    match cache {
+        Some(_) => draw_case(
+            canvas
+                .with_vertex_cache(&mut vertices)
+                .with_diffuse_table(&mut table)
+                .with_scratch(&mut scratch),
+            case,
+            frame,
+            object,
+            variants,
+        ),
+        None => draw_case(canvas, case, frame, object, variants),
     }
-    .loop_choice(choose);
+}
+
+/// Draws `case` on `canvas` with the loops `variants` names, and what came of it.
+fn draw_case<'a, F: PixelFormat, W: Workspace<'a>>(
+    mut canvas: Canvas<'a, F, Strict<F>, W>,
+    case: &Case,
+    frame: &Frame,
+    object: &Object<'_>,
+    variants: VariantChoice,
+) -> Outcome {
     use VariantChoice::{Lean as Narrow, Only, Runtime};
     let drawn = match (case.exact, variants) {
         (true, Runtime) => canvas.draw::<Exact>(frame, object, case.shading),
         (false, Runtime) => canvas.draw::<Fast>(frame, object, case.shading),
-        (true, Only) => draw_only::<Exact, F, _>(&mut canvas, frame, object, case.shading),
-        (false, Only) => draw_only::<Fast, F, _>(&mut canvas, frame, object, case.shading),
+        (true, Only) => draw_only::<Exact, F, _, _>(&mut canvas, frame, object, case.shading),
+        (false, Only) => draw_only::<Fast, F, _, _>(&mut canvas, frame, object, case.shading),
         (true, Narrow) => canvas.draw::<Exact>(frame, object, Lean),
         (false, Narrow) => canvas.draw::<Fast>(frame, object, Lean),
     };
@@ -565,8 +583,8 @@ fn draw<F: PixelFormat>(
 }
 
 /// `canvas.draw` with the model's loops alone ([`phong::only`]).
-fn draw_only<Ti: phong::Tier, F: PixelFormat, T: phong::SpanTarget<F>>(
-    canvas: &mut Canvas<'_, F, T>,
+fn draw_only<'a, Ti: phong::Tier, F: PixelFormat, T: phong::SpanTarget<F>, W: Workspace<'a>>(
+    canvas: &mut Canvas<'a, F, T, W>,
     frame: &Frame,
     object: &Object<'_>,
     shading: Shading,
@@ -637,25 +655,50 @@ fn picture_as<F: PixelFormat>(
             if depth {
                 b = b.with_depth(&mut z);
             }
-            b = match memory {
-                1 => b.with_vertex_cache(&mut v).with_scratch(&mut scratch),
-                2 => b.with_row_index(&mut ix),
-                _ => b,
-            };
-            let mut out = Vec::new();
             let objects = [*object];
-            let mut send = |band: phong::Band<'_>| {
-                out.extend_from_slice(band.pixels);
-                Ok::<(), ()>(())
-            };
-            let r = if case.exact {
-                b.draw::<Exact, ()>(frame, &objects, shading, &mut send)
-            } else {
-                b.draw::<Fast, ()>(frame, &objects, shading, &mut send)
+            let mut out = Vec::new();
+            let r = match memory {
+                1 => draw_bands(
+                    b.with_vertex_cache(&mut v).with_scratch(&mut scratch),
+                    case,
+                    frame,
+                    &objects,
+                    shading,
+                    &mut out,
+                ),
+                2 => draw_bands(
+                    b.with_row_index(&mut ix),
+                    case,
+                    frame,
+                    &objects,
+                    shading,
+                    &mut out,
+                ),
+                _ => draw_bands(b, case, frame, &objects, shading, &mut out),
             };
             r.map_err(|e| err(&e))?;
             Ok(out)
         }
+    }
+}
+
+/// Draws `objects` in `bands`, the bands' pixels appended to `out` in order.
+fn draw_bands<'a, F: PixelFormat, W: Workspace<'a>>(
+    mut bands: Bands<'a, F, W>,
+    case: &Case,
+    frame: &Frame,
+    objects: &[Object<'_>],
+    shading: Shading,
+    out: &mut Vec<u8>,
+) -> Result<Stats, phong::BandsError<()>> {
+    let mut send = |band: phong::Band<'_>| {
+        out.extend_from_slice(band.pixels);
+        Ok::<(), ()>(())
+    };
+    if case.exact {
+        bands.draw::<Exact, ()>(frame, objects, shading, &mut send)
+    } else {
+        bands.draw::<Fast, ()>(frame, objects, shading, &mut send)
     }
 }
 

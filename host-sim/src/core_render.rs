@@ -6,8 +6,8 @@ use crate::reference::{CoreCoverage, DrawnTriangle};
 use crate::scene::{PixelFormat, Scene, Shading};
 use phong::trace::{Trace, TriangleTrace};
 use phong::{
-    Bands, Canvas, Compensation, Compensations, DepthBuffer, Exact, Fast, Frame, Framebuffer,
-    SpanTarget, Stats, Tier,
+    Bands, Canvas, Compensation, Compensations, DepthBuffer, DrawError, Exact, Fast, Frame,
+    Framebuffer, SpanTarget, Stats, Tier, Workspace,
 };
 
 /// Which accuracy tier to render with.
@@ -313,14 +313,15 @@ fn plain_with<F: phong::PixelFormat, Ti: Tier, V: phong::Variants>(
         if how.diffuse {
             canvas = canvas.with_diffuse_table(&mut table);
         }
-        if how.scratch {
-            canvas = canvas.with_scratch(&mut scratch);
+        // (A scratch is in the canvas's type: `draw_whole` is made for both.)
+        let (out_bytes, stats) = if how.scratch {
+            draw_whole::<F, Ti, _, _>(canvas.with_scratch(&mut scratch), &frame, &objects, model)
+        } else {
+            draw_whole::<F, Ti, _, _>(canvas, &frame, &objects, model)
         }
-        for o in &objects {
-            canvas.draw::<Ti>(&frame, o, model).map_err(|e| err(&e))?;
-        }
-        unpack(&mut out, canvas.target.as_bytes());
-        return Ok((out, canvas.stats));
+        .map_err(|e| err(&e))?;
+        unpack(&mut out, &out_bytes);
+        return Ok((out, stats));
     };
     let mut bands = Bands::<F>::new(codes, rows, &mut bytes)
         .with_background(background)
@@ -340,19 +341,50 @@ fn plain_with<F: phong::PixelFormat, Ti: Tier, V: phong::Variants>(
     if how.diffuse {
         bands = bands.with_diffuse_table(&mut table);
     }
-    if how.scratch {
-        bands = bands.with_scratch(&mut scratch);
+    let mut send = |band: phong::Band<'_>| {
+        if band.first_row as usize * w as usize != out.len() {
+            return Err(CoreError(format!("band {} out of order", band.index)));
+        }
+        unpack(&mut out, band.pixels);
+        Ok(())
+    };
+    let stats = if how.scratch {
+        draw_bands::<F, Ti, _, _>(
+            bands.with_scratch(&mut scratch),
+            &frame,
+            &objects,
+            model,
+            &mut send,
+        )
+    } else {
+        draw_bands::<F, Ti, _, _>(bands, &frame, &objects, model, &mut send)
     }
-    let stats = bands
-        .draw::<Ti, CoreError>(&frame, &objects, model, |band| {
-            if band.first_row as usize * w as usize != out.len() {
-                return Err(CoreError(format!("band {} out of order", band.index)));
-            }
-            unpack(&mut out, band.pixels);
-            Ok(())
-        })
-        .map_err(|e| err(&e))?;
+    .map_err(|e| err(&e))?;
     Ok((out, stats))
+}
+
+/// Draws `objects` on `canvas`: its pixels and counters.
+fn draw_whole<'a, F: phong::PixelFormat, Ti: Tier, W: Workspace<'a>, V: phong::Variants>(
+    mut canvas: Canvas<'a, F, Framebuffer<'a, F>, W>,
+    frame: &Frame,
+    objects: &[phong::Object<'_>],
+    model: V,
+) -> Result<(Vec<u8>, Stats), DrawError> {
+    for o in objects {
+        canvas.draw::<Ti>(frame, o, model)?;
+    }
+    Ok((canvas.target.as_bytes().to_vec(), canvas.stats))
+}
+
+/// Draws `objects` in `bands`, each band handed to `send`.
+fn draw_bands<'a, F: phong::PixelFormat, Ti: Tier, W: Workspace<'a>, V: phong::Variants>(
+    mut bands: Bands<'a, F, W>,
+    frame: &Frame,
+    objects: &[phong::Object<'_>],
+    model: V,
+    send: impl FnMut(phong::Band<'_>) -> Result<(), CoreError>,
+) -> Result<Stats, phong::BandsError<CoreError>> {
+    bands.draw::<Ti, CoreError>(frame, objects, model, send)
 }
 
 fn render_as<F: phong::PixelFormat, Ti: Tier>(

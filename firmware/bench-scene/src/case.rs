@@ -13,7 +13,7 @@ use phong::Rgb565Be;
 use phong::Rgb888;
 use phong::{
     Canvas, Compensations, DepthBuffer, DiffuseTable, Exact, Fast, Frame, Framebuffer, Material,
-    Object, PixelFormat, Shading, SpanTarget, Stats, Tier, ViewVertex,
+    Object, PixelFormat, Shading, SpanTarget, Stats, Tier, ViewVertex, Workspace,
 };
 
 /// Reads a free-running timer (the firmware's SysTick, in ticks) or nothing (the host).
@@ -498,10 +498,11 @@ pub fn run(
     }
 }
 
-/// The one place that calls the core's drawing API (`Frame::new`, `DepthBuffer`,
-/// `Canvas::new`, `Canvas::draw`) for every timed case; the `f32` bench's span recording
-/// (`float.rs`) and `time_frame_setup` are the others.
-#[inline(never)]
+/// [`render_in`] in the case's workspace: the case's scratch for a [`Drawing::Scratch`]
+/// case, else the stack (a canvas's workspace is in its type, [`phong::Workspace`]: one
+/// instance of `render_in` each; the images with the 240 x 240 frames have no scratch case
+/// and build only the one on the stack).
+#[inline(always)]
 #[allow(clippy::too_many_arguments)]
 fn render<F: PixelFormat, Ti: Tier>(
     case: &Case,
@@ -509,8 +510,81 @@ fn render<F: PixelFormat, Ti: Tier>(
     buf: &mut [u8],
     depth: &mut [u16],
     vertices: &mut [ViewVertex],
+    diffuse: Option<&mut DiffuseTable<F>>,
+    scratch: Option<&mut phong::Scratch>,
+    clock: &mut impl Clock,
+) -> Outcome {
+    let with = scratch.filter(|_| case.drawing == Drawing::Scratch);
+    assert!(
+        with.is_some() || case.drawing != Drawing::Scratch,
+        "no scratch in this image"
+    );
+    match with {
+        #[cfg(not(all(feature = "frame240", target_os = "none")))]
+        Some(s) => render_in::<F, Ti, _>(case, material, buf, depth, vertices, diffuse, s, clock),
+        _ => render_in::<F, Ti, _>(
+            case,
+            material,
+            buf,
+            depth,
+            vertices,
+            diffuse,
+            phong::OnStack,
+            clock,
+        ),
+    }
+}
+
+/// Where a case's canvas works: on the stack ([`phong::OnStack`]) or in the case's scratch.
+trait Work {
+    type In<'a>: Workspace<'a>
+    where
+        Self: 'a;
+    /// `canvas`, working here.
+    fn equip<'a, F: PixelFormat, T: SpanTarget<F>>(
+        &'a mut self,
+        canvas: Canvas<'a, F, T>,
+    ) -> Canvas<'a, F, T, Self::In<'a>>;
+}
+
+impl Work for phong::OnStack {
+    type In<'a> = phong::OnStack;
+    #[inline(always)]
+    fn equip<'a, F: PixelFormat, T: SpanTarget<F>>(
+        &'a mut self,
+        canvas: Canvas<'a, F, T>,
+    ) -> Canvas<'a, F, T> {
+        canvas
+    }
+}
+
+impl Work for &mut phong::Scratch {
+    type In<'a>
+        = phong::InScratch<'a>
+    where
+        Self: 'a;
+    #[inline(always)]
+    fn equip<'a, F: PixelFormat, T: SpanTarget<F>>(
+        &'a mut self,
+        canvas: Canvas<'a, F, T>,
+    ) -> Canvas<'a, F, T, phong::InScratch<'a>> {
+        canvas.with_scratch(self)
+    }
+}
+
+/// The one place that calls the core's drawing API (`Frame::new`, `DepthBuffer`,
+/// `Canvas::new`, `Canvas::draw`) for every timed case; the `f32` bench's span recording
+/// (`float.rs`) and `time_frame_setup` are the others.
+#[inline(never)]
+#[allow(clippy::too_many_arguments)]
+fn render_in<F: PixelFormat, Ti: Tier, S: Work>(
+    case: &Case,
+    material: &Material,
+    buf: &mut [u8],
+    depth: &mut [u16],
+    vertices: &mut [ViewVertex],
     mut diffuse: Option<&mut DiffuseTable<F>>,
-    mut scratch: Option<&mut phong::Scratch>,
+    mut work: S,
     clock: &mut impl Clock,
 ) -> Outcome {
     let def = case.scene.def();
@@ -572,21 +646,13 @@ fn render<F: PixelFormat, Ti: Tier>(
         let cache =
             (with_depth && vertices.len() >= object.mesh.positions.len()).then_some(&mut *vertices);
         let table = diffuse.as_deref_mut().filter(|_| with_depth);
-        let with = scratch
-            .as_deref_mut()
-            .filter(|_| case.drawing == Drawing::Scratch);
-        assert!(
-            with.is_some() || case.drawing != Drawing::Scratch,
-            "no scratch in this image"
-        );
-        let mut canvas = equip(
+        let mut canvas = work.equip(equip(
             Canvas::new(target, codes_for::<F>(), zbuf)
                 .expect("canvas")
                 .loop_choice(with_depth),
             cache,
             table,
-            with,
-        );
+        ));
         // Every loop, and the front end for a scratch in the images with `scratch=on`
         // cases only (the board images with the 240 x 240 frames have none, and do not link
         // it: see `NoScratch`). (One call: a second, for the cases without a scratch, made
@@ -625,8 +691,7 @@ fn render<F: PixelFormat, Ti: Tier>(
     out
 }
 
-/// `canvas` with the vertex cache, the colour table and the scratch, where given. The
-/// table is made in
+/// `canvas` with the vertex cache and the colour table, where given. The table is made in
 /// the timed draw: forgotten first, so that no frame finds it made. (One builder chain: each
 /// `let canvas = ...` of its own was a copy of the canvas in the caller's frame, under the
 /// draw.)
@@ -635,14 +700,9 @@ fn equip<'a, F: PixelFormat, T: SpanTarget<F>>(
     canvas: Canvas<'a, F, T>,
     cache: Option<&'a mut [ViewVertex]>,
     table: Option<&'a mut DiffuseTable<F>>,
-    scratch: Option<&'a mut phong::Scratch>,
 ) -> Canvas<'a, F, T> {
     let canvas = match cache {
         Some(c) => canvas.with_vertex_cache(c),
-        None => canvas,
-    };
-    let canvas = match scratch {
-        Some(s) => canvas.with_scratch(s),
         None => canvas,
     };
     match table {
