@@ -73,7 +73,7 @@ fn a_scratch_changes_no_picture_and_no_counter() {
                 (true, false, Some(7)),
                 (false, false, Some(16)),
             ] {
-                let how = |scratch| Drawing {
+                let how = |scratch, variants| Drawing {
                     depth,
                     cache,
                     index: false,
@@ -82,13 +82,14 @@ fn a_scratch_changes_no_picture_and_no_counter() {
                     loop_choice: true,
                     diffuse: false,
                     scratch,
-                    variants: VariantChoice::Runtime,
+                    variants,
                 };
                 let label = format!(
                     "{name} {model:?} {format:?} {tier:?} depth {depth} cache {cache} {bands:?}"
                 );
-                let (want, ws) = render_plain(&scene, &core, tier, how(false)).unwrap();
-                let (got, gs) = render_plain(&scene, &core, tier, how(true)).unwrap();
+                let runtime = VariantChoice::Runtime;
+                let (want, ws) = render_plain(&scene, &core, tier, how(false, runtime)).unwrap();
+                let (got, gs) = render_plain(&scene, &core, tier, how(true, runtime)).unwrap();
                 // The scene does what it is here for: triangles clipped or not, pieces drawn.
                 assert!(
                     (ws.clipped > 0) == clips && ws.pixels > 0,
@@ -97,6 +98,12 @@ fn a_scratch_changes_no_picture_and_no_counter() {
                 assert_eq!(gs, ws, "{label}: counters");
                 let first = got.iter().zip(&want).position(|(a, b)| a != b);
                 assert!(got == want, "{label}: first differing pixel {first:?}");
+                // The same with the loops for one light (the scenes have one): a
+                // perspective draw's shaders then hold one light's steppers.
+                let one = VariantChoice::OneLight;
+                let (got, gs) = render_plain(&scene, &core, tier, how(true, one)).unwrap();
+                assert_eq!(gs, ws, "{label}: counters, one light");
+                assert!(got == want, "{label}: one light");
                 compared += 1;
             }
         }

@@ -34,6 +34,8 @@ fn lean_refuses(scene: &Scene) -> Option<&'static str> {
 #[test]
 fn narrower_builds_draw_the_same_pictures() {
     let (mut lean, mut refused, mut compared) = (0, 0, 0);
+    let (mut one_light, mut persp_one_light) = (0, 0);
+    let perspective = |s: &Scene| matches!(s.camera.projection, Projection::Perspective { .. });
     for (name, scene, core) in common::every_model_and_format(builtin::scenes()) {
         let (model, format) = (scene.shading, scene.pixel_format);
         for tier in [TierChoice::Exact, TierChoice::Fast] {
@@ -53,6 +55,20 @@ fn narrower_builds_draw_the_same_pictures() {
                 let all = render_plain(&scene, &core, tier, how(VariantChoice::Runtime)).unwrap();
                 let only = render_plain(&scene, &core, tier, how(VariantChoice::Only));
                 assert!(only.as_ref().ok() == Some(&all), "{label}: phong::only");
+                // The loops for one light: the same picture (a perspective frame's shaders
+                // are then other instances), or the refusal of another light count.
+                let one = render_plain(&scene, &core, tier, how(VariantChoice::OneLight));
+                if scene.lights.len() == 1 {
+                    assert!(one.as_ref().ok() == Some(&all), "{label}: one light");
+                    one_light += 1;
+                    persp_one_light += usize::from(perspective(&scene));
+                } else {
+                    let want = match bands {
+                        None => "NotBuilt(LightCount)",
+                        Some(_) => "Draw(NotBuilt(LightCount))",
+                    };
+                    assert_eq!(one.err().map(|e| e.0).as_deref(), Some(want), "{label}");
+                }
                 compared += 1;
                 // (Lean draws Phong whatever the scene says.)
                 if model != Shading::Phong {
@@ -94,4 +110,10 @@ fn narrower_builds_draw_the_same_pictures() {
         "{lean} drawn, {refused} refused"
     );
     assert_eq!(compared, 240);
+    // Perspective scenes with one light among them (the shaders that change with the
+    // build's light count).
+    assert!(
+        persp_one_light > 0 && one_light > persp_one_light,
+        "{one_light} with one light, {persp_one_light} of them perspective"
+    );
 }

@@ -44,8 +44,8 @@ use crate::vertex::{project_perspective, ObjectConsts, Perspective, ViewVertex, 
 /// one (the guard band) and 4 952 for a perspective one (the near plane) on Cortex-M0, its
 /// `Frame` and `Canvas` included (`firmware/bench.sh`, `clip_ortho` and `clip_near`), so
 /// budget for that where a scene clips or uses a perspective camera, or give the bands a
-/// [`crate::Scratch`] ([`Bands::with_scratch`]: 2 896 and 3 648 bytes then, 2 832 for a
-/// draw that does not clip).
+/// [`crate::Scratch`] ([`Bands::with_scratch`]: 2 896 and 3 328 bytes then, the second with one light built,
+/// `Built::many_lights` off; 2 832 for a draw that does not clip).
 ///
 /// ```
 /// # use phong::*;
@@ -270,9 +270,6 @@ impl<'a, F: PixelFormat, W: Workspace<'a>> Bands<'a, F, W> {
         let built = built(&shading);
         if self.cache.is_none() && self.index.is_some() && !built.row_index {
             return Err(BandsError::Draw(DrawError::NotBuilt(Unbuilt::RowIndex)));
-        }
-        if W::SCRATCH && !built.scratch {
-            return Err(BandsError::Draw(DrawError::NotBuilt(Unbuilt::Scratch)));
         }
         if self.cache.is_none() && self.index.as_ref().is_some_and(|i| i.len() < index_len) {
             return Err(BandsError::Index(BufferTooSmall { needed: index_len }));

@@ -122,7 +122,6 @@ impl fmt::Display for Unbuilt {
             Unbuilt::NoSpecular => f.write_str("materials without a specular term"),
             Unbuilt::Clipping => f.write_str("triangles past the guard band or the near plane"),
             Unbuilt::RowIndex => f.write_str("the row index of banded draws"),
-            Unbuilt::Scratch => f.write_str("draws with a scratch"),
         }
     }
 }

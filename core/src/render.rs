@@ -425,17 +425,13 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>, W: Workspace<'a>> Canvas<'a, F, T, W>
         trace: &mut Tr,
         vertices: Vertices<'_>,
     ) -> Result<(), DrawError<T::Error>> {
-        if W::SCRATCH && !V::BUILT.scratch {
-            return Err(DrawError::NotBuilt(Unbuilt::Scratch));
-        }
         // (Taken out of the canvas for the draw, as the vertex cache is by `draw_traced`.)
         let mut taken = self.work.take();
         let scratch = taken.as_deref_mut();
-        // The front end's perspective projection, too, is linked only when built; and so is
-        // the copy of the front end that works in a scratch (see `front_end`), which the
-        // canvas's type chooses: both constants, so that one arm is linked.
-        let in_scratch = V::BUILT.scratch && W::SCRATCH;
-        let drawn = match (V::BUILT.perspective, in_scratch) {
+        // The front end's perspective projection is linked only when built, and the copy of
+        // the front end that works in a scratch (see `front_end`) only for a canvas whose
+        // type has one: both constants, so that one arm is linked.
+        let drawn = match (V::BUILT.perspective, W::SCRATCH) {
             (true, true) => self.draw_as::<Ti, Tr, V, true, true>(
                 frame, object, consts, variants, trace, vertices, scratch,
             ),
@@ -547,12 +543,17 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>, W: Workspace<'a>> Canvas<'a, F, T, W>
                     self.stats.fast_as_exact = self.stats.fast_as_exact.saturating_add(1);
                 }
                 if Ti::EXACT || persp {
-                    // One light, orthographic, exact tier: the steppers' loops unroll
-                    // (`N` = 1; the exact loop 479 -> 444 a pixel on Cortex-M4F). Not for
-                    // perspective, and so not for the fast tier's perspective fallback:
-                    // each set of these shaders is about 15 KB of code (a second set for
-                    // the fallback was 20 KB of an application's).
-                    let one = Ti::EXACT && !persp && lights == 1;
+                    // One light: the steppers' loops unroll (`N` = 1; the exact loop 479 ->
+                    // 444 a pixel on Cortex-M4F), and the shader holds one light's
+                    // steppers, not `MAX_LIGHTS`' (the perspective shader's frame is the
+                    // deepest of a draw clipped to the near plane). Orthographic, always
+                    // (this branch is the exact tier's there); perspective (the exact tier
+                    // and the fast tier's fallback) only where the draw builds no other
+                    // light count: with `Built::many_lights` on, both sets would be
+                    // linked, about 15 KB of code each on Cortex-M0 (a second set for the
+                    // fallback was 20 KB of an application's), so such a draw keeps the
+                    // `MAX_LIGHTS` set for perspective.
+                    let one = lights == 1 && (!persp || !built.many_lights);
                     // (`$p`: the camera, 0 orthographic, 1 perspective: see `PhongExact`.)
                     macro_rules! exact {
                         ($p:literal, $s:literal) => {
@@ -560,7 +561,7 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>, W: Workspace<'a>> Canvas<'a, F, T, W>
                                 self.run(ctx, &with, |l, w| {
                                     PhongExact::<F, $p, $s, 1>::new(l, w.codes)
                                 })
-                            } else if $p == 1 || built.many_lights {
+                            } else if built.many_lights {
                                 self.run(ctx, &with, |l, w| {
                                     PhongExact::<F, $p, $s, { MAX_LIGHTS }>::new(l, w.codes)
                                 })

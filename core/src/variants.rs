@@ -39,7 +39,9 @@ pub struct Built {
     /// orthographic frames are drawn.
     pub perspective: bool,
     /// Frames with other than one light (Phong's loops for up to [`crate::MAX_LIGHTS`]).
-    /// Off: only frames with exactly one light are drawn.
+    /// Off: only frames with exactly one light are drawn, and a perspective draw's shaders
+    /// hold one light's steppers (on, they hold `MAX_LIGHTS`', whatever the frame's count:
+    /// a second set would be about 15 KB of code on Cortex-M0): 320 bytes less stack.
     pub many_lights: bool,
     /// Materials with [`Reflectance::Fresnel`](crate::Reflectance::Fresnel).
     pub fresnel: bool,
@@ -66,14 +68,9 @@ pub struct Built {
     /// end's reading of it). Off: a [`crate::Bands`] with a row index and no vertex cache is
     /// refused with [`Unbuilt::RowIndex`] before anything is drawn.
     pub row_index: bool,
-    /// [`crate::Canvas::with_scratch`] and [`crate::Bands::with_scratch`]: the front end's
-    /// copy that works in a caller's [`crate::Scratch`] (with it, the shaders' draw set-up
-    /// twice over: 11.7 KB more `.text` in the Cortex-M0 benchmark image, which builds every
-    /// loop and draws with and without a scratch; about 200 bytes where no canvas is ever
-    /// given one, as in the RP2040 example with every loop built, 89 628 bytes against
-    /// 89 436 with this off). Off: a draw with a scratch is refused with
-    /// [`Unbuilt::Scratch`] before anything is drawn.
-    pub scratch: bool,
+    // (No part for the front end that works in a [`crate::Scratch`]: a canvas's type says
+    // whether its draws work in one, [`crate::Workspace`], and an application links that
+    // front end only where it gives a canvas a scratch: 11.7 KB of `.text` on Cortex-M0.)
 }
 
 impl Built {
@@ -90,7 +87,6 @@ impl Built {
         clipping: true,
         plain_without_table: true,
         row_index: true,
-        scratch: true,
     };
 
     /// One model's loops, for every camera, light count and material.
@@ -166,8 +162,6 @@ pub enum Unbuilt {
     Clipping,
     /// A row index for [`crate::Bands`] ([`Built::row_index`]).
     RowIndex,
-    /// A [`crate::Scratch`] ([`Built::scratch`]).
-    Scratch,
 }
 
 /// The draw's third argument: the shading model, and at compile time the loops the call

@@ -10,7 +10,7 @@
 //! Values are drawn from the edges of each format (`MIN`, `MAX`, `DELTA`, zero, one) about
 //! half the time and from all of its bits or a "scene-like" range otherwise.
 
-use crate::core_render::{Lean, VariantChoice};
+use crate::core_render::{Lean, OneLight, VariantChoice};
 use crate::stress::Rng;
 use phong::{
     Angle, Bands, Camera, Canvas, Compensation, Compensations, Coord, DepthBuffer, DrawError,
@@ -564,8 +564,10 @@ fn draw_case<'a, F: PixelFormat, W: Workspace<'a>>(
     object: &Object<'_>,
     variants: VariantChoice,
 ) -> Outcome {
-    use VariantChoice::{Lean as Narrow, Only, Runtime};
+    use VariantChoice::{Lean as Narrow, OneLight as One, Only, Runtime};
     let drawn = match (case.exact, variants) {
+        (true, One) => canvas.draw::<Exact>(frame, object, OneLight(case.shading)),
+        (false, One) => canvas.draw::<Fast>(frame, object, OneLight(case.shading)),
         (true, Runtime) => canvas.draw::<Exact>(frame, object, case.shading),
         (false, Runtime) => canvas.draw::<Fast>(frame, object, case.shading),
         (true, Only) => draw_only::<Exact, F, _, _>(&mut canvas, frame, object, case.shading),
@@ -784,9 +786,9 @@ fn lean_refuses(case: &Case) -> Option<phong::Unbuilt> {
     }
 }
 
-/// Draws `case` three times without a vertex cache, the second time with the loop choice
-/// off, the third with the model's loops alone ([`phong::only`]); a Phong case a fourth time
-/// with [`Lean`]'s; once with a cache (and, when it has vertices, once with a cache one
+/// Draws `case` four times without a vertex cache, the second time with the loop choice
+/// off, the third with the model's loops alone ([`phong::only`]), the fourth with the loops
+/// for one light ([`OneLight`]); a Phong case a fifth time with [`Lean`]'s; once with a cache (and, when it has vertices, once with a cache one
 /// entry short): the outcome, or why the draws disagreed.
 pub fn check(case: &Case) -> Result<Outcome, String> {
     let a = outcome(case, None);
@@ -796,17 +798,31 @@ pub fn check(case: &Case) -> Result<Outcome, String> {
             "the draw with the model's loops alone differs: {a:?} then {only:?}\n{case:?}"
         ));
     }
+    // Where the inputs need a loop a narrower build does not have, it refuses the draw, but
+    // only once nothing was refused before the variants are checked.
+    let before = matches!(
+        a,
+        Outcome::Setup(_)
+            | Outcome::DepthBuffer
+            | Outcome::Canvas(_)
+            | Outcome::Draw(DrawError::IndexOutOfRange { .. } | DrawError::MissingNormals)
+    );
+    // The loops for one light: the same outcome for one light (with a perspective camera
+    // its shaders are other instances, of one light's steppers), else the refusal.
+    let one = outcome_with(case, None, true, VariantChoice::OneLight);
+    let want = match case.lights.len() {
+        1 => a.clone(),
+        _ if before => a.clone(),
+        _ => Outcome::Draw(DrawError::NotBuilt(phong::Unbuilt::LightCount)),
+    };
+    if one != want {
+        return Err(format!(
+            "the draw with the loops for one light gave {one:?}, not {want:?}\n{case:?}"
+        ));
+    }
     if case.shading == Shading::Phong {
-        // The same outcome, or (where the inputs need a loop it does not build, and nothing
-        // was refused before the variants are checked) the predicted refusal.
+        // The same outcome, or the predicted refusal.
         let lean = outcome_with(case, None, true, VariantChoice::Lean);
-        let before = matches!(
-            a,
-            Outcome::Setup(_)
-                | Outcome::DepthBuffer
-                | Outcome::Canvas(_)
-                | Outcome::Draw(DrawError::IndexOutOfRange { .. } | DrawError::MissingNormals)
-        );
         let want = match lean_refuses(case) {
             Some(why) if !before => Outcome::Draw(DrawError::NotBuilt(why)),
             _ => a.clone(),

@@ -180,6 +180,24 @@ pub enum VariantChoice {
     Only,
     /// [`Lean`]: Phong alone, orthographic, one light, a constant specular term, no clipper.
     Lean,
+    /// [`OneLight`]: every loop for frames with one light (the perspective shaders then hold
+    /// one light's steppers).
+    OneLight,
+}
+
+/// Every loop but those for other than one light ([`phong::Built::many_lights`] off): a
+/// frame with more lights is refused ([`phong::Unbuilt::LightCount`]).
+#[derive(Clone, Copy, Debug)]
+pub struct OneLight(pub phong::Shading);
+
+impl phong::Variants for OneLight {
+    const BUILT: phong::Built = phong::Built {
+        many_lights: false,
+        ..phong::Built::ALL
+    };
+    fn shading(self) -> phong::Shading {
+        self.0
+    }
 }
 
 /// The narrowest build of the core's draw: Phong, orthographic frames, one light, materials
@@ -250,6 +268,7 @@ fn plain<F: phong::PixelFormat, Ti: Tier>(
     match (how.variants, model) {
         (VariantChoice::Runtime, _) => plain_with::<F, Ti, _>(scene, core, how, model),
         (VariantChoice::Lean, _) => plain_with::<F, Ti, _>(scene, core, how, Lean),
+        (VariantChoice::OneLight, _) => plain_with::<F, Ti, _>(scene, core, how, OneLight(model)),
         (VariantChoice::Only, phong::Shading::Faceted) => {
             plain_with::<F, Ti, _>(scene, core, how, only::Faceted)
         }

@@ -540,6 +540,9 @@ trait Work {
     type In<'a>: Workspace<'a>
     where
         Self: 'a;
+    /// What the case's draws build.
+    type Loops: phong::Variants;
+    fn variants(model: Shading) -> Self::Loops;
     /// `canvas`, working here.
     fn equip<'a, F: PixelFormat, T: SpanTarget<F>>(
         &'a mut self,
@@ -549,6 +552,11 @@ trait Work {
 
 impl Work for phong::OnStack {
     type In<'a> = phong::OnStack;
+    /// Every loop, as a run-time [`Shading`] builds.
+    type Loops = Shading;
+    fn variants(model: Shading) -> Shading {
+        model
+    }
     #[inline(always)]
     fn equip<'a, F: PixelFormat, T: SpanTarget<F>>(
         &'a mut self,
@@ -563,6 +571,13 @@ impl Work for &mut phong::Scratch {
         = phong::InScratch<'a>
     where
         Self: 'a;
+    /// Every loop for one light (the scenes have one), as a board short of stack, which
+    /// gives its draws a scratch, would build: a perspective draw's shaders then hold one
+    /// light's steppers, not `MAX_LIGHTS`'.
+    type Loops = OneLight;
+    fn variants(model: Shading) -> OneLight {
+        OneLight(model)
+    }
     #[inline(always)]
     fn equip<'a, F: PixelFormat, T: SpanTarget<F>>(
         &'a mut self,
@@ -653,14 +668,8 @@ fn render_in<F: PixelFormat, Ti: Tier, S: Work>(
             cache,
             table,
         ));
-        // Every loop, and the front end for a scratch in the images with `scratch=on`
-        // cases only (the board images with the 240 x 240 frames have none, and do not link
-        // it: see `NoScratch`). (One call: a second, for the cases without a scratch, made
-        // this frame 8 bytes deeper.)
-        #[cfg(any(not(feature = "frame240"), not(target_os = "none")))]
-        let variants = case.model.shading();
-        #[cfg(all(feature = "frame240", target_os = "none"))]
-        let variants = NoScratch(case.model.shading());
+        // Every loop (for one light, with a scratch: see `Work::variants`).
+        let variants = S::variants(case.model.shading());
         for _ in 0..case.repeats {
             canvas.draw::<Ti>(&frame, &object, variants).expect("draw");
         }
@@ -714,18 +723,14 @@ fn equip<'a, F: PixelFormat, T: SpanTarget<F>>(
     }
 }
 
-/// Every loop (as a run-time [`Shading`] builds) but the front end that works in a
-/// [`phong::Scratch`] (`Built::scratch`): what the cases without one draw with, so that an
-/// image without `scratch=on` cases does not link it (about 12 KB on Cortex-M0: the
-/// micro:bit's bands image did not fit its flash with it).
-#[cfg(feature = "frame240")]
+/// Every loop (as a run-time [`Shading`] builds) but those for other than one light
+/// (`Built::many_lights`).
 #[derive(Clone, Copy)]
-struct NoScratch(Shading);
+struct OneLight(Shading);
 
-#[cfg(feature = "frame240")]
-impl phong::Variants for NoScratch {
+impl phong::Variants for OneLight {
     const BUILT: phong::Built = phong::Built {
-        scratch: false,
+        many_lights: false,
         ..phong::Built::ALL
     };
     fn shading(self) -> Shading {
@@ -804,7 +809,7 @@ fn render_bands<F: PixelFormat, Ti: Tier>(
     let t0 = clock.now();
     let frame = Frame::new(&settings).expect("frame set-up");
     let stats = bands
-        .draw::<Ti, ()>(&frame, &objects, NoScratch(case.model.shading()), |band| {
+        .draw::<Ti, ()>(&frame, &objects, case.model.shading(), |band| {
             let t = clock.now();
             hash.add(band.pixels);
             untimed += clock.now() - t;

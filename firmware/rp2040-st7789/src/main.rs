@@ -127,8 +127,6 @@ impl phong::Variants for Scene {
         plain_without_table: false,
         // The bands read their vertices from a cache: no row index.
         row_index: false,
-        // Nor a scratch (the example has the RAM for a deeper stack).
-        scratch: false,
         ..phong::Built::phong()
     };
     #[cfg(feature = "all-variants")]
