@@ -107,8 +107,9 @@ impl DrawError {
 
 /// A target, its optional depth buffer and compensation tables, and the draw statistics.
 ///
-/// Holds no pixels of its own (with a [`Framebuffer`](crate::Framebuffer): 96 bytes on a
-/// 32-bit target, 144 on a 64-bit host): the RAM is the target's, plus 2 bytes a pixel of
+/// Holds no pixels of its own (with a [`Framebuffer`](crate::Framebuffer): 112 bytes on
+/// 32-bit Arm, 116 with a [`Scratch`], 160 on a 64-bit host: `size_of`, measured): the RAM is
+/// the target's, plus 2 bytes a pixel of
 /// depth buffer and 48 bytes a vertex of cache if given. A 240 x 240 Phong fast frame of a
 /// sphere (33659 pixels, 112 triangles drawn, 28 of them in one colour, depth on, a vertex
 /// cache and a [`DiffuseTable`](crate::DiffuseTable)) takes
@@ -297,6 +298,25 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>, W: Workspace<'a>> Canvas<'a, F, T, W>
     ///
     /// The canvas's type says where its draws work ([`Workspace`]: [`OnStack`] by default,
     /// [`InScratch`] from here), so that a draw links and reserves stack for one front end.
+    /// A function that takes either kind of canvas names the workspace:
+    ///
+    /// ```
+    /// use phong::{Canvas, DrawError, Fast, Frame, Object, Rgb565Be, Shading, SpanTarget, Workspace};
+    ///
+    /// fn draw_all<'a, T: SpanTarget<Rgb565Be>, W: Workspace<'a>>(
+    ///     canvas: &mut Canvas<'a, Rgb565Be, T, W>,
+    ///     frame: &Frame,
+    ///     objects: &[Object<'_>],
+    /// ) -> Result<(), DrawError<T::Error>> {
+    ///     for o in objects {
+    ///         canvas.draw::<Fast>(frame, o, Shading::Phong)?;
+    ///     }
+    ///     Ok(())
+    /// }
+    /// ```
+    ///
+    /// On a board the scratch is best a `static` (all zeros, so in `.bss`:
+    /// [`Scratch::EMPTY`]), taken once, e.g. by `cortex_m::singleton!`.
     pub fn with_scratch(self, scratch: &'a mut Scratch) -> Canvas<'a, F, T, InScratch<'a>> {
         self.with_work(InScratch::new(scratch))
     }
