@@ -219,8 +219,9 @@ pub mod prelude {
     pub use crate::{
         vertex_normals, Band, Bands, BandsError, Built, Camera, Canvas, Compensation,
         Compensations, Coord, DepthBuffer, DisplayTarget, DrawError, Exact, Fast, Frame,
-        FrameSettings, Framebuffer, Gamma, Gray8, Light, Material, Mesh, NormalMethod, ObjCoord,
-        Object, PixelFormat, Projection, Ratio, Reflectance, Rgb565Be, Rgb565Le, Rgb888,
-        SetupError, Shading, SpanTarget, Stats, Tier, Unit, UnitVec, Variants, ViewVertex,
+        FrameSettings, Framebuffer, Gamma, Gray8, InScratch, Light, Material, Mesh, NormalMethod,
+        ObjCoord, Object, OnStack, PixelFormat, Projection, Ratio, Reflectance, Rgb565Be, Rgb565Le,
+        Rgb888, Scratch, SetupError, Shading, SpanTarget, Stats, Tier, Unit, UnitVec, Variants,
+        ViewVertex, Workspace,
     };
 }
