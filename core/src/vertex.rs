@@ -681,15 +681,22 @@ pub(crate) type Perspective = Option<fn(&Frame, &ViewPos) -> ScreenPos>;
 /// centre and its triangle would be degenerate.
 pub(crate) fn project(persp: Perspective, frame: &Frame, p: &ViewPos) -> ScreenPos {
     match frame.proj {
-        Proj::Ortho { k } => {
-            let (kx, ky) = (mul_wide(p[0], k), mul_wide(p[1], k));
-            project_ortho(frame, p, (kx >> 40) as i64, (ky >> 40) as i64)
-        }
+        Proj::Ortho { k } => project_ortho_wide(frame, p, k),
         Proj::Persp { .. } => match persp {
             Some(project) => project(frame, p),
             None => project_ortho(frame, p, 0, 0),
         },
     }
+}
+
+/// [`project`]'s orthographic arm. Out of line: its two 128-bit products made `project`'s
+/// frame 80 bytes on Cortex-M0, under every perspective vertex's divisions (the deepest path
+/// of a draw clipped to the near plane). (An unclipped orthographic vertex is projected by
+/// `inside_and_project` directly.)
+#[inline(never)]
+fn project_ortho_wide(frame: &Frame, p: &ViewPos, k: i64) -> ScreenPos {
+    let (kx, ky) = (mul_wide(p[0], k), mul_wide(p[1], k));
+    project_ortho(frame, p, (kx >> 40) as i64, (ky >> 40) as i64)
 }
 
 /// [`project`] for a perspective frame.

@@ -87,11 +87,10 @@ pub(crate) fn dot_differences(
     shift: u32,
 ) -> Quadratic<i64> {
     use super::plane::G;
-    let dot = |x: &[i64; 3], y: &[i64; 3]| -> i128 {
-        crate::math::mul_wide(x[0], y[0])
-            + crate::math::mul_wide(x[1], y[1])
-            + crate::math::mul_wide(x[2], y[2])
-    };
+    // (Each dot product a call of its own: inline, their twelve 128-bit products took this
+    // frame to 304 bytes on Cortex-M0, the deepest of a draw clipped to a perspective
+    // camera's near plane, under the exact tier's span start.)
+    let dot = dot3;
     let round = |v: i128, s: u32| -> i64 {
         let r = if s == 0 {
             v
@@ -106,6 +105,15 @@ pub(crate) fn dot_differences(
     let d1 = round(cross, shift + 2 * G);
     let d2 = round(2 * dot(da, db), shift + 2 * G);
     Quadratic::new(q0, d1, d2)
+}
+
+/// `x . y` in 128 bits, exact (each product below 2^126 in magnitude for the operands
+/// [`dot_differences`] is given).
+#[inline(never)]
+fn dot3(x: &[i64; 3], y: &[i64; 3]) -> i128 {
+    crate::math::mul_wide(x[0], y[0])
+        + crate::math::mul_wide(x[1], y[1])
+        + crate::math::mul_wide(x[2], y[2])
 }
 
 /// The forward differences of `|a(k)|^2` for `a(k) = a0 + k da` ([`dot_differences`] of a
