@@ -2,7 +2,7 @@
 //! set up, and scan into spans that are depth-tested, shaded and written.
 
 use crate::depth::DepthBuffer;
-use crate::frame::{Frame, MAX_LIGHTS};
+use crate::frame::{Frame, Proj, MAX_LIGHTS};
 use crate::math::{map3, min_max3, sat_i32, Raw3};
 use crate::pixels::{PixelFormat, SpanTarget};
 use crate::raster::clip::{clip, inside, ClipScratch, Corners, Polygon};
@@ -18,8 +18,8 @@ use crate::stats::{GeometryCounts, SpanCounts, Stats};
 use crate::trace::{NoTrace, Trace, TriangleTrace};
 use crate::variants::{built, Unbuilt, Variants};
 use crate::vertex::{
-    clip_plane, clip_planes, project, project_perspective, ObjectConsts, Perspective,
-    RecentVertices, ViewPos, ViewVertex, OUT_CLIP, OUT_FRAME,
+    clip_plane, clip_planes, project, project_ortho_wide, project_perspective, ObjectConsts,
+    Perspective, RecentVertices, ViewPos, ViewVertex, OUT_CLIP, OUT_FRAME,
 };
 
 mod sealed {
@@ -1486,7 +1486,12 @@ fn project_polygon(
 ) -> Result<i64, Clipped> {
     let n = p.n;
     for i in 0..n {
-        let q = project(persp, frame, &p.v[i].pos);
+        // (`project` written out: through it, its frame sat under the projection's.)
+        let q = match (frame.proj, persp) {
+            (Proj::Ortho { k }, _) => project_ortho_wide(frame, &p.v[i].pos, k),
+            (Proj::Persp { .. }, Some(project)) => project(frame, &p.v[i].pos),
+            (Proj::Persp { .. }, None) => project(None, frame, &p.v[i].pos),
+        };
         // Inside every clip plane: the same ranges as a cached vertex's words
         // (`ViewVertex::set`), so the narrowing loses nothing.
         (s.sx[i], s.sy[i], s.sd[i]) = (sat_i32(q.x), sat_i32(q.y), q.depth as u32);

@@ -694,7 +694,7 @@ pub(crate) fn project(persp: Perspective, frame: &Frame, p: &ViewPos) -> ScreenP
 /// of a draw clipped to the near plane). (An unclipped orthographic vertex is projected by
 /// `inside_and_project` directly.)
 #[inline(never)]
-fn project_ortho_wide(frame: &Frame, p: &ViewPos, k: i64) -> ScreenPos {
+pub(crate) fn project_ortho_wide(frame: &Frame, p: &ViewPos, k: i64) -> ScreenPos {
     let (kx, ky) = (mul_wide(p[0], k), mul_wide(p[1], k));
     project_ortho(frame, p, (kx >> 40) as i64, (ky >> 40) as i64)
 }
