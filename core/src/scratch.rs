@@ -53,13 +53,15 @@ impl core::fmt::Debug for Scratch {
 /// [`crate::Canvas::with_scratch`] and [`crate::Bands::with_scratch`]).
 ///
 /// A type, not a run-time option, so that a draw links, and reserves stack for, one front
-/// end: with the choice made at run time, every draw's caller held both (32 bytes more stack
-/// under each draw without a scratch on Cortex-M0, measured by `firmware/bench.sh`). Sealed:
-/// these two are the only ones.
+/// end: with the choice made at run time (stage 110), every draw's caller held both, 24 bytes
+/// more stack under each draw on Cortex-M0 (`firmware/bench.sh`, `BENCH ... stack`, before
+/// and after the choice moved into the type). Sealed: these two are the only ones.
 pub trait Workspace<'a>: slot::Slot<'a> {}
 
-/// A canvas's draws keep their working memory on the stack: about 1.2 KB more stack than
-/// [`InScratch`] for a draw that clips, 150 bytes more for one that does not.
+/// A canvas's draws keep their working memory on the stack: on Cortex-M0, 1 096 bytes more
+/// stack than [`InScratch`] for a draw clipped to the guard band, 148 more for one that does
+/// not clip (`firmware/bench.sh`, `BENCH ... stack`: `clip_ortho` against
+/// `clip_ortho_scratch`, `phong_fast` against `scratch`).
 #[derive(Clone, Copy, Debug, Default)]
 pub struct OnStack;
 

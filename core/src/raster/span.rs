@@ -87,10 +87,9 @@ pub(crate) fn dot_differences(
     shift: u32,
 ) -> Quadratic<i64> {
     use super::plane::G;
-    // (Each dot product a call of its own: inline, their twelve 128-bit products took this
-    // frame to 304 bytes on Cortex-M0, the deepest of a draw clipped to a perspective
-    // camera's near plane, under the exact tier's span start.)
-    let dot = dot3;
+    // (Each dot product a call of its own, `dot3`: inline, their twelve 128-bit products
+    // took this frame to 304 bytes on Cortex-M0, the deepest of a draw clipped to a
+    // perspective camera's near plane, under the exact tier's span start.)
     let round = |v: i128, s: u32| -> i64 {
         let r = if s == 0 {
             v
@@ -99,11 +98,12 @@ pub(crate) fn dot_differences(
         };
         r.clamp(i64::MIN as i128, i64::MAX as i128) as i64
     };
-    let q0 = round(dot(a0, b0), shift);
+    let q0 = round(dot3(a0, b0), shift);
     // Cross terms carry G extra bits, the square term 2G.
-    let cross = ((dot(a0, db) + dot(da, b0)) << G) + dot(da, db);
+    let dd = dot3(da, db);
+    let cross = ((dot3(a0, db) + dot3(da, b0)) << G) + dd;
     let d1 = round(cross, shift + 2 * G);
-    let d2 = round(2 * dot(da, db), shift + 2 * G);
+    let d2 = round(2 * dd, shift + 2 * G);
     Quadratic::new(q0, d1, d2)
 }
 
