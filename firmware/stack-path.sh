@@ -62,7 +62,7 @@ for line in open(f"{out}/cpu.log"):
     levels[sp] = name(pc)
     if deepest is None or sp < deepest[0]:
         deepest = (sp, dict(levels))
-    front = [k for k in levels if levels[k].endswith("render::front_end")]
+    front = [k for k in levels if levels[k].endswith(("render::front_end", "render::front_end_scratch"))]
     if front:
         under = sorted((k for k in levels if k < front[0]), reverse=True)
         if under:

@@ -9,10 +9,10 @@ use crate::raster::clip::{clip, inside, ClipScratch, Corners, Polygon};
 use crate::raster::plane::{area2, Basis, Cursor, Plane, Walk, G};
 use crate::raster::{centre_line, scan, Rows, SpanSink};
 use crate::scene::Object;
-use crate::scratch::{InScratch, OnStack, Scratch, Workspace};
+use crate::scratch::{FrontScratch, InScratch, OnStack, Scratch, Workspace};
 use crate::shade::{
     light_count, Compensations, ConstantShader, DiffuseTable, Drawn, GouraudShader, Lighting,
-    PhongExact, PhongFast, Shader, Shading, Source, IDENTITY,
+    Ortho, PerspSteps, PhongExact, PhongFast, Shader, Shading, Source, IDENTITY,
 };
 use crate::stats::{GeometryCounts, SpanCounts, Stats};
 use crate::trace::{NoTrace, Trace, TriangleTrace};
@@ -505,6 +505,12 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>, W: Workspace<'a>> Canvas<'a, F, T, W>
         if !PERSP && frame.is_perspective() {
             return not_built(Unbuilt::Perspective);
         }
+        // The scratch's two parts: the front end's, and the one-light perspective Phong
+        // shader's steppers (see `exact!` below).
+        let (scratch, mut persp_steps) = match scratch {
+            Some(s) => (Some(&mut s.front), Some(&mut s.persp)),
+            None => (None, None),
+        };
         let ctx: Ctx<Tr, PERSP, SCRATCH> = Ctx {
             frame,
             object,
@@ -574,30 +580,72 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>, W: Workspace<'a>> Canvas<'a, F, T, W>
                     // fallback was 20 KB of an application's), so such a draw keeps the
                     // `MAX_LIGHTS` set for perspective.
                     let one = lights == 1 && (!persp || !built.many_lights);
-                    // (`$p`: the camera, 0 orthographic, 1 perspective: see `PhongExact`.)
+                    // (`$c`, `$cn`: the camera's steppers for one light and for
+                    // `MAX_LIGHTS`, see `PhongExact`'s `Camera`; `$e` the empty ones.)
                     macro_rules! exact {
-                        ($p:literal, $s:literal) => {
+                        ($c:ty, $cn:ty, $e:expr, $s:literal) => {
                             if one {
                                 self.run(ctx, &with, |l, w| {
-                                    PhongExact::<F, $p, $s, 1>::new(l, w.codes)
+                                    PhongExact::<F, $c, $s, 1>::new(l, w.codes, $e)
                                 })
                             } else if built.many_lights {
                                 self.run(ctx, &with, |l, w| {
-                                    PhongExact::<F, $p, $s, { MAX_LIGHTS }>::new(l, w.codes)
+                                    PhongExact::<F, $cn, $s, { MAX_LIGHTS }>::new(l, w.codes, $e)
                                 })
                             } else {
                                 return not_built(Unbuilt::LightCount);
                             }
                         };
                     }
+                    // A perspective draw with one light and a scratch: the shader's
+                    // steppers in the scratch, so that its frame, under the whole draw, is
+                    // 208 bytes smaller (on Cortex-M0 the deepest draw with a scratch,
+                    // clipped to the near plane, was this shader's).
+                    macro_rules! exact_persp {
+                        ($s:literal) => {
+                            // (Its own branch, `SCRATCH` a constant: a draw with a scratch
+                            // links no one-light perspective shader with steppers of its
+                            // own, 21 KB of the Cortex-M0 benchmark image.)
+                            if SCRATCH && one {
+                                // (A scratch taken already draws nothing, as the front end.
+                                // A `match`: through `Option::and_then`, the closure's copy of
+                                // `ctx` was 72 bytes more under every draw with a scratch.)
+                                match persp_steps.take() {
+                                    Some(steps) => self.run(ctx, &with, |l, w| {
+                                        PhongExact::<F, &mut PerspSteps<1>, $s, 1>::new(
+                                            l, w.codes, steps,
+                                        )
+                                    }),
+                                    None => None,
+                                }
+                            } else if SCRATCH && built.many_lights {
+                                self.run(ctx, &with, |l, w| {
+                                    PhongExact::<F, PerspSteps<{ MAX_LIGHTS }>, $s, { MAX_LIGHTS }>::new(
+                                        l,
+                                        w.codes,
+                                        PerspSteps::EMPTY,
+                                    )
+                                })
+                            } else if SCRATCH {
+                                return not_built(Unbuilt::LightCount);
+                            } else {
+                                exact!(
+                                    PerspSteps<1>,
+                                    PerspSteps<{ MAX_LIGHTS }>,
+                                    PerspSteps::EMPTY,
+                                    $s
+                                )
+                            }
+                        };
+                    }
                     let (none, fresnel) = (built.no_specular, built.fresnel);
                     match (persp, s) {
-                        (false, 0) if none => exact!(0, 0),
-                        (false, 1) => exact!(0, 1),
-                        (false, _) if fresnel => exact!(0, 2),
-                        (true, 0) if none => exact!(1, 0),
-                        (true, 1) => exact!(1, 1),
-                        (true, _) if fresnel => exact!(1, 2),
+                        (false, 0) if none => exact!(Ortho, Ortho, Ortho::default(), 0),
+                        (false, 1) => exact!(Ortho, Ortho, Ortho::default(), 1),
+                        (false, _) if fresnel => exact!(Ortho, Ortho, Ortho::default(), 2),
+                        (true, 0) if none => exact_persp!(0),
+                        (true, 1) => exact_persp!(1),
+                        (true, _) if fresnel => exact_persp!(2),
                         (_, 0) => return not_built(Unbuilt::NoSpecular),
                         _ => return not_built(Unbuilt::Fresnel),
                     }
@@ -840,7 +888,7 @@ fn front_end_scratch(
     persp: Perspective,
     rows: Rows,
     vertices: Vertices<'_>,
-    scratch: Option<&mut Scratch>,
+    scratch: Option<&mut FrontScratch>,
     back: &mut dyn BackEnd,
     total: &mut Stats,
 ) -> Option<Unbuilt> {
@@ -866,7 +914,7 @@ fn front_end_as<const SCRATCH: bool>(
     persp: Perspective,
     rows: Rows,
     vertices: Vertices<'_>,
-    scratch: Option<&mut Scratch>,
+    scratch: Option<&mut FrontScratch>,
     back: &mut dyn BackEnd,
     total: &mut Stats,
 ) -> Option<Unbuilt> {
@@ -876,7 +924,7 @@ fn front_end_as<const SCRATCH: bool>(
     let mut own = RecentVertices::EMPTY;
     let (recent, mut scratch) = match scratch {
         Some(s) if SCRATCH => {
-            let Scratch { clip, recent } = s;
+            let FrontScratch { clip, recent } = s;
             *recent = RecentVertices::EMPTY;
             (recent, Some(clip))
         }
@@ -1699,8 +1747,8 @@ struct Ctx<'f, 't, Tr, const PERSP: bool, const SCRATCH: bool> {
     at_eye: bool,
     rows: Rows,
     vertices: Vertices<'f>,
-    /// The caller's [`Scratch`], if it gave one.
-    scratch: Option<&'t mut Scratch>,
+    /// The front end's part of the caller's [`Scratch`], if it gave one.
+    scratch: Option<&'t mut FrontScratch>,
     trace: &'t mut Tr,
 }
 

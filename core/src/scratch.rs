@@ -1,6 +1,7 @@
 //! The draw's working memory in the caller's RAM instead of on the stack ([`Scratch`]).
 
 use crate::raster::clip::ClipScratch;
+use crate::shade::PerspSteps;
 use crate::vertex::RecentVertices;
 
 /// Working memory for the draws of a canvas ([`crate::Canvas::with_scratch`],
@@ -22,6 +23,14 @@ use crate::vertex::RecentVertices;
 /// `core::mem::size_of::<Scratch>()`: 1 208 bytes on 32-bit Arm (the benchmark's `static`
 /// one, `llvm-nm -S`).
 pub struct Scratch {
+    pub(crate) front: FrontScratch,
+    /// A one-light perspective Phong shader's steppers (`PhongExact`'s `Camera`): with
+    /// them here, its frame, under the whole draw, is an orthographic one's.
+    pub(crate) persp: PerspSteps<1>,
+}
+
+/// The front end's part of a [`Scratch`].
+pub(crate) struct FrontScratch {
     pub(crate) clip: ClipScratch,
     pub(crate) recent: RecentVertices,
 }
@@ -30,8 +39,11 @@ impl Scratch {
     /// An empty scratch (a `const`, so that it can be a `static`; all zeros, so that a
     /// `static` one is in `.bss`, with no initialiser in flash).
     pub const EMPTY: Scratch = Scratch {
-        clip: ClipScratch::EMPTY,
-        recent: RecentVertices::UNSET,
+        front: FrontScratch {
+            clip: ClipScratch::EMPTY,
+            recent: RecentVertices::UNSET,
+        },
+        persp: PerspSteps::EMPTY,
     };
 }
 

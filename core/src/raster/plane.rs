@@ -393,6 +393,14 @@ pub(crate) struct Walk {
 }
 
 impl Walk {
+    /// All zeros (a `const`, for the statics a [`crate::Scratch`] holds walks in).
+    pub(crate) const ZERO: Walk = Walk {
+        v: 0,
+        gx: 0,
+        gy: 0,
+        row: 0,
+    };
+
     /// The plane `p` at the anchor pixel `(x, y)`: one evaluation per triangle (the tests'
     /// form of [`Self::start`]).
     #[cfg(test)]

@@ -21,7 +21,7 @@ pub(crate) use diffuse_table::DiffuseKey;
 pub use diffuse_table::DiffuseTable;
 pub(crate) use gouraud::GouraudShader;
 pub(crate) use lighting::{light_count, spec_of, Lighting, Spec};
-pub(crate) use phong_exact::PhongExact;
+pub(crate) use phong_exact::{Ortho, PerspSteps, PhongExact};
 pub(crate) use phong_fast::PhongFast;
 
 use crate::math::{map3, Raw3};

@@ -62,39 +62,120 @@ pub(crate) struct PerspSteps<const N: usize> {
 }
 
 impl<const N: usize> PerspSteps<N> {
-    fn new() -> Self {
-        PerspSteps {
-            p_planes: [Walk::default(); 3],
-            dn: [0; 3],
-            dp: [0; 3],
-            np: Quadratic::default(),
-            pp: Quadratic::default(),
-            lp: [Linear::default(); N],
-        }
+    /// All zeros (a `const`: a [`crate::Scratch`] holds one, and a `static` scratch is in
+    /// `.bss`). Nothing reads the steppers before a piece's set-up writes them.
+    pub(crate) const EMPTY: Self = PerspSteps {
+        p_planes: [Walk::ZERO; 3],
+        dn: [0; 3],
+        dp: [0; 3],
+        np: Quadratic { v: 0, d1: 0, d2: 0 },
+        pp: Quadratic { v: 0, d1: 0, d2: 0 },
+        lp: [Linear { v: 0, d: 0 }; N],
+    };
+}
+
+/// The orthographic camera's steppers: `N.V = Nz` (Q.60) and its per-pixel step, the same
+/// for each span of the triangle (a perspective shader works `N.V` out from `N.P` and `P.P`).
+#[derive(Clone, Copy, Default)]
+pub(crate) struct Ortho {
+    nv: Linear<i64>,
+    nv_step: i64,
+}
+
+/// Where a [`PhongExact`] keeps its camera's steppers: the orthographic camera's [`Ortho`],
+/// or a perspective one's [`PerspSteps`], its own (in the shader, on the stack under the
+/// whole draw: 208 bytes with one light) or the caller's, in a [`crate::Scratch`] (`&mut
+/// PerspSteps<1>`: a one-light perspective draw given a scratch, whose shader is then
+/// smaller than an orthographic one). A type, so that each shader holds only its camera's.
+pub(crate) trait Camera<const N: usize> {
+    /// The camera is perspective.
+    const PERSP: bool;
+    fn steps(&self) -> Option<&PerspSteps<N>>;
+    fn steps_mut(&mut self) -> Option<&mut PerspSteps<N>>;
+    fn ortho(&self) -> Option<&Ortho>;
+    fn ortho_mut(&mut self) -> Option<&mut Ortho>;
+}
+
+impl<const N: usize> Camera<N> for Ortho {
+    const PERSP: bool = false;
+    #[inline(always)]
+    fn steps(&self) -> Option<&PerspSteps<N>> {
+        None
+    }
+    #[inline(always)]
+    fn steps_mut(&mut self) -> Option<&mut PerspSteps<N>> {
+        None
+    }
+    #[inline(always)]
+    fn ortho(&self) -> Option<&Ortho> {
+        Some(self)
+    }
+    #[inline(always)]
+    fn ortho_mut(&mut self) -> Option<&mut Ortho> {
+        Some(self)
     }
 }
 
-/// `P`: the camera, 0 for orthographic (the eye at infinity) or 1 for perspective, the
-/// length of the shader's [`PerspSteps`] (so that an orthographic shader has none).
+impl<const N: usize> Camera<N> for PerspSteps<N> {
+    const PERSP: bool = true;
+    #[inline(always)]
+    fn steps(&self) -> Option<&PerspSteps<N>> {
+        Some(self)
+    }
+    #[inline(always)]
+    fn steps_mut(&mut self) -> Option<&mut PerspSteps<N>> {
+        Some(self)
+    }
+    #[inline(always)]
+    fn ortho(&self) -> Option<&Ortho> {
+        None
+    }
+    #[inline(always)]
+    fn ortho_mut(&mut self) -> Option<&mut Ortho> {
+        None
+    }
+}
+
+impl<const N: usize> Camera<N> for &mut PerspSteps<N> {
+    const PERSP: bool = true;
+    #[inline(always)]
+    fn steps(&self) -> Option<&PerspSteps<N>> {
+        Some(self)
+    }
+    #[inline(always)]
+    fn steps_mut(&mut self) -> Option<&mut PerspSteps<N>> {
+        Some(self)
+    }
+    #[inline(always)]
+    fn ortho(&self) -> Option<&Ortho> {
+        None
+    }
+    #[inline(always)]
+    fn ortho_mut(&mut self) -> Option<&mut Ortho> {
+        None
+    }
+}
+
+/// `C`: the camera's steppers ([`Camera`]: none for orthographic, the eye at infinity, so
+/// that an orthographic shader holds no perspective state; the shader's own or the
+/// caller's for perspective).
 /// `N`: room for the lights' steppers, 1 (one light: its loops unroll) or
 /// [`MAX_LIGHTS`](crate::MAX_LIGHTS), as in [`super::phong_fast::PhongFast`].
-pub(crate) struct PhongExact<'a, F: PixelFormat, const P: usize, const S: u8, const N: usize> {
+pub(crate) struct PhongExact<'a, F: PixelFormat, C: Camera<N>, const S: u8, const N: usize> {
     pub(crate) lighting: Lighting<N>,
     codes: Compensations<'a>,
     n_planes: [Walk; 3],
     /// The triangle's per-pixel steps, the same for each of its spans: of `N.N` here, of
-    /// `N.L` per light, and of `N.V` for the orthographic camera.
+    /// `N.L` per light (and of `N.V` in the orthographic camera's [`Ortho`]).
     nn_steps: SquareSteps,
     nl_step: [i64; N],
-    nv_step: i64,
     /// The steppers wrap ([`crate::raster::span::Accum`]). At a covered pixel `|N| <= 1`,
     /// so `N.N`, `N.L`, `N.V` in Q.60 are at most about 2^60, and with every position
     /// component below [`POSITION_LIMIT`], `|N.P|` and `P.P` below 3 * 2^61: all inside `i64`.
     nn: Quadratic<i64>,
     nl: [Linear<i64>; N],
-    /// Orthographic: `N.V = Nz`, Q.60.
-    nv: Linear<i64>,
-    persp: [PerspSteps<N>; P],
+    /// The camera's steppers (orthographic: `N.V`; perspective: `N.P`, `P.P`, `L.P`).
+    persp: C,
     /// What proves a piece free of the one light's highlight ([`no_highlight`]), with the
     /// exact loop's own cut-off; `None` for perspective (the view vector changes per pixel),
     /// several lights, or no specular term.
@@ -107,9 +188,9 @@ pub(crate) struct PhongExact<'a, F: PixelFormat, const P: usize, const S: u8, co
     _f: core::marker::PhantomData<F>,
 }
 
-impl<'a, F: PixelFormat, const P: usize, const S: u8, const N: usize> PhongExact<'a, F, P, S, N> {
+impl<'a, F: PixelFormat, C: Camera<N>, const S: u8, const N: usize> PhongExact<'a, F, C, S, N> {
     /// The camera is perspective.
-    const PERSP: bool = P != 0;
+    const PERSP: bool = C::PERSP;
 
     /// The lights the loops run over: a constant 1 for `N = 1`, so they unroll.
     #[inline(always)]
@@ -121,7 +202,8 @@ impl<'a, F: PixelFormat, const P: usize, const S: u8, const N: usize> PhongExact
         }
     }
 
-    pub fn new(lighting: Lighting<N>, codes: Compensations<'a>) -> Self {
+    /// With the camera's steppers `persp` (their contents are not read).
+    pub fn new(lighting: Lighting<N>, codes: Compensations<'a>, persp: C) -> Self {
         // Each light's cut-off (16 `pow_unit` calls a light, once a draw).
         let cuts: [u32; N] = core::array::from_fn(|k| {
             if S != Spec::None as u8 && k < lighting.n {
@@ -142,11 +224,9 @@ impl<'a, F: PixelFormat, const P: usize, const S: u8, const N: usize> PhongExact
             n_planes: [Walk::default(); 3],
             nn_steps: SquareSteps::default(),
             nl_step: [0; N],
-            nv_step: 0,
             nn: Quadratic::default(),
             nl: [Linear::default(); N],
-            nv: Linear::default(),
-            persp: [PerspSteps::new(); P],
+            persp,
             _f: core::marker::PhantomData,
         }
     }
@@ -161,8 +241,8 @@ fn dot_linear(v: &[i64; 3], d: &[i64; 3], l: &[i32; 3]) -> Linear<i64> {
     Linear::new(sat(dot(v)), sat(dot(d) >> G))
 }
 
-impl<F: PixelFormat, const P: usize, const S: u8, const N: usize> Shader<F>
-    for PhongExact<'_, F, P, S, N>
+impl<F: PixelFormat, C: Camera<N>, const S: u8, const N: usize> Shader<F>
+    for PhongExact<'_, F, C, S, N>
 {
     type Run = ();
 
@@ -206,7 +286,7 @@ impl<F: PixelFormat, const P: usize, const S: u8, const N: usize> Shader<F>
             let n = d.corners(map3(*d.normals, |n| n[c] as i64));
             let pn = Plane::new(&d.basis, n);
             self.n_planes[c].start(&pn, anchor);
-            if let Some(ps) = self.persp.first_mut() {
+            if let Some(ps) = self.persp.steps_mut() {
                 let p = core::array::from_fn(|j| d.pos[j][c] >> shift);
                 let pp = Plane::new(&d.basis, p);
                 ps.p_planes[c].start(&pp, anchor);
@@ -214,20 +294,22 @@ impl<F: PixelFormat, const P: usize, const S: u8, const N: usize> Shader<F>
             }
             pn.step_x(NORMAL_STEP_LIMIT)
         });
-        if let Some(ps) = self.persp.first_mut() {
+        if let Some(ps) = self.persp.steps_mut() {
             ps.dn = dn;
         }
         self.nn_steps = SquareSteps::new(dn);
         for k in 0..self.lights() {
             self.nl_step[k] = dot_linear(&[0; 3], &dn, &self.lighting.dir[k]).d;
         }
-        self.nv_step = (((dn[2] as i128) << 30) >> G) as i64;
+        if let Some(o) = self.persp.ortho_mut() {
+            o.nv_step = (((dn[2] as i128) << 30) >> G) as i64;
+        }
     }
 
     #[inline]
     fn go(&mut self, m: Move) {
         Walk::go3(&mut self.n_planes, m);
-        if let Some(ps) = self.persp.first_mut() {
+        if let Some(ps) = self.persp.steps_mut() {
             Walk::go3(&mut ps.p_planes, m);
         }
     }
@@ -247,7 +329,7 @@ impl<F: PixelFormat, const P: usize, const S: u8, const N: usize> Shader<F>
             let v = crate::math::dot_unit(&n32, &self.lighting.dir[k]);
             self.nl[k] = Linear::new(v, self.nl_step[k]);
         }
-        if let Some(ps) = self.persp.first_mut() {
+        if let Some(ps) = self.persp.steps_mut() {
             let lim = POSITION_LIMIT;
             let p0: [i64; 3] = map3([0, 1, 2], |i| ps.p_planes[i].at(run, -lim, lim));
             let (dn, dp) = (ps.dn, ps.dp);
@@ -256,8 +338,8 @@ impl<F: PixelFormat, const P: usize, const S: u8, const N: usize> Shader<F>
             for k in 0..lights {
                 ps.lp[k] = dot_linear(&p0, &dp, &self.lighting.dir[k]);
             }
-        } else {
-            self.nv = Linear::new(n0[2] << 30, self.nv_step);
+        } else if let Some(o) = self.persp.ortho_mut() {
+            o.nv = Linear::new(n0[2] << 30, o.nv_step);
         }
     }
 
@@ -267,7 +349,7 @@ impl<F: PixelFormat, const P: usize, const S: u8, const N: usize> Shader<F>
     }
 }
 
-impl<F: PixelFormat, const P: usize, const S: u8, const N: usize> PhongExact<'_, F, P, S, N> {
+impl<F: PixelFormat, C: Camera<N>, const S: u8, const N: usize> PhongExact<'_, F, C, S, N> {
     /// The shade (Q8.24 sums, one a channel) for `N.N = m 2^(2 half)` (`normalise_shift`'s
     /// split), with the specular term or (`SPEC` false: the plain loop) without it: `half` is
     /// a constant where inlined in [`Self::shade`]'s common path, so its shifts are constant
@@ -283,7 +365,7 @@ impl<F: PixelFormat, const P: usize, const S: u8, const N: usize> PhongExact<'_,
         // (|x >> sh| is about |x| / |N| * 2^15.5, within 2^31 but where a stepped value
         // ran past a needle's end: `mul_small` is exact either way.)
         let unit = |x: i64| crate::math::mul_small(crate::math::shr64(x, sh), r) >> 30;
-        let persp = self.persp.first();
+        let persp = self.persp.steps();
         let (nv, pinv) = if let Some(ps) = persp {
             let pp = ps.pp.v.max(1) as u64;
             let (mp, hp) = normalise_shift(pp);
@@ -299,7 +381,8 @@ impl<F: PixelFormat, const P: usize, const S: u8, const N: usize> PhongExact<'_,
             // (Saturated to an `i32` first, the same value as [-1, 1] lies inside it, so
             // that the clamp is on one word.)
             let one = crate::fixed_point::UNIT_ONE;
-            let nv = crate::math::sat_i32(unit(self.nv.v)).clamp(-one, one);
+            let v = self.persp.ortho().map_or(0, |o| o.nv.v);
+            let nv = crate::math::sat_i32(unit(v)).clamp(-one, one);
             (nv as i64, (0, 0))
         };
         for k in 0..lights {
@@ -359,7 +442,7 @@ impl<F: PixelFormat, const P: usize, const S: u8, const N: usize> PhongExact<'_,
         for k in 0..lights {
             self.nl[k].step();
         }
-        if let Some(ps) = self.persp.first_mut() {
+        if let Some(ps) = self.persp.steps_mut() {
             ps.np.step();
             ps.pp.step();
             for k in 0..lights {
@@ -368,7 +451,9 @@ impl<F: PixelFormat, const P: usize, const S: u8, const N: usize> PhongExact<'_,
         } else if SPEC {
             // (The eye cosine only feeds the specular term: the plain loop leaves it, as a
             // run starts every stepper afresh in `begin`.)
-            self.nv.step();
+            if let Some(o) = self.persp.ortho_mut() {
+                o.nv.step();
+            }
         }
         encode::<F>(&self.codes, &s)
     }
