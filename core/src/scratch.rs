@@ -7,7 +7,9 @@ use crate::vertex::RecentVertices;
 /// Working memory for the draws of a canvas ([`crate::Canvas::with_scratch`],
 /// [`crate::Bands::with_scratch`]), in the caller's RAM (a `static` on a board) instead of
 /// on the stack: the vertices the last triangles transformed (the front end's largest
-/// local, 272 bytes on a 32-bit target) and the clipper's polygons (936 bytes).
+/// local, 272 bytes on a 32-bit target), the clipper's polygons (936 bytes), and a
+/// one-light perspective Phong shader's steppers (208 bytes: the position planes and
+/// their products, which otherwise sit in the shader under the whole draw).
 ///
 /// Without a scratch, a triangle that reaches past the guard band or a perspective
 /// camera's near plane is clipped in polygons on the stack, below the draw's front end, and
@@ -20,12 +22,12 @@ use crate::vertex::RecentVertices;
 ///
 /// The pictures and [`crate::Stats`] are the same with and without it. One scratch serves
 /// every draw of a canvas, one draw at a time; its size on the target is
-/// `core::mem::size_of::<Scratch>()`: 1 208 bytes on 32-bit Arm (the benchmark's `static`
+/// `core::mem::size_of::<Scratch>()`: 1 416 bytes on 32-bit Arm (the benchmark's `static`
 /// one, `llvm-nm -S`).
 pub struct Scratch {
     pub(crate) front: FrontScratch,
     /// A one-light perspective Phong shader's steppers (`PhongExact`'s `Camera`): with
-    /// them here, its frame, under the whole draw, is an orthographic one's.
+    /// them here, its frame, under the whole draw, is no larger than an orthographic one's.
     pub(crate) persp: PerspSteps<1>,
 }
 
