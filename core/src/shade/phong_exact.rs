@@ -116,45 +116,32 @@ impl<const N: usize> Camera<N> for Ortho {
     }
 }
 
-impl<const N: usize> Camera<N> for PerspSteps<N> {
-    const PERSP: bool = true;
-    #[inline(always)]
-    fn steps(&self) -> Option<&PerspSteps<N>> {
-        Some(self)
-    }
-    #[inline(always)]
-    fn steps_mut(&mut self) -> Option<&mut PerspSteps<N>> {
-        Some(self)
-    }
-    #[inline(always)]
-    fn ortho(&self) -> Option<&Ortho> {
-        None
-    }
-    #[inline(always)]
-    fn ortho_mut(&mut self) -> Option<&mut Ortho> {
-        None
-    }
+/// The two perspective cameras' [`Camera`]: the steppers of their own and the scratch's.
+macro_rules! persp_camera {
+    ($t:ty) => {
+        impl<const N: usize> Camera<N> for $t {
+            const PERSP: bool = true;
+            #[inline(always)]
+            fn steps(&self) -> Option<&PerspSteps<N>> {
+                Some(self)
+            }
+            #[inline(always)]
+            fn steps_mut(&mut self) -> Option<&mut PerspSteps<N>> {
+                Some(self)
+            }
+            #[inline(always)]
+            fn ortho(&self) -> Option<&Ortho> {
+                None
+            }
+            #[inline(always)]
+            fn ortho_mut(&mut self) -> Option<&mut Ortho> {
+                None
+            }
+        }
+    };
 }
-
-impl<const N: usize> Camera<N> for &mut PerspSteps<N> {
-    const PERSP: bool = true;
-    #[inline(always)]
-    fn steps(&self) -> Option<&PerspSteps<N>> {
-        Some(self)
-    }
-    #[inline(always)]
-    fn steps_mut(&mut self) -> Option<&mut PerspSteps<N>> {
-        Some(self)
-    }
-    #[inline(always)]
-    fn ortho(&self) -> Option<&Ortho> {
-        None
-    }
-    #[inline(always)]
-    fn ortho_mut(&mut self) -> Option<&mut Ortho> {
-        None
-    }
-}
+persp_camera!(PerspSteps<N>);
+persp_camera!(&mut PerspSteps<N>);
 
 /// `C`: the camera's steppers ([`Camera`]: none for orthographic, the eye at infinity, so
 /// that an orthographic shader holds no perspective state; the shader's own or the
