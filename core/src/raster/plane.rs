@@ -539,10 +539,20 @@ mod tests {
         cursor: Cursor,
         walk: Walk,
         spans: u32,
+        /// The moves that take the walk's gradient down with a slope: jumps across lines
+        /// made with one, and new slopes.
+        jumps: u32,
+        slopes: u32,
     }
     impl SpanSink for Check<'_> {
         fn span(&mut self, y: i32, x0: i32, x1: i32) {
+            let slope = self.cursor.slope;
             let m = self.cursor.to(x0, y);
+            match m {
+                Move::Jump(..) if slope != 0 => self.jumps += 1,
+                Move::Slope(..) => self.slopes += 1,
+                _ => {}
+            }
             self.walk.go(m);
             // Pixels of the span only: outside the triangle the walk may wrap.
             for k in [0, 1, (x1 - x0) / 2, x1 - x0 - 1]
@@ -692,6 +702,7 @@ mod tests {
         let mut r = Rand(0x9e37_79b9_7f4a_7c15);
         let mut spans = 0;
         let mut wrapped = 0;
+        let (mut jumps, mut slopes) = (0, 0);
         for case in 0..3000 {
             let (w, h) = (240, 240);
             let Some((x, y)) = test_corners(case, &mut |lo, hi| r.range(lo, hi)) else {
@@ -707,6 +718,8 @@ mod tests {
                 cursor: Cursor::new(basis.anchor()),
                 walk: Walk::new(&plane, basis.anchor()),
                 spans: 0,
+                jumps: 0,
+                slopes: 0,
             };
             let first = r.range(0, 200) as u16;
             let rows = if case % 5 == 4 {
@@ -719,9 +732,16 @@ mod tests {
             };
             scan(&basis, w, rows, &mut check);
             spans += check.spans;
+            (jumps, slopes) = (jumps + check.jumps, slopes + check.slopes);
         }
         // The cases reach what they are for: many spans, and gradients beyond 64 bits.
         assert!(spans > 100_000, "{spans} spans");
         assert!(wrapped > 50, "{wrapped} triangles with gradients past 2^63");
+        // And the moves that read the gradient down with a slope (32 jumps and 366 new
+        // slopes with this seed).
+        assert!(
+            jumps > 10 && slopes > 100,
+            "{jumps} jumps with a slope, {slopes} new slopes"
+        );
     }
 }
