@@ -1898,9 +1898,9 @@ impl<F: PixelFormat, T: SpanTarget<F>, Sh: Shader<F>, Tr: Trace> Fill<'_, '_, F,
         self.stats.spans += 1;
         self.stats.pixels += n;
         let made;
-        // (Only for a shader whose run has steppers to copy, the fast tier's: the others'
-        // `begin` works on their own fields, and in the loop function the exact tier's
-        // perspective draw took 292 bytes more stack on Cortex-M4F.)
+        // (Only for a shader whose run has steppers to copy, the fast tier's and, since stage
+        // 116, Gouraud's: the exact tier's `begin` works on its own fields, and in the loop
+        // function its perspective draw took 292 bytes more stack on Cortex-M4F.)
         let run = if crate::math::THUMB1 || core::mem::size_of::<Sh::Run>() == 0 {
             made = self.shader.begin(x0 - span_start, n);
             RunStart::Made(&made)

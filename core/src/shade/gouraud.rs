@@ -18,11 +18,15 @@ pub(crate) struct GouraudShader<'a, F: PixelFormat, const N: usize> {
     planes: [Walk; 3],
     /// Each channel's step per pixel, the same on every span of the triangle.
     step: [i32; 3],
-    /// Wrapping steppers ([`crate::raster::span::Accum`]): at a covered pixel a channel is in
-    /// 0..=2^30, far inside an `i32`.
-    ch: [Linear<i32>; 3],
     _f: core::marker::PhantomData<F>,
 }
+
+/// The pixel loop's steppers ([`Shader::Run`]: a local of the loop, not the shader's fields,
+/// which the loop would store back every pixel), one a channel, wrapping
+/// ([`crate::raster::span::Accum`]): at a covered pixel a channel is in 0..=2^30, far inside
+/// an `i32`.
+#[derive(Clone, Copy)]
+pub(crate) struct GouraudRun([Linear<i32>; 3]);
 
 impl<'a, F: PixelFormat, const N: usize> GouraudShader<'a, F, N> {
     pub fn new(frame: &Frame, lighting: Lighting<N>, codes: Compensations<'a>) -> Self {
@@ -33,14 +37,13 @@ impl<'a, F: PixelFormat, const N: usize> GouraudShader<'a, F, N> {
             corner: [[0; 3]; 3],
             planes: [Walk::default(); 3],
             step: [0; 3],
-            ch: [Linear::default(); 3],
             _f: core::marker::PhantomData,
         }
     }
 }
 
 impl<F: PixelFormat, const N: usize> Shader<F> for GouraudShader<'_, F, N> {
-    type Run = ();
+    type Run = GouraudRun;
 
     fn source(&mut self, src: &Source<'_>) {
         for k in 0..3 {
@@ -91,16 +94,18 @@ impl<F: PixelFormat, const N: usize> Shader<F> for GouraudShader<'_, F, N> {
     }
 
     #[inline(always)]
-    fn begin(&mut self, k: i32, _n: u32) {
+    fn begin(&mut self, k: i32, _n: u32) -> GouraudRun {
         let start = |c: usize| Linear::new(self.planes[c].at(k, 0, 1 << 30) as i32, self.step[c]);
-        self.ch[0] = start(0);
+        let mut ch = [Linear::default(); 3];
+        ch[0] = start(0);
         if F::CHANNELS == 3 {
-            (self.ch[1], self.ch[2]) = (start(1), start(2));
+            (ch[1], ch[2]) = (start(1), start(2));
         }
+        GouraudRun(ch)
     }
 
     #[inline(always)]
-    fn next(&mut self, _: &mut ()) -> F::Raw {
+    fn next(&mut self, run: &mut GouraudRun) -> F::Raw {
         // Per channel, written out (no zeroed array per pixel: the Cortex-M0 build spent a
         // `memclr` call on it).
         // Q2.30 in 0..=1 (the planes clamp their start values there) to Q8.24: a `u32`.
@@ -109,7 +114,7 @@ impl<F: PixelFormat, const N: usize> Shader<F> for GouraudShader<'_, F, N> {
             ch.step();
             v
         };
-        let [r, g, b] = &mut self.ch;
+        let [r, g, b] = &mut run.0;
         if F::CHANNELS == 1 {
             encode32::<F>(&self.codes, level(r), 0, 0)
         } else {
