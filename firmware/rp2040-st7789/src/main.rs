@@ -99,20 +99,16 @@ mod model {
 #[cfg(not(feature = "direct"))]
 const MODEL_VERTS: usize = model::POSITIONS.len();
 
-/// The example's draw call: one frame, band by band, each band handed to `send`. With
-/// feature `no-draw` it is compiled out: its arguments are kept alive with `black_box` and
-/// `send` is called once with a band of no pixels, so that everything else (`Frame::new`,
-/// `Material::new`, the panel code) stays; the `.text` difference of the two builds is the
-/// code of the core's draw (the band loop and the draws; `bench.sh` reports it as
-/// `core_text`).
 /// What this application draws, for the draw call to build only that (`phong::Variants`):
 /// Phong, one light, an orthographic camera, a material with a constant specular term, no
 /// plain loop without the diffuse table (every draw has one), and no clipper (the knot stays
 /// within the frame, far inside the guard band; a triangle past it would stop the draw with
 /// `NotBuilt(Clipping)`).
-/// The draw code is 24 528 bytes of flash this way, 79 296 with every loop built (the
+/// The draw code is 24 568 bytes of flash this way, 77 836 with every loop built (the
 /// `all-variants` feature, as a draw with a run-time `phong::Shading` builds them;
 /// `firmware/bench.sh`, `core_text` and `core_text_all` on Cortex-M0).
+// (Unused where `no-draw` compiles the draws out.)
+#[cfg_attr(feature = "no-draw", allow(dead_code))]
 #[derive(Clone, Copy)]
 struct Scene;
 impl phong::Variants for Scene {
@@ -136,6 +132,12 @@ impl phong::Variants for Scene {
     }
 }
 
+/// The example's draw call: one frame, band by band, each band handed to `send`. With
+/// feature `no-draw` it is compiled out: its arguments are kept alive with `black_box` and
+/// `send` is called once with a band of no pixels, so that everything else (`Frame::new`,
+/// `Material::new`, the panel code) stays; the `.text` difference of the two builds is the
+/// code of the core's draw (the band loop and the draws; `bench.sh` reports it as
+/// `core_text`).
 #[cfg(not(feature = "direct"))]
 #[inline(always)]
 fn draw_bands<E>(
