@@ -41,10 +41,10 @@ use crate::vertex::{project_perspective, ObjectConsts, Perspective, ViewVertex, 
 /// then holds, 1.485. The micro:bit image (10-line bands, row index, the table) runs in
 /// 12 732 bytes of `.bss` with a measured stack peak of 3 404 bytes, harness included (3 068
 /// of it the draw's). A draw that clips is deeper: measured, 3 992 bytes for an orthographic
-/// one (the guard band) and 4 840 for a perspective one (the near plane) on Cortex-M0, its
+/// one (the guard band) and 4 816 for a perspective one (the near plane) on Cortex-M0, its
 /// `Frame` and `Canvas` included (`firmware/bench.sh`, `clip_ortho` and `clip_near`), so
 /// budget for that where a scene clips or uses a perspective camera, or give the bands a
-/// [`crate::Scratch`] ([`Bands::with_scratch`]: 2 896 and 3 280 bytes then, the second with one light built,
+/// [`crate::Scratch`] ([`Bands::with_scratch`]: 2 896 and 3 056 bytes then, the second with one light built,
 /// `Built::many_lights` off; 2 832 for a draw that does not clip).
 ///
 /// ```

@@ -53,10 +53,11 @@
 //!    that one number there), instead of shading and encoding three channels: the same
 //!    pixels again; so does the full loop at each pixel whose specular term is 0.
 //! 10. **Working memory off the stack** ([`Scratch`], [`Canvas::with_scratch`]): steps 3-4's
-//!    recent vertices and the clipper's polygons in the caller's RAM (1 208 bytes on 32-bit
-//!    Arm), the clipped pieces drawn by the front end itself: a draw's stack is then about
-//!    2.9 KB on Cortex-M0 whether it clips to the guard band or not (without: about 3 KB,
-//!    and 4 KB for a draw that clips). The same pictures. Where the draws work is the
+//!    recent vertices, the clipper's polygons and a one-light perspective shader's steppers in
+//!    the caller's RAM (1 416 bytes on 32-bit Arm), the clipped pieces drawn by the front end
+//!    itself: a draw's stack is then at most about 3 KB on Cortex-M0 whether it clips or not
+//!    (3 056 bytes to a perspective near plane, with one light built; without: about 3 KB,
+//!    and 4-5 KB for a draw that clips). The same pictures. Where the draws work is the
 //!    canvas's type ([`Workspace`]: [`OnStack`] or [`InScratch`]), so a draw links one front
 //!    end, and its caller holds one.
 //!
