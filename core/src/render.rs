@@ -580,36 +580,45 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>, W: Workspace<'a>> Canvas<'a, F, T, W>
                     // fallback was 20 KB of an application's), so such a draw keeps the
                     // `MAX_LIGHTS` set for perspective.
                     let one = lights == 1 && (!persp || !built.many_lights);
-                    // (`$c`, `$cn`: the camera's steppers for one light and for
-                    // `MAX_LIGHTS`, see `PhongExact`'s `Camera`; `$e` the empty ones.)
+                    // `$one`: the one-light shader's draw (its camera's steppers where they
+                    // live), `$cn`: the camera for `MAX_LIGHTS` (see `PhongExact`'s `Camera`).
                     macro_rules! exact {
-                        ($c:ty, $cn:ty, $e:expr, $s:literal) => {
+                        ($one:expr, $cn:ty, $s:literal) => {
                             if one {
-                                self.run(ctx, &with, |l, w| {
-                                    PhongExact::<F, $c, $s, 1>::new(l, w.codes, $e)
-                                })
+                                $one
                             } else if built.many_lights {
                                 self.run(ctx, &with, |l, w| {
-                                    PhongExact::<F, $cn, $s, { MAX_LIGHTS }>::new(l, w.codes, $e)
+                                    PhongExact::<F, $cn, $s, { MAX_LIGHTS }>::new(
+                                        l,
+                                        w.codes,
+                                        <$cn>::EMPTY,
+                                    )
                                 })
                             } else {
                                 return not_built(Unbuilt::LightCount);
                             }
                         };
                     }
-                    // A perspective draw with one light and a scratch: the shader's
-                    // steppers in the scratch, so that its frame, under the whole draw, is
-                    // 208 bytes smaller (on Cortex-M0 the deepest draw with a scratch,
-                    // clipped to the near plane, was this shader's).
-                    macro_rules! exact_persp {
+                    // The one-light shader with steppers `$c` of its own.
+                    macro_rules! own {
+                        ($c:ty, $s:literal) => {
+                            self.run(ctx, &with, |l, w| {
+                                PhongExact::<F, $c, $s, 1>::new(l, w.codes, <$c>::EMPTY)
+                            })
+                        };
+                    }
+                    // The one-light perspective shader: with a scratch, its steppers are the
+                    // scratch's, so that its frame, under the whole draw, is 208 bytes
+                    // smaller (on Cortex-M0 the deepest draw with a scratch, clipped to the
+                    // near plane, was this shader's). (`SCRATCH` a constant: a draw with a
+                    // scratch links no one-light perspective shader with steppers of its
+                    // own, 21 KB of the Cortex-M0 benchmark image. A `match`: through
+                    // `Option::and_then`, the closure's copy of `ctx` was 72 bytes more
+                    // under every draw with a scratch.)
+                    macro_rules! persp_one {
                         ($s:literal) => {
-                            // (Its own branch, `SCRATCH` a constant: a draw with a scratch
-                            // links no one-light perspective shader with steppers of its
-                            // own, 21 KB of the Cortex-M0 benchmark image.)
-                            if SCRATCH && one {
-                                // (A scratch taken already draws nothing, as the front end.
-                                // A `match`: through `Option::and_then`, the closure's copy of
-                                // `ctx` was 72 bytes more under every draw with a scratch.)
+                            if SCRATCH {
+                                // (A scratch taken already draws nothing, as the front end.)
                                 match persp_steps.take() {
                                     Some(steps) => self.run(ctx, &with, |l, w| {
                                         PhongExact::<F, &mut PerspSteps<1>, $s, 1>::new(
@@ -618,34 +627,21 @@ impl<'a, F: PixelFormat, T: SpanTarget<F>, W: Workspace<'a>> Canvas<'a, F, T, W>
                                     }),
                                     None => None,
                                 }
-                            } else if SCRATCH && built.many_lights {
-                                self.run(ctx, &with, |l, w| {
-                                    PhongExact::<F, PerspSteps<{ MAX_LIGHTS }>, $s, { MAX_LIGHTS }>::new(
-                                        l,
-                                        w.codes,
-                                        PerspSteps::EMPTY,
-                                    )
-                                })
-                            } else if SCRATCH {
-                                return not_built(Unbuilt::LightCount);
                             } else {
-                                exact!(
-                                    PerspSteps<1>,
-                                    PerspSteps<{ MAX_LIGHTS }>,
-                                    PerspSteps::EMPTY,
-                                    $s
-                                )
+                                own!(PerspSteps<1>, $s)
                             }
                         };
                     }
                     let (none, fresnel) = (built.no_specular, built.fresnel);
                     match (persp, s) {
-                        (false, 0) if none => exact!(Ortho, Ortho, Ortho::default(), 0),
-                        (false, 1) => exact!(Ortho, Ortho, Ortho::default(), 1),
-                        (false, _) if fresnel => exact!(Ortho, Ortho, Ortho::default(), 2),
-                        (true, 0) if none => exact_persp!(0),
-                        (true, 1) => exact_persp!(1),
-                        (true, _) if fresnel => exact_persp!(2),
+                        (false, 0) if none => exact!(own!(Ortho, 0), Ortho, 0),
+                        (false, 1) => exact!(own!(Ortho, 1), Ortho, 1),
+                        (false, _) if fresnel => exact!(own!(Ortho, 2), Ortho, 2),
+                        (true, 0) if none => exact!(persp_one!(0), PerspSteps<{ MAX_LIGHTS }>, 0),
+                        (true, 1) => exact!(persp_one!(1), PerspSteps<{ MAX_LIGHTS }>, 1),
+                        (true, _) if fresnel => {
+                            exact!(persp_one!(2), PerspSteps<{ MAX_LIGHTS }>, 2)
+                        }
                         (_, 0) => return not_built(Unbuilt::NoSpecular),
                         _ => return not_built(Unbuilt::Fresnel),
                     }

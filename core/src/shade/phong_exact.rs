@@ -76,10 +76,18 @@ impl<const N: usize> PerspSteps<N> {
 
 /// The orthographic camera's steppers: `N.V = Nz` (Q.60) and its per-pixel step, the same
 /// for each span of the triangle (a perspective shader works `N.V` out from `N.P` and `P.P`).
-#[derive(Clone, Copy, Default)]
+#[derive(Clone, Copy)]
 pub(crate) struct Ortho {
     nv: Linear<i64>,
     nv_step: i64,
+}
+
+impl Ortho {
+    /// Zeros, as [`PerspSteps::EMPTY`]: nothing reads them before a piece's set-up.
+    pub(crate) const EMPTY: Ortho = Ortho {
+        nv: Linear { v: 0, d: 0 },
+        nv_step: 0,
+    };
 }
 
 /// Where a [`PhongExact`] keeps its camera's steppers: the orthographic camera's [`Ortho`],
